@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(swath VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Planetary camera geometry at raster scale")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+option(SWATH_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(SWATH_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(SWATH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+set(SWATH_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH
+    "Reference data (isds/, reference/); tests that need it skip when it is absent")
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_SOURCE_DIR}/cmake")
+include(SwathTargets)
+
+if(SWATH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(GDAL CONFIG REQUIRED)
+find_package(TBB REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# The dependency arrow, one layer a folder: engine -> io -> kernels.
+add_subdirectory(kernels)
+add_subdirectory(io)
+add_subdirectory(engine)
+
+if(SWATH_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(SWATH_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+include(SwathInstall)

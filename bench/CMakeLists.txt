@@ -1,0 +1,7 @@
+# One Google Benchmark program, one file per kernel family, so that every ratio (batch against
+# scalar, threads against one, against memcpy bandwidth) is measured in a single run.
+file(GLOB bench_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+add_executable(swath_bench ${bench_sources})
+target_link_libraries(swath_bench PRIVATE swath::engine benchmark::benchmark_main)
+target_compile_definitions(swath_bench PRIVATE SWATH_SHARED_DIR="${SWATH_SHARED_DIR}")
+swath_set_warnings(swath_bench)
