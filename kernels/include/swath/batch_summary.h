@@ -1,0 +1,54 @@
+#pragma once
+/// What a batch reports: how many points ended in each status, and the first failure.
+/// Merging is associative and commutative (sums and a minimum), so a summary reduced over
+/// threads in any order is the same as the serial one.
+
+#include <swath/point_status.h>
+
+#include <array>
+#include <cstddef>
+#include <limits>
+#include <span>
+
+namespace swath {
+
+struct BatchSummary {
+  static constexpr std::size_t kNoFailure = std::numeric_limits<std::size_t>::max();
+
+  std::array<std::size_t, kPointStatusCount> counts{};
+  std::size_t firstFailureIndex = kNoFailure;  ///< index in the whole batch
+  PointStatus firstFailureStatus = PointStatus::ok;
+
+  std::size_t count(PointStatus s) const { return counts[static_cast<std::size_t>(s)]; }
+  std::size_t total() const {
+    std::size_t n = 0;
+    for (std::size_t c : counts) n += c;
+    return n;
+  }
+  std::size_t failures() const { return total() - count(PointStatus::ok); }
+  bool allOk() const { return firstFailureIndex == kNoFailure; }
+
+  void merge(const BatchSummary& other) {
+    for (std::size_t i = 0; i < counts.size(); ++i) counts[i] += other.counts[i];
+    if (other.firstFailureIndex < firstFailureIndex) {
+      firstFailureIndex = other.firstFailureIndex;
+      firstFailureStatus = other.firstFailureStatus;
+    }
+  }
+
+  /// The summary of `statuses`, whose first element is point `offset` of the whole batch.
+  static BatchSummary of(std::span<const PointStatus> statuses, std::size_t offset = 0) {
+    BatchSummary s;
+    for (std::size_t i = 0; i < statuses.size(); ++i) {
+      const PointStatus st = statuses[i];
+      ++s.counts[static_cast<std::size_t>(st)];
+      if (st != PointStatus::ok && s.firstFailureIndex == kNoFailure) {
+        s.firstFailureIndex = offset + i;
+        s.firstFailureStatus = st;
+      }
+    }
+    return s;
+  }
+};
+
+}  // namespace swath
