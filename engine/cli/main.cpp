@@ -1,13 +1,36 @@
+#include "commands.h"
+
+#include <swath/error.h>
 #include <swath/version.h>
 
-#include <CLI/CLI.hpp>
 #include <iostream>
 
 int main(int argc, char** argv) {
-  CLI::App app{"swath: planetary camera geometry at raster scale"};
+  CLI::App app{"swath: planetary camera geometry at raster scale.\n"
+               "Run `swath COMMAND --help` for the options of a command."};
   app.set_version_flag("--version", swath::versionString());
-  app.require_subcommand(0, 1);
-  CLI11_PARSE(app, argc, argv);
-  if (argc == 1) std::cout << app.help();
+  app.require_subcommand(1);
+  swath::cli::addBenchCommand(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    if (argc == 1) {
+      std::cout << app.help();
+      return 2;
+    }
+    std::cerr << "swath: " << e.what() << "\n";
+    return 2;
+  } catch (const swath::Error& e) {
+    std::cerr << "swath: error: " << e.getMessage() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "swath: error: " << e.what() << "\n";
+    return 1;
+  }
   return 0;
 }

@@ -1,0 +1,10 @@
+#pragma once
+// Each subcommand of `swath` lives in its own file and registers itself on the app.
+
+#include <CLI/CLI.hpp>
+
+namespace swath::cli {
+
+void addBenchCommand(CLI::App& app);
+
+}  // namespace swath::cli

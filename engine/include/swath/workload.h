@@ -1,0 +1,45 @@
+#pragma once
+/// A benchmark workload: one kernel, its seed-compatible scalar loop and its batch face, over
+/// inputs it builds itself. `swath bench` and the Google Benchmark program in bench/ run the
+/// same workloads, so the figures in README.md and those a user measures on their own node come
+/// from one definition.
+
+#include <cstddef>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace swath {
+
+class Workload {
+ public:
+  virtual ~Workload() = default;
+
+  /// Stable name, as in `swath bench --json` ("focal_from_pixel", "remove_distortion/RADIAL").
+  virtual std::string name() const = 0;
+  /// What the inputs are (coefficients, ranges, source ISD), for the report.
+  virtual std::string detail() const = 0;
+  /// Bytes of input per point, for the memcpy comparison.
+  virtual std::size_t inputBytesPerPoint() const = 0;
+  /// Builds inputs and outputs for `points` points. Not timed.
+  virtual void prepare(std::size_t points) = 0;
+  /// The seed-compatible scalar function called once per point, over [begin, end).
+  virtual void runScalar(std::size_t begin, std::size_t end) = 0;
+  /// The batch face over the slice [begin, end) (thread-safe for disjoint slices).
+  virtual void runBatch(std::size_t begin, std::size_t end) = 0;
+};
+
+struct WorkloadConfig {
+  /// Folder of real ISDs for the sensor-model workloads; empty: those are left out.
+  std::filesystem::path isdDir;
+};
+
+/// Every workload swath knows, in report order.
+std::vector<std::unique_ptr<Workload>> makeWorkloads(const WorkloadConfig& config);
+
+/// Registration of one family of workloads; each family lives in its own file.
+using WorkloadList = std::vector<std::unique_ptr<Workload>>;
+void addUtilityWorkloads(WorkloadList& out);
+
+}  // namespace swath
