@@ -15,6 +15,8 @@ namespace swath {
 
 // Focal plane <-> pixel.
 
+/// Image pixel to distorted focal plane (mm); formula in <swath/focal_plane.h>. A singular
+/// focal-plane-to-detector matrix gives NaN (as the reference, which divides 0 by 0).
 void computeDistortedFocalPlaneCoordinates(const double& line, const double& sample,
                                            const double& sampleOrigin, const double& lineOrigin,
                                            const double& sampleSumming, const double& lineSumming,
@@ -23,6 +25,8 @@ void computeDistortedFocalPlaneCoordinates(const double& line, const double& sam
                                            const double iTransL[], double& distortedX,
                                            double& distortedY);
 
+/// Distorted focal plane (mm) to image pixel; formula in <swath/focal_plane.h>. A zero summing
+/// factor gives NaN (the reference divides by it and returns +-infinity).
 void computePixel(const double& distortedX, const double& distortedY, const double& sampleOrigin,
                   const double& lineOrigin, const double& sampleSumming,
                   const double& lineSumming, const double& startingSample,
@@ -31,12 +35,18 @@ void computePixel(const double& distortedX, const double& distortedY, const doub
 
 // Jitter.
 
+/// Jittered to dejittered image point; formula in <swath/jitter.h>. Throws Error
+/// (INDEX_OUT_OF_RANGE) "Jitter coefficient vectors must be the same size." or, for an empty
+/// lineTimes, "Line exposure times must be non-empty." (QUIRKS U4). A NaN line gives NaN.
 void removeJitter(const double& line, const double& sample,
                   const std::vector<double>& lineJitterCoeffs,
                   const std::vector<double>& sampleJitterCoeffs,
                   const std::vector<double>& lineTimes, double& dejitteredLine,
                   double& dejitteredSample);
 
+/// Image point to jittered point, the inverse of removeJitter by fixed-point iteration; formula
+/// and stopping rule in <swath/jitter.h> (QUIRKS U5: no sign of non-convergence here). The
+/// same input checks as removeJitter, made once before iterating (also when maxIts <= 0).
 void addJitter(const double& line, const double& sample, const double& tolerance,
                const int& maxIts, const std::vector<double>& lineJitterCoeffs,
                const std::vector<double>& sampleJitterCoeffs,
@@ -45,10 +55,17 @@ void addJitter(const double& line, const double& sample, const double& tolerance
 
 // Rotations and the camera ray.
 
+/// QUIRKS U1: the quaternion is (x, y, z, w), scalar LAST (the seed's text says q[0] is w; the
+/// reference and ISDs store it last), and is normalised IN PLACE. A zero or non-finite
+/// quaternion becomes NaN and so does the matrix. Row-major; <swath/rotation_matrix.h>.
 void calculateRotationMatrixFromQuaternions(double quaternions[4], double cameraToBody[9]);
 
+/// QUIRKS U2: R = Rz(euler[2]) * Ry(euler[1]) * Rx(euler[0]), row-major, radians: euler[0] is
+/// about X (the seed's text says Z). <swath/rotation_matrix.h>.
 void calculateRotationMatrixFromEuler(double euler[], double rotationMatrix[]);
 
+/// QUIRKS U3: the unit vector along (-x * zDirection, -y * zDirection, -focalLength); NaN when
+/// that vector is zero. <swath/look_vector.h>.
 void createCameraLookVector(const double& undistortedFocalPlaneX,
                             const double& undistortedFocalPlaneY, const double& zDirection,
                             const double& focalLength, double cameraLook[]);
@@ -69,10 +86,16 @@ void newtonRaphson(
         distortionFunction,
     std::function<void(double, double, double*, std::vector<double> const&)> distortionJacobian);
 
+/// Coefficients lowest power first. Empty coeffs: std::invalid_argument
+/// "Polynomial coeffs must be non-empty." (both functions). <swath/polynomial.h>.
 double evaluatePolynomial(const std::vector<double>& coeffs, double x);
 
 double evaluatePolynomialDerivative(const std::vector<double>& coeffs, double x);
 
+/// Newton's method, at most maxIterations steps (QUIRKS U9: the reference takes one more).
+/// Throws std::invalid_argument "Derivative at guess (G) is too close to 0." (G: the original
+/// guess, std::to_string) when |p'| < 1e-15, "Root finder did not converge after N iterations"
+/// otherwise, and the empty-coefficients error of evaluatePolynomial. <swath/polynomial.h>.
 double polynomialRoot(const std::vector<double>& coeffs, double guess, double threshold = 1e-10,
                       int maxIterations = 30);
 
@@ -84,6 +107,11 @@ double computeEllipsoidElevation(double x, double y, double z, double semiMajor,
 
 // EcefVector arithmetic.
 
+/// Vector arithmetic, formulas in <swath/ecef_math.h>. QUIRKS U11: vec / scalar divides each
+/// component (a zero scalar gives IEEE's +-infinity, or NaN for a zero component). norm,
+/// normalized and projection neither overflow nor underflow where the result is representable
+/// (the reference's sqrt of a sum of squares does, e.g. normalized(1e300, 1e300, 1e300) = 0).
+/// normalized of the zero vector, and projection onto it (so rejection too): NaN.
 EcefVector operator*(double scalar, const EcefVector& vec);
 EcefVector operator*(const EcefVector& vec, double scalar);
 EcefVector operator/(const EcefVector& vec, double scalar);
@@ -98,13 +126,21 @@ EcefVector rejection(const EcefVector& vec1, const EcefVector& vec2);
 
 // Units, time and the GDAL geotransform.
 
+/// val in unit `from` expressed in unit `to`. QUIRKS U12: m, km, cm, mm, in any letter case;
+/// any other unit (including with spaces) throws Error (INVALID_USE) naming it.
 double metric_conversion(double val, std::string from, std::string to = "m");
 
 std::string ephemTimeToCalendarTime(double ephemTime);
 
+/// QUIRKS U14: returns {y, x}, from all six geotransform terms (the reference ignores gt[2] and
+/// gt[4]). A geoTransform without exactly 6 terms throws Error (INVALID_USE).
+/// <swath/geo_transform.h>.
 std::vector<double> pixelToMeter(double line, double sample,
                                  const std::vector<double>& geoTransform);
 
+/// QUIRKS U14: returns {line, sample}, from all six terms. Throws Error when geoTransform has
+/// not exactly 6 terms (INVALID_USE) or is singular or non-finite (ILLEGAL_MATH_OPERATION;
+/// the reference returns infinities or NaN). <swath/geo_transform.h>.
 std::vector<double> meterToPixel(double meter_x, double meter_y,
                                  const std::vector<double>& geoTransform);
 
