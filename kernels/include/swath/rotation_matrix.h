@@ -10,15 +10,32 @@
 namespace swath {
 
 /// Scale the quaternion q = (x, y, z, w), scalar LAST, to unit length in place. Returns false,
-/// with q set to NaN, when its norm is zero or not finite (it has no direction).
+/// with q set to NaN, when it is zero or has a NaN or infinite component (no direction).
+/// Components too large or too small to square (beyond about 1e+-154, where the reference's
+/// norm overflows or underflows and it returns NaN or infinities) are first scaled by the
+/// largest of them, so every other quaternion normalises correctly.
 template <typename T>
 inline bool normalizeQuatXyzw(T q[4]) {
+  using std::abs;
   using std::sqrt;
-  const T norm = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  if (!(norm > T(0)) || !(norm < T(std::numeric_limits<double>::infinity()))) {
-    for (int i = 0; i < 4; ++i) q[i] = T(std::numeric_limits<double>::quiet_NaN());
-    return false;
+  // The range where a plain sum of squares is accurate (see kSafeSquaresMin in ecef_math.h).
+  const T squares = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+  if (!(squares >= T(0x1p-968) && squares <= T(0x1p+968))) {
+    T largest = T(0);
+    bool finite = true;
+    for (int i = 0; i < 4; ++i) {
+      const T a = abs(q[i]);
+      // Written so that a NaN component fails the test.
+      if (!(a <= T(std::numeric_limits<double>::max()))) finite = false;
+      if (a > largest) largest = a;
+    }
+    if (!finite || !(largest > T(0))) {
+      for (int i = 0; i < 4; ++i) q[i] = T(std::numeric_limits<double>::quiet_NaN());
+      return false;
+    }
+    for (int i = 0; i < 4; ++i) q[i] /= largest;
   }
+  const T norm = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
   for (int i = 0; i < 4; ++i) q[i] /= norm;
   return true;
 }
