@@ -22,7 +22,9 @@ TEST(MetricConversion, Reference) {
     const double val = num(in["val"]);
     const std::string from = in["from"].get<std::string>(), to = in["to"].get<std::string>();
     const bool defaultTo = to.rfind("default", 0) == 0;
-    auto call = [&] { return defaultTo ? metric_conversion(val, from) : metric_conversion(val, from, to); };
+    auto call = [&] {
+      return defaultTo ? metric_conversion(val, from) : metric_conversion(val, from, to);
+    };
     if (!c.contains("error")) {
       EXPECT_TRUE(closeRel(num(c["outputs"]["value"]), call(), 1e-12)) << c["id"];
     } else if (from == "cm") {
