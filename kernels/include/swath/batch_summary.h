@@ -36,6 +36,14 @@ struct BatchSummary {
     }
   }
 
+  /// This summary with its first failure's index moved by `offset` (a slice's summary made
+  /// into one of the whole batch).
+  BatchSummary offsetBy(std::size_t offset) const {
+    BatchSummary s = *this;
+    if (s.firstFailureIndex != kNoFailure) s.firstFailureIndex += offset;
+    return s;
+  }
+
   /// The summary of `statuses`, whose first element is point `offset` of the whole batch.
   static BatchSummary of(std::span<const PointStatus> statuses, std::size_t offset = 0) {
     BatchSummary s;

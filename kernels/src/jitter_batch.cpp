@@ -1,0 +1,38 @@
+#include <swath/batch_status.h>
+#include <swath/jitter_batch.h>
+
+namespace swath {
+
+BatchSummary removeJitterBatch(const JitterParams& params, LineSampleIn jittered,
+                               LineSampleOut dejittered, std::span<PointStatus> status) {
+  const std::size_t n = status.size();
+  checkBatchSizes("removeJitterBatch", n, jittered, dejittered);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double l = jittered.line[i], s = jittered.sample[i];
+    double dl, ds;
+    removeJitterPoint(params, l, s, dl, ds);
+    dejittered.line[i] = dl;
+    dejittered.sample[i] = ds;
+    status[i] = closedFormStatus(finite2(l, s), finite2(dl, ds));
+  }
+  return BatchSummary::of(status);
+}
+
+BatchSummary addJitterBatch(const JitterParams& params, LineSampleIn image, double tolerance,
+                            int maxIts, LineSampleOut jittered, std::span<PointStatus> status) {
+  const std::size_t n = status.size();
+  checkBatchSizes("addJitterBatch", n, image, jittered);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double l = image.line[i], s = image.sample[i];
+    double jl, js;
+    const bool converged = addJitterPoint(params, l, s, tolerance, maxIts, jl, js);
+    jittered.line[i] = jl;
+    jittered.sample[i] = js;
+    status[i] = !finite2(l, s)    ? PointStatus::invalidInput
+                : converged       ? PointStatus::ok
+                                  : PointStatus::notConverged;
+  }
+  return BatchSummary::of(status);
+}
+
+}  // namespace swath
