@@ -1,21 +1,23 @@
 #include <swath/distortion_catalog.h>
+#include <swath/distortion_models.h>
 
 #include <array>
 
 namespace swath {
 namespace {
 
-constexpr std::array<DistortionInfo, 9> kCatalog{{
-    {RADIAL, "radial", "radial", 1, 3},
-    {TRANSVERSE, "transverse", "transverse", 20, 20},
-    {KAGUYALISM, "kaguyalism", "Kaguya LISM", 10, 10},
-    {DAWNFC, "dawnfc", "Dawn FC", 1, 1},
-    {LROLROCNAC, "lrolrocnac", "LRO LROC NAC", 1, 1},
-    {CAHVOR, "cahvor", "CAHVOR", 5, 6},
-    {LUNARORBITER, "lunarorbiter", "Lunar Orbiter", 4, 6},
-    {RADTAN, "radtan", "radtan", 5, 5},
-    {KPLOSHADOWCAM, "kplo_shadowcam", "KPLO ShadowCam", 1, 1},
-}};
+template <class... Models>
+constexpr std::array<DistortionInfo, sizeof...(Models)> catalogOf(ModelList<Models...>) {
+  return {{{Models::kType, Models::kIsdKey, Models::kDisplayName, Models::kMinCoefficients,
+            Models::kMaxCoefficients}...}};
+}
+
+constexpr auto kCatalog = catalogOf(DistortionModels{});
+
+template <class... Models>
+bool countValid(ModelList<Models...>, DistortionType type, std::size_t count) {
+  return ((type == Models::kType && Models::acceptsCount(count)) || ...);
+}
 
 }  // namespace
 
@@ -30,6 +32,10 @@ std::optional<DistortionType> distortionTypeFromIsdKey(std::string_view isdKey) 
     if (info.isdKey == isdKey) return info.type;
   }
   return std::nullopt;
+}
+
+bool distortionCoefficientCountValid(DistortionType type, std::size_t count) {
+  return countValid(DistortionModels{}, type, count);
 }
 
 }  // namespace swath

@@ -1,0 +1,90 @@
+#pragma once
+/// RADTAN: the radial-tangential (Brown-Conrady) model in OpenCV's convention
+/// (cv::projectPoints with an identity camera; USGSCSM Distortion.cpp computeRadTanDistortion),
+/// on focal-plane coordinates normalised by the focal length f.
+///
+///     apply (closed form):  (x, y) = u / f,  r2 = x^2 + y^2,
+///                           rad = 1 + k1 r2 + k2 r2^2 + k3 r2^3,
+///                           d = f (x rad + 2 p1 x y + p2 (r2 + 2 x^2),
+///                                  y rad + p1 (r2 + 2 y^2) + 2 p2 x y)
+///     remove:               Newton on the 2-D map (newton_solver.h), in mm: the tolerance is
+///                           in mm, not in normalised units as in the reference (QUIRKS D7).
+///
+/// Coefficients: 5, [k1, k2, p1, p2, k3], all unitless. Coordinates in mm; f in mm. The
+/// Jacobian d d / d u equals the Jacobian of the normalised map (f cancels).
+
+#include <swath/distortion.h>
+#include <swath/distortion/lanes.h>
+#include <swath/distortion/model_support.h>
+
+#include <cstddef>
+#include <span>
+#include <string_view>
+
+namespace swath::distortion {
+
+struct RadTan {
+  static constexpr DistortionType kType = RADTAN;
+  static constexpr std::string_view kIsdKey = "radtan";
+  static constexpr std::string_view kDisplayName = "radtan";
+  static constexpr std::size_t kMinCoefficients = 5;
+  static constexpr std::size_t kMaxCoefficients = 5;
+  static constexpr std::string_view kCountMessage =
+      "Distortion coefficients for the radtan distortion model must be of size 5, in the order "
+      "k1, k2, p1, p2, k3. Got: ";
+  /// The reference raises the count error from here, whichever direction was asked for.
+  static constexpr std::string_view kCountErrorFunction = "computeRadTanDistortion";
+  static constexpr ClosedForm kClosedForm = ClosedForm::apply;
+
+  static constexpr bool acceptsCount(std::size_t n) { return n == 5; }
+
+  struct Params {
+    double k1;
+    double k2;
+    double p1;
+    double p2;
+    double k3;
+    double focalLengthMm;
+  };
+
+  static Params params(std::span<const double> c, double focalLengthMm) {
+    return {c[0], c[1], c[2], c[3], c[4], focalLengthMm};
+  }
+
+  /// The normalised map (unitless in, unitless out): the seed's computeRadTanDistortion.
+  template <class T>
+  static Point2<T> normalizedDistort(const Params& p, const T& x, const T& y) {
+    const T r2 = (x * x) + (y * y);
+    const T rad = 1.0 + p.k1 * r2 + p.k2 * r2 * r2 + p.k3 * r2 * r2 * r2;
+    return {x * rad + (2.0 * p.p1 * x * y + p.p2 * (r2 + 2.0 * x * x)),
+            y * rad + (p.p1 * (r2 + 2.0 * y * y) + 2.0 * p.p2 * x * y)};
+  }
+
+  /// The normalised map's Jacobian: the seed's radTanDistortionJacobian.
+  template <class T>
+  static Jacobian2<T> normalizedJacobian(const Params& p, const T& x, const T& y) {
+    const T r2 = x * x + y * y;
+    const T rad = 1.0 + p.k1 * r2 + p.k2 * r2 * r2 + p.k3 * r2 * r2 * r2;
+    // d rad / d r2
+    const T slope = p.k1 + 2.0 * p.k2 * r2 + 3.0 * p.k3 * r2 * r2;
+    return {rad + 2.0 * x * x * slope + 2.0 * p.p1 * y + 6.0 * p.p2 * x,
+            2.0 * x * y * slope + 2.0 * p.p1 * x + 2.0 * p.p2 * y,
+            2.0 * x * y * slope + 2.0 * p.p1 * x + 2.0 * p.p2 * y,
+            rad + 2.0 * y * y * slope + 6.0 * p.p1 * y + 2.0 * p.p2 * x};
+  }
+
+  template <class T>
+  static Point2<T> distort(const Params& p, const T& ux, const T& uy) {
+    const T x = ux / p.focalLengthMm;
+    const T y = uy / p.focalLengthMm;
+    const Point2<T> d = normalizedDistort(p, x, y);
+    return {d.x * p.focalLengthMm, d.y * p.focalLengthMm};
+  }
+
+  template <class T>
+  static Jacobian2<T> distortJacobian(const Params& p, const T& ux, const T& uy) {
+    return normalizedJacobian(p, T(ux / p.focalLengthMm), T(uy / p.focalLengthMm));
+  }
+};
+
+}  // namespace swath::distortion

@@ -1,0 +1,87 @@
+#pragma once
+/// TRANSVERSE: a full cubic in x and y for each distorted coordinate (the ISIS/USGSCSM
+/// "transverse" model of MESSENGER MDIS and the framing cameras; USGSCSM Distortion.cpp
+/// computeTransverseDistortion).
+///
+///     apply (closed form):  dx = sum_i cx[i] m_i(ux, uy),  dy = sum_i cy[i] m_i(ux, uy),
+///                           m = (1, x, y, x^2, x y, y^2, x^3, x^2 y, x y^2, y^3)
+///     remove:               Newton on the 2-D map (newton_solver.h), from d as the guess.
+///
+/// Coefficients: 20, [cx[0..9], cy[0..9]], each in mm^(1 - degree). Coordinates in mm; the
+/// focal length is not used. With simpleFramerISD's coefficients (cx = cy = m_1) the map is
+/// singular everywhere: remove returns its guess with status `singular` (QUIRKS D8).
+
+#include <swath/distortion.h>
+#include <swath/distortion/lanes.h>
+#include <swath/distortion/model_support.h>
+
+#include <array>
+#include <cstddef>
+#include <span>
+#include <string_view>
+
+namespace swath::distortion {
+
+struct Transverse {
+  static constexpr DistortionType kType = TRANSVERSE;
+  static constexpr std::string_view kIsdKey = "transverse";
+  static constexpr std::string_view kDisplayName = "transverse";
+  static constexpr std::size_t kMinCoefficients = 20;
+  static constexpr std::size_t kMaxCoefficients = 20;
+  static constexpr std::string_view kCountMessage =
+      "Distortion coefficients for transverse must be of size 20, got: ";
+  static constexpr ClosedForm kClosedForm = ClosedForm::apply;
+
+  static constexpr bool acceptsCount(std::size_t n) { return n == 20; }
+
+  struct Params {
+    std::array<double, 10> cx;
+    std::array<double, 10> cy;
+  };
+
+  static Params params(std::span<const double> c, double /*focalLengthMm*/) {
+    Params p;
+    for (std::size_t i = 0; i < 10; ++i) {
+      p.cx[i] = c[i];
+      p.cy[i] = c[10 + i];
+    }
+    return p;
+  }
+
+  template <class T>
+  static Point2<T> distort(const Params& p, const T& x, const T& y) {
+    const T xx = x * x;
+    const T xy = x * y;
+    const T yy = y * y;
+    // The monomials in the coefficient order, summed in that order (as the reference does).
+    const std::array<T, 10> m{splat<T>(1.0), x, y, xx, xy, yy, xx * x, xx * y, x * yy, yy * y};
+    T dx = splat<T>(0.0);
+    T dy = splat<T>(0.0);
+    for (std::size_t i = 0; i < 10; ++i) {
+      dx = dx + m[i] * p.cx[i];
+      dy = dy + m[i] * p.cy[i];
+    }
+    return {dx, dy};
+  }
+
+  template <class T>
+  static Jacobian2<T> distortJacobian(const Params& p, const T& x, const T& y) {
+    // d m / dx and d m / dy, term by term.
+    const T zero = splat<T>(0.0);
+    const T one = splat<T>(1.0);
+    const std::array<T, 10> mx{zero, one, zero, 2.0 * x, y, zero, 3.0 * x * x, 2.0 * x * y,
+                               y * y, zero};
+    const std::array<T, 10> my{zero, zero, one, zero, x, 2.0 * y, zero, x * x, 2.0 * x * y,
+                               3.0 * y * y};
+    Jacobian2<T> j{zero, zero, zero, zero};
+    for (std::size_t i = 0; i < 10; ++i) {
+      j.xx = j.xx + mx[i] * p.cx[i];
+      j.xy = j.xy + my[i] * p.cx[i];
+      j.yx = j.yx + mx[i] * p.cy[i];
+      j.yy = j.yy + my[i] * p.cy[i];
+    }
+    return j;
+  }
+};
+
+}  // namespace swath::distortion
