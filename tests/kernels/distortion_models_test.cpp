@@ -15,6 +15,7 @@
 #include <cstring>
 #include <limits>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -90,7 +91,9 @@ TYPED_TEST(DistortionModelTest, InverseUndoesForwardOverTheDetector) {
     worst = std::max({worst, std::abs(u2.x - p.x), std::abs(u2.y - p.y)});
   }
   EXPECT_LE(worst, 1e-10);
-  this->RecordProperty("worst_roundtrip_mm", std::to_string(worst));
+  std::ostringstream text;
+  text << std::scientific << worst;
+  this->RecordProperty("worst_roundtrip_mm", text.str());
 }
 
 // The same with the reference's "tight" arguments (1e-12 mm).
