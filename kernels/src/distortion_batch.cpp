@@ -29,8 +29,10 @@ void solveLanes(const typename Model::Params& p, const Lanes<W>& x, const Lanes<
   }
 }
 
+// [[gnu::flatten]]: inline the whole lane computation (model, solver, Eigen's expression
+// evaluators) into the kernel; left to its heuristics, g++ keeps Eigen's evaluators as calls.
 template <Way way>
-DistortionPoint onePoint(const DistortionModel& model, double x, double y,
+[[gnu::flatten]] DistortionPoint onePoint(const DistortionModel& model, double x, double y,
                          const SolveOptions& options) {
   return model.visit([&](const auto& bound) {
     using Model = typename std::decay_t<decltype(bound)>::ModelType;
@@ -44,7 +46,7 @@ DistortionPoint onePoint(const DistortionModel& model, double x, double y,
 /// The serial kernel: lane groups of kBatchLanes points; the last group is padded with copies
 /// of its last point (every lane is independent, so padding changes nothing else).
 template <class Model, Way way>
-DistortionBatchSummary batchLoop(const typename Model::Params& p, XyConstView in, XyView out,
+[[gnu::flatten]] DistortionBatchSummary batchLoop(const typename Model::Params& p, XyConstView in, XyView out,
                                  std::span<PointStatus> status, const SolveOptions& options) {
   constexpr int W = kBatchLanes;
   DistortionBatchSummary summary;
