@@ -19,6 +19,10 @@ struct LineSampleViewT {
   std::span<T> sample;
   std::size_t size() const { return line.size(); }
   bool sizesAgree() const { return line.size() == sample.size(); }
+  LineSampleViewT subview(std::size_t offset, std::size_t count) const {
+    return {line.subspan(offset, count), sample.subspan(offset, count)};
+  }
+  operator LineSampleViewT<const T>() const { return {line, sample}; }
 };
 
 /// Two-dimensional coordinates: focal-plane x, y (mm) or map x, y.
@@ -28,6 +32,10 @@ struct XyViewT {
   std::span<T> y;
   std::size_t size() const { return x.size(); }
   bool sizesAgree() const { return x.size() == y.size(); }
+  XyViewT subview(std::size_t offset, std::size_t count) const {
+    return {x.subspan(offset, count), y.subspan(offset, count)};
+  }
+  operator XyViewT<const T>() const { return {x, y}; }
 };
 
 /// Three-dimensional coordinates: body-fixed points (m), look vectors, directions.
@@ -38,6 +46,10 @@ struct XyzViewT {
   std::span<T> z;
   std::size_t size() const { return x.size(); }
   bool sizesAgree() const { return x.size() == y.size() && x.size() == z.size(); }
+  XyzViewT subview(std::size_t offset, std::size_t count) const {
+    return {x.subspan(offset, count), y.subspan(offset, count), z.subspan(offset, count)};
+  }
+  operator XyzViewT<const T>() const { return {x, y, z}; }
 };
 
 using LineSampleIn = LineSampleViewT<const double>;
