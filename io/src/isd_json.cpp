@@ -82,24 +82,29 @@ std::optional<std::vector<double>> flatRows(const nlohmann::json* value, std::si
   return out;
 }
 
-const nlohmann::json* findLunarOrbiterOdK(const nlohmann::json& isd) {
+const nlohmann::json* findLunarOrbiterOdK(const nlohmann::json& isd, std::string* key) {
   const nlohmann::json* keywords = find(isd, {"naif_keywords"});
   if (keywords == nullptr || !keywords->is_object()) return nullptr;
   const nlohmann::json* frames = find(isd, {"instrument_pointing", "constant_frames"});
   if (frames != nullptr && frames->is_array() && !frames->empty()) {
     if (const auto ikid = integer(&frames->front())) {
-      const auto it = keywords->find("INS" + std::to_string(*ikid) + "_OD_K");
-      if (it != keywords->end()) return &*it;
+      const std::string name = "INS" + std::to_string(*ikid) + "_OD_K";
+      const auto it = keywords->find(name);
+      if (it != keywords->end()) {
+        if (key != nullptr) *key = name;
+        return &*it;
+      }
     }
   }
   const nlohmann::json* only = nullptr;
   for (auto it = keywords->begin(); it != keywords->end(); ++it) {
-    const std::string& key = it.key();
-    const bool isOdK = key.size() > 8 && key.compare(0, 3, "INS") == 0 &&
-                       key.compare(key.size() - 5, 5, "_OD_K") == 0;
+    const std::string& name = it.key();
+    const bool isOdK = name.size() > 8 && name.compare(0, 3, "INS") == 0 &&
+                       name.compare(name.size() - 5, 5, "_OD_K") == 0;
     if (!isOdK) continue;
     if (only != nullptr) return nullptr;
     only = &*it;
+    if (key != nullptr) *key = name;
   }
   return only;
 }

@@ -38,8 +38,9 @@ std::optional<std::vector<double>> flatRows(const nlohmann::json* value, std::si
 
 /// The `naif_keywords` entry `INS<ikid>_OD_K` that holds a Lunar Orbiter camera's radial terms:
 /// ikid is the first of `instrument_pointing.constant_frames` (the camera's frame, as ALE writes
-/// it); without that key, the only `INS*_OD_K` entry. nullptr when there is none.
-const nlohmann::json* findLunarOrbiterOdK(const nlohmann::json& isd);
+/// it); without that key, the only `INS*_OD_K` entry. nullptr when there is none. The key found
+/// is stored in `key` when given.
+const nlohmann::json* findLunarOrbiterOdK(const nlohmann::json& isd, std::string* key = nullptr);
 
 /// Metres per unit for a unit name (m, km, cm, mm; case-insensitive), or empty when unknown.
 std::optional<double> metresPerUnit(std::string_view unit);

@@ -1,0 +1,123 @@
+#pragma once
+/// swath's own strict ISD reader: an ISD (JSON or MessagePack) in, validated typed parameters for
+/// the frame and line-scan sensor models out, or a swath::Error whose message names the source,
+/// the JSON pointer of the offending value (/instrument_pointing/quaternions/17) and what was
+/// expected there. Unlike the seed's getters (swath/isd.h) nothing is defaulted silently.
+///
+/// Units are normalised at this boundary: lengths in metres (body radii, heights, positions),
+/// velocities in m/s, focal-plane quantities in millimetres (as ALE writes them), times in
+/// seconds (ephemeris time, TDB seconds past J2000). Quaternions keep ALE's storage order, scalar
+/// last, which the field names say. Ephemerides are stored as the ISD gives them (J2000 for
+/// instrument and sun positions, per their `reference_frame`); turning them into body-fixed
+/// sensor states is the sensor models' work.
+
+#include <swath/distortion.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace swath {
+
+/// The sensor models readIsd() serves.
+enum class SensorModelKind { frame, lineScan };
+
+/// Positions (and velocities, when given) sampled at times: a spacecraft or the sun.
+struct StateTable {
+  std::vector<double> timesS;
+  std::vector<double> positionsM;       ///< x, y, z per time
+  std::vector<double> velocitiesMPerS;  ///< x, y, z per time; empty when the ISD has none
+  int referenceFrame = 1;               ///< NAIF frame code (1: J2000)
+};
+
+/// Rotations sampled at times: the instrument's pointing or the body's rotation, from
+/// `reference_frame` to the frame chain's end, with ALE's constant part.
+struct OrientationTable {
+  std::vector<double> timesS;
+  std::vector<double> quatsXyzw;                 ///< x, y, z, w per time, as the ISD gives them
+  std::vector<double> angularVelocitiesRadPerS;  ///< x, y, z per time; empty when absent
+  std::vector<int> timeDependentFrames;          ///< NAIF codes; empty when absent
+  std::vector<int> constantFrames;               ///< NAIF codes; empty when absent
+  std::vector<double> constantRotationRowMajor{1, 0, 0, 0, 1, 0, 0, 0, 1};  ///< identity if absent
+  int referenceFrame = 1;
+};
+
+/// One row of a line scanner's rate table: from `startLine` on, lines start every
+/// `integrationTimeS`, the first at `startTimeS` relative to the centre time.
+struct LineScanRate {
+  double startLine = 0.0;
+  double startTimeS = 0.0;
+  double integrationTimeS = 0.0;
+};
+
+/// A frame camera's rolling-shutter jitter (USGSCSM's `jitter` block): polynomial coefficients
+/// (highest power first, no constant term) and the exposure time of every line.
+struct FrameJitter {
+  std::vector<double> lineCoefficients;
+  std::vector<double> sampleCoefficients;
+  std::vector<double> lineTimesS;
+};
+
+/// Everything a frame or line-scan sensor model takes from one ISD, validated.
+struct Isd {
+  std::string source;  ///< the file (or name) it was read from, for messages
+  SensorModelKind kind = SensorModelKind::frame;
+  std::string modelName;  ///< `name_model` as given
+  std::string imageId;    ///< `image_identifier`, else the source's file stem (QUIRKS G5)
+  std::string sensorName;
+  std::string platformName;
+
+  int lines = 0;
+  int samples = 0;
+  double startingTimeS = 0.0;  ///< `starting_ephemeris_time`; the centre time for a frame without it
+  double centerTimeS = 0.0;
+  std::vector<LineScanRate> lineScanRate;  ///< line scanner: at least one row; frame: empty
+
+  double focalLengthMm = 0.0;
+  double focalLengthEpsilonMm = 0.0;  ///< 0 when absent
+  double focal2PixelLines[3] = {};    ///< detector line = [0] + [1] x + [2] y (x, y in mm)
+  double focal2PixelSamples[3] = {};  ///< detector sample = [0] + [1] x + [2] y
+  double detectorCenterLine = 0.0;
+  double detectorCenterSample = 0.0;
+  double startingDetectorLine = 0.0;
+  double startingDetectorSample = 0.0;
+  double lineSumming = 1.0;
+  double sampleSumming = 1.0;
+
+  DistortionType distortion = TRANSVERSE;
+  std::vector<double> distortionCoefficients;  ///< in the order getDistortionCoeffs() gives
+
+  double semiMajorM = 0.0;
+  double semiMinorM = 0.0;
+  double minHeightM = 0.0;  ///< `reference_height`; 0 when absent
+  double maxHeightM = 0.0;
+
+  StateTable instrumentPosition;
+  StateTable sunPosition;
+  OrientationTable instrumentPointing;
+  OrientationTable bodyRotation;
+  FrameJitter jitter;  ///< frame only; empty when the ISD has none
+};
+
+/// Reads and validates the ISD in `path` (JSON, or MessagePack when the first byte starts a
+/// MessagePack map). Throws swath::Error: FILE_READ when the file cannot be read,
+/// ISD_NOT_SUPPORTED for anything wrong inside it.
+Isd readIsd(const std::filesystem::path& path);
+
+/// The same from a parsed document; `sourceName` names it in messages and gives the image id
+/// when the ISD has none.
+Isd readIsd(const nlohmann::json& isd, std::string_view sourceName);
+
+/// The same from the bytes of a file (JSON or MessagePack).
+Isd readIsdFromBytes(std::span<const std::uint8_t> bytes, std::string_view sourceName);
+
+/// Parses the bytes of an ISD file, JSON or MessagePack (told apart by the first byte: a
+/// MessagePack map starts with 0x80-0x8f, 0xde or 0xdf, which no JSON text can), refusing
+/// nesting deeper than an ISD can have. Throws swath::Error naming `sourceName`.
+nlohmann::json parseIsdBytes(std::span<const std::uint8_t> bytes, std::string_view sourceName);
+
+}  // namespace swath

@@ -1,0 +1,204 @@
+// The strict reader: the fields of the frame and line-scan sensor models, each validated where it
+// is read, so that the first thing wrong in an ISD is the error a user sees.
+
+#include <swath/error.h>
+#include <swath/isd_reader.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "isd_json.h"
+#include "isd_reader_parts.h"
+
+namespace swath {
+namespace {
+
+using isd_reader::Node;
+
+constexpr std::string_view kFrameModel = "USGS_ASTRO_FRAME_SENSOR_MODEL";
+constexpr std::string_view kLineScanModel = "USGS_ASTRO_LINE_SCANNER_SENSOR_MODEL";
+
+// A line scanner interpolates its ephemerides, which takes two nodes; a frame is exposed at one
+// instant and may carry a single one.
+std::size_t minEphemerisPoints(SensorModelKind kind) {
+  return kind == SensorModelKind::lineScan ? 2 : 1;
+}
+
+void readModel(const Node& root, Isd& isd) {
+  const Node name = root.at("name_model");
+  isd.modelName = name.string();
+  if (isd.modelName == kFrameModel) {
+    isd.kind = SensorModelKind::frame;
+  } else if (isd.modelName == kLineScanModel) {
+    isd.kind = SensorModelKind::lineScan;
+  } else {
+    name.fail("\"" + std::string(kFrameModel) + "\" or \"" + std::string(kLineScanModel) +
+              "\" (the models swath reads)");
+  }
+}
+
+void readNames(const Node& root, std::string_view sourceName, Isd& isd) {
+  if (const auto id = root.find("image_identifier")) {
+    isd.imageId = id->string();
+  } else {
+    // ALE ISDs have no image identifier; the reference's plugin uses the file stem (QUIRKS G5).
+    isd.imageId = std::filesystem::path(sourceName).stem().string();
+  }
+  if (const auto sensor = root.find("name_sensor")) isd.sensorName = sensor->string();
+  if (const auto platform = root.find("name_platform")) isd.platformName = platform->string();
+}
+
+void readImage(const Node& root, Isd& isd) {
+  isd.lines = root.at("image_lines").positiveInteger();
+  isd.samples = root.at("image_samples").positiveInteger();
+  isd.centerTimeS = root.at("center_ephemeris_time").number();
+  const auto start = root.find("starting_ephemeris_time");
+  if (isd.kind == SensorModelKind::lineScan || start) {
+    isd.startingTimeS = root.at("starting_ephemeris_time").number();
+  } else {
+    isd.startingTimeS = isd.centerTimeS;
+  }
+  if (isd.kind != SensorModelKind::lineScan) return;
+
+  const Node table = root.at("line_scan_rate");
+  const std::vector<double> rows = table.rows(3);
+  if (rows.empty()) {
+    table.fail("at least one row (start line, start time, integration time)");
+  }
+  for (std::size_t i = 0; i < rows.size() / 3; ++i) {
+    const LineScanRate rate{rows[3 * i], rows[3 * i + 1], rows[3 * i + 2]};
+    if (!(rate.integrationTimeS > 0.0)) {
+      table.element(i).element(2).fail("a positive integration time (s)");
+    }
+    if (i > 0 && !(rate.startLine > isd.lineScanRate.back().startLine)) {
+      table.element(i).element(0).fail("a start line after the previous row's");
+    }
+    isd.lineScanRate.push_back(rate);
+  }
+}
+
+void readFocalPlaneTransform(const Node& root, Isd& isd) {
+  const Node lines = root.at("focal2pixel_lines");
+  const Node samples = root.at("focal2pixel_samples");
+  const std::vector<double> l = lines.numbers(3, 3);
+  const std::vector<double> s = samples.numbers(3, 3);
+  std::copy(l.begin(), l.end(), isd.focal2PixelLines);
+  std::copy(s.begin(), s.end(), isd.focal2PixelSamples);
+  // Pixels back to the focal plane invert this 2 x 2 part (computeDistortedFocalPlaneCoordinates).
+  const double determinant = l[1] * s[2] - l[2] * s[1];
+  if (!(std::abs(determinant) > 0.0) || !std::isfinite(determinant)) {
+    samples.fail("a focal-plane-to-sample transform that, with focal2pixel_lines, is invertible");
+  }
+}
+
+void readDetector(const Node& root, Isd& isd) {
+  const Node focal = root.at("focal_length_model");
+  isd.focalLengthMm = focal.at("focal_length").positiveNumber();
+  if (const auto epsilon = focal.find("focal_epsilon")) isd.focalLengthEpsilonMm = epsilon->number();
+  readFocalPlaneTransform(root, isd);
+  const Node center = root.at("detector_center");
+  isd.detectorCenterLine = center.at("line").number();
+  isd.detectorCenterSample = center.at("sample").number();
+  isd.startingDetectorLine = root.at("starting_detector_line").number();
+  isd.startingDetectorSample = root.at("starting_detector_sample").number();
+  isd.lineSumming = root.at("detector_line_summing").positiveNumber();
+  isd.sampleSumming = root.at("detector_sample_summing").positiveNumber();
+}
+
+double metresPerUnit(const Node& group) {
+  const Node unit = group.at("unit");
+  const auto metres = isd_json::metresPerUnit(unit.string());
+  if (!metres) unit.fail("a length unit (\"m\", \"km\", \"cm\" or \"mm\")");
+  return *metres;
+}
+
+void readBody(const Node& root, Isd& isd) {
+  const Node radii = root.at("radii");
+  const double radiiScale = metresPerUnit(radii);
+  isd.semiMajorM = radii.at("semimajor").positiveNumber() * radiiScale;
+  isd.semiMinorM = radii.at("semiminor").positiveNumber() * radiiScale;
+  if (const auto height = root.find("reference_height")) {
+    const double heightScale = metresPerUnit(*height);
+    isd.minHeightM = height->at("minheight").number() * heightScale;
+    const Node max = height->at("maxheight");
+    isd.maxHeightM = max.number() * heightScale;
+    if (isd.maxHeightM < isd.minHeightM) max.fail("a maximum height not below the minimum");
+  }
+}
+
+void readEphemerides(const Node& root, Isd& isd) {
+  const std::size_t minPoints = minEphemerisPoints(isd.kind);
+  isd.instrumentPosition = isd_reader::readStateTable(root.at("instrument_position"), minPoints,
+                                                      /*requireVelocities=*/true);
+  isd.instrumentPointing =
+      isd_reader::readOrientationTable(root.at("instrument_pointing"), minPoints);
+  isd.bodyRotation = isd_reader::readOrientationTable(root.at("body_rotation"), 1);
+  isd.sunPosition = isd_reader::readStateTable(root.at("sun_position"), 1,
+                                               /*requireVelocities=*/false);
+}
+
+void readJitter(const Node& root, Isd& isd) {
+  const auto jitter = root.find("jitter");
+  if (!jitter) return;
+  constexpr std::size_t kAny = std::numeric_limits<std::size_t>::max();
+  isd.jitter.lineCoefficients = jitter->at("lineJitterCoefficients").numbers(0, kAny);
+  const Node sample = jitter->at("sampleJitterCoefficients");
+  isd.jitter.sampleCoefficients = sample.numbers(0, kAny);
+  if (isd.jitter.sampleCoefficients.size() != isd.jitter.lineCoefficients.size()) {
+    sample.fail("as many coefficients as lineJitterCoefficients (" +
+                std::to_string(isd.jitter.lineCoefficients.size()) + ")");
+  }
+  isd.jitter.lineTimesS = jitter->at("lineExposureTimes").numbers(1, kAny, "line times (s)");
+}
+
+std::vector<std::uint8_t> readFileBytes(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw Error(Error::FILE_READ, path.string() + ": is a directory, not an ISD file.",
+                "swath::readIsd");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw Error(Error::FILE_READ, path.string() + ": cannot open the ISD file.",
+                "swath::readIsd");
+  }
+  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                  std::istreambuf_iterator<char>());
+  if (in.bad()) {
+    throw Error(Error::FILE_READ, path.string() + ": cannot read the ISD file.",
+                "swath::readIsd");
+  }
+  return bytes;
+}
+
+}  // namespace
+
+Isd readIsd(const nlohmann::json& document, std::string_view sourceName) {
+  Isd isd;
+  isd.source = std::string(sourceName);
+  const Node root(&document, "", isd.source);
+  root.requireObject("an ISD (a JSON object)");
+  readModel(root, isd);
+  readNames(root, sourceName, isd);
+  readImage(root, isd);
+  readDetector(root, isd);
+  isd_reader::readDistortion(root, isd);
+  readBody(root, isd);
+  readEphemerides(root, isd);
+  if (isd.kind == SensorModelKind::frame) readJitter(root, isd);
+  return isd;
+}
+
+Isd readIsdFromBytes(std::span<const std::uint8_t> bytes, std::string_view sourceName) {
+  return readIsd(parseIsdBytes(bytes, sourceName), sourceName);
+}
+
+Isd readIsd(const std::filesystem::path& path) {
+  const std::vector<std::uint8_t> bytes = readFileBytes(path);
+  return readIsdFromBytes(bytes, path.string());
+}
+
+}  // namespace swath
