@@ -2,6 +2,7 @@
 // units checked.
 
 #include <Eigen/Core>
+#include <Eigen/LU>
 #include <cmath>
 #include <string>
 
