@@ -1,6 +1,7 @@
 #include <swath/text.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -9,6 +10,9 @@ namespace swath {
 
 bool readFileInString(std::string const& filename, std::string& str) {
   str.clear();
+  // A directory opens as a stream on Linux and reads as empty; it is not a file that was read.
+  std::error_code ec;
+  if (std::filesystem::is_directory(filename, ec)) return false;
   std::ifstream in(filename, std::ios::in | std::ios::binary);
   if (!in) return false;
   std::ostringstream contents;

@@ -7,8 +7,8 @@
 
 namespace swath {
 
-/// Reads the whole file into `str` (cleared first). Returns false when the file cannot be opened
-/// or read. Unlike the reference implementation, prints nothing: failure is the return value.
+/// Reads the whole file into `str` (cleared first), byte for byte. Returns false when the file
+/// cannot be opened or read, or is a directory. Unlike the reference implementation, prints nothing: failure is the return value.
 bool readFileInString(std::string const& filename, std::string& str);
 
 /// Replaces control characters with '\n', in place. Departs from the reference (QUIRKS U15),
