@@ -40,3 +40,4 @@ add_test(NAME install.find_package_consumer
     -DGENERATOR=${CMAKE_GENERATOR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_install.cmake)
 set_tests_properties(install.find_package_consumer PROPERTIES LABELS install TIMEOUT 600)
+add_subdirectory(fuzz)

@@ -1,0 +1,68 @@
+# A libFuzzer target over the strict ISD reader (and the seed getters), built with clang++ when
+# one that supports -fsanitize=fuzzer is installed, and run for a bounded time by a ctest with
+# the label `fuzz`. The rest of the build may use any compiler: the fuzzer is compiled by its
+# own command from the io sources it needs.
+
+find_program(SWATH_FUZZ_CXX NAMES clang++ clang++-14 DOC "clang++ with libFuzzer, for tests/fuzz")
+set(SWATH_FUZZ_SECONDS 30 CACHE STRING "How long the fuzz ctest runs the ISD fuzzer (s)")
+if(NOT SWATH_FUZZ_CXX)
+  message(STATUS "ISD fuzzer: no clang++ found, not built")
+  return()
+endif()
+
+set(flags -std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined
+          -fno-sanitize-recover=all)
+set(probe_dir ${CMAKE_CURRENT_BINARY_DIR}/probe)
+file(WRITE ${probe_dir}/probe.cpp
+     "#include <cstddef>\n#include <cstdint>\n"
+     "extern \"C\" int LLVMFuzzerTestOneInput(const std::uint8_t*, std::size_t) { return 0; }\n")
+execute_process(COMMAND ${SWATH_FUZZ_CXX} ${flags} ${probe_dir}/probe.cpp -o ${probe_dir}/probe
+                RESULT_VARIABLE probe_result OUTPUT_QUIET ERROR_QUIET)
+if(NOT probe_result EQUAL 0)
+  message(STATUS "ISD fuzzer: ${SWATH_FUZZ_CXX} cannot link -fsanitize=fuzzer, not built")
+  return()
+endif()
+message(STATUS "ISD fuzzer: built with ${SWATH_FUZZ_CXX}")
+
+# The reader, the getters and the text helpers, and the kernels files they use.
+file(GLOB io_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/io/src/isd_*.cpp)
+set(sources ${CMAKE_CURRENT_SOURCE_DIR}/isd_fuzzer.cpp ${io_sources}
+            ${PROJECT_SOURCE_DIR}/io/src/text.cpp
+            ${PROJECT_SOURCE_DIR}/kernels/src/distortion_catalog.cpp
+            ${PROJECT_SOURCE_DIR}/kernels/src/rotation.cpp)
+file(GLOB headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/io/src/*.h
+     ${PROJECT_SOURCE_DIR}/io/include/swath/*.h ${PROJECT_SOURCE_DIR}/kernels/include/swath/*.h
+     ${PROJECT_SOURCE_DIR}/tests/io/isd_test_isds.h)
+# Header-only dependencies, minus the compiler's own /usr/include (an -isystem for it would break
+# the standard library's #include_next).
+set(system_includes)
+foreach(dependency nlohmann_json::nlohmann_json Eigen3::Eigen)
+  get_target_property(dirs ${dependency} INTERFACE_INCLUDE_DIRECTORIES)
+  if(dirs)
+    list(APPEND system_includes ${dirs})
+  endif()
+endforeach()
+list(REMOVE_DUPLICATES system_includes)
+list(REMOVE_ITEM system_includes /usr/include)
+list(TRANSFORM system_includes PREPEND -isystem)
+set(fuzzer ${CMAKE_CURRENT_BINARY_DIR}/isd_fuzzer)
+add_custom_command(
+  OUTPUT ${fuzzer}
+  COMMAND ${SWATH_FUZZ_CXX} ${flags}
+          -I${PROJECT_SOURCE_DIR}/io/include -I${PROJECT_SOURCE_DIR}/io/src
+          -I${PROJECT_SOURCE_DIR}/kernels/include -I${PROJECT_SOURCE_DIR}/tests/io
+          ${system_includes}
+          ${sources} -o ${fuzzer}
+  DEPENDS ${sources} ${headers}
+  COMMAND_EXPAND_LISTS
+  COMMENT "Building the ISD fuzzer with ${SWATH_FUZZ_CXX}")
+add_custom_target(swath_isd_fuzzer ALL DEPENDS ${fuzzer})
+
+add_test(NAME fuzz.isd_reader
+  COMMAND ${CMAKE_COMMAND}
+    -DFUZZER=${fuzzer}
+    -DCORPUS=${CMAKE_CURRENT_BINARY_DIR}/corpus
+    -DSHARED_DIR=${SWATH_SHARED_DIR}
+    -DSECONDS=${SWATH_FUZZ_SECONDS}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_isd_fuzzer.cmake)
+set_tests_properties(fuzz.isd_reader PROPERTIES LABELS fuzz TIMEOUT 600)
