@@ -85,8 +85,8 @@ void readFocalPlaneTransform(const Node& root, Isd& isd) {
   const Node samples = root.at("focal2pixel_samples");
   const std::vector<double> l = lines.numbers(3, 3);
   const std::vector<double> s = samples.numbers(3, 3);
-  std::copy(l.begin(), l.end(), isd.focal2PixelLines);
-  std::copy(s.begin(), s.end(), isd.focal2PixelSamples);
+  std::copy(l.begin(), l.end(), isd.focal2PixelLines.begin());
+  std::copy(s.begin(), s.end(), isd.focal2PixelSamples.begin());
   // Pixels back to the focal plane invert this 2 x 2 part (computeDistortedFocalPlaneCoordinates).
   const double determinant = l[1] * s[2] - l[2] * s[1];
   if (!(std::abs(determinant) > 0.0) || !std::isfinite(determinant)) {

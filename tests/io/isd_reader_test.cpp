@@ -82,9 +82,9 @@ void expectAgreesWithGetters(const Isd& isd, const json& doc) {
   EXPECT_EQ(isd.samples, getTotalSamples(doc));
   EXPECT_EQ(isd.centerTimeS, getCenterTime(doc));
   EXPECT_EQ(isd.focalLengthMm, getFocalLength(doc));
-  EXPECT_EQ(std::vector<double>(isd.focal2PixelLines, isd.focal2PixelLines + 3),
+  EXPECT_EQ(std::vector<double>(isd.focal2PixelLines.begin(), isd.focal2PixelLines.end()),
             getFocal2PixelLines(doc));
-  EXPECT_EQ(std::vector<double>(isd.focal2PixelSamples, isd.focal2PixelSamples + 3),
+  EXPECT_EQ(std::vector<double>(isd.focal2PixelSamples.begin(), isd.focal2PixelSamples.end()),
             getFocal2PixelSamples(doc));
   EXPECT_EQ(isd.detectorCenterLine, getDetectorCenterLine(doc));
   EXPECT_EQ(isd.detectorCenterSample, getDetectorCenterSample(doc));

@@ -13,6 +13,7 @@
 
 #include <swath/distortion.h>
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -79,8 +80,8 @@ struct Isd {
 
   double focalLengthMm = 0.0;
   double focalLengthEpsilonMm = 0.0;  ///< 0 when absent
-  double focal2PixelLines[3] = {};    ///< detector line = [0] + [1] x + [2] y (x, y in mm)
-  double focal2PixelSamples[3] = {};  ///< detector sample = [0] + [1] x + [2] y
+  std::array<double, 3> focal2PixelLines{};    ///< detector line = [0] + [1] x + [2] y (x, y mm)
+  std::array<double, 3> focal2PixelSamples{};  ///< detector sample = [0] + [1] x + [2] y
   double detectorCenterLine = 0.0;
   double detectorCenterSample = 0.0;
   double startingDetectorLine = 0.0;
