@@ -3,6 +3,8 @@
 
 #include <swath/isd.h>
 
+#include <algorithm>
+
 #include "isd_json.h"
 
 namespace swath {
@@ -63,7 +65,15 @@ std::vector<double> getSensorVelocities(const nlohmann::json& isd, WarningList* 
 }
 
 std::vector<double> getSensorOrientations(const nlohmann::json& isd, WarningList* list) {
+  // The seed returns (x, y, z, w); ALE writes (w, x, y, z), the older USGSCSM key (x, y, z, w).
   auto value = isd_json::flatRows(find(isd, {"instrument_pointing", "quaternions"}), 4);
+  if (value) {
+    for (std::size_t i = 0; i + 3 < value->size(); i += 4) {
+      std::rotate(value->begin() + static_cast<std::ptrdiff_t>(i),
+                  value->begin() + static_cast<std::ptrdiff_t>(i + 1),
+                  value->begin() + static_cast<std::ptrdiff_t>(i + 4));
+    }
+  }
   if (!value) value = isd_json::flatRows(find(isd, {"sensor_orientation", "quaternions"}), 4);
   return valueOr(std::move(value), list, "Could not parse the sensor orientations.",
                  "Utilities::getSensorOrientations()");

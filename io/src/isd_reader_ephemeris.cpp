@@ -69,12 +69,20 @@ OrientationTable readOrientationTable(const Node& node, std::size_t minPoints) {
   table.timesS = readTimes(node.at("ephemeris_times"), minPoints);
   const std::size_t count = table.timesS.size();
   const Node quaternions = node.at("quaternions");
-  table.quatsXyzw = readRowsPerTime(quaternions, 4, count, "quaternions (x, y, z, w)");
+  // ALE writes quaternions scalar first (w, x, y, z); they are stored scalar last here, the
+  // order of the sensor models' state and of Eigen's coefficients.
+  const std::vector<double> wxyz =
+      readRowsPerTime(quaternions, 4, count, "quaternions (w, x, y, z)");
+  table.quatsXyzw.resize(wxyz.size());
   for (std::size_t i = 0; i < count; ++i) {
-    const double* q = &table.quatsXyzw[4 * i];
+    const double* q = &wxyz[4 * i];
     if (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3] == 0.0) {
       quaternions.element(i).fail("a non-zero quaternion");
     }
+    table.quatsXyzw[4 * i + 0] = q[1];
+    table.quatsXyzw[4 * i + 1] = q[2];
+    table.quatsXyzw[4 * i + 2] = q[3];
+    table.quatsXyzw[4 * i + 3] = q[0];
   }
   if (const auto rates = node.find("angular_velocities")) {
     table.angularVelocitiesRadPerS = readRowsPerTime(*rates, 3, count, "angular velocities");

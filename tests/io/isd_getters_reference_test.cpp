@@ -196,7 +196,20 @@ std::optional<std::vector<double>> aleEphemeris(const std::string& getter, const
   if (getter == "getSunVelocities") return from("sun_position", "velocities", true);
   if (getter == "getSensorPositions") return from("instrument_position", "positions", true);
   if (getter == "getSensorVelocities") return from("instrument_position", "velocities", true);
-  if (getter == "getSensorOrientations") return from("instrument_pointing", "quaternions", false);
+  if (getter == "getSensorOrientations") {
+    // ALE writes (w, x, y, z); the seed's getter returns (x, y, z, w).
+    auto q = from("instrument_pointing", "quaternions", false);
+    if (q) {
+      for (std::size_t i = 0; i + 3 < q->size(); i += 4) {
+        const double w = (*q)[i];
+        (*q)[i] = (*q)[i + 1];
+        (*q)[i + 1] = (*q)[i + 2];
+        (*q)[i + 2] = (*q)[i + 3];
+        (*q)[i + 3] = w;
+      }
+    }
+    return q;
+  }
   return std::nullopt;
 }
 

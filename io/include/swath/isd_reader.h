@@ -6,8 +6,8 @@
 ///
 /// Units are normalised at this boundary: lengths in metres (body radii, heights, positions),
 /// velocities in m/s, focal-plane quantities in millimetres (as ALE writes them), times in
-/// seconds (ephemeris time, TDB seconds past J2000). Quaternions keep ALE's storage order, scalar
-/// last, which the field names say. Ephemerides are stored as the ISD gives them (J2000 for
+/// seconds (ephemeris time, TDB seconds past J2000). Quaternions, which ALE writes scalar first
+/// (w, x, y, z), are stored scalar last (x, y, z, w), as the field names say. Ephemerides are stored as the ISD gives them (J2000 for
 /// instrument and sun positions, per their `reference_frame`); turning them into body-fixed
 /// sensor states is the sensor models' work.
 
@@ -39,7 +39,7 @@ struct StateTable {
 /// `reference_frame` to the frame chain's end, with ALE's constant part.
 struct OrientationTable {
   std::vector<double> timesS;
-  std::vector<double> quatsXyzw;                 ///< x, y, z, w per time, as the ISD gives them
+  std::vector<double> quatsXyzw;                 ///< x, y, z, w per time (the ISD's w first, moved)
   std::vector<double> angularVelocitiesRadPerS;  ///< x, y, z per time; empty when absent
   std::vector<int> timeDependentFrames;          ///< NAIF codes; empty when absent
   std::vector<int> constantFrames;               ///< NAIF codes; empty when absent
