@@ -1,0 +1,75 @@
+#pragma once
+/// The state a sensor model is built from: what the reference implementation computes from an
+/// ISD at construction (positions and rotations in the body-fixed frame, at the times it keeps
+/// them), in swath's units. buildFrameState / buildLineScanState (sensor_state_builder.h) make
+/// it from a swath::Isd with ALE's conventions; the models (frame_model.h, line_scan_model.h)
+/// only read it. Tests can also fill it from the reference's own `model_state`, so that each
+/// half can be checked by itself.
+
+#include <swath/focal_plane.h>
+#include <swath/isd_reader.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace swath {
+
+/// The camera's interior geometry, shared by both models.
+struct CameraInterior {
+  DetectorParams detector;  ///< origins = ISD detector_center, iTrans = focal2pixel_*
+  double focalLengthMm = 0.0;
+  DistortionType distortion = TRANSVERSE;
+  std::vector<double> distortionCoefficients;
+};
+
+struct EllipsoidRadii {
+  double semiMajorM = 0.0;
+  double semiMinorM = 0.0;
+};
+
+/// A frame camera: one exposure, one position and one attitude.
+struct FrameState {
+  std::string imageId;
+  int lines = 0;
+  int samples = 0;
+  CameraInterior interior;
+  EllipsoidRadii ellipsoid;
+  double minHeightM = 0.0;
+  double maxHeightM = 0.0;
+
+  double ephemerisTimeS = 0.0;                ///< the image's centre time (ET)
+  std::array<double, 3> positionM{};          ///< sensor, body-fixed
+  std::array<double, 3> velocityMPerS{};      ///< sensor, body-fixed
+  std::array<double, 4> sensorToBodyXyzw{};   ///< unit quaternion, sensor to body-fixed
+  std::array<double, 3> sunPositionM{};       ///< body-fixed
+  FrameJitter jitter;                         ///< rolling shutter; empty when none
+};
+
+/// A line scanner: positions and attitudes at equally spaced times, interpolated per line.
+struct LineScanState {
+  std::string imageId;
+  int lines = 0;
+  int samples = 0;
+  CameraInterior interior;
+  EllipsoidRadii ellipsoid;
+  double minHeightM = 0.0;
+  double maxHeightM = 0.0;
+
+  double centerTimeS = 0.0;  ///< ET; every other time below is relative to it
+  std::vector<LineScanRate> lineScanRate;
+
+  double t0EphemS = 0.0;  ///< time of the first position node
+  double dtEphemS = 0.0;  ///< spacing of the position nodes
+  std::vector<double> positionsM;       ///< x, y, z per node, body-fixed
+  std::vector<double> velocitiesMPerS;  ///< x, y, z per node, body-fixed
+
+  double t0QuatS = 0.0;  ///< time of the first attitude node
+  double dtQuatS = 0.0;  ///< spacing of the attitude nodes
+  std::vector<double> quatsXyzw;  ///< sensor to body-fixed, x, y, z, w per node (not normalised)
+
+  std::vector<double> sunPositionsM;  ///< x, y, z per position node, body-fixed
+  double zDirection = 1.0;            ///< boresight sign, as the reference (always 1 from ISDs)
+};
+
+}  // namespace swath
