@@ -55,13 +55,34 @@ void createCameraLookVector(const double& undistortedFocalPlaneX,
 
 // Interpolation and root finding.
 
+/// Lagrange interpolation of equally spaced, time-major samples at `time`; formula and
+/// order rule in <swath/lagrange.h>. QUIRKS U6: the effective order is the reference's for
+/// even i_order; an odd i_order is lowered to the even order below it (the reference reads
+/// uninitialised weights there); outside the data the end polynomial is extrapolated and no
+/// index is ever out of range. Throws Error: INDEX_OUT_OF_RANGE "At least 2 points are
+/// required to perform Lagrange interpolation." for numTime < 2, INVALID_USE for i_order < 2
+/// (the reference returns zeros for i_order <= 0), for a zero or non-finite delTime and for
+/// vectorLength < 1. A NaN time gives NaN values.
 void lagrangeInterp(const int& numTime, const double* valueArray, const double& startTime,
                     const double& delTime, const double& time, const int& vectorLength,
                     const int& i_order, double* valueVector);
 
+/// A root of func between the bounds by Brent's method (<swath/brent_root.h>). QUIRKS U7: a
+/// correct Brent: stops when |f| < epsilon or the bracket is narrower than epsilon (at least the
+/// resolution of doubles), after at most 100 iterations, and returns the best point. Throws
+/// std::invalid_argument "Function values at the boundaries have the same sign [brentRoot]."
+/// when f has the same sign at both bounds (an exact zero at a bound is returned as the root),
+/// and std::invalid_argument for a non-finite bound or a NaN value at a bound. NaN when func
+/// returns NaN inside the bracket.
 double brentRoot(double lowerBound, double upperBound, std::function<double(double)> func,
                  double epsilon = 1e-10);
 
+/// Undistorts (dx, dy) by Newton's method on distortionFunction(u) = d with the analytic
+/// distortionJacobian (row-major: dfx/dx, dfx/dy, dfy/dx, dfy/dy), started at (dx, dy).
+/// QUIRKS U8: stops when the residual |dx - fx| + |dy - fy| is at most `tolerance`, after at
+/// most 20 steps; QUIRKS D8: when the Jacobian is singular (|det J| <= 1e-13 ||J||_F^2, a test
+/// on its condition, not on the scale of its entries) or anything is NaN, it returns the
+/// latest iterate, as after the 20 steps. distortionType is not used (as in the reference).
 void newtonRaphson(
     double dx, double dy, double& ux, double& uy, std::vector<double> const& opticalDistCoeffs,
     DistortionType distortionType, const double tolerance,
@@ -78,6 +99,12 @@ double polynomialRoot(const std::vector<double>& coeffs, double guess, double th
 
 // The ellipsoid.
 
+/// Height of (x, y, z) above the ellipsoid: the signed distance to its nearest point, by
+/// safeguarded Newton (<swath/ellipsoid.h>). QUIRKS U10: exact at both poles, on the
+/// equatorial plane and at the origin (height -semiMinor); converges for any flattening; the
+/// result is within desired_precision of the true height, and *achieved_precision (when not
+/// null) is the last change of the estimate, 0 for the closed-form cases. NaN (both) for a
+/// non-finite coordinate or a semi-axis that is not positive and finite.
 double computeEllipsoidElevation(double x, double y, double z, double semiMajor, double semiMinor,
                                  double desired_precision = 0.001,
                                  double* achieved_precision = nullptr);
@@ -100,6 +127,11 @@ EcefVector rejection(const EcefVector& vec1, const EcefVector& vec2);
 
 double metric_conversion(double val, std::string from, std::string to = "m");
 
+/// UTC "YYYY-MM-DDTHH:MM:SS.mmmZ" of ET ephemTime, TDB seconds past J2000 (noon; the seed's
+/// text says midnight); <swath/calendar_time.h>. QUIRKS U13: TAI = ET - 32.184 s, the leap
+/// seconds of IERS Bulletin C with 23:59:60 during an inserted second, TAI - UTC = 10 s before
+/// 1972, milliseconds rounded half up. Thread-safe. Throws Error: ILLEGAL_MATH_OPERATION for
+/// NaN or an infinity, BOUNDS for a time outside the years 1 to 9999.
 std::string ephemTimeToCalendarTime(double ephemTime);
 
 std::vector<double> pixelToMeter(double line, double sample,
