@@ -76,9 +76,10 @@ int taiMinusUtcSeconds(std::int64_t utcDay) noexcept {
 
 bool utcFromEphemerisTime(double ephemTimeS, UtcTime& out) noexcept {
   if (!(std::abs(ephemTimeS) <= kMaxAbsEphemTimeS)) return false;  // NaN fails too
-  // Whole seconds and the exact fraction, so that rounding to the millisecond sees all the
-  // bits of the input; TT - TAI is a whole number of milliseconds.
-  const double whole = std::floor(ephemTimeS);
+  // Whole seconds and the fraction (exact: x - trunc(x) loses no bits, with the sign of x),
+  // so that rounding to the millisecond sees all the bits of the input; TT - TAI is a whole
+  // number of milliseconds.
+  const double whole = std::trunc(ephemTimeS);
   const double fraction = ephemTimeS - whole;
   const auto fractionMs = static_cast<std::int64_t>(std::floor(fraction * 1000.0 + 0.5));
   const std::int64_t taiMs =
