@@ -40,8 +40,8 @@ constexpr std::array<LeapSecondEntry, 28> kLeapSeconds = {{
 // Before the table: the reference's (and swath's) choice for the years before 1972.
 constexpr int kTaiMinusUtcBefore1972 = 10;
 
-// Years 1 to 9999, the years YYYY can write. In ET the range is about +-2.5e11 s; anything
-// beyond this bound is rejected before it is converted to an integer.
+// Years 1 to 9999 are the years YYYY can write: ET from about -6.3e10 s to 2.5e11 s. Anything
+// beyond this bound is rejected before it is converted to an integer; the rest by its year.
 constexpr double kMaxAbsEphemTimeS = 4.0e11;
 
 // The TAI label, in ms since 1970, at which entry k takes effect.

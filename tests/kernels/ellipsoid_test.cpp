@@ -38,7 +38,8 @@ const std::vector<Body>& bodies() {
 
 // An independent oracle: the signed distance from (x, y, z) to the ellipsoid by brute force in
 // long double, sampling the meridian ellipse (a cos t, b sin t) densely over the quadrant of
-// the point and refining the best sample by golden-section search.
+// the point, refining the best sample by golden-section search and polishing the minimum with
+// Newton's method on the derivative of the squared distance.
 long double nearestDistance(double x, double y, double z, double a, double b) {
   const long double u = std::hypot(static_cast<long double>(x), static_cast<long double>(y));
   const long double v = std::fabs(static_cast<long double>(z));
@@ -66,7 +67,16 @@ long double nearestDistance(double x, double y, double z, double a, double b) {
       lo = m1;
     }
   }
-  const long double d = std::sqrt(d2((lo + hi) / 2));
+  long double t = (lo + hi) / 2;
+  for (int k = 0; k < 6; ++k) {
+    const long double c = std::cos(t), s = std::sin(t);
+    const long double slope = (la * c - u) * (-la * s) + (lb * s - v) * (lb * c);
+    const long double curvature =
+        la * la * s * s - (la * c - u) * la * c + lb * lb * c * c - (lb * s - v) * lb * s;
+    const long double next = t - slope / curvature;
+    if (next >= 0 && next <= quarter) t = next;
+  }
+  const long double d = std::sqrt(d2(t));
   const bool inside = (u / la) * (u / la) + (v / lb) * (v / lb) < 1;
   return inside ? -d : d;
 }
@@ -192,6 +202,20 @@ TEST(ComputeEllipsoidElevation, AgreesWithABruteForceNearestPoint) {
       EXPECT_LE(r.achievedPrecisionM, 1e-6);
       EXPECT_LT(r.iterations, 40);
     }
+  }
+}
+
+TEST(ComputeEllipsoidElevation, GoodBeyondTheLastPlaceOfTheRadius) {
+  // On Earth the radius's last place is 9.3e-10 m; the height is carried in double-double
+  // where it cancels, so it is good to the height's own last place (plain doubles: 1.7e-9 m
+  // here), as the reference's 1e-9 m requests need.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> lat(-1.57, 1.57), lon(-3.1, 3.1), height(-100, 100);
+  const double a = 6378137.0, b = 6356752.314245179;
+  for (int k = 0; k < 200; ++k) {
+    const EcefVector p = bodyFromGeodetic(lat(rng), lon(rng), height(rng), a, b);
+    const double h = computeEllipsoidElevation(p.x, p.y, p.z, a, b, 1e-12);
+    EXPECT_NEAR(h, static_cast<double>(nearestDistance(p.x, p.y, p.z, a, b)), 1e-11);
   }
 }
 

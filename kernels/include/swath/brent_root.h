@@ -7,8 +7,9 @@
 /// |f(c)| (b is the best point so far, a the previous b); step by inverse quadratic
 /// interpolation through a, b, c (the secant when a == c), and fall back to bisection whenever
 /// the interpolated step would leave the bracket, is not at least halving faster than the step
-/// before last, or the bracket ends carry non-finite values. The bracket never grows and at
-/// least halves every two steps, so the method converges wherever bisection does.
+/// before last, or the bracket ends carry non-finite values. The bracket never grows, so the
+/// method converges wherever bisection does (Brent bounds it by about the square of
+/// bisection's step count; on smooth functions it is superlinear and far faster).
 ///
 /// Stops (QUIRKS U7) as soon as |f(b)| < epsilon or f(b) == 0, or the bracket is no wider than
 /// epsilon + 4 * DBL_EPSILON * |b| (the resolution of doubles near b, so that epsilon = 0 still
