@@ -6,6 +6,7 @@ std::vector<std::unique_ptr<Workload>> makeWorkloads(const WorkloadConfig& confi
   (void)config;
   WorkloadList out;
   addUtilityWorkloads(out);
+  addDistortionWorkloads(out);
   return out;
 }
 

@@ -41,5 +41,6 @@ std::vector<std::unique_ptr<Workload>> makeWorkloads(const WorkloadConfig& confi
 /// Registration of one family of workloads; each family lives in its own file.
 using WorkloadList = std::vector<std::unique_ptr<Workload>>;
 void addUtilityWorkloads(WorkloadList& out);
+void addDistortionWorkloads(WorkloadList& out);
 
 }  // namespace swath
