@@ -2,6 +2,11 @@
 # scalar, threads against one, against memcpy bandwidth) is measured in a single run.
 file(GLOB bench_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_executable(swath_bench ${bench_sources})
-target_link_libraries(swath_bench PRIVATE swath::engine benchmark::benchmark_main)
+target_link_libraries(swath_bench PRIVATE swath::engine benchmark::benchmark)
 target_compile_definitions(swath_bench PRIVATE SWATH_SHARED_DIR="${SWATH_SHARED_DIR}")
 swath_set_warnings(swath_bench)
+
+# The table of scripts/bench, from swath_bench's JSON.
+add_executable(swath_bench_report report/report.cpp)
+target_link_libraries(swath_bench_report PRIVATE nlohmann_json::nlohmann_json)
+swath_set_warnings(swath_bench_report)

@@ -3,12 +3,16 @@
 // cubic jitter over 1024 line times, a north-up geotransform).
 #include <swath/focal_plane_batch.h>
 #include <swath/geo_transform_batch.h>
+#include <swath/ellipsoid.h>
+#include <swath/ellipsoid_batch.h>
 #include <swath/jitter_batch.h>
+#include <swath/lagrange_batch.h>
 #include <swath/look_vector_batch.h>
 #include <swath/rotate_batch.h>
 #include <swath/utilities.h>
 #include <swath/workload.h>
 
+#include <cmath>
 #include <functional>
 #include <random>
 
@@ -18,22 +22,23 @@ namespace {
 /// Two input and two or three output coordinates per point, plus a status.
 class PointsWorkload : public Workload {
  public:
-  PointsWorkload(std::string name, std::string detail, int inputs, int outputs, double lo0,
-                 double hi0, double lo1, double hi1)
-      : name_(std::move(name)), detail_(std::move(detail)), inputs_(inputs), outputs_(outputs),
-        lo_{lo0, lo1}, hi_{hi0, hi1} {}
+  using Range = std::pair<double, double>;
+  /// One uniform range per input coordinate.
+  PointsWorkload(std::string name, std::string detail, std::vector<Range> inputRanges, int outputs)
+      : name_(std::move(name)), detail_(std::move(detail)), ranges_(std::move(inputRanges)),
+        outputs_(outputs) {}
 
   std::string name() const override { return name_; }
   std::string detail() const override { return detail_; }
   std::size_t inputBytesPerPoint() const override {
-    return static_cast<std::size_t>(inputs_) * sizeof(double);
+    return ranges_.size() * sizeof(double);
   }
   void prepare(std::size_t points) override {
     in_.assign(3, {});
     out_.assign(3, {});
     std::mt19937_64 rng(20261215);
-    for (int c = 0; c < inputs_; ++c) {
-      std::uniform_real_distribution<double> u(lo_[c % 2], hi_[c % 2]);
+    for (std::size_t c = 0; c < ranges_.size(); ++c) {
+      std::uniform_real_distribution<double> u(ranges_[c].first, ranges_[c].second);
       in_[c].resize(points);
       for (double& v : in_[c]) v = u(rng);
     }
@@ -71,8 +76,8 @@ class PointsWorkload : public Workload {
 
  private:
   std::string name_, detail_;
-  int inputs_, outputs_;
-  double lo_[2], hi_[2];
+  std::vector<Range> ranges_;
+  int outputs_;
 };
 
 // ctx_isd.json's detector (throughput.md's computeDistortedFocalPlaneCoordinates row).
@@ -88,7 +93,7 @@ DetectorParams ctxDetector() {
 class FocalFromPixel : public PointsWorkload {
  public:
   FocalFromPixel()
-      : PointsWorkload("focal_from_pixel", "ctx_isd.json detector", 2, 2, 0, 5056, 0, 5056),
+      : PointsWorkload("focal_from_pixel", "ctx_isd.json detector", {{0, 5056}, {0, 5056}}, 2),
         affine_(makeFocalPlaneAffine(ctxDetector())) {}
   void runScalar(std::size_t b, std::size_t e) override {
     const DetectorParams& d = affine_.detector;
@@ -110,7 +115,7 @@ class FocalFromPixel : public PointsWorkload {
 class PixelFromFocal : public PointsWorkload {
  public:
   PixelFromFocal()
-      : PointsWorkload("pixel_from_focal", "ctx_isd.json detector", 2, 2, -17.8, 17.8, -17.8, 17.8),
+      : PointsWorkload("pixel_from_focal", "ctx_isd.json detector", {{-17.8, 17.8}, {-17.8, 17.8}}, 2),
         affine_(makeFocalPlaneAffine(ctxDetector())) {}
   void runScalar(std::size_t b, std::size_t e) override {
     const DetectorParams& d = affine_.detector;
@@ -142,8 +147,7 @@ struct JitterSet {
 class RemoveJitter : public PointsWorkload {
  public:
   RemoveJitter()
-      : PointsWorkload("remove_jitter", "cubic jitter (3 coefficients per axis), 1024 line times",
-                       2, 2, 0, 1024, 0, 2048) {}
+      : PointsWorkload("remove_jitter", "cubic jitter (3 coefficients per axis), 1024 line times", {{0, 1024}, {0, 2048}}, 2) {}
   void runScalar(std::size_t b, std::size_t e) override {
     for (std::size_t i = b; i < e; ++i) {
       removeJitter(in_[0][i], in_[1][i], set_.lineCoeffs, set_.sampleCoeffs, set_.lineTimes,
@@ -162,8 +166,7 @@ class AddJitter : public PointsWorkload {
  public:
   AddJitter()
       : PointsWorkload("add_jitter",
-                       "cubic jitter, 1024 line times, tolerance 1e-6, maxIts 20", 2, 2, 0,
-                       1024, 0, 2048) {}
+                       "cubic jitter, 1024 line times, tolerance 1e-6, maxIts 20", {{0, 1024}, {0, 2048}}, 2) {}
   void runScalar(std::size_t b, std::size_t e) override {
     for (std::size_t i = b; i < e; ++i) {
       addJitter(in_[0][i], in_[1][i], 1e-6, 20, set_.lineCoeffs, set_.sampleCoeffs,
@@ -181,8 +184,7 @@ class AddJitter : public PointsWorkload {
 class LookVector : public PointsWorkload {
  public:
   LookVector()
-      : PointsWorkload("look_vector", "ctx_isd.json focal length 352.9 mm, |x|, |y| < 17.8 mm",
-                       2, 3, -17.8, 17.8, -17.8, 17.8) {}
+      : PointsWorkload("look_vector", "ctx_isd.json focal length 352.9 mm, |x|, |y| < 17.8 mm", {{-17.8, 17.8}, {-17.8, 17.8}}, 3) {}
   void runScalar(std::size_t b, std::size_t e) override {
     double look[3];
     for (std::size_t i = b; i < e; ++i) {
@@ -203,8 +205,7 @@ class LookVector : public PointsWorkload {
 class RotateVectors : public PointsWorkload {
  public:
   RotateVectors()
-      : PointsWorkload("rotate_vectors", "one quaternion, body-fixed vectors of 3e6 m", 3, 3,
-                       -3e6, 3e6, -3e6, 3e6) {}
+      : PointsWorkload("rotate_vectors", "one quaternion, body-fixed vectors of 3e6 m", {{-3e6, 3e6}, {-3e6, 3e6}, {-3e6, 3e6}}, 3) {}
   void runScalar(std::size_t b, std::size_t e) override {
     // The seed way: the matrix from the quaternion for each vector, then the product.
     double r[9];
@@ -225,16 +226,16 @@ class RotateVectors : public PointsWorkload {
   std::array<double, 4> quat_{0.1, -0.7, 0.3, 0.6};
 };
 
-const std::vector<double> kGeoTransform = {-180.0, 0.01, 0.0, 90.0, 0.0, -0.01};
+constexpr std::array<double, 6> kGeoTransform = {-180.0, 0.01, 0.0, 90.0, 0.0, -0.01};
 
 class PixelToMeter : public PointsWorkload {
  public:
   PixelToMeter()
-      : PointsWorkload("pixel_to_meter", "north-up geotransform", 2, 2, 0, 18000, 0, 36000),
-        gt_(GeoTransform::fromGdal(std::span<const double, 6>(kGeoTransform.data(), 6))) {}
+      : PointsWorkload("pixel_to_meter", "north-up geotransform", {{0, 18000}, {0, 36000}}, 2),
+        gt_(GeoTransform::fromGdal(kGeoTransform)) {}
   void runScalar(std::size_t b, std::size_t e) override {
     for (std::size_t i = b; i < e; ++i) {
-      const std::vector<double> yx = pixelToMeter(in_[0][i], in_[1][i], kGeoTransform);
+      const std::vector<double> yx = pixelToMeter(in_[0][i], in_[1][i], gdal_);
       out_[0][i] = yx[1];
       out_[1][i] = yx[0];
     }
@@ -244,18 +245,19 @@ class PixelToMeter : public PointsWorkload {
   }
 
  private:
+  std::vector<double> gdal_{kGeoTransform.begin(), kGeoTransform.end()};
   GeoTransform gt_;
 };
 
 class MeterToPixel : public PointsWorkload {
  public:
   MeterToPixel()
-      : PointsWorkload("meter_to_pixel", "north-up geotransform", 2, 2, -180, 180, -90, 90),
+      : PointsWorkload("meter_to_pixel", "north-up geotransform", {{-180, 180}, {-90, 90}}, 2),
         inverse_(invertGeoTransform(
-            GeoTransform::fromGdal(std::span<const double, 6>(kGeoTransform.data(), 6)))) {}
+            GeoTransform::fromGdal(kGeoTransform))) {}
   void runScalar(std::size_t b, std::size_t e) override {
     for (std::size_t i = b; i < e; ++i) {
-      const std::vector<double> ls = meterToPixel(in_[0][i], in_[1][i], kGeoTransform);
+      const std::vector<double> ls = meterToPixel(in_[0][i], in_[1][i], gdal_);
       out_[0][i] = ls[0];
       out_[1][i] = ls[1];
     }
@@ -265,7 +267,95 @@ class MeterToPixel : public PointsWorkload {
   }
 
  private:
+  std::vector<double> gdal_{kGeoTransform.begin(), kGeoTransform.end()};
   GeoTransformInverse inverse_;
+};
+
+/// throughput.md's lagrangeInterp row: 100 samples, dt 0.5, order 8, random times in range.
+class LagrangeInterp : public PointsWorkload {
+ public:
+  LagrangeInterp()
+      : PointsWorkload("lagrange_interp", "order 8, 3 components, 100 samples, dt 0.5 s",
+                       {{kT0, kT0 + (kCount - 1) * kDt}}, 3) {
+    for (int k = 0; k < kCount; ++k) {
+      const double t = kT0 + k * kDt;
+      samples_.insert(samples_.end(),
+                      {3.6e6 * std::cos(1e-3 * t), 3.6e6 * std::sin(1e-3 * t), 2e3 * t});
+    }
+  }
+  void runScalar(std::size_t b, std::size_t e) override {
+    double v[3];
+    for (std::size_t i = b; i < e; ++i) {
+      lagrangeInterp(kCount, samples_.data(), kT0, kDt, in_[0][i], 3, 8, v);
+      out_[0][i] = v[0];
+      out_[1][i] = v[1];
+      out_[2][i] = v[2];
+    }
+  }
+  void runBatch(std::size_t b, std::size_t e) override {
+    lagrangeInterpBatch({samples_, kCount, 3, kT0, kDt}, std::span(in_[0]).subspan(b, e - b), 8,
+                        outXyz(b, e), status(b, e));
+  }
+
+ private:
+  static constexpr int kCount = 100;
+  static constexpr double kT0 = 1000.0;
+  static constexpr double kDt = 0.5;
+  std::vector<double> samples_;
+};
+
+constexpr Ellipsoid kMars{3396190.0, 3376200.0};
+
+class EllipsoidHeightWorkload : public PointsWorkload {
+ public:
+  EllipsoidHeightWorkload()
+      : PointsWorkload("ellipsoid_height", "Mars ellipsoid, points within 30 km of the surface",
+                       {{-3.4e6, 3.4e6}, {-3.4e6, 3.4e6}, {-3.4e6, 3.4e6}}, 2) {}
+  void prepare(std::size_t points) override {
+    PointsWorkload::prepare(points);
+    // Move every point onto a shell around the surface, the case of a DEM or a ground grid.
+    for (std::size_t i = 0; i < points; ++i) {
+      const double r = std::hypot(in_[0][i], in_[1][i], in_[2][i]);
+      const double scale = (kMars.semiMajorM + (in_[0][i] / 3.4e6) * 3e4) / (r > 0 ? r : 1.0);
+      in_[0][i] *= scale;
+      in_[1][i] *= scale;
+      in_[2][i] *= scale;
+    }
+  }
+  void runScalar(std::size_t b, std::size_t e) override {
+    for (std::size_t i = b; i < e; ++i) {
+      out_[0][i] = computeEllipsoidElevation(in_[0][i], in_[1][i], in_[2][i], kMars.semiMajorM,
+                                             kMars.semiMinorM, 1e-3, &out_[1][i]);
+    }
+  }
+  void runBatch(std::size_t b, std::size_t e) override {
+    ellipsoidHeightBatch(kMars, inXyz(b, e), 1e-3, std::span(out_[0]).subspan(b, e - b),
+                         std::span(out_[1]).subspan(b, e - b), status(b, e));
+  }
+};
+
+class GeodeticToBody : public PointsWorkload {
+ public:
+  GeodeticToBody()
+      : PointsWorkload("geodetic_to_body", "Mars ellipsoid, latitude, longitude, height",
+                       {{-1.5707963267948966, 1.5707963267948966},
+                        {-3.141592653589793, 3.141592653589793},
+                        {-8e3, 2.1e4}},
+                       3) {}
+  void runScalar(std::size_t b, std::size_t e) override {
+    for (std::size_t i = b; i < e; ++i) {
+      const EcefVector p =
+          bodyFromGeodetic(in_[0][i], in_[1][i], in_[2][i], kMars.semiMajorM, kMars.semiMinorM);
+      out_[0][i] = p.x;
+      out_[1][i] = p.y;
+      out_[2][i] = p.z;
+    }
+  }
+  void runBatch(std::size_t b, std::size_t e) override {
+    bodyFromGeodeticBatch(kMars, std::span(in_[0]).subspan(b, e - b),
+                          std::span(in_[1]).subspan(b, e - b), std::span(in_[2]).subspan(b, e - b),
+                          outXyz(b, e), status(b, e));
+  }
 };
 
 }  // namespace
@@ -275,8 +365,11 @@ void addUtilityWorkloads(WorkloadList& out) {
   out.push_back(std::make_unique<PixelFromFocal>());
   out.push_back(std::make_unique<RemoveJitter>());
   out.push_back(std::make_unique<AddJitter>());
+  out.push_back(std::make_unique<LagrangeInterp>());
   out.push_back(std::make_unique<LookVector>());
   out.push_back(std::make_unique<RotateVectors>());
+  out.push_back(std::make_unique<EllipsoidHeightWorkload>());
+  out.push_back(std::make_unique<GeodeticToBody>());
   out.push_back(std::make_unique<PixelToMeter>());
   out.push_back(std::make_unique<MeterToPixel>());
 }
