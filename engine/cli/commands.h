@@ -6,5 +6,6 @@
 namespace swath::cli {
 
 void addBenchCommand(CLI::App& app);
+void addCheckCommand(CLI::App& app);
 
 }  // namespace swath::cli

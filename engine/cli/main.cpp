@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
                "Run `swath COMMAND --help` for the options of a command."};
   app.set_version_flag("--version", swath::versionString());
   app.require_subcommand(1);
+  swath::cli::addCheckCommand(app);
   swath::cli::addBenchCommand(app);
 
   try {
@@ -18,6 +19,8 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
     if (argc == 1) {
       std::cout << app.help();
