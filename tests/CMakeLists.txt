@@ -41,3 +41,27 @@ add_test(NAME install.find_package_consumer
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_install.cmake)
 set_tests_properties(install.find_package_consumer PROPERTIES LABELS install TIMEOUT 600)
 add_subdirectory(fuzz)
+
+# The swath program as a user runs it: exit codes and the lines they read.
+function(swath_cli_test name regex)
+  add_test(NAME cli.${name} COMMAND swath ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "${regex}")
+endfunction()
+function(swath_cli_failure name regex)
+  string(REPLACE ";" "|" args "${ARGN}")
+  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:swath>
+           "-DEXPECT=${regex}" "-DARGS=${args}"
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/expect_failure.cmake)
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+endfunction()
+swath_cli_test(help "Subcommands:.*info.*check.*bench" --help)
+swath_cli_test(check "every check passed" check --grid 50 --threads 2)
+swath_cli_test(bench_json "focal_from_pixel" bench --points 2000 --repetitions 1 --filter focal
+               --json ${CMAKE_CURRENT_BINARY_DIR}/bench_cli.json)
+swath_cli_failure(info_missing_file "cannot open /no/such/isd.json" info /no/such/isd.json)
+swath_cli_failure(check_bad_grid "--grid: Value 1 not in range" check --grid 1)
+swath_cli_failure(unknown_command "bogus" bogus)
+if(EXISTS "${SWATH_SHARED_DIR}/isds/ctx_isd.json")
+  swath_cli_test(info_ctx "line scanner" info ${SWATH_SHARED_DIR}/isds/ctx_isd.json)
+  swath_cli_failure(info_not_an_isd "is not an ISD" info ${SWATH_SHARED_DIR}/isds/hello.json)
+endif()

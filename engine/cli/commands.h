@@ -7,5 +7,6 @@ namespace swath::cli {
 
 void addBenchCommand(CLI::App& app);
 void addCheckCommand(CLI::App& app);
+void addInfoCommand(CLI::App& app);
 
 }  // namespace swath::cli

@@ -9,7 +9,8 @@ int main(int argc, char** argv) {
   CLI::App app{"swath: planetary camera geometry at raster scale.\n"
                "Run `swath COMMAND --help` for the options of a command."};
   app.set_version_flag("--version", swath::versionString());
-  app.require_subcommand(1);
+  app.require_subcommand(0, 1);
+  swath::cli::addInfoCommand(app);
   swath::cli::addCheckCommand(app);
   swath::cli::addBenchCommand(app);
 
@@ -22,11 +23,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::RuntimeError& e) {
     return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
-    if (argc == 1) {
-      std::cout << app.help();
-      return 2;
-    }
-    std::cerr << "swath: " << e.what() << "\n";
+    std::cerr << "swath: " << e.what() << " (see swath --help)\n";
     return 2;
   } catch (const swath::Error& e) {
     std::cerr << "swath: error: " << e.getMessage() << "\n";
@@ -34,6 +31,10 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "swath: error: " << e.what() << "\n";
     return 1;
+  }
+  if (app.get_subcommands().empty()) {
+    std::cout << app.help();
+    return 2;
   }
   return 0;
 }

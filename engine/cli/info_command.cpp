@@ -1,0 +1,152 @@
+#include "commands.h"
+
+#include <swath/distortion_catalog.h>
+#include <swath/error.h>
+#include <swath/isd.h>
+#include <swath/isd_reader.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <optional>
+
+namespace swath::cli {
+namespace {
+
+std::vector<std::uint8_t> readBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(Error::FILE_READ, "cannot open " + path, "swath info");
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::vector<std::vector<double>> lineScanRateTable(const nlohmann::json& isd) {
+  std::vector<std::vector<double>> rows;
+  const auto it = isd.is_object() ? isd.find("line_scan_rate") : isd.end();
+  if (!isd.is_object() || it == isd.end() || !it->is_array()) return rows;
+  for (const auto& row : *it) {
+    std::vector<double> values;
+    if (row.is_array()) {
+      for (const auto& v : row) values.push_back(v.is_number() ? v.get<double>() : 0.0);
+    }
+    rows.push_back(values);
+  }
+  return rows;
+}
+
+int runInfo(const std::string& path) {
+  const std::vector<std::uint8_t> bytes = readBytes(path);
+  const nlohmann::json isd = parseIsdBytes(bytes, path);
+  if (!isd.is_object()) {
+    throw Error(Error::ISD_NOT_SUPPORTED,
+                path + " is not an ISD: its document is a " + std::string(isd.type_name()) +
+                    ", not a JSON object",
+                "swath info");
+  }
+  // swath's strict reader first: where it succeeds its values are the validated ones.
+  std::optional<Isd> strict;
+  std::string strictError;
+  try {
+    strict = readIsd(isd, path);
+  } catch (const Error& e) {
+    strictError = e.getMessage();
+  }
+
+  // The seed's getters, as the reference would read this ISD: every warning they raise.
+  WarningList warnings;
+  const std::string model = getSensorModelName(isd, &warnings);
+  const bool lineScan = model == "USGS_ASTRO_LINE_SCANNER_SENSOR_MODEL";
+  const std::string imageId = getImageId(isd, &warnings);
+  const std::string sensor = getSensorName(isd, &warnings);
+  const std::string platform = getPlatformName(isd, &warnings);
+  const int lines = getTotalLines(isd, &warnings);
+  const int samples = getTotalSamples(isd, &warnings);
+  const double start = getStartingTime(isd, &warnings);
+  const double center = getCenterTime(isd, &warnings);
+  const double a = getSemiMajorRadius(isd, &warnings);
+  const double b = getSemiMinorRadius(isd, &warnings);
+  const double focal = getFocalLength(isd, &warnings);
+  const DistortionType distortion = getDistortionModel(isd, &warnings);
+  const std::vector<double> coeffs = getDistortionCoeffs(isd, &warnings);
+  getFocal2PixelLines(isd, &warnings);
+  getFocal2PixelSamples(isd, &warnings);
+  getDetectorCenterLine(isd, &warnings);
+  getDetectorCenterSample(isd, &warnings);
+  getDetectorStartingLine(isd, &warnings);
+  getDetectorStartingSample(isd, &warnings);
+  getSampleSumming(isd, &warnings);
+  getLineSumming(isd, &warnings);
+  const double minHeight = getMinHeight(isd, &warnings);
+  const double maxHeight = getMaxHeight(isd, &warnings);
+  const std::vector<double> positions = getSensorPositions(isd, &warnings);
+  getSensorVelocities(isd, &warnings);
+  const std::vector<double> quats = getSensorOrientations(isd, &warnings);
+  getSunPositions(isd, &warnings);
+  double end = center;
+  double shownStart = start;
+  std::string shownId = imageId;
+  if (strict) {
+    shownStart = strict->startingTimeS;
+    shownId = strict->imageId;
+    if (!strict->lineScanRate.empty()) {
+      // The end of the last line from the rate table (times relative to the centre).
+      const LineScanRate& last = strict->lineScanRate.back();
+      end = strict->centerTimeS + last.startTimeS +
+            last.integrationTimeS * (strict->lines - last.startLine + 0.5);
+    }
+  }
+  if (lineScan) {
+    const double ending = getEndingTime(isd, &warnings);
+    if (!strict) end = ending;
+    const auto table = lineScanRateTable(isd);
+    getIntegrationStartLines(table, &warnings);
+    getIntegrationStartTimes(table, &warnings);
+    getIntegrationTimes(table, &warnings);
+  } else {
+    getExposureDuration(isd, &warnings);
+  }
+
+  std::printf("%s\n", path.c_str());
+  std::printf("  model          %s\n", model.empty() ? "(none)" : model.c_str());
+  std::printf("  image          %s, %d lines x %d samples\n", shownId.empty() ? "(no id)" : shownId.c_str(),
+              lines, samples);
+  std::printf("  sensor         %s on %s\n", sensor.c_str(), platform.c_str());
+  std::printf("  time span      %.6f to %.6f s ET (%.6f s)\n", shownStart, end, end - shownStart);
+  std::printf("  body radii     %.3f x %.3f m\n", a, b);
+  std::printf("  heights        %.1f to %.1f m\n", minHeight, maxHeight);
+  std::printf("  focal length   %.6f mm\n", focal);
+  std::printf("  distortion     %s, %zu coefficients\n",
+              std::string(distortionInfo(distortion).displayName).c_str(), coeffs.size());
+  std::printf("  ephemeris      %zu positions, %zu orientations\n", positions.size() / 3,
+              quats.size() / 4);
+  std::printf("  warnings       %zu\n", warnings.size());
+  for (const Warning& w : warnings) {
+    std::printf("    %s: %s\n", w.getFunction().c_str(), w.getMessage().c_str());
+  }
+
+  if (strict) {
+    std::printf("  swath model    ready (%s)\n",
+                strict->kind == SensorModelKind::frame ? "frame camera" : "line scanner");
+    return 0;
+  }
+  std::printf("  swath model    not buildable: %s\n", strictError.c_str());
+  return 1;
+}
+
+}  // namespace
+
+void addInfoCommand(CLI::App& app) {
+  auto path = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand(
+      "info",
+      "What an ISD describes: model, image size, time span, body radii, distortion, and every "
+      "warning that reading it with the seed's getters raised; then whether swath can build its "
+      "sensor model (exit 1 if not).\nExample: swath info ctx_isd.json");
+  cmd->add_option("ISD", *path, "The ISD (JSON or MessagePack)")->required();
+  cmd->callback([path] {
+    const int rc = runInfo(*path);
+    if (rc != 0) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace swath::cli

@@ -1,0 +1,10 @@
+# Runs PROGRAM with ARGS (separated by |); passes when it exits non-zero and its stderr matches EXPECT.
+string(REPLACE "|" ";" ARGS "${ARGS}")
+execute_process(COMMAND ${PROGRAM} ${ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0)
+  message(FATAL_ERROR "expected a failure, got exit 0:\n${out}\n${err}")
+endif()
+if(NOT err MATCHES "${EXPECT}")
+  message(FATAL_ERROR "exit ${rc}, but stderr does not say '${EXPECT}':\n${err}")
+endif()
+message(STATUS "exit ${rc}: ${err}")
