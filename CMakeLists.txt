@@ -15,6 +15,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 option(SWATH_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SWATH_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(SWATH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SWATH_NATIVE "Build for this machine's instruction set (-march=native)" OFF)
 set(SWATH_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH
     "Reference data (isds/, reference/); tests that need it skip when it is absent")
 
@@ -24,6 +25,14 @@ include(SwathTargets)
 if(SWATH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+# -march=native lets the distortion solvers' lane loops vectorise with AVX-512 masks. Results
+# stay those of the default build: no FMA contraction (g++ contracts a*b+c by default, even with
+# -std=c++20), and -fno-trapping-math only lets g++ compute both arms of a select, which the
+# lane loops do anyway. Off by default: a binary built so runs only on machines like this one.
+if(SWATH_NATIVE)
+  add_compile_options(-march=native -ffp-contract=off -fno-trapping-math)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

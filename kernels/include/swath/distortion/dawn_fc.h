@@ -17,6 +17,7 @@
 #include <swath/distortion/newton_solver.h>
 #include <swath/distortion/radial_inverse.h>
 
+#include <cmath>
 #include <cstddef>
 #include <span>
 #include <string_view>
@@ -60,11 +61,17 @@ struct DawnFc {
   template <int W>
   static void undistortLanes(const Params& p, const Lanes<W>& dx, const Lanes<W>& dy,
                              const SolveOptions& options, LaneSolution<W>& out) {
-    const Lanes<W> rd = (dx * dx + dy * dy).sqrt();
+    Lanes<W> rd;
+    SWATH_LANE_LOOP
+    for (int k = 0; k < W; ++k) rd[k] = std::sqrt(dx[k] * dx[k] + dy[k] * dy[k]);
     invertOddRadial<W>(p.inverse, rd, options, out);
-    const Lanes<W> scale = select(rd > 0.0, Lanes<W>(out.x / rd), splat<Lanes<W>>(1.0));
-    out.x = dx * scale;
-    out.y = dy * scale;
+    SWATH_LANE_LOOP
+    for (int k = 0; k < W; ++k) {
+      const double ratio = out.x[k] / rd[k];
+      const double scale = rd[k] > 0.0 ? ratio : 1.0;
+      out.x[k] = dx[k] * scale;
+      out.y[k] = dy[k] * scale;
+    }
   }
 };
 
