@@ -11,11 +11,24 @@ namespace {
 
 using distortion::LaneSolution;
 
-/// Points per lane group of the batch loop: one AVX-512 register of doubles (four SSE2 ones),
-/// few enough that a group's solver state stays in L1.
-constexpr int kBatchLanes = 8;
+/// Points per lane group of the batch loop, chosen by measurement (README, distortion figures).
+/// A closed form is bound by memory traffic: one point at a time is as fast as any group. The
+/// solvers' lane loops vectorise only with AVX-512 masks (SWATH_NATIVE on such a machine); with
+/// SSE2 g++ 12 keeps them scalar, and a group then only adds work for its slowest lane.
+constexpr int kClosedFormLanes = 1;
+#if defined(__AVX512F__)
+constexpr int kSolverLanes = 8;
+#else
+constexpr int kSolverLanes = 1;
+#endif
 
 enum class Way { remove, apply };
+
+template <class Model, Way way>
+constexpr int batchLanes() {
+  constexpr bool removeIsClosed = Model::kClosedForm == distortion::ClosedForm::remove;
+  return (way == Way::remove) == removeIsClosed ? kClosedFormLanes : kSolverLanes;
+}
 
 template <class Model, Way way, int W>
 void solveLanes(const typename Model::Params& p, const double* x, const double* y,
@@ -74,7 +87,7 @@ template <class Model, Way way>
 [[gnu::flatten]] BatchSummary batchLoop(const typename Model::Params& p, XyIn in, XyOut out,
                                         std::span<PointStatus> status,
                                         const SolveOptions& options) {
-  constexpr int W = kBatchLanes;
+  constexpr int W = batchLanes<Model, way>();
   BatchSummary summary;
   const std::size_t n = in.size();
   LaneSolution<W> s;
