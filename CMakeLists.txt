@@ -31,8 +31,11 @@ endif()
 # stay those of the default build: no FMA contraction (g++ contracts a*b+c by default, even with
 # -std=c++20), and -fno-trapping-math only lets g++ compute both arms of a select, which the
 # lane loops do anyway. Off by default: a binary built so runs only on machines like this one.
+# g++ contracts a*b+c into FMA in C++ even in ISO mode; off, the batch and scalar faces (and
+# builds for different machines) round alike.
+add_compile_options(-ffp-contract=off)
 if(SWATH_NATIVE)
-  add_compile_options(-march=native -ffp-contract=off -fno-trapping-math)
+  add_compile_options(-march=native)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

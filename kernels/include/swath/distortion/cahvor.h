@@ -20,7 +20,6 @@
 #include <swath/distortion/newton_solver.h>
 #include <swath/distortion/radial_inverse.h>
 
-#include <cmath>
 #include <cstddef>
 #include <span>
 #include <string_view>
@@ -75,23 +74,13 @@ struct Cahvor {
   template <int W>
   static void distortLanes(const Params& p, const Lanes<W>& ux, const Lanes<W>& uy,
                            const SolveOptions& options, LaneSolution<W>& out) {
-    Lanes<W> ex;
-    Lanes<W> ey;
-    Lanes<W> re;
-    SWATH_LANE_LOOP
-    for (int k = 0; k < W; ++k) {
-      ex[k] = ux[k] - p.x0;
-      ey[k] = uy[k] - p.y0;
-      re[k] = std::sqrt(ex[k] * ex[k] + ey[k] * ey[k]);
-    }
+    const Lanes<W> ex = ux - p.x0;
+    const Lanes<W> ey = uy - p.y0;
+    const Lanes<W> re = (ex * ex + ey * ey).sqrt();
     invertOddRadial<W>(p.inverse, re, options, out);
-    SWATH_LANE_LOOP
-    for (int k = 0; k < W; ++k) {
-      const double ratio = out.x[k] / re[k];
-      const double scale = re[k] > 0.0 ? ratio : 1.0;
-      out.x[k] = ex[k] * scale + p.x0;
-      out.y[k] = ey[k] * scale + p.y0;
-    }
+    const Lanes<W> scale = select(re > 0.0, Lanes<W>(out.x / re), splat<Lanes<W>>(1.0));
+    out.x = ex * scale + p.x0;
+    out.y = ey * scale + p.y0;
   }
 };
 

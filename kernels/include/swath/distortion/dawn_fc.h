@@ -17,7 +17,6 @@
 #include <swath/distortion/newton_solver.h>
 #include <swath/distortion/radial_inverse.h>
 
-#include <cmath>
 #include <cstddef>
 #include <span>
 #include <string_view>
@@ -61,17 +60,11 @@ struct DawnFc {
   template <int W>
   static void undistortLanes(const Params& p, const Lanes<W>& dx, const Lanes<W>& dy,
                              const SolveOptions& options, LaneSolution<W>& out) {
-    Lanes<W> rd;
-    SWATH_LANE_LOOP
-    for (int k = 0; k < W; ++k) rd[k] = std::sqrt(dx[k] * dx[k] + dy[k] * dy[k]);
+    const Lanes<W> rd = (dx * dx + dy * dy).sqrt();
     invertOddRadial<W>(p.inverse, rd, options, out);
-    SWATH_LANE_LOOP
-    for (int k = 0; k < W; ++k) {
-      const double ratio = out.x[k] / rd[k];
-      const double scale = rd[k] > 0.0 ? ratio : 1.0;
-      out.x[k] = dx[k] * scale;
-      out.y[k] = dy[k] * scale;
-    }
+    const Lanes<W> scale = select(rd > 0.0, Lanes<W>(out.x / rd), splat<Lanes<W>>(1.0));
+    out.x = dx * scale;
+    out.y = dy * scale;
   }
 };
 

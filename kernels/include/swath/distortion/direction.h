@@ -14,6 +14,8 @@
 #include <swath/distortion/newton_solver.h>
 #include <swath/point_status.h>
 
+#include <array>
+#include <cmath>
 #include <limits>
 
 namespace swath::distortion {
@@ -22,102 +24,86 @@ namespace detail {
 
 /// Finite inputs stay; others become 0 (a harmless value to compute on) and are remembered.
 template <int W>
-void takeFinite(const double* inX, const double* inY, Lanes<W>& x, Lanes<W>& y,
-                Lanes<W>& invalid) {
-  SWATH_LANE_LOOP
+std::array<bool, W> takeFinite(Lanes<W>& x, Lanes<W>& y) {
+  std::array<bool, W> invalid;
   for (int k = 0; k < W; ++k) {
-    const double xk = inX[k];
-    const double yk = inY[k];
-    const bool bad = !(finite(xk) & finite(yk));
-    invalid[k] = bad ? 1.0 : 0.0;
-    x[k] = bad ? 0.0 : xk;
-    y[k] = bad ? 0.0 : yk;
+    invalid[k] = !(std::isfinite(x(k)) && std::isfinite(y(k)));
+    if (invalid[k]) {
+      x(k) = 0.0;
+      y(k) = 0.0;
+    }
   }
+  return invalid;
 }
 
-/// `out` from `solved`: invalid inputs marked, failed points NaN. A separate output, so that
-/// every lane of it is written (lanes.h).
 template <int W>
-void finish(const Lanes<W>& invalid, const LaneSolution<W>& solved, LaneSolution<W>& out) {
-  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  SWATH_LANE_LOOP
+void fromClosedForm(const Point2<Lanes<W>>& p, LaneSolution<W>& out) {
+  out.x = p.x;
+  out.y = p.y;
+  out.residual.setZero();
+  out.iterations.fill(0);
   for (int k = 0; k < W; ++k) {
-    const bool bad = invalid[k] != 0.0;
-    const double statusK = solved.status[k];
-    const double iterations = solved.iterations[k];
-    const double x = solved.x[k];
-    const double y = solved.y[k];
-    const double residual = solved.residual[k];
-    const double st = pickState(bad, statusCode(PointStatus::invalidInput), statusK);
-    const bool keep =
-        (st == statusCode(PointStatus::ok)) | (st == statusCode(PointStatus::singular));
-    out.status[k] = st;
-    out.iterations[k] = pickState(bad, 0.0, iterations);
-    out.x[k] = keep ? x : kNaN;
-    out.y[k] = keep ? y : kNaN;
-    out.residual[k] = keep ? residual : kNaN;
+    out.status[k] = (std::isfinite(p.x(k)) && std::isfinite(p.y(k))) ? PointStatus::ok
+                                                                       : PointStatus::outOfDomain;
   }
 }
 
-/// A closed form over W lanes: `f(x, y)` returns the Point2<double> of one lane.
-template <int W, class F>
-void closedForm(const F& f, const Lanes<W>& x, const Lanes<W>& y, LaneSolution<W>& out) {
-  SWATH_LANE_LOOP
+template <int W>
+void finish(const std::array<bool, W>& invalid, LaneSolution<W>& out) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   for (int k = 0; k < W; ++k) {
-    const Point2<double> p = f(x[k], y[k]);
-    out.x[k] = p.x;
-    out.y[k] = p.y;
-    out.residual[k] = 0.0;
-    out.iterations[k] = 0.0;
-    out.status[k] = finite(p.x) & finite(p.y) ? statusCode(PointStatus::ok)
-                                               : statusCode(PointStatus::outOfDomain);
+    if (invalid[k]) {
+      out.status[k] = PointStatus::invalidInput;
+      out.iterations[k] = 0;
+    }
+    if (out.status[k] != PointStatus::ok && out.status[k] != PointStatus::singular) {
+      out.x(k) = kNaN;
+      out.y(k) = kNaN;
+      out.residual(k) = kNaN;
+    }
   }
 }
 
 }  // namespace detail
 
-/// Distorted (dx, dy) -> undistorted, W points read from dx[0..W), dy[0..W).
+/// Distorted (dx, dy) -> undistorted, W points.
 template <class M, int W>
-void removeLanes(const typename M::Params& p, const double* dx, const double* dy,
+void removeLanes(const typename M::Params& p, Lanes<W> dx, Lanes<W> dy,
                  const SolveOptions& options, LaneSolution<W>& out) {
-  Lanes<W> x;
-  Lanes<W> y;
-  Lanes<W> invalid;
-  LaneSolution<W> solved;
-  detail::takeFinite<W>(dx, dy, x, y, invalid);
+  const auto invalid = detail::takeFinite<W>(dx, dy);
   if constexpr (M::kClosedForm == ClosedForm::remove) {
-    detail::closedForm<W>([&p](double a, double b) { return M::undistort(p, a, b); }, x, y,
-                          solved);
-  } else if constexpr (requires { M::template undistortLanes<W>(p, x, y, options, solved); }) {
-    M::template undistortLanes<W>(p, x, y, options, solved);
+    detail::fromClosedForm<W>(M::undistort(p, dx, dy), out);
+  } else if constexpr (requires { M::template undistortLanes<W>(p, dx, dy, options, out); }) {
+    M::template undistortLanes<W>(p, dx, dy, options, out);
   } else {
-    solveNewton2d<W>([&p](double a, double b) { return M::distort(p, a, b); },
-                     [&p](double a, double b) { return M::distortJacobian(p, a, b); }, x, y, x,
-                     y, options, solved);
+    auto eval = [&p](const Lanes<W>& x, const Lanes<W>& y, Point2<Lanes<W>>& f,
+                     Jacobian2<Lanes<W>>& j) {
+      f = M::distort(p, x, y);
+      j = M::distortJacobian(p, x, y);
+    };
+    solveNewton2d<W>(eval, dx, dy, dx, dy, options, out);
   }
-  detail::finish<W>(invalid, solved, out);
+  detail::finish<W>(invalid, out);
 }
 
-/// Undistorted (ux, uy) -> distorted, W points read from ux[0..W), uy[0..W).
+/// Undistorted (ux, uy) -> distorted, W points.
 template <class M, int W>
-void applyLanes(const typename M::Params& p, const double* ux, const double* uy,
+void applyLanes(const typename M::Params& p, Lanes<W> ux, Lanes<W> uy,
                 const SolveOptions& options, LaneSolution<W>& out) {
-  Lanes<W> x;
-  Lanes<W> y;
-  Lanes<W> invalid;
-  LaneSolution<W> solved;
-  detail::takeFinite<W>(ux, uy, x, y, invalid);
+  const auto invalid = detail::takeFinite<W>(ux, uy);
   if constexpr (M::kClosedForm == ClosedForm::apply) {
-    detail::closedForm<W>([&p](double a, double b) { return M::distort(p, a, b); }, x, y,
-                          solved);
-  } else if constexpr (requires { M::template distortLanes<W>(p, x, y, options, solved); }) {
-    M::template distortLanes<W>(p, x, y, options, solved);
+    detail::fromClosedForm<W>(M::distort(p, ux, uy), out);
+  } else if constexpr (requires { M::template distortLanes<W>(p, ux, uy, options, out); }) {
+    M::template distortLanes<W>(p, ux, uy, options, out);
   } else {
-    solveNewton2d<W>([&p](double a, double b) { return M::undistort(p, a, b); },
-                     [&p](double a, double b) { return M::undistortJacobian(p, a, b); }, x, y,
-                     x, y, options, solved);
+    auto eval = [&p](const Lanes<W>& x, const Lanes<W>& y, Point2<Lanes<W>>& f,
+                     Jacobian2<Lanes<W>>& j) {
+      f = M::undistort(p, x, y);
+      j = M::undistortJacobian(p, x, y);
+    };
+    solveNewton2d<W>(eval, ux, uy, ux, uy, options, out);
   }
-  detail::finish<W>(invalid, solved, out);
+  detail::finish<W>(invalid, out);
 }
 
 }  // namespace swath::distortion

@@ -17,7 +17,6 @@
 #include <swath/distortion/newton_solver.h>
 #include <swath/distortion/radial_inverse.h>
 
-#include <cmath>
 #include <cstddef>
 #include <span>
 #include <string_view>
@@ -58,16 +57,9 @@ struct KploShadowCam {
   template <int W>
   static void distortLanes(const Params& p, const Lanes<W>& ux, const Lanes<W>& uy,
                            const SolveOptions& options, LaneSolution<W>& out) {
-    Lanes<W> t;
-    SWATH_LANE_LOOP
-    for (int k = 0; k < W; ++k) t[k] = std::abs(uy[k]);
-    invertOddRadial<W>(p.inverse, t, options, out);
-    SWATH_LANE_LOOP
-    for (int k = 0; k < W; ++k) {
-      const double s = out.x[k];
-      out.y[k] = uy[k] < 0.0 ? -s : s;
-      out.x[k] = ux[k];
-    }
+    invertOddRadial<W>(p.inverse, uy.abs(), options, out);
+    out.y = select(uy < 0.0, Lanes<W>(-out.x), out.x);
+    out.x = ux;
   }
 };
 

@@ -19,7 +19,6 @@
 #include <swath/distortion/model_support.h>
 #include <swath/distortion/newton_solver.h>
 
-#include <cmath>
 #include <cstddef>
 #include <span>
 #include <string_view>
@@ -63,17 +62,14 @@ struct LroLrocNac {
   template <int W>
   static void distortLanes(const Params& p, const Lanes<W>& ux, const Lanes<W>& uy,
                            const SolveOptions& /*options*/, LaneSolution<W>& out) {
-    SWATH_LANE_LOOP
+    const Lanes<W> disc = 1.0 - 4.0 * p.k * uy * uy;
+    out.x = ux;
+    out.y = 2.0 * uy / (1.0 + disc.sqrt());
+    const Point2<Lanes<W>> back = undistort(p, out.x, out.y);
+    out.residual = maxAbs(Lanes<W>(back.x - ux), Lanes<W>(back.y - uy));
+    out.iterations.fill(0);
     for (int k = 0; k < W; ++k) {
-      const double disc = 1.0 - 4.0 * p.k * uy[k] * uy[k];
-      const double dy = 2.0 * uy[k] / (1.0 + std::sqrt(disc));
-      const Point2<double> back = undistort(p, ux[k], dy);
-      out.x[k] = ux[k];
-      out.y[k] = dy;
-      out.residual[k] = maxAbs(back.x - ux[k], back.y - uy[k]);
-      out.iterations[k] = 0.0;
-      out.status[k] =
-          disc >= 0.0 ? statusCode(PointStatus::ok) : statusCode(PointStatus::outOfDomain);
+      out.status[k] = disc(k) >= 0.0 ? PointStatus::ok : PointStatus::outOfDomain;
     }
   }
 };

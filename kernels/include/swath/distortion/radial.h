@@ -17,7 +17,6 @@
 #include <swath/distortion/newton_solver.h>
 #include <swath/distortion/radial_inverse.h>
 
-#include <cmath>
 #include <cstddef>
 #include <span>
 #include <string_view>
@@ -68,17 +67,11 @@ struct Radial {
   template <int W>
   static void distortLanes(const Params& p, const Lanes<W>& ux, const Lanes<W>& uy,
                            const SolveOptions& options, LaneSolution<W>& out) {
-    Lanes<W> ru;
-    SWATH_LANE_LOOP
-    for (int k = 0; k < W; ++k) ru[k] = std::sqrt(ux[k] * ux[k] + uy[k] * uy[k]);
+    const Lanes<W> ru = (ux * ux + uy * uy).sqrt();
     invertOddRadial<W>(p.inverse, ru, options, out);
-    SWATH_LANE_LOOP
-    for (int k = 0; k < W; ++k) {
-      const double ratio = out.x[k] / ru[k];
-      const double scale = ru[k] > 0.0 ? ratio : 1.0;
-      out.x[k] = ux[k] * scale;
-      out.y[k] = uy[k] * scale;
-    }
+    const Lanes<W> scale = select(ru > 0.0, Lanes<W>(out.x / ru), splat<Lanes<W>>(1.0));
+    out.x = ux * scale;
+    out.y = uy * scale;
   }
 };
 

@@ -80,97 +80,69 @@ inline OddRadialPolynomial makeOddRadialPolynomial(double c0, double c1, double 
 }
 
 /// s >= 0 with g(s) = t for t >= 0, W values at once. Statuses: ok, notConverged, outOfDomain
-/// (t > gMax). `out.x` receives s; `out.y` is left alone. As in newton_solver.h, every lane is
-/// one pass of selects per iteration, and a lane that has stopped is never touched again.
-namespace detail {
-
-/// What the radial solver carries from one iteration to the next, W lanes.
-template <int W>
-struct RadialState {
-  Lanes<W> s;
-  Lanes<W> lo;  ///< bracket: g(lo) <= t <= g(hi)
-  Lanes<W> hi;
-  Lanes<W> status;
-  Lanes<W> iterations;
-  Lanes<W> active;  ///< 1 while the lane iterates, 0 once it has stopped
-};
-
-}  // namespace detail
-
+/// (t > gMax). `out.x` receives s; `out.y` is left alone.
 template <int W>
 void invertOddRadial(const OddRadialPolynomial& g, const Lanes<W>& t, const SolveOptions& options,
                      LaneSolution<W>& out) {
-  constexpr double kOk = statusCode(PointStatus::ok);
-  // Each iteration reads `cur` and writes every lane of `next` (lanes.h).
-  detail::RadialState<W> cur;
-  double anyActive = 0.0;
-  SWATH_LANE_LOOP
+  std::array<bool, W> active;
+  int activeCount = 0;
+  out.iterations.fill(0);
   for (int k = 0; k < W; ++k) {
-    const double tk = t[k];
-    const bool zero = tk == 0.0;
-    const bool reachable = tk <= g.gMax;
-    cur.status[k] = zero        ? kOk
-                    : reachable ? statusCode(PointStatus::notConverged)
-                                : statusCode(PointStatus::outOfDomain);
-    const double live = !zero & reachable ? 1.0 : 0.0;
-    cur.active[k] = live;
-    anyActive += live;
-    cur.iterations[k] = 0.0;
-    // Start at s = t / c0 (the linear part's inverse), inside the bracket [0, sMax].
-    const double start = tk / g.c0;
-    const double inside = start > g.sMax ? g.sMax : start;
-    cur.s[k] = zero ? 0.0 : inside;
-    cur.lo[k] = 0.0;
-    cur.hi[k] = g.sMax;
-  }
-
-  const double precision = options.precision;
-  for (int iteration = 0; iteration < options.maxIterations && anyActive != 0.0; ++iteration) {
-    detail::RadialState<W> next;
-    anyActive = 0.0;
-    SWATH_LANE_LOOP
-    for (int k = 0; k < W; ++k) {
-      const double sk = cur.s[k];
-      const double loK = cur.lo[k];
-      const double hiK = cur.hi[k];
-      const double statusK = cur.status[k];
-      const double iterationsK = cur.iterations[k];
-      const bool live = cur.active[k] != 0.0;
-      const double r = g.value(sk) - t[k];
-      const double slope = g.derivative(sk);
-      const double l = r < 0.0 ? sk : loK;
-      const double h = r > 0.0 ? sk : hiK;
-      const double newton = sk - r / slope;
-      const double mid = 0.5 * (l + h);
-      const double candidate = (newton > l) & (newton < h) ? newton : mid;
-      const double step = std::abs(candidate - sk);
-      const bool exact = r == 0.0;
-      // Bitwise & and | (not && and ||): no branch inside the lane loop.
-      const bool converged = (step <= precision) | (step <= roundingFloor(candidate));
-      const bool moves = live & !exact;
-      const double stays = moves & !converged ? 1.0 : 0.0;
-      next.lo[k] = l;
-      next.hi[k] = h;
-      next.s[k] = moves ? candidate : sk;
-      next.iterations[k] = iterationsK + (live ? 1.0 : 0.0);
-      next.status[k] = pickState(live & (exact | converged), kOk, statusK);
-      next.active[k] = stays;
-      anyActive += stays;
+    if (t(k) == 0.0) {
+      out.status[k] = PointStatus::ok;
+      active[k] = false;
+    } else if (!(t(k) <= g.gMax)) {
+      out.status[k] = PointStatus::outOfDomain;
+      active[k] = false;
+    } else {
+      out.status[k] = PointStatus::notConverged;
+      active[k] = true;
+      ++activeCount;
     }
-    cur = next;
   }
 
-  SWATH_LANE_LOOP
-  for (int k = 0; k < W; ++k) {
-    const double sk = cur.s[k];
-    const double st = cur.status[k];
-    const double residual = std::abs(g.value(sk) - t[k]);
-    const bool accepted = (residual <= options.tolerance) | (residual <= roundingFloor(t[k]));
-    out.status[k] = pickState((st == kOk) & !accepted, statusCode(PointStatus::notConverged), st);
-    out.iterations[k] = cur.iterations[k];
-    out.residual[k] = st == statusCode(PointStatus::outOfDomain) ? 0.0 : residual;
-    out.x[k] = sk;
+  // Start at s = t / c0 (the linear part's inverse), inside the bracket [0, sMax].
+  Lanes<W> s = t / g.c0;
+  s = select(s > g.sMax, splat<Lanes<W>>(g.sMax), s);
+  s = select(t == 0.0, splat<Lanes<W>>(0.0), s);
+  Lanes<W> lo = Lanes<W>::Zero();
+  Lanes<W> hi = Lanes<W>::Constant(g.sMax);
+
+  for (int iteration = 0; iteration < options.maxIterations && activeCount > 0; ++iteration) {
+    const Lanes<W> r = g.value(s) - t;
+    const Lanes<W> slope = g.derivative(s);
+    lo = select(r < 0.0, s, lo);
+    hi = select(r > 0.0, s, hi);
+    Lanes<W> next = s - r / slope;
+    next = select(next > lo && next < hi, next, Lanes<W>(0.5 * (lo + hi)));
+    const Lanes<W> step = (next - s).abs();
+    for (int k = 0; k < W; ++k) {
+      if (!active[k]) continue;
+      ++out.iterations[k];
+      if (r(k) == 0.0) {
+        out.status[k] = PointStatus::ok;
+        active[k] = false;
+        --activeCount;
+        continue;
+      }
+      s(k) = next(k);
+      if (step(k) <= options.precision || step(k) <= roundingFloor(s(k))) {
+        out.status[k] = PointStatus::ok;
+        active[k] = false;
+        --activeCount;
+      }
+    }
   }
+
+  out.residual = (g.value(s) - t).abs();
+  for (int k = 0; k < W; ++k) {
+    if (out.status[k] == PointStatus::ok &&
+        !(out.residual(k) <= options.tolerance || out.residual(k) <= roundingFloor(t(k)))) {
+      out.status[k] = PointStatus::notConverged;
+    }
+    if (out.status[k] == PointStatus::outOfDomain) out.residual(k) = 0.0;
+  }
+  out.x = s;
 }
 
 }  // namespace swath::distortion
