@@ -84,12 +84,8 @@ FrameModel::FrameModel(FrameState state)
   rotationMatrixFromQuatXyzw(q, cameraToBody_.data());
 
   solve_.precision = kDistortionPrecisionMm;
-  surface_.semiMajorM = state_.ellipsoid.semiMajorM;
-  surface_.semiMinorM = state_.ellipsoid.semiMinorM;
-  const EllipsoidHeight h =
-      geodeticHeight(state_.positionM[0], state_.positionM[1], state_.positionM[2],
-                     surface_.semiMajorM, surface_.semiMinorM, 1e-9);
-  surface_.sensorHeightM = h.heightM;
+  surface_ = makeRaySurface(state_.ellipsoid.semiMajorM, state_.ellipsoid.semiMinorM,
+                            state_.positionM.data());
 
   const DetectorParams& d = state_.interior.detector;
   pixelsPerMm_ = std::max((std::abs(d.iTransL[1]) + std::abs(d.iTransL[2])) / d.lineSumming,
@@ -120,6 +116,8 @@ void FrameModel::groundChunk(std::size_t offset, std::size_t count, LineSampleIn
   const double* m = cameraToBody_.data();
   const double f = state_.interior.focalLengthMm;
   const double* c = state_.positionM.data();
+  const bool oneHeight = heightsM.size() == 1;
+  const InflatedSurface common = inflatedSurface(surface_, heightsM[0]);
   for (std::size_t k = 0; k < count; ++k) {
     const std::size_t i = offset + k;
     const PointStatus ds = distortionStatus[k];
@@ -129,8 +127,8 @@ void FrameModel::groundChunk(std::size_t offset, std::size_t count, LineSampleIn
       const double d[3] = {m[0] * ux[k] + m[1] * uy[k] + m[2] * f,
                            m[3] * ux[k] + m[4] * uy[k] + m[5] * f,
                            m[6] * ux[k] + m[7] * uy[k] + m[8] * f};
-      const double h = heightsM.size() == 1 ? heightsM[0] : heightsM[i];
-      hit = intersectAtHeight(surface_, c, d, h);
+      hit = intersectAtHeight(surface_,
+                              oneHeight ? common : inflatedSurface(surface_, heightsM[i]), c, d);
       if (ds == PointStatus::singular && hit.status == PointStatus::ok) {
         hit.status = PointStatus::singular;
       }

@@ -58,7 +58,24 @@ struct RaySurface {
   double sensorHeightM = 0.0;
   /// Newton along the ray stops once |height - h| is at most this.
   double desiredPrecisionM = 1e-6;
+  /// The rounding of a closed-form intersection, about an ulp of the sensor's range and of the
+  /// point (makeRaySurface sets it).
+  double roundingM = 0.0;
 };
+
+/// A RaySurface for a sensor at c above the ellipsoid (a, b), its height found once.
+inline RaySurface makeRaySurface(double semiMajorM, double semiMinorM, const double c[3],
+                                 double desiredPrecisionM = 1e-6) noexcept {
+  constexpr double kEps = std::numeric_limits<double>::epsilon();
+  RaySurface s;
+  s.semiMajorM = semiMajorM;
+  s.semiMinorM = semiMinorM;
+  s.sensorHeightM = geodeticHeight(c[0], c[1], c[2], semiMajorM, semiMinorM, 1e-9).heightM;
+  s.desiredPrecisionM = desiredPrecisionM;
+  const double range = std::max({std::abs(c[0]), std::abs(c[1]), std::abs(c[2])});
+  s.roundingM = 8.0 * kEps * (range + std::max(semiMajorM, semiMinorM));
+  return s;
+}
 
 namespace detail {
 
@@ -67,7 +84,8 @@ namespace detail {
 inline bool ellipsoidRoots(const double c[3], const double d[3], double r, double k, double& s1,
                            double& s2) noexcept {
   const double a = d[0] * d[0] + d[1] * d[1] + k * d[2] * d[2];
-  const double s0 = -(d[0] * c[0] + d[1] * c[1] + k * d[2] * c[2]) / a;
+  const double inverseA = 1.0 / a;  // one division for the three quotients
+  const double s0 = -(d[0] * c[0] + d[1] * c[1] + k * d[2] * c[2]) * inverseA;
   const double p0[3] = {c[0] + s0 * d[0], c[1] + s0 * d[1], c[2] + s0 * d[2]};
   // Linear term about p0: zero but for rounding; kept, it costs three products.
   const double b = d[0] * p0[0] + d[1] * p0[1] + k * d[2] * p0[2];
@@ -75,113 +93,77 @@ inline bool ellipsoidRoots(const double c[3], const double d[3], double r, doubl
   const double disc = b * b - a * cc;
   if (!(disc >= 0.0)) return false;
   const double root = std::sqrt(disc);
-  s1 = s0 + (-b - root) / a;
-  s2 = s0 + (-b + root) / a;
+  s1 = s0 + (-b - root) * inverseA;
+  s2 = s0 + (-b + root) * inverseA;
   return true;
 }
 
+/// Step 2 of the file comment, for h != 0 on a flattened body: Newton along the ray from the
+/// inflated ellipsoid's roots (s1, s2; inflatedHit false when it was missed).
+RayHit intersectAlongRay(const RaySurface& surface, const double c[3], const double d[3],
+                         double heightM, bool inflatedHit, double s1, double s2) noexcept;
+
 }  // namespace detail
 
-/// The first point in front of the sensor at c (body-fixed, m) along direction d (any length)
-/// at geodetic height h.
-inline RayHit intersectAtHeight(const RaySurface& surface, const double c[3], const double d[3],
-                                double heightM) noexcept {
-  constexpr double kEps = std::numeric_limits<double>::epsilon();
+/// What the intersection at one height needs that does not depend on the ray: the inflated
+/// ellipsoid (a + h, b + h) as r = a + h and k = (r / (b + h))^2. A batch at one height
+/// resolves it once.
+struct InflatedSurface {
+  double heightM = 0.0;
+  double radius = 0.0;
+  double k = 1.0;
+  bool valid = false;  ///< both inflated semi-axes positive and h finite
+  bool exact = false;  ///< h = 0 or a sphere: the inflated ellipsoid is the surface at h
+};
+
+inline InflatedSurface inflatedSurface(const RaySurface& surface, double heightM) noexcept {
+  InflatedSurface s;
+  s.heightM = heightM;
+  const double ai = surface.semiMajorM + heightM;
+  const double bi = surface.semiMinorM + heightM;
+  s.valid = std::isfinite(heightM) && ai > 0.0 && bi > 0.0;
+  s.radius = ai;
+  s.k = (ai / bi) * (ai / bi);
+  s.exact = heightM == 0.0 || surface.semiMajorM == surface.semiMinorM;
+  return s;
+}
+
+/// The first point in front of the sensor at c (body-fixed, m, finite: the model checks it
+/// once) along direction d (any length) at the height `inflated` was made for.
+inline RayHit intersectAtHeight(const RaySurface& surface, const InflatedSurface& inflated,
+                                const double c[3], const double d[3]) noexcept {
   RayHit hit;
   if (!std::isfinite(d[0]) || !std::isfinite(d[1]) || !std::isfinite(d[2]) ||
-      !std::isfinite(heightM) || !std::isfinite(c[0]) || !std::isfinite(c[1]) ||
-      !std::isfinite(c[2])) {
+      !std::isfinite(inflated.heightM)) {
     return hit;
   }
-  const double a = surface.semiMajorM;
-  const double b = surface.semiMinorM;
-  const bool above = surface.sensorHeightM > heightM;
-  const auto pointAt = [&](double s, RayHit& out) {
-    out.x = c[0] + s * d[0];
-    out.y = c[1] + s * d[1];
-    out.z = c[2] + s * d[2];
-  };
-  const auto miss = [&] {
-    hit.status = PointStatus::noIntersection;
-    return hit;
-  };
-
   // 1. The inflated ellipsoid.
-  const double ai = a + heightM;
-  const double bi = b + heightM;
   double s1 = 0.0;
   double s2 = 0.0;
   const bool inflatedHit =
-      ai > 0.0 && bi > 0.0 && detail::ellipsoidRoots(c, d, ai, (ai / bi) * (ai / bi), s1, s2);
-  if (heightM == 0.0 || a == b) {
-    // The inflated ellipsoid is the surface at height h: exact up to rounding, which is about
-    // an ulp of the sensor's range and of the point. First root in front of the sensor.
-    const double s = !inflatedHit ? -1.0 : (s1 > 0.0 ? s1 : s2);
-    if (!(s > 0.0)) return miss();
-    pointAt(s, hit);
-    const double range = std::max({std::abs(c[0]), std::abs(c[1]), std::abs(c[2])});
-    hit.achievedPrecisionM = 8.0 * kEps * (range + std::max(a, b));
-    hit.status = PointStatus::ok;
+      inflated.valid && detail::ellipsoidRoots(c, d, inflated.radius, inflated.k, s1, s2);
+  if (!inflated.exact) {
+    return detail::intersectAlongRay(surface, c, d, inflated.heightM, inflatedHit, s1, s2);
+  }
+  // The inflated ellipsoid is the surface at height h: exact up to rounding. The first root
+  // in front of the sensor.
+  const double s = !inflatedHit ? -1.0 : (s1 > 0.0 ? s1 : s2);
+  if (!(s > 0.0)) {
+    hit.status = PointStatus::noIntersection;
     return hit;
   }
-
-  // 2. Newton along the ray on the convex g(s) = height(c + s d) - h. Above the surface the
-  // root is where g falls through zero (entering), below it where g rises through zero
-  // (leaving); `side` * g' > 0 is "moving towards that root".
-  const double side = above ? -1.0 : 1.0;
-  const auto sphereStart = [&](double& start) {
-    // Where the ray enters (above) or leaves (below) a sphere that contains the surface.
-    const double radius = std::max(a, b) + std::abs(heightM);
-    double e1 = 0.0;
-    double e2 = 0.0;
-    if (!detail::ellipsoidRoots(c, d, radius, 1.0, e1, e2)) return false;
-    start = above ? std::max(e1, 0.0) : e2;
-    return start >= 0.0;
-  };
-  double s = -1.0;
-  if (inflatedHit) s = above ? s1 : s2;
-  // A point known to lie on the near side of the root, from which Newton is monotone.
-  bool nearSide = false;
-  bool restarted = false;
-  if (!(s > 0.0)) {
-    if (!sphereStart(s)) return miss();
-    nearSide = true;
-    restarted = true;
-  }
-  for (int iteration = 0; iteration < kRayMaxIterations; ++iteration) {
-    pointAt(s, hit);
-    const GeodeticPoint g =
-        geodeticFromBody(hit.x, hit.y, hit.z, a, b, 0.1 * surface.desiredPrecisionM);
-    if (g.status == PointStatus::invalidInput) return RayHit{};
-    const double residual = g.heightM - heightM;
-    const double cosLat = std::cos(g.latitudeRad);
-    const double slope = cosLat * std::cos(g.longitudeRad) * d[0] +
-                         cosLat * std::sin(g.longitudeRad) * d[1] +
-                         std::sin(g.latitudeRad) * d[2];
-    hit.iterations = iteration;
-    if (std::abs(residual) <= surface.desiredPrecisionM) {
-      hit.achievedPrecisionM = std::abs(residual) + g.achievedPrecisionM;
-      hit.status = PointStatus::ok;
-      return hit;
-    }
-    if (!(side * slope > 0.0)) {
-      // Moving away from the root. On the near side that proves a miss (convexity: the ray
-      // has passed its lowest height above h); a guess past the minimum restarts once.
-      if (nearSide || restarted) return miss();
-      if (!sphereStart(s)) return miss();
-      nearSide = true;
-      restarted = true;
-      continue;
-    }
-    // The tangent of a convex function lies below it: after this step the point is on the
-    // near side, whichever side it was on.
-    s -= residual / slope;
-    if (above) s = std::max(s, 0.0);
-    nearSide = true;
-  }
-  hit.status = PointStatus::notConverged;
-  hit.achievedPrecisionM = std::numeric_limits<double>::infinity();
+  hit.x = c[0] + s * d[0];
+  hit.y = c[1] + s * d[1];
+  hit.z = c[2] + s * d[2];
+  hit.achievedPrecisionM = surface.roundingM;
+  hit.status = PointStatus::ok;
   return hit;
+}
+
+/// The same at height h.
+inline RayHit intersectAtHeight(const RaySurface& surface, const double c[3], const double d[3],
+                                double heightM) noexcept {
+  return intersectAtHeight(surface, inflatedSurface(surface, heightM), c, d);
 }
 
 }  // namespace swath
