@@ -3,8 +3,8 @@
 // cassiniiss_isd.json (RADIAL, 1024 x 1024). As there: random pixels over the whole image at
 // height 0; groundToImage of the imageToGround of those. Three variants: the scalar face in a
 // loop, the serial batch kernel on one thread, and the batch sliced over every core by the
-// Executor. `ns_per_point` is per thread-second for the one-thread variants and wall-clock for
-// all cores; `ref_ns` is the reference's single-thread ns/point.
+// Executor. `time_per_point` is wall-clock (the runs use real time); `ref_ns` is the
+// reference's single-thread ns/point.
 #include <swath/executor.h>
 #include <swath/frame_model.h>
 #include <swath/isd_reader.h>
@@ -90,8 +90,9 @@ void run(benchmark::State& state, const std::string& file, bool toGround, Varian
   }
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) *
                           static_cast<int64_t>(kPoints));
-  state.counters["ns_per_point"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * static_cast<double>(kPoints) * 1e-9,
+  // Seconds per point (printed with its SI prefix, e.g. "12.3ns").
+  state.counters["time_per_point"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * static_cast<double>(kPoints),
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["ref_ns"] = referenceNs;
   state.counters["threads"] = executor.threads();

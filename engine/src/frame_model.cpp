@@ -110,8 +110,8 @@ void FrameModel::groundChunk(std::size_t offset, std::size_t count, LineSampleIn
     if (hasJitter_) removeJitterPoint(jitter, line, sample, line, sample);
     focalFromPixel(affine_, line, sample, fx[k], fy[k]);
   }
-  removeDistortionBatch(distortion_, XyIn{{fx, count}, {fy, count}}, XyOut{{ux, count}, {uy, count}},
-                        {distortionStatus, count}, solve_);
+  removeDistortionBatch(distortion_, XyIn{{fx, count}, {fy, count}},
+                        XyOut{{ux, count}, {uy, count}}, {distortionStatus, count}, solve_);
 
   const double* m = cameraToBody_.data();
   const double f = state_.interior.focalLengthMm;
@@ -171,8 +171,8 @@ void FrameModel::imageChunk(std::size_t offset, std::size_t count, XyzIn ground,
     ux[k] = viewStatus[k] == PointStatus::ok ? f * vx / vz : 0.0;
     uy[k] = viewStatus[k] == PointStatus::ok ? f * vy / vz : 0.0;
   }
-  applyDistortionBatch(distortion_, XyIn{{ux, count}, {uy, count}}, XyOut{{dx, count}, {dy, count}},
-                       {distortionStatus, count}, solve_);
+  applyDistortionBatch(distortion_, XyIn{{ux, count}, {uy, count}},
+                       XyOut{{dx, count}, {dy, count}}, {distortionStatus, count}, solve_);
 
   const JitterParams jitter = jitterOf(state_);
   distortion_.visit([&](const auto& bound) {
