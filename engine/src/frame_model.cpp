@@ -110,8 +110,17 @@ void FrameModel::groundChunk(std::size_t offset, std::size_t count, LineSampleIn
     if (hasJitter_) removeJitterPoint(jitter, line, sample, line, sample);
     focalFromPixel(affine_, line, sample, fx[k], fy[k]);
   }
-  removeDistortionBatch(distortion_, XyIn{{fx, count}, {fy, count}},
-                        XyOut{{ux, count}, {uy, count}}, {distortionStatus, count}, solve_);
+  if (count == 1) {
+    // One point (the scalar face): the one-point solver, which equals the batch bit for bit
+    // without filling a lane group.
+    const DistortionPoint u = removeDistortionPoint(distortion_, fx[0], fy[0], solve_);
+    ux[0] = u.x;
+    uy[0] = u.y;
+    distortionStatus[0] = u.status;
+  } else {
+    removeDistortionBatch(distortion_, XyIn{{fx, count}, {fy, count}},
+                          XyOut{{ux, count}, {uy, count}}, {distortionStatus, count}, solve_);
+  }
 
   const double* m = cameraToBody_.data();
   const double f = state_.interior.focalLengthMm;
@@ -171,8 +180,15 @@ void FrameModel::imageChunk(std::size_t offset, std::size_t count, XyzIn ground,
     ux[k] = viewStatus[k] == PointStatus::ok ? f * vx / vz : 0.0;
     uy[k] = viewStatus[k] == PointStatus::ok ? f * vy / vz : 0.0;
   }
-  applyDistortionBatch(distortion_, XyIn{{ux, count}, {uy, count}},
-                       XyOut{{dx, count}, {dy, count}}, {distortionStatus, count}, solve_);
+  if (count == 1) {
+    const DistortionPoint p = applyDistortionPoint(distortion_, ux[0], uy[0], solve_);
+    dx[0] = p.x;
+    dy[0] = p.y;
+    distortionStatus[0] = p.status;
+  } else {
+    applyDistortionBatch(distortion_, XyIn{{ux, count}, {uy, count}},
+                         XyOut{{dx, count}, {dy, count}}, {distortionStatus, count}, solve_);
+  }
 
   const JitterParams jitter = jitterOf(state_);
   distortion_.visit([&](const auto& bound) {
