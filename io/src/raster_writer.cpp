@@ -1,0 +1,246 @@
+#include <swath/raster.h>
+
+#include <swath/error.h>
+
+#include <cpl_string.h>
+#include <gdal_priv.h>
+
+#include <array>
+#include <cstdio>
+#include <random>
+#include <system_error>
+
+#include "gdal_support.h"
+
+namespace swath {
+
+namespace {
+
+constexpr const char* kDriverName = "GTiff";
+
+[[noreturn]] void fail(Error::ErrorType type, const std::string& message, const char* function) {
+  throw Error(type, message, function);
+}
+
+std::filesystem::path auxPath(const std::filesystem::path& path) {
+  return std::filesystem::path(path.string() + ".aux.xml");
+}
+
+/// ".<name>.<16 hex digits>.tmp" next to `finalPath`: in the same folder, so that the final
+/// rename stays within one file system and is atomic.
+std::filesystem::path temporaryNameFor(const std::filesystem::path& finalPath) {
+  std::random_device device;
+  const unsigned long long token =
+      (static_cast<unsigned long long>(device()) << 32) ^ device();
+  std::array<char, 17> hex{};
+  std::snprintf(hex.data(), hex.size(), "%016llx", token);
+  // Appended piece by piece: g++ 12 warns falsely (-Wrestrict) on "." + std::string&&.
+  std::string name(".");
+  name.append(finalPath.filename().string()).append(".").append(hex.data()).append(".tmp");
+  return finalPath.parent_path() / name;
+}
+
+/// The defaults with `user` applied over them, key by key.
+CPLStringList creationOptions(const std::vector<std::string>& user,
+                              const std::filesystem::path& finalPath) {
+  CPLStringList options;
+  for (const std::string& option : kDefaultCreationOptions) options.AddString(option.c_str());
+  for (const std::string& option : user) {
+    const auto equals = option.find('=');
+    if (equals == std::string::npos || equals == 0) {
+      fail(Error::INVALID_USE,
+           "cannot write " + finalPath.string() + ": creation option '" + option +
+               "' is not KEY=VALUE",
+           "RasterWriter::RasterWriter");
+    }
+    options.SetNameValue(option.substr(0, equals).c_str(), option.substr(equals + 1).c_str());
+  }
+  return options;
+}
+
+}  // namespace
+
+RasterWriter::RasterWriter(std::filesystem::path finalPath, RasterSpec spec)
+    : finalPath_(std::move(finalPath)), spec_(std::move(spec)) {
+  constexpr const char* kFunction = "RasterWriter::RasterWriter";
+  detail::ensureGdalRegistered();
+  const std::string target = finalPath_.string();
+  if (spec_.width < 1 || spec_.height < 1 || spec_.bandDescriptions.empty()) {
+    fail(Error::INVALID_USE,
+         "cannot write " + target + ": a raster needs a positive size and at least one band",
+         kFunction);
+  }
+  std::error_code ec;
+  const std::filesystem::path folder =
+      finalPath_.parent_path().empty() ? std::filesystem::path(".") : finalPath_.parent_path();
+  if (!std::filesystem::is_directory(folder, ec)) {
+    fail(Error::FILE_WRITE, "cannot write " + target + ": no folder " + folder.string(),
+         kFunction);
+  }
+  if (std::filesystem::is_directory(finalPath_, ec)) {
+    fail(Error::FILE_WRITE, "cannot write " + target + ": it is a folder", kFunction);
+  }
+  temporaryPath_ = temporaryNameFor(finalPath_);
+
+  GDALDriver* driver = GetGDALDriverManager()->GetDriverByName(kDriverName);
+  if (driver == nullptr) {
+    fail(Error::FILE_WRITE, "cannot write " + target + ": GDAL has no GTiff driver", kFunction);
+  }
+  const CPLStringList options = creationOptions(spec_.creationOptions, finalPath_);
+  detail::GdalErrorCapture errors;
+  if (GDALValidateCreationOptions(GDALDriver::ToHandle(driver), options.List()) == FALSE) {
+    fail(Error::FILE_WRITE,
+         "cannot write " + target + ": " + errors.message("invalid creation option"),
+         kFunction);
+  }
+  dataset_ = driver->Create(temporaryPath_.c_str(), spec_.width, spec_.height, bandCount(),
+                            spec_.type == BandType::float64 ? GDT_Float64 : GDT_Float32,
+                            options.List());
+  if (dataset_ == nullptr) {
+    fail(Error::FILE_WRITE,
+         "cannot write " + target + ": " + errors.message("GDAL could not create the file"),
+         kFunction);
+  }
+  try {
+    const GeoTransform& g = spec_.geoTransform;
+    std::array<double, 6> gt{g.originX,        g.pixelWidth,  g.rowRotation,
+                             g.originY,        g.columnRotation, g.pixelHeight};
+    bool ok = dataset_->SetGeoTransform(gt.data()) == CE_None;
+    if (spec_.srs) ok = ok && dataset_->SetSpatialRef(detail::makeOgrSrs(*spec_.srs).get()) == CE_None;
+    for (int band = 1; ok && band <= bandCount(); ++band) {
+      GDALRasterBand* b = dataset_->GetRasterBand(band);
+      b->SetDescription(spec_.bandDescriptions[static_cast<std::size_t>(band - 1)].c_str());
+      if (spec_.nodata) ok = b->SetNoDataValue(*spec_.nodata) == CE_None;
+    }
+    if (!ok || errors.failed()) {
+      fail(Error::FILE_WRITE,
+           "cannot write " + target + ": " + errors.message("GDAL refused the georeferencing"),
+           kFunction);
+    }
+    dataset_->GetRasterBand(1)->GetBlockSize(&blockSize_.width, &blockSize_.height);
+  } catch (...) {
+    abandon();
+    throw;
+  }
+}
+
+RasterWriter::~RasterWriter() {
+  if (!committed_) abandon();
+}
+
+void RasterWriter::abandon() noexcept {
+  if (dataset_ != nullptr) {
+    detail::GdalErrorCapture quiet;
+    GDALClose(GDALDataset::ToHandle(dataset_));
+    dataset_ = nullptr;
+  }
+  std::error_code ec;
+  if (!temporaryPath_.empty()) {
+    std::filesystem::remove(temporaryPath_, ec);
+    std::filesystem::remove(auxPath(temporaryPath_), ec);
+  }
+}
+
+GDALDataset& RasterWriter::dataset() const {
+  if (dataset_ == nullptr) {
+    fail(Error::INVALID_USE, finalPath_.string() + " is already committed",
+         "RasterWriter::dataset");
+  }
+  return *dataset_;
+}
+
+void RasterWriter::write(int band, const RasterWindow& window, std::span<const double> values) {
+  writeAs(band, window, values.data(), values.size(), true);
+}
+
+void RasterWriter::write(int band, const RasterWindow& window, std::span<const float> values) {
+  writeAs(band, window, values.data(), values.size(), false);
+}
+
+void RasterWriter::writeAs(int band, const RasterWindow& window, const void* values,
+                           std::size_t size, bool asDouble) {
+  constexpr const char* kFunction = "RasterWriter::write";
+  const std::string target = finalPath_.string();
+  if (dataset_ == nullptr) {
+    fail(Error::INVALID_USE, "cannot write " + target + ": it is already committed", kFunction);
+  }
+  if (band < 1 || band > bandCount()) {
+    fail(Error::INDEX_OUT_OF_RANGE,
+         "cannot write " + target + ": no band " + std::to_string(band), kFunction);
+  }
+  if (window.width < 1 || window.height < 1 || window.x0 < 0 || window.y0 < 0 ||
+      window.x0 > spec_.width - window.width || window.y0 > spec_.height - window.height) {
+    fail(Error::INVALID_USE,
+         "cannot write " + target + ": window " + std::to_string(window.width) + "x" +
+             std::to_string(window.height) + " at (" + std::to_string(window.x0) + ", " +
+             std::to_string(window.y0) + ") is not inside the raster",
+         kFunction);
+  }
+  if (size != window.pixelCount()) {
+    fail(Error::INVALID_USE,
+         "cannot write " + target + ": " + std::to_string(size) + " values for a window of " +
+             std::to_string(window.pixelCount()) + " pixels",
+         kFunction);
+  }
+  detail::GdalErrorCapture errors;
+  // RasterIO takes a non-const buffer for both directions; GF_Write only reads it.
+  const CPLErr err = dataset_->GetRasterBand(band)->RasterIO(
+      GF_Write, window.x0, window.y0, window.width, window.height, const_cast<void*>(values),
+      window.width, window.height, asDouble ? GDT_Float64 : GDT_Float32, 0, 0, nullptr);
+  if (err != CE_None) {
+    fail(Error::FILE_WRITE,
+         "cannot write " + target + ": " + errors.message("write failed"), kFunction);
+  }
+}
+
+void RasterWriter::setMetadataItem(const std::string& key, const std::string& value,
+                                   const std::string& domain) {
+  detail::GdalErrorCapture errors;
+  if (dataset().SetMetadataItem(key.c_str(), value.c_str(), domain.c_str()) != CE_None) {
+    fail(Error::FILE_WRITE,
+         "cannot write " + finalPath_.string() + ": " + errors.message("metadata refused"),
+         "RasterWriter::setMetadataItem");
+  }
+}
+
+void RasterWriter::commit() {
+  constexpr const char* kFunction = "RasterWriter::commit";
+  const std::string target = finalPath_.string();
+  if (committed_ || dataset_ == nullptr) {
+    fail(Error::INVALID_USE, target + " is already committed", kFunction);
+  }
+  bool closedOk = false;
+  std::string reason;
+  {
+    detail::GdalErrorCapture errors;
+    // Blocks still in GDAL's cache are written here: a full disk shows up now, if not before.
+    dataset_->FlushCache(true);
+    GDALClose(GDALDataset::ToHandle(dataset_));
+    dataset_ = nullptr;
+    closedOk = !errors.failed();
+    reason = errors.message("closing failed");
+  }
+  std::error_code ec;
+  if (closedOk && !std::filesystem::is_regular_file(temporaryPath_, ec)) {
+    closedOk = false;
+    reason = "the temporary file " + temporaryPath_.string() + " disappeared";
+  }
+  if (!closedOk) {
+    abandon();
+    fail(Error::FILE_WRITE, "cannot write " + target + ": " + reason, kFunction);
+  }
+  // A side-car left by an earlier file of that name would describe the old file, not this one.
+  std::filesystem::remove(auxPath(finalPath_), ec);
+  std::filesystem::rename(temporaryPath_, finalPath_, ec);
+  if (ec) {
+    abandon();
+    fail(Error::FILE_WRITE, "cannot write " + target + ": renaming failed: " + ec.message(),
+         kFunction);
+  }
+  if (std::filesystem::exists(auxPath(temporaryPath_), ec)) {
+    std::filesystem::rename(auxPath(temporaryPath_), auxPath(finalPath_), ec);
+  }
+  committed_ = true;
+}
+
+}  // namespace swath
