@@ -34,7 +34,7 @@ TEST(Progress, TerminalBarJumpsAndStartsWithTheMessage) {
   std::FILE* out = std::tmpfile();
   const Progress bar = Progress::terminal(out, 0.0);
   bar(0.26, "dem2image");
-  EXPECT_EQ(contents(out), "dem2image 0...10...20.");  // 0.26 is tick 10 of 40
+  EXPECT_EQ(contents(out), "dem2image 0...10...20..");  // 0.26: tick 10 of 40, 20 is tick 8
   bar(0.5);
   EXPECT_EQ(contents(out), "dem2image 0...10...20...30...40...50");
   bar(1.0);
