@@ -39,6 +39,21 @@ Srs bodyFixedSrsOf(const Srs& srs) {
   return detail::srsFromOgr(geocentric, "the body-fixed frame of '" + srs.name + "'");
 }
 
+Srs geographicSrsOf(const Srs& srs) {
+  if (srs.kind == SrsKind::geographic) return srs;
+  detail::ensureGdalRegistered();
+  const auto ogr = detail::makeOgrSrs(srs);
+  detail::GdalErrorCapture errors;
+  std::unique_ptr<OGRSpatialReference> geographic(ogr->CloneGeogCS());
+  if (geographic == nullptr) {
+    throw Error(Error::INVALID_USE,
+                "the spatial reference system '" + srs.name +
+                    "' has no geographic base: " + errors.message("none"),
+                "geographicSrsOf");
+  }
+  return detail::srsFromOgr(*geographic, "the geographic base of '" + srs.name + "'");
+}
+
 SrsTransform::SrsTransform(const Srs& source, const Srs& target)
     : source_(source), target_(target) {
   detail::ensureGdalRegistered();

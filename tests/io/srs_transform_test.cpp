@@ -299,6 +299,19 @@ TEST(SrsTransform, BodyFixedFrameKeepsTheDatum) {
   EXPECT_NE(body.wkt.find("Mars (2015)"), std::string::npos) << body.wkt;
 }
 
+TEST(SrsTransform, GeographicBaseOfAProjectedCrs) {
+  const Srs polar = Srs::fromUserInput("IAU_2015:49935");
+  const Srs base = geographicSrsOf(polar);
+  EXPECT_EQ(base.kind, SrsKind::geographic);
+  EXPECT_EQ(base.semiMajorM, kMarsA);
+  // The base's (longitude, latitude) of the map's origin is the south pole.
+  std::vector<double> x{0.0}, y{0.0};
+  std::vector<PointStatus> status(1);
+  ASSERT_TRUE(SrsTransform(polar, base).transform(XyIn{x, y}, XyOut{x, y}, status).allOk());
+  EXPECT_NEAR(y[0], -90.0, 1e-12);
+  EXPECT_EQ(geographicSrsOf(base).wkt, base.wkt);
+}
+
 TEST(SrsTransform, DifferentBodiesHaveNoTransformation) {
   try {
     SrsTransform t(Srs::fromUserInput("IAU_2015:49900"), Srs::fromUserInput("IAU_2015:30100"));

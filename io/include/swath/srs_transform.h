@@ -36,6 +36,10 @@ namespace swath {
 /// frame sensor models compute in, when the ISD's radii are the DEM's.
 Srs bodyFixedSrsOf(const Srs& srs);
 
+/// The geographic CRS (longitude, latitude in degrees) that `srs` is based on: `srs` itself
+/// when it is geographic, the base of a projected CRS, the datum's of a geocentric one.
+Srs geographicSrsOf(const Srs& srs);
+
 class SrsTransform {
  public:
   /// From `source` to `target`. Throws swath::Error (INVALID_USE) with GDAL's reason when OGR
