@@ -155,6 +155,65 @@ BatchSummary SrsTransform::run(std::size_t n, double* x, double* y, double* z,
   return BatchSummary::of(status);
 }
 
+std::optional<SeparableGeodeticGrid> separableGeodeticGrid(const Srs& map, const GeoTransform& gt,
+                                                           int width, int height) {
+  if (width < 1 || height < 1 || gt.rowRotation != 0.0 || gt.columnRotation != 0.0) {
+    return std::nullopt;
+  }
+  const Srs geographic = geographicSrsOf(map);
+  if (geographic.kind != SrsKind::geographic) return std::nullopt;
+  const double lonSign = geographic.longitudePositiveWest ? -1.0 : 1.0;
+  const auto columnX = [&](double col) { return gt.originX + (col + 0.5) * gt.pixelWidth; };
+  const auto rowY = [&](double row) { return gt.originY + (row + 0.5) * gt.pixelHeight; };
+
+  SeparableGeodeticGrid grid;
+  grid.longitudeDeg.resize(static_cast<std::size_t>(width));
+  grid.latitudeDeg.resize(static_cast<std::size_t>(height));
+  const SrsTransform toGeographic(map, geographic);
+  // The middle row's columns and the middle column's rows.
+  {
+    std::vector<double> x(grid.longitudeDeg.size());
+    std::vector<double> y(x.size(), rowY(height / 2));
+    for (int c = 0; c < width; ++c) x[static_cast<std::size_t>(c)] = columnX(c);
+    std::vector<PointStatus> status(x.size());
+    if (!toGeographic.transform(XyIn{x, y}, XyOut{x, y}, status).allOk()) return std::nullopt;
+    for (std::size_t c = 0; c < x.size(); ++c) grid.longitudeDeg[c] = lonSign * x[c];
+  }
+  {
+    std::vector<double> y(grid.latitudeDeg.size());
+    std::vector<double> x(y.size(), columnX(width / 2));
+    for (int r = 0; r < height; ++r) y[static_cast<std::size_t>(r)] = rowY(r);
+    std::vector<PointStatus> status(y.size());
+    if (!toGeographic.transform(XyIn{x, y}, XyOut{x, y}, status).allOk()) return std::nullopt;
+    grid.latitudeDeg = y;
+  }
+  // The check: corners, centre and a diagonal, each through OGR on its own.
+  std::vector<int> cols, rows;
+  for (int k = 0; k <= 8; ++k) {
+    cols.push_back(static_cast<int>((static_cast<long long>(width - 1) * k) / 8));
+    rows.push_back(static_cast<int>((static_cast<long long>(height - 1) * k) / 8));
+  }
+  cols.insert(cols.end(), {0, width - 1, width - 1});
+  rows.insert(rows.end(), {height - 1, 0, height - 1});
+  std::vector<double> x(cols.size()), y(rows.size());
+  for (std::size_t k = 0; k < cols.size(); ++k) {
+    x[k] = columnX(cols[k]);
+    y[k] = rowY(rows[k]);
+  }
+  std::vector<PointStatus> status(x.size());
+  if (!toGeographic.transform(XyIn{x, y}, XyOut{x, y}, status).allOk()) return std::nullopt;
+  constexpr double kToleranceDeg = 1e-9;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    const double dLon = std::remainder(
+        lonSign * x[k] - grid.longitudeDeg[static_cast<std::size_t>(cols[k])], 360.0);
+    const double dLat = y[k] - grid.latitudeDeg[static_cast<std::size_t>(rows[k])];
+    if (!(std::abs(dLon) <= kToleranceDeg && std::abs(dLat) <= kToleranceDeg)) {
+      return std::nullopt;
+    }
+  }
+  return grid;
+}
+
 RadiiComparison compareRadii(const Srs& dem, double isdSemiMajorM, double isdSemiMinorM,
                              double toleranceM) {
   RadiiComparison c;

@@ -312,6 +312,68 @@ TEST(SrsTransform, GeographicBaseOfAProjectedCrs) {
   EXPECT_EQ(geographicSrsOf(base).wkt, base.wkt);
 }
 
+TEST(SeparableGeodeticGrid, EquirectangularColumnsAndRowsAreXAndYOverR) {
+  const Srs srs = Srs::fromUserInput("IAU_2015:49910");
+  const GeoTransform gt{8.1e6, 100.0, 0.0, 3.0e5, 0.0, -100.0};
+  const auto grid = separableGeodeticGrid(srs, gt, 300, 200);
+  ASSERT_TRUE(grid.has_value());
+  ASSERT_EQ(grid->longitudeDeg.size(), 300u);
+  ASSERT_EQ(grid->latitudeDeg.size(), 200u);
+  for (int c = 0; c < 300; c += 37) {
+    EXPECT_NEAR(grid->longitudeDeg[c], (8.1e6 + (c + 0.5) * 100.0) / kMarsA / kDeg, 1e-11);
+  }
+  for (int r = 0; r < 200; r += 23) {
+    EXPECT_NEAR(grid->latitudeDeg[r], (3.0e5 - (r + 0.5) * 100.0) / kMarsA / kDeg, 1e-11);
+  }
+}
+
+TEST(SeparableGeodeticGrid, GeographicAndWestPositiveGrids) {
+  const GeoTransform gt{100.0, 0.01, 0.0, 20.0, 0.0, -0.01};
+  const auto east = separableGeodeticGrid(Srs::fromUserInput("IAU_2015:49900"), gt, 50, 40);
+  ASSERT_TRUE(east.has_value());
+  EXPECT_NEAR(east->longitudeDeg[3], 100.035, 1e-12);
+  EXPECT_NEAR(east->latitudeDeg[2], 19.975, 1e-12);
+  // IAU_2015:49901 counts longitude westwards: 100 W is -100 E in the body-fixed frame.
+  const auto west = separableGeodeticGrid(Srs::fromUserInput("IAU_2015:49901"), gt, 50, 40);
+  ASSERT_TRUE(west.has_value());
+  EXPECT_NEAR(west->longitudeDeg[3], -100.035, 1e-12);
+  EXPECT_NEAR(west->latitudeDeg[2], 19.975, 1e-12);
+}
+
+TEST(SeparableGeodeticGrid, PolarStereographicAndRotatedGridsAreNot) {
+  const GeoTransform gt{-4.0e5, 100.0, 0.0, 4.0e5, 0.0, -100.0};
+  EXPECT_FALSE(separableGeodeticGrid(Srs::fromUserInput("IAU_2015:49935"), gt, 80, 80));
+  GeoTransform rotated = gt;
+  rotated.rowRotation = 1.0;
+  EXPECT_FALSE(separableGeodeticGrid(Srs::fromUserInput("IAU_2015:49910"), rotated, 80, 80));
+}
+
+TEST(SeparableGeodeticGrid, AgreesWithTransformingEveryPixel) {
+  const Srs srs = Srs::fromUserInput("IAU_2015:49911");  // Mars ellipsoid, equirectangular
+  const GeoTransform gt{-2.0e5, 250.0, 0.0, 1.5e6, 0.0, -250.0};
+  const int w = 64, h = 48;
+  const auto grid = separableGeodeticGrid(srs, gt, w, h);
+  ASSERT_TRUE(grid.has_value());
+  Points map;
+  for (int r = 0; r < h; ++r) {
+    for (int c = 0; c < w; ++c) {
+      map.add(gt.originX + (c + 0.5) * gt.pixelWidth, gt.originY + (r + 0.5) * gt.pixelHeight, 300.0);
+    }
+  }
+  Points body = map;
+  ASSERT_TRUE(SrsTransform::bodyFromMap(srs).transform(map.in(), body.out(), body.status).allOk());
+  for (int r = 0; r < h; ++r) {
+    for (int c = 0; c < w; ++c) {
+      const std::size_t i = static_cast<std::size_t>(r) * w + c;
+      const EcefVector e = bodyFromGeodetic(grid->latitudeDeg[r] * kDeg,
+                                            grid->longitudeDeg[c] * kDeg, 300.0, kMarsA, kMarsB);
+      ASSERT_NEAR(body.x[i], e.x, 1e-6) << "row " << r << " column " << c;
+      ASSERT_NEAR(body.y[i], e.y, 1e-6) << "row " << r << " column " << c;
+      ASSERT_NEAR(body.z[i], e.z, 1e-6) << "row " << r << " column " << c;
+    }
+  }
+}
+
 TEST(SrsTransform, DifferentBodiesHaveNoTransformation) {
   try {
     SrsTransform t(Srs::fromUserInput("IAU_2015:49900"), Srs::fromUserInput("IAU_2015:30100"));

@@ -18,6 +18,7 @@
 /// copy cheaply, e.g. once per worker in the engine's per-thread scratch.
 
 #include <swath/batch_summary.h>
+#include <swath/geo_transform.h>
 #include <swath/point_status.h>
 #include <swath/soa_views.h>
 #include <swath/srs.h>
@@ -79,6 +80,31 @@ class SrsTransform {
   std::unique_ptr<OGRCoordinateTransformation> ct_;
   mutable std::vector<int> success_;  // OGR's per-point flags, reused from batch to batch
 };
+
+/// The geodetic longitude of every column and latitude of every row of a raster grid, for the
+/// SRSs where the one depends on the column only and the other on the row only: geographic
+/// grids and equirectangular (plate carree) ones, north-up. Longitudes are east-positive
+/// (negated from a west-positive CRS), as the body-fixed frame's; latitudes geodetic, on the
+/// SRS's own ellipsoid.
+///
+/// Why: OGR transforms a few million points a second on one core (PROJ's pipeline per point,
+/// measured 3.6-4.2 Mpts/s for Mars equirectangular -> body-fixed on this machine, loaded), far
+/// below what a raster pipeline needs. On a separable grid, width + height transformations
+/// give every pixel's longitude and latitude, and the body-fixed point follows from the
+/// kernels' closed form (bodyFromGeodetic, with the row's and column's sines and cosines
+/// computed once).
+struct SeparableGeodeticGrid {
+  std::vector<double> longitudeDeg;  ///< at each column's pixel centre (width values)
+  std::vector<double> latitudeDeg;   ///< at each row's pixel centre (height values)
+};
+
+/// The separable grid of a width x height raster with geotransform `gt` in `map`, or nothing
+/// when the grid is rotated, the SRS is not separable (polar stereographic, ...), or its base
+/// is not a geographic CRS with geodetic latitude (IAU "Ocentric" ellipsoids). Separability
+/// is not assumed from the projection's name: it is checked by transforming the corners, the
+/// centre and a diagonal of the grid through OGR point by point and comparing (1e-9 degrees).
+std::optional<SeparableGeodeticGrid> separableGeodeticGrid(const Srs& map, const GeoTransform& gt,
+                                                           int width, int height);
 
 /// How a DEM's ellipsoid compares with an ISD's (radii in metres).
 struct RadiiComparison {
