@@ -8,5 +8,7 @@ namespace swath::cli {
 void addBenchCommand(CLI::App& app);
 void addCheckCommand(CLI::App& app);
 void addInfoCommand(CLI::App& app);
+void addPointsCommands(CLI::App& app);
+void addCamtestCommand(CLI::App& app);
 
 }  // namespace swath::cli

@@ -11,6 +11,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", swath::versionString());
   app.require_subcommand(0, 1);
   swath::cli::addInfoCommand(app);
+  swath::cli::addPointsCommands(app);
+  swath::cli::addCamtestCommand(app);
   swath::cli::addCheckCommand(app);
   swath::cli::addBenchCommand(app);
 

@@ -1,0 +1,98 @@
+// swath camtest: the image -> ground -> image round trip over a grid of the whole image, as the
+// reference's cam_test tool, with the error and the time per point.
+#include "commands.h"
+
+#include <swath/sensor_model.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+namespace swath::cli {
+namespace {
+
+struct CamtestArgs {
+  std::string isd;
+  int step = 0;
+  double height = 0.0;
+  int threads = 0;
+  double tolerance = 1e-6;
+};
+
+int runCamtest(const CamtestArgs& a) {
+  const SensorModel model = SensorModel::fromIsdFile(a.isd);
+  const int step = a.step > 0 ? a.step : std::max(1, std::max(model.lines(), model.samples()) / 100);
+  std::vector<double> line, sample;
+  for (int l = 0; l <= model.lines(); l += step) {
+    for (int s = 0; s <= model.samples(); s += step) {
+      // Pixel centres, so that every grid point lies inside the image.
+      line.push_back(std::min(l + 0.5, model.lines() - 0.5));
+      sample.push_back(std::min(s + 0.5, model.samples() - 0.5));
+    }
+  }
+  const std::size_t n = line.size();
+  std::vector<double> x(n), y(n), z(n), l2(n), s2(n);
+  const std::vector<double> height{a.height};
+  std::vector<PointStatus> st1(n), st2(n);
+  Executor executor({a.threads});
+  const auto t0 = std::chrono::steady_clock::now();
+  const BatchSummary down = model.imageToGround(executor, {line, sample}, height, {x, y, z}, {}, st1);
+  const auto t1 = std::chrono::steady_clock::now();
+  const BatchSummary up = model.groundToImage(executor, {x, y, z}, {l2, s2}, {}, st2);
+  const auto t2 = std::chrono::steady_clock::now();
+
+  double maxError = 0.0, sumError = 0.0;
+  std::size_t counted = 0, lost = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (st1[i] != PointStatus::ok) continue;
+    if (st2[i] != PointStatus::ok) {
+      ++lost;
+      continue;
+    }
+    const double e = std::hypot(l2[i] - line[i], s2[i] - sample[i]);
+    maxError = std::max(maxError, e);
+    sumError += e;
+    ++counted;
+  }
+  const double i2gNs = std::chrono::duration<double, std::nano>(t1 - t0).count() / n;
+  const double g2iNs = std::chrono::duration<double, std::nano>(t2 - t1).count() / n;
+  std::printf("%s: %s, %d lines x %d samples\n", a.isd.c_str(), model.kindName().c_str(),
+              model.lines(), model.samples());
+  std::printf("  grid            every %d px, %zu points, height %.1f m, %d threads\n", step, n,
+              a.height, executor.threads());
+  std::printf("  imageToGround   %zu ok, %zu without ground; %.1f ns/point\n",
+              down.count(PointStatus::ok), down.failures(), i2gNs);
+  std::printf("  groundToImage   %zu ok, %zu of the ground points not found again; %.1f ns/point\n",
+              up.count(PointStatus::ok), lost, g2iNs);
+  std::printf("  round trip      max %.3e px, mean %.3e px over %zu points\n", maxError,
+              counted ? sumError / counted : 0.0, counted);
+  const bool pass = counted > 0 && lost == 0 && maxError <= a.tolerance;
+  std::printf("  %s (tolerance %.0e px)\n", pass ? "ok" : "FAILED", a.tolerance);
+  return pass ? 0 : 1;
+}
+
+}  // namespace
+
+void addCamtestCommand(CLI::App& app) {
+  auto a = std::make_shared<CamtestArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "camtest",
+      "The image -> ground -> image round trip over a grid of the whole image, like the "
+      "reference's cam_test: max and mean pixel error and the time per point (exit 1 above the "
+      "tolerance).\nExample: swath camtest ctx.json --step 50");
+  cmd->add_option("ISD", a->isd, "The ISD of the image")->required();
+  cmd->add_option("--step", a->step, "Grid spacing in pixels (default: about 100 x 100 points)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--height", a->height, "Height above the ellipsoid, metres (default 0)");
+  cmd->add_option("--tolerance", a->tolerance, "Largest acceptable round-trip error, px")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", a->threads, "Threads (default: every core)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->callback([a] {
+    const int rc = runCamtest(*a);
+    if (rc != 0) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace swath::cli
