@@ -157,6 +157,17 @@ void LineScanModel::buildTables() {
     }
   }
 
+  // Which side of the camera the imaged ground lies on: that of the image centre's point.
+  t.viewSide = -1.0;
+  const GroundResult centre = imageToGround(0.5 * lines, 0.5 * samples, 0.0);
+  if (centre.status == PointStatus::ok) {
+    line_scan::Pose p;
+    line_scan::poseAt(*this, lineTime(0.5 * lines), p);
+    double vz = 0.0;
+    for (int i = 0; i < 3; ++i) vz += p.r[3 * i + 2] * (centre.xyzM[i] - p.c[i]);
+    t.viewSide = vz > 0.0 ? 1.0 : -1.0;
+  }
+
   // The first guess of the table search: the line as an affine function of the ground point,
   // fitted by least squares to the image's footprint at height 0.
   std::vector<std::array<double, 3>> ground;

@@ -163,14 +163,12 @@ ImageRay LineScanModel::imageRay(double line, double sample) const {
   });
 }
 
-std::array<double, 2> LineScanModel::lineResidual(double x, double y, double z,
-                                                  double line) const {
+LineResidual LineScanModel::lineResidual(double x, double y, double z, double line) const {
   return withModel(*this, [&](auto model, const auto& params) {
     using M = typename decltype(model)::type;
     const double p[3] = {x, y, z};
     const line_scan::Residual r = line_scan::residualAt<M>(*this, params, p, line);
-    return r.valid ? std::array<double, 2>{r.offset, r.sample}
-                   : std::array<double, 2>{line_scan::kNaN, line_scan::kNaN};
+    return LineResidual{r.offset, r.sample, r.imagedSide};
   });
 }
 

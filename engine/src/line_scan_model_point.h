@@ -366,7 +366,8 @@ inline GroundResult imageToGroundPoint(const LineScanModel& m, const typename M:
 struct Residual {
   double offset = kNaN;
   double sample = kNaN;
-  bool valid = false;
+  bool valid = false;       ///< finite, and on the imaged side
+  bool imagedSide = false;
 };
 
 template <class M>
@@ -382,22 +383,22 @@ inline Residual residualAt(const LineScanModel& m, const typename M::Params& par
   const double vx = r[0] * w[0] + r[3] * w[1] + r[6] * w[2];
   const double vy = r[1] * w[0] + r[4] * w[1] + r[7] * w[2];
   const double vz = r[2] * w[0] + r[5] * w[1] + r[8] * w[2];
-  // The imaging locus is a line (see intersectAtHeight): x may lie on either side of the
-  // camera, only not in its focal plane's parallel through the projection centre.
-  if (vz == 0.0) return out;
+  // The imaging locus is a line (see intersectAtHeight) of which only the side the camera
+  // sees the body on counts (Tables::viewSide): the other is a spurious root.
+  out.imagedSide = vz * m.tables().viewSide > 0.0;
   // computeDetectorView: (x, y) = f (v_x, v_y) / v_z; zDirection (always 1 from ISDs) as
   // imageToGround's look vector has it, so that the two stay inverse for any value.
   const double scale = st.interior.focalLengthMm * st.zDirection / vz;
   double dx = 0.0, dy = 0.0;
   if (!applyOne<M>(params, vx * scale, vy * scale, dx, dy)) return out;
   pixelFromFocal(m.focalPlane(), dx, dy, out.offset, out.sample);
-  out.valid = std::isfinite(out.offset) && std::isfinite(out.sample);
+  out.valid = out.imagedSide && std::isfinite(out.offset) && std::isfinite(out.sample);
   return out;
 }
 
 /// The look-up-table model of the residual and its derivative in the line (first guess):
 /// position and attitude linear between table nodes, distortion as the tabulated bend of the
-/// detector line. `valid` is false where x is in the camera's plane z = 0.
+/// detector line. `valid` is false where x is not on the side of the camera it images.
 struct TableResidual {
   double value = kNaN;
   double slope = kNaN;
@@ -435,7 +436,7 @@ inline TableResidual tableResidual(const LineScanModel& m, const double x[3], do
     v[row] = vr;
     dv[row] = dvr;
   }
-  if (v[2] == 0.0) return out;
+  if (!(v[2] * t.viewSide > 0.0)) return out;
   const double fz = m.state().interior.focalLengthMm * m.state().zDirection;
   const double iz = 1.0 / v[2];
   const double ux = fz * v[0] * iz, uy = fz * v[1] * iz;
@@ -535,6 +536,7 @@ inline ImageResult groundToImagePoint(const LineScanModel& m, const typename M::
   record(line, r.offset);
   double prevLine = kNaN, prevSample = kNaN;
   double widthBefore = std::numeric_limits<double>::infinity();
+  double stepCap = 0.05 * st.lines + 16.0;
   int slowSteps = 0;
 
   auto finish = [&](double correction, PointStatus status) {
@@ -560,7 +562,13 @@ inline ImageResult groundToImagePoint(const LineScanModel& m, const typename M::
 
     double next = line + correction;
     const bool bracketed = std::isfinite(negLine) && std::isfinite(posLine);
-    if (bracketed) {
+    if (!bracketed) {
+      // No root enclosed yet: a trust region that doubles with every step, so a wild secant
+      // far from the root (the residual is the tangent of a large angle there) cannot throw
+      // the search off the trajectory.
+      if (std::abs(correction) > stepCap) next = line + std::copysign(stepCap, correction);
+      stepCap *= 2.0;
+    } else {
       const double lo = std::min(negLine, posLine), hi = std::max(negLine, posLine);
       // Bisect when the secant leaves the bracket or has not halved it in two steps.
       if (!(next > lo && next < hi) || slowSteps >= 2) {
@@ -570,7 +578,8 @@ inline ImageResult groundToImagePoint(const LineScanModel& m, const typename M::
     }
     Residual rn = residualAt<M>(m, params, x, next);
     ++evaluations;
-    // x in the camera's z = 0 plane there, or the distortion has no inverse: step back halfway.
+    // x not on the imaged side of the camera there, or the distortion has no inverse: step
+    // back halfway.
     while (!rn.valid && evaluations < o.maxIterations) {
       next = 0.5 * (line + next);
       rn = residualAt<M>(m, params, x, next);

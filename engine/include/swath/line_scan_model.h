@@ -94,6 +94,13 @@ struct ImageRay {
   PointStatus status = PointStatus::invalidInput;
 };
 
+/// The detector-line residual of a ground point at one image line.
+struct LineResidual {
+  double offset = std::numeric_limits<double>::quiet_NaN();  ///< image lines
+  double sample = std::numeric_limits<double>::quiet_NaN();
+  bool imagedSide = false;
+};
+
 /// Sensor position and attitude at one time.
 struct LineScanPose {
   std::array<double, 3> positionM{};
@@ -129,9 +136,10 @@ class LineScanModel {
 
   /// The detector-line residual groundToImage solves: the image-line offset from the detector
   /// line of body-fixed point (x, y, z) seen at the time of image line `line` (zero on the
-  /// line that sees it), and its sample there. NaN when the point lies in the camera's z = 0
-  /// plane then (or the distortion cannot be applied).
-  std::array<double, 2> lineResidual(double x, double y, double z, double line) const;
+  /// line that sees it), and its sample there, as the reference computes them (NaN where the
+  /// distortion cannot be applied). `imagedSide` is false when the point is on the imaging
+  /// line's extension behind the camera, where swath's search does not look.
+  LineResidual lineResidual(double x, double y, double z, double line) const;
 
   /// imageToGround for every point, serially (the Executor slices it). `heightsM` holds one
   /// height per point, or exactly one for all. `precisionM` may be empty (not written).
@@ -182,6 +190,11 @@ class LineScanModel {
     /// Line offset of an undistorted focal-plane point: (lineA + lineB x + lineC y).
     double lineA = 0.0, lineB = 0.0, lineC = 0.0;
     double sampleA = 0.0, sampleB = 0.0, sampleC = 0.0;
+    /// The sign of the sensor-frame z of the ground the camera sees (-1 when its look vectors
+    /// point at the body, +1 when they point away from it, as for real ISDs): points on the
+    /// other side are the imaging line's extension behind the camera, which groundToImage
+    /// must not converge to.
+    double viewSide = -1.0;
     /// First guess of the line of a ground point X: fitLine0 + fitGradient . (X - fitCentre).
     std::array<double, 3> fitCentre{};
     std::array<double, 3> fitGradient{};
