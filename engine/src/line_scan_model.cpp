@@ -91,6 +91,10 @@ LineScanPose LineScanModel::poseAt(double timeS) const {
 
 void LineScanModel::buildTables() {
   Tables& t = tables_;
+  const double a = state_.ellipsoid.semiMajorM, b = state_.ellipsoid.semiMinorM;
+  t.invA2 = 1.0 / (a * a);
+  t.invB2 = 1.0 / (b * b);
+  t.axisRatio = a / b;
   const DetectorParams& d = state_.interior.detector;
   t.lineA = (d.iTransL[0] + d.lineOrigin - d.startingLine) / d.lineSumming;
   t.lineB = d.iTransL[1] / d.lineSumming;
@@ -108,6 +112,7 @@ void LineScanModel::buildTables() {
   const int nodeCount = static_cast<int>(std::min(2049.0, std::max(65.0, std::ceil(span) + 1.0)));
   t.lambda0 = -pad;
   t.lineStep = span / (nodeCount - 1);
+  t.invLineStep = 1.0 / t.lineStep;
   t.nodes.resize(static_cast<std::size_t>(nodeCount));
   for (int j = 0; j < nodeCount; ++j) {
     line_scan::Pose p;
@@ -143,10 +148,12 @@ void LineScanModel::buildTables() {
     // search then starts a little further from the root.
     t.sigma0 = 0.0;
     t.sampleStep = 1.0;
+    t.invSampleStep = 1.0;
     t.bend = {0.0, 0.0};
   } else {
     t.sigma0 = sigma.front();
     t.sampleStep = (sigma.back() - sigma.front()) / (kBendNodes - 1);
+    t.invSampleStep = 1.0 / t.sampleStep;
     t.bend.resize(kBendNodes);
     std::size_t k = 0;
     for (int i = 0; i < kBendNodes; ++i) {

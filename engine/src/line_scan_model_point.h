@@ -51,22 +51,43 @@ inline constexpr LagrangeReciprocals kLagrangeReciprocals{};
 /// Which nodes to combine, and with which weights: the reference's rule (lagrange.h): interval
 /// k = clamp(trunc(f), 0, n - 2), order 8, 6, 4 or 2 as the nodes exist, capped by the grid's
 /// limit; a one-node grid is constant.
+/// clamp(trunc(f), 0, last) for last >= 0, without a libm call (the baseline x86-64 target
+/// has no rounding instruction): clamped first, then converted, which truncates; on [0, last]
+/// truncation and floor agree. A NaN lands on `last` (its weights stay NaN).
+inline int clampedIndex(double f, int last) {
+  const double top = static_cast<double>(last);
+  double c = f < top ? f : top;
+  c = c > 0.0 ? c : 0.0;
+  return static_cast<int>(c);
+}
+
 struct Stencil {
   int first = 0;
   int order = 1;
   double weight[8] = {1.0};
 };
 
+/// The weights of order O at tau, nodes 1 - O/2 ... O/2: products of (tau - m_i) before and
+/// after j, times the reciprocal denominators. O a compile-time constant, so the loops unroll.
+template <int O>
+inline void lagrangeWeights(double tau, double* weight) {
+  constexpr int kFirstNode = 1 - O / 2;
+  double before[O];
+  double after[O];
+  before[0] = 1.0;
+  for (int j = 1; j < O; ++j) before[j] = before[j - 1] * (tau - (kFirstNode + (j - 1)));
+  after[O - 1] = 1.0;
+  for (int j = O - 2; j >= 0; --j) after[j] = after[j + 1] * (tau - (kFirstNode + (j + 1)));
+  const double* reciprocal = kLagrangeReciprocals.value[O / 2 - 1];
+  for (int j = 0; j < O; ++j) weight[j] = before[j] * after[j] * reciprocal[j];
+}
+
 inline Stencil stencilAt(const LineScanModel::Grid& g, double time) {
   Stencil s;
   if (g.nodes < 2) return s;
   const double f = (time - g.t0) / g.dt;
-  const double last = static_cast<double>(g.nodes - 2);
-  double k = std::trunc(f);
-  k = k < last ? k : last;
-  k = k > 0.0 ? k : 0.0;
-  const int index = static_cast<int>(k);
-  const double tau = f - k;
+  const int index = clampedIndex(f, g.nodes - 2);
+  const double tau = f - index;
   int order = 2;
   if (index >= 3 && index < g.nodes - 4) {
     order = 8;
@@ -78,25 +99,33 @@ inline Stencil stencilAt(const LineScanModel::Grid& g, double time) {
   order = std::min(order, g.orderLimit);
   s.order = order;
   s.first = index - order / 2 + 1;
-  const double firstNode = 1 - order / 2;
-  double before[8];
-  double after[8];
-  before[0] = 1.0;
-  for (int j = 1; j < order; ++j) before[j] = before[j - 1] * (tau - (firstNode + (j - 1)));
-  after[order - 1] = 1.0;
-  for (int j = order - 2; j >= 0; --j) after[j] = after[j + 1] * (tau - (firstNode + (j + 1)));
-  const double* reciprocal = kLagrangeReciprocals.value[order / 2 - 1];
-  for (int j = 0; j < order; ++j) s.weight[j] = before[j] * after[j] * reciprocal[j];
+  switch (order) {
+    case 8: lagrangeWeights<8>(tau, s.weight); break;
+    case 6: lagrangeWeights<6>(tau, s.weight); break;
+    case 4: lagrangeWeights<4>(tau, s.weight); break;
+    default: lagrangeWeights<2>(tau, s.weight); break;
+  }
   return s;
+}
+
+template <int O, int N>
+inline void combineOrder(const Stencil& s, const double* values, double out[N]) {
+  const double* node = values + static_cast<long>(s.first) * N;
+  for (int c = 0; c < N; ++c) out[c] = s.weight[0] * node[c];
+  for (int j = 1; j < O; ++j) {
+    for (int c = 0; c < N; ++c) out[c] += s.weight[j] * node[j * N + c];
+  }
 }
 
 /// out = sum_j weight_j * node_{first + j}, N components per node, in increasing j.
 template <int N>
 inline void combine(const Stencil& s, const double* values, double out[N]) {
-  for (int c = 0; c < N; ++c) out[c] = 0.0;
-  for (int j = 0; j < s.order; ++j) {
-    const double* node = values + static_cast<long>(s.first + j) * N;
-    for (int c = 0; c < N; ++c) out[c] += s.weight[j] * node[c];
+  switch (s.order) {
+    case 8: combineOrder<8, N>(s, values, out); break;
+    case 6: combineOrder<6, N>(s, values, out); break;
+    case 4: combineOrder<4, N>(s, values, out); break;
+    case 2: combineOrder<2, N>(s, values, out); break;
+    default: combineOrder<1, N>(s, values, out); break;
   }
 }
 
@@ -206,14 +235,15 @@ inline HeightAndNormal heightAndNormal(const double p[3], double a, double b,
 /// A = |d'|^2, D/(4A) = a'^2 - |m|^2, C = (|c'| - a')(|c'| + a') and q = -c'.d' + sqrt(A D/(4A)),
 /// the near root is C / q: no difference of nearly equal terms (Numerical Recipes §5.6 on
 /// the quadratic, with the discriminant from the closest-approach distance).
-inline GroundResult intersectAtHeight(const double c[3], const double lineDir[3], double a,
-                                      double b, double h, const ImageToGroundOptions& o) {
+inline GroundResult intersectAtHeight(const double c[3], const double lineDir[3],
+                                      const LineScanModel::Tables& body, double a, double b,
+                                      double h, const ImageToGroundOptions& o) {
   GroundResult out;
   out.status = PointStatus::noIntersection;
   const double ai = a + h;
   const double bi = b + h;
   if (!(ai > 0.0 && bi > 0.0)) return out;
-  const double k = ai / bi;
+  const double k = h == 0.0 ? body.axisRatio : ai / bi;
   const double cs[3] = {c[0], c[1], c[2] * k};
   const double towards =
       (cs[0] * lineDir[0] + cs[1] * lineDir[1] + cs[2] * lineDir[2] * k) > 0.0 ? -1.0 : 1.0;
@@ -235,7 +265,7 @@ inline GroundResult intersectAtHeight(const double c[3], const double lineDir[3]
     if (!inflatedHit) return out;
     const double p[3] = {c[0] + s * d[0], c[1] + s * d[1], c[2] + s * d[2]};
     // Height error to first order: |F| / |grad F|, F = (x^2 + y^2) / a^2 + z^2 / b^2 - 1.
-    const double ia2 = 1.0 / (a * a), ib2 = 1.0 / (b * b);
+    const double ia2 = body.invA2, ib2 = body.invB2;
     const double rr = p[0] * p[0] + p[1] * p[1];
     const double f = rr * ia2 + p[2] * p[2] * ib2 - 1.0;
     const double g = 2.0 * std::sqrt(rr * ia2 * ia2 + p[2] * p[2] * ib2 * ib2);
@@ -355,7 +385,8 @@ inline GroundResult imageToGroundPoint(const LineScanModel& m, const typename M:
     return out;
   }
   const LineScanState& st = m.state();
-  return intersectAtHeight(pose.c, dir, st.ellipsoid.semiMajorM, st.ellipsoid.semiMinorM, h, o);
+  return intersectAtHeight(pose.c, dir, m.tables(), st.ellipsoid.semiMajorM,
+                           st.ellipsoid.semiMinorM, h, o);
 }
 
 // ---- groundToImage ----------------------------------------------------------------------
@@ -409,14 +440,12 @@ inline TableResidual tableResidual(const LineScanModel& m, const double x[3], do
   TableResidual out;
   const LineScanModel::Tables& t = m.tables();
   const int n = static_cast<int>(t.nodes.size());
-  const double f = (line - t.lambda0) / t.lineStep;
-  double k = std::floor(f);
-  k = std::min(std::max(k, 0.0), static_cast<double>(n - 2));
-  const int j = static_cast<int>(k);
-  const double tau = f - k;
+  const double f = (line - t.lambda0) * t.invLineStep;
+  const int j = clampedIndex(f, n - 2);
+  const double tau = f - j;
   const LineScanModel::TableNode& n0 = t.nodes[j];
   const LineScanModel::TableNode& n1 = t.nodes[j + 1];
-  const double invStep = 1.0 / t.lineStep;
+  const double invStep = t.invLineStep;
   double w[3], dw[3];
   for (int i = 0; i < 3; ++i) {
     const double dc = n1.c[i] - n0.c[i];
@@ -447,14 +476,12 @@ inline TableResidual tableResidual(const LineScanModel& m, const double x[3], do
   const double sigma = t.sampleA + t.sampleB * ux + t.sampleC * uy;
   const double dSigma = t.sampleB * dux + t.sampleC * duy;
   const int nb = static_cast<int>(t.bend.size());
-  const double fb = (sigma - t.sigma0) / t.sampleStep;
-  double kb = std::floor(fb);
-  kb = std::min(std::max(kb, 0.0), static_cast<double>(nb - 2));
-  const int b = static_cast<int>(kb);
+  const double fb = (sigma - t.sigma0) * t.invSampleStep;
+  const int b = clampedIndex(fb, nb - 2);
   const double db = t.bend[b + 1] - t.bend[b];
-  const double bend = t.bend[b] + (fb - kb) * db;
+  const double bend = t.bend[b] + (fb - b) * db;
   out.value = lineOffset - bend;
-  out.slope = dLine - db / t.sampleStep * dSigma;
+  out.slope = dLine - db * t.invSampleStep * dSigma;
   out.valid = std::isfinite(out.value) && std::isfinite(out.slope);
   return out;
 }

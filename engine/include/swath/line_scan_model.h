@@ -179,13 +179,17 @@ class LineScanModel {
     double rt[9];
   };
   struct Tables {
+    /// 1 / a^2, 1 / b^2 and a / b of the ellipsoid (the closed-form intersection at h = 0).
+    double invA2 = 1.0, invB2 = 1.0, axisRatio = 1.0;
     double lambda0 = 0.0;
     double lineStep = 1.0;
+    double invLineStep = 1.0;
     std::vector<TableNode> nodes;
     /// The undistorted detector line's offset (image lines) at equally spaced undistorted
     /// samples sigma0 + k * sampleStep.
     double sigma0 = 0.0;
     double sampleStep = 1.0;
+    double invSampleStep = 1.0;
     std::vector<double> bend;
     /// Line offset of an undistorted focal-plane point: (lineA + lineB x + lineC y).
     double lineA = 0.0, lineB = 0.0, lineC = 0.0;
