@@ -65,3 +65,23 @@ if(EXISTS "${SWATH_SHARED_DIR}/isds/ctx_isd.json")
   swath_cli_test(info_ctx "line scanner" info ${SWATH_SHARED_DIR}/isds/ctx_isd.json)
   swath_cli_failure(info_not_an_isd "is not an ISD" info ${SWATH_SHARED_DIR}/isds/hello.json)
 endif()
+if(EXISTS "${SWATH_SHARED_DIR}/isds/ctx_isd.json")
+  set(cli_dir ${CMAKE_CURRENT_BINARY_DIR}/cli)
+  file(MAKE_DIRECTORY ${cli_dir})
+  file(WRITE ${cli_dir}/pixels.csv "line,sample\n0.5,0.5\n200,2528\n399.5,5055.5\n")
+  file(WRITE ${cli_dir}/pixels_bad.csv "line,sample,height\n0.5,0.5,0\n200,oops,0\n")
+  set(ctx ${SWATH_SHARED_DIR}/isds/ctx_isd.json)
+  swath_cli_test(camtest_ctx "round trip +max [0-9.e+-]+ px.*ok \\(tolerance" camtest ${ctx} --step 64)
+  swath_cli_test(image2ground_ctx "3 points, 3 ok" image2ground ${ctx} --in ${cli_dir}/pixels.csv
+                 --out ${cli_dir}/ground.csv --height 100)
+  set_tests_properties(cli.image2ground_ctx PROPERTIES FIXTURES_SETUP ctx_ground)
+  swath_cli_test(ground2image_ctx "3 points, 3 ok" ground2image ${ctx} --in ${cli_dir}/ground.csv
+                 --out ${cli_dir}/pixels_back.csv)
+  set_tests_properties(cli.ground2image_ctx PROPERTIES FIXTURES_REQUIRED ctx_ground)
+  swath_cli_failure(image2ground_bad_row "row 2, column \"sample\"" image2ground ${ctx}
+                    --in ${cli_dir}/pixels_bad.csv --out ${cli_dir}/never.csv)
+  swath_cli_failure(image2ground_bad_output "cannot write" image2ground ${ctx}
+                    --in ${cli_dir}/pixels.csv --out ${cli_dir}/no/such/dir/out.csv)
+  swath_cli_failure(camtest_sar "USGS_ASTRO_SAR_SENSOR_MODEL" camtest
+                    ${SWATH_SHARED_DIR}/isds/orbitalSar.json)
+endif()
