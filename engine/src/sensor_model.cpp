@@ -28,6 +28,25 @@ EllipsoidRadii SensorModel::ellipsoid() const {
   return std::visit([](const auto& m) { return m.state().ellipsoid; }, model_);
 }
 
+SensorModel::Ground SensorModel::imageToGroundPoint(double line, double sample,
+                                                    double heightM) const {
+  if (const auto* frame = std::get_if<FrameModel>(&model_)) {
+    const GroundPoint g = frame->imageToGround(line, sample, heightM);
+    return {{g.x, g.y, g.z}, g.status};
+  }
+  const GroundResult g = std::get<LineScanModel>(model_).imageToGround(line, sample, heightM);
+  return {g.xyzM, g.status};
+}
+
+SensorModel::Pixel SensorModel::groundToImagePoint(double x, double y, double z) const {
+  if (const auto* frame = std::get_if<FrameModel>(&model_)) {
+    const ImagePoint p = frame->groundToImage(x, y, z);
+    return {p.line, p.sample, p.status};
+  }
+  const ImageResult p = std::get<LineScanModel>(model_).groundToImage(x, y, z);
+  return {p.line, p.sample, p.status};
+}
+
 BatchSummary SensorModel::imageToGround(Executor& executor, LineSampleIn pixels,
                                         std::span<const double> heightsM, XyzOut ground,
                                         std::span<double> precisionM,
@@ -47,6 +66,25 @@ BatchSummary SensorModel::groundToImage(Executor& executor, XyzIn ground, LineSa
   }
   return std::get<LineScanModel>(model_).groundToImageBatch(executor, ground, pixels, precisionPx,
                                                             status);
+}
+
+BatchSummary SensorModel::imageToGround(LineSampleIn pixels, std::span<const double> heightsM,
+                                        XyzOut ground, std::span<double> precisionM,
+                                        std::span<PointStatus> status) const {
+  if (const auto* frame = std::get_if<FrameModel>(&model_)) {
+    return frame->imageToGround(pixels, heightsM, ground, precisionM, status);
+  }
+  return std::get<LineScanModel>(model_).imageToGroundBatch(pixels, heightsM, ground, precisionM,
+                                                            status);
+}
+
+BatchSummary SensorModel::groundToImage(XyzIn ground, LineSampleOut pixels,
+                                        std::span<double> precisionPx,
+                                        std::span<PointStatus> status) const {
+  if (const auto* frame = std::get_if<FrameModel>(&model_)) {
+    return frame->groundToImage(ground, pixels, precisionPx, status);
+  }
+  return std::get<LineScanModel>(model_).groundToImageBatch(ground, pixels, precisionPx, status);
 }
 
 }  // namespace swath

@@ -3,10 +3,10 @@
 namespace swath {
 
 std::vector<std::unique_ptr<Workload>> makeWorkloads(const WorkloadConfig& config) {
-  (void)config;
   WorkloadList out;
   addUtilityWorkloads(out);
   addDistortionWorkloads(out);
+  addSensorWorkloads(config.isdDir, out);
   return out;
 }
 

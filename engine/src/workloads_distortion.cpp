@@ -60,6 +60,9 @@ class DistortionWorkload : public Workload {
     }
   }
 
+  std::vector<std::span<const double>> outputs() const override { return {ox_, oy_}; }
+  std::span<const PointStatus> statuses() const override { return status_; }
+
  private:
   const DistortionBenchSet& set_;
   bool remove_;

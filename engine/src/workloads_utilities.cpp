@@ -46,6 +46,13 @@ class PointsWorkload : public Workload {
     status_.assign(points, PointStatus::ok);
   }
 
+  std::vector<std::span<const double>> outputs() const override {
+    std::vector<std::span<const double>> out;
+    for (int c = 0; c < outputs_; ++c) out.emplace_back(out_[c]);
+    return out;
+  }
+  std::span<const PointStatus> statuses() const override { return status_; }
+
  protected:
   LineSampleIn inLs(std::size_t b, std::size_t e) const {
     return {std::span(in_[0]).subspan(b, e - b), std::span(in_[1]).subspan(b, e - b)};

@@ -10,6 +10,7 @@
 #include <swath/line_scan_model.h>
 #include <swath/soa_views.h>
 
+#include <array>
 #include <filesystem>
 #include <span>
 #include <string>
@@ -30,11 +31,29 @@ class SensorModel {
   int samples() const;
   EllipsoidRadii ellipsoid() const;
 
+  /// One point through the model's scalar face: body-fixed x, y, z (m) and a status.
+  struct Ground {
+    std::array<double, 3> xyzM;
+    PointStatus status;
+  };
+  struct Pixel {
+    double line, sample;
+    PointStatus status;
+  };
+  Ground imageToGroundPoint(double line, double sample, double heightM) const;
+  Pixel groundToImagePoint(double x, double y, double z) const;
+
   /// Body-fixed points where the pixels' rays meet the surface at the given geodetic heights
   /// (one per point, or one for all); precision (m) may be empty.
   BatchSummary imageToGround(Executor& executor, LineSampleIn pixels,
                              std::span<const double> heightsM, XyzOut ground,
                              std::span<double> precisionM, std::span<PointStatus> status) const;
+
+  /// The serial kernels behind the two above, for a caller that slices the batch itself.
+  BatchSummary imageToGround(LineSampleIn pixels, std::span<const double> heightsM, XyzOut ground,
+                             std::span<double> precisionM, std::span<PointStatus> status) const;
+  BatchSummary groundToImage(XyzIn ground, LineSampleOut pixels, std::span<double> precisionPx,
+                             std::span<PointStatus> status) const;
 
   /// The pixels that see body-fixed points; precision (px) may be empty.
   BatchSummary groundToImage(Executor& executor, XyzIn ground, LineSampleOut pixels,

@@ -4,9 +4,12 @@
 /// same workloads, so the figures in README.md and those a user measures on their own node come
 /// from one definition.
 
+#include <swath/point_status.h>
+
 #include <cstddef>
 #include <filesystem>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -28,6 +31,10 @@ class Workload {
   virtual void runScalar(std::size_t begin, std::size_t end) = 0;
   /// The batch face over the slice [begin, end) (thread-safe for disjoint slices).
   virtual void runBatch(std::size_t begin, std::size_t end) = 0;
+  /// The arrays the last run wrote, one per output coordinate, and the batch face's statuses:
+  /// what tests compare between the scalar face, the batch face and thread counts.
+  virtual std::vector<std::span<const double>> outputs() const = 0;
+  virtual std::span<const PointStatus> statuses() const = 0;
 };
 
 struct WorkloadConfig {
@@ -42,5 +49,7 @@ std::vector<std::unique_ptr<Workload>> makeWorkloads(const WorkloadConfig& confi
 using WorkloadList = std::vector<std::unique_ptr<Workload>>;
 void addUtilityWorkloads(WorkloadList& out);
 void addDistortionWorkloads(WorkloadList& out);
+/// The sensor models on the ISDs of throughput.md found in `isdDir` (none when it is empty).
+void addSensorWorkloads(const std::filesystem::path& isdDir, WorkloadList& out);
 
 }  // namespace swath
