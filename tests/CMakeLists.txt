@@ -85,3 +85,12 @@ if(EXISTS "${SWATH_SHARED_DIR}/isds/ctx_isd.json")
   swath_cli_failure(camtest_sar "USGS_ASTRO_SAR_SENSOR_MODEL" camtest
                     ${SWATH_SHARED_DIR}/isds/orbitalSar.json)
 endif()
+
+# The affine batch kernels are vectorised by g++ (its -fopt-info-vec report).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_test(NAME vectorise.affine_kernels
+    COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DKERNELS_DIR=${CMAKE_SOURCE_DIR}/kernels
+      -DEIGEN_DIR=${EIGEN3_INCLUDE_DIR} "-DSOURCES=focal_plane_batch.cpp;geo_transform_batch.cpp;rotate_batch.cpp"
+      -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_vectorised.cmake)
+  set_tests_properties(vectorise.affine_kernels PROPERTIES LABELS vectorise)
+endif()

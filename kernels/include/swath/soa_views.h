@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <span>
 #include <string>
+#include <utility>
 
 namespace swath {
 
@@ -19,6 +20,8 @@ struct LineSampleViewT {
   std::span<T> sample;
   std::size_t size() const { return line.size(); }
   bool sizesAgree() const { return line.size() == sample.size(); }
+  /// The two arrays, in order, as raw pointers for a loop.
+  std::pair<T*, T*> arrays() const { return {line.data(), sample.data()}; }
   LineSampleViewT subview(std::size_t offset, std::size_t count) const {
     return {line.subspan(offset, count), sample.subspan(offset, count)};
   }
@@ -32,6 +35,7 @@ struct XyViewT {
   std::span<T> y;
   std::size_t size() const { return x.size(); }
   bool sizesAgree() const { return x.size() == y.size(); }
+  std::pair<T*, T*> arrays() const { return {x.data(), y.data()}; }
   XyViewT subview(std::size_t offset, std::size_t count) const {
     return {x.subspan(offset, count), y.subspan(offset, count)};
   }
