@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
       benchmark::RegisterBenchmark(("BM_" + w->name() + suffix).c_str(), runWorkload, w.get(),
                                    variant)
           ->RangeMultiplier(10)
-          ->Range(1000, 10'000'000)
+          ->Range(1000, static_cast<int64_t>(w->largestBenchmarkPoints()))
           ->UseRealTime()
           ->Unit(benchmark::kMicrosecond);
     }

@@ -23,6 +23,7 @@ class SensorWorkload : public Workload {
            std::to_string(model_.lines()) + "x" + std::to_string(model_.samples()) +
            "), random pixels, height 0";
   }
+  std::size_t largestBenchmarkPoints() const override { return 1'000'000; }
   std::size_t inputBytesPerPoint() const override { return (toGround_ ? 2 : 3) * sizeof(double); }
 
   void prepare(std::size_t points) override {

@@ -25,6 +25,9 @@ class Workload {
   virtual std::string detail() const = 0;
   /// Bytes of input per point, for the memcpy comparison.
   virtual std::size_t inputBytesPerPoint() const = 0;
+  /// The largest batch the benchmark program sweeps to (the sensor models stop at 1e6: a
+  /// line-scan groundToImage of 1e7 points is seconds per run).
+  virtual std::size_t largestBenchmarkPoints() const { return 10'000'000; }
   /// Builds inputs and outputs for `points` points. Not timed.
   virtual void prepare(std::size_t points) = 0;
   /// The seed-compatible scalar function called once per point, over [begin, end).
