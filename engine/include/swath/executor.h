@@ -20,9 +20,12 @@ enum class Partitioner { automatic, simple, staticSplit };
 struct ParallelOptions {
   /// Worker threads; 0 means every core oneTBB sees.
   int threads = 0;
-  /// Points per slice. 16k points keeps a slice's SoA working set in L2 while leaving
-  /// dozens of slices per core for 1e6 points (bench/executor_bench.cpp).
+  /// Points per slice. bench/executor_bench.cpp (focal plane and apply RADIAL, 1e6 and 1e7
+  /// points, 2 threads): 1k to 16k points per slice are equally fast, 256k loses a third at 1e6
+  /// points; 16k keeps a slice's SoA working set in L2 with dozens of slices per core.
   std::size_t grainSize = 16384;
+  /// The same benchmark: automatic and simple are equal; static loses up to 40% at 1e6 points
+  /// when the machine has other work.
   Partitioner partitioner = Partitioner::automatic;
 };
 
