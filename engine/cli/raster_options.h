@@ -1,0 +1,31 @@
+#pragma once
+// The options every raster command shares (--threads, -co, --quiet, --preview), parsed the
+// same way everywhere.
+
+#include <swath/executor.h>
+#include <swath/preview.h>
+#include <swath/progress.h>
+
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+namespace swath::cli {
+
+struct RasterCommandOptions {
+  int threads = 0;
+  std::vector<std::string> creationOptions;
+  bool quiet = false;
+  std::string previewPng;
+
+  Executor executor() const { return Executor({threads}); }
+  Progress progress() const { return Progress::commandLine(quiet); }
+  /// Writes the preview of `raster` when --preview was given, and says where unless quiet.
+  void writePreviewIfAsked(const std::string& raster, PreviewStyle style) const;
+};
+
+/// Adds --threads, -co/--co, --quiet and --preview to `cmd`. -co values are checked to be
+/// KEY=VALUE.
+void addRasterOptions(CLI::App* cmd, RasterCommandOptions& options);
+
+}  // namespace swath::cli
