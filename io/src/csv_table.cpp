@@ -1,5 +1,6 @@
 #include <swath/csv_table.h>
 #include <swath/error.h>
+#include <swath/output_file.h>
 
 #include <algorithm>
 #include <cctype>
@@ -101,7 +102,7 @@ CsvColumns readCsvColumns(const std::filesystem::path& path,
 }
 
 CsvWriter::CsvWriter(std::filesystem::path path, const std::vector<std::string>& header)
-    : path_(std::move(path)), tmp_(path_.string() + ".tmp-swath") {
+    : path_(std::move(path)), tmp_(temporaryPathFor(path_)) {
   file_ = std::fopen(tmp_.c_str(), "wb");
   if (file_ == nullptr) {
     throw Error(Error::FILE_WRITE, "cannot write " + path_.string(), "CsvWriter");
@@ -129,12 +130,7 @@ void CsvWriter::commit() {
   const bool ok = std::ferror(file_) == 0 && std::fclose(file_) == 0;
   file_ = nullptr;
   if (!ok) throw Error(Error::FILE_WRITE, "cannot write " + path_.string() + " (disk full?)", "CsvWriter");
-  std::error_code ec;
-  std::filesystem::rename(tmp_, path_, ec);
-  if (ec) {
-    throw Error(Error::FILE_WRITE, "cannot move the output into place at " + path_.string() + ": " + ec.message(),
-                "CsvWriter");
-  }
+  moveIntoPlace(tmp_, path_);
   committed_ = true;
 }
 

@@ -1,6 +1,7 @@
 #include <swath/raster.h>
 
 #include <swath/error.h>
+#include <swath/output_file.h>
 
 #include <cpl_string.h>
 #include <gdal_priv.h>
@@ -24,20 +25,6 @@ constexpr const char* kDriverName = "GTiff";
 
 std::filesystem::path auxPath(const std::filesystem::path& path) {
   return std::filesystem::path(path.string() + ".aux.xml");
-}
-
-/// ".<name>.<16 hex digits>.tmp" next to `finalPath`: in the same folder, so that the final
-/// rename stays within one file system and is atomic.
-std::filesystem::path temporaryNameFor(const std::filesystem::path& finalPath) {
-  std::random_device device;
-  const unsigned long long token =
-      (static_cast<unsigned long long>(device()) << 32) ^ device();
-  std::array<char, 17> hex{};
-  std::snprintf(hex.data(), hex.size(), "%016llx", token);
-  // Appended piece by piece: g++ 12 warns falsely (-Wrestrict) on "." + std::string&&.
-  std::string name(".");
-  name.append(finalPath.filename().string()).append(".").append(hex.data()).append(".tmp");
-  return finalPath.parent_path() / name;
 }
 
 /// The defaults with `user` applied over them, key by key.
@@ -80,7 +67,7 @@ RasterWriter::RasterWriter(std::filesystem::path finalPath, RasterSpec spec)
   if (std::filesystem::is_directory(finalPath_, ec)) {
     fail(Error::FILE_WRITE, "cannot write " + target + ": it is a folder", kFunction);
   }
-  temporaryPath_ = temporaryNameFor(finalPath_);
+  temporaryPath_ = temporaryPathFor(finalPath_);
 
   GDALDriver* driver = GetGDALDriverManager()->GetDriverByName(kDriverName);
   if (driver == nullptr) {

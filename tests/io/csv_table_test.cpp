@@ -68,7 +68,10 @@ TEST(CsvWriter, NothingUnderTheFinalNameUntilCommit) {
     EXPECT_FALSE(std::filesystem::exists(p));
   }
   EXPECT_FALSE(std::filesystem::exists(p));
-  EXPECT_FALSE(std::filesystem::exists(p.string() + ".tmp-swath"));
+  for (const auto& entry : std::filesystem::directory_iterator(p.parent_path())) {
+    EXPECT_EQ(entry.path().filename().string().find(".out.csv."), std::string::npos)
+        << "temporary file left behind: " << entry.path();
+  }
   {
     CsvWriter w(p, {"a", "b"});
     w.row({CsvWriter::number(0.1), CsvWriter::number(1.0 / 3.0)});

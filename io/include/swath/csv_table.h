@@ -28,7 +28,7 @@ CsvColumns readCsvColumns(const std::filesystem::path& path,
                           const std::vector<std::string>& required,
                           const std::vector<std::string>& optional = {});
 
-/// A CSV file being written: rows go to `<path>.tmp-swath`, commit() renames it to `path`; the
+/// A CSV file being written: rows go to a temporary file beside it (output_file.h), commit() renames it to `path`; the
 /// destructor of an uncommitted writer removes the temporary file.
 class CsvWriter {
  public:

@@ -1,0 +1,32 @@
+#include "raster_options.h"
+
+#include <iostream>
+
+namespace swath::cli {
+
+void RasterCommandOptions::writePreviewIfAsked(const std::string& raster, PreviewStyle style) const {
+  if (previewPng.empty()) return;
+  writePreview(raster, previewPng, style);
+  if (!quiet) std::cerr << "preview: " << previewPng << "\n";
+}
+
+void addRasterOptions(CLI::App* cmd, RasterCommandOptions& options) {
+  cmd->add_option("--threads", options.threads, "Worker threads (default 0: every core)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("-co,--co", options.creationOptions,
+                  "GDAL GeoTIFF creation option KEY=VALUE, repeatable; over the defaults "
+                  "TILED=YES COMPRESS=DEFLATE BIGTIFF=IF_SAFER")
+      ->check([](const std::string& value) -> std::string {
+        const auto equals = value.find('=');
+        if (equals == std::string::npos || equals == 0) {
+          return "creation option '" + value + "' is not KEY=VALUE";
+        }
+        return {};
+      })
+      ->allow_extra_args(false);
+  cmd->add_flag("-q,--quiet", options.quiet, "No progress bar and no summary on stderr");
+  cmd->add_option("--preview", options.previewPng,
+                  "Also write a quick-look PNG of the output to this path");
+}
+
+}  // namespace swath::cli

@@ -1,0 +1,64 @@
+// Outputs appear whole or not at all: text files through a temporary name, replaced atomically,
+// nothing left behind when the folder is missing.
+
+#include <swath/error.h>
+#include <swath/output_file.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace swath {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path freshDir() {
+  const fs::path dir = fs::temp_directory_path() / "swath_output_file_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string contents(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(OutputFile, TemporaryNamesAreHiddenBesideTheTargetAndDiffer) {
+  const fs::path target = fs::path("/data/run") / "lut.tif";
+  const fs::path a = temporaryPathFor(target), b = temporaryPathFor(target);
+  EXPECT_EQ(a.parent_path(), target.parent_path());
+  EXPECT_EQ(a.filename().string().rfind(".lut.tif.", 0), 0u) << a;
+  EXPECT_EQ(a.extension(), ".tmp");
+  EXPECT_NE(a, b);
+}
+
+TEST(OutputFile, WritesAndReplacesWholeFilesLeavingNoTemporary) {
+  const fs::path dir = freshDir();
+  writeTextFile(dir / "a.json", "{\"first\": 1}\n");
+  writeTextFile(dir / "a.json", "{\"second\": 2}\n");
+  EXPECT_EQ(contents(dir / "a.json"), "{\"second\": 2}\n");
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) files += e.is_regular_file();
+  EXPECT_EQ(files, 1);
+}
+
+TEST(OutputFile, MissingFolderIsNamedAndNothingAppears) {
+  const fs::path dir = freshDir();
+  try {
+    writeTextFile(dir / "missing" / "a.json", "x");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.getError(), Error::FILE_WRITE);
+    EXPECT_NE(e.getMessage().find("missing/a.json"), std::string::npos) << e.getMessage();
+  }
+  EXPECT_FALSE(fs::exists(dir / "missing"));
+}
+
+}  // namespace
+}  // namespace swath
