@@ -16,8 +16,72 @@
 namespace swath::synthetic {
 namespace {
 
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 /// Image rows rendered per batch: enough points for every thread, little memory.
 constexpr int kRowsPerBatch = 16;
+/// A ray crosses the terrain once when tan(off-nadir) tan(slope) stays below 1; below this
+/// bound, with room for the sphere's curvature along the ray (a few cm over the segment).
+constexpr double kSingleCrossingBound = 0.5;
+/// A march step longer than any ray's segment: the search is one step, the refinement the rest.
+constexpr double kWholeSegmentPixels = 1.0e6;
+
+/// The steepest slope (tangent) of the DEM's bilinear surface: in a cell, the gradient's x part
+/// lies between the cell's two row differences and its y part between its two column
+/// differences, so the largest of each bound it.
+double steepestSlope(const DemSurface& dem) {
+  const DemGrid& g = dem.grid();
+  const std::span<const float> h = dem.heights();
+  const auto at = [&](int row, int col) {
+    return static_cast<double>(h[static_cast<std::size_t>(row) * g.width + col]);
+  };
+  double steepest = 0.0;
+  for (int row = 0; row + 1 < g.height; ++row) {
+    for (int col = 0; col + 1 < g.width; ++col) {
+      const double gx = std::max(std::abs(at(row, col + 1) - at(row, col)),
+                                 std::abs(at(row + 1, col + 1) - at(row + 1, col))) /
+                        std::abs(g.geoTransform.pixelWidth);
+      const double gy = std::max(std::abs(at(row + 1, col) - at(row, col)),
+                                 std::abs(at(row + 1, col + 1) - at(row, col + 1))) /
+                        std::abs(g.geoTransform.pixelHeight);
+      // A NaN (nodata) cell fails the comparison and counts as infinitely steep.
+      const double slope = std::hypot(gx, gy);
+      steepest = slope <= steepest ? steepest : (std::isnan(slope) ? kInfinity : slope);
+    }
+  }
+  return steepest;
+}
+
+/// The largest tangent of the angle between a ray and the vertical where it meets the
+/// ground, over the image's corners, edge middles and centre (the off-nadir angle grows
+/// towards the border).
+double steepestRay(const SensorModel& model, double lowM, double highM) {
+  double steepest = 0.0;
+  for (const double l : {0.0, 0.5 * model.lines(), 1.0 * model.lines()}) {
+    for (const double s : {0.0, 0.5 * model.samples(), 1.0 * model.samples()}) {
+      const SensorModel::Ground low = model.imageToGroundPoint(l, s, lowM);
+      const SensorModel::Ground high = model.imageToGroundPoint(l, s, highM);
+      if (low.status != PointStatus::ok || high.status != PointStatus::ok) return kInfinity;
+      const Eigen::Vector3d down =
+          (Eigen::Vector3d(low.xyzM.data()) - Eigen::Vector3d(high.xyzM.data())).normalized();
+      const double c = -down.dot(Eigen::Vector3d(low.xyzM.data()).normalized());
+      steepest = std::max(steepest, std::sqrt(std::max(0.0, 1.0 - c * c)) / c);
+    }
+  }
+  return steepest;
+}
+
+/// DemIntersector's options for `model` over `dem`. Its march finds the FIRST of several
+/// crossings; a ray that descends faster than the terrain can rise crosses it once, and the
+/// refinement finds that crossing from the whole segment. The scene's near-nadir rays (within
+/// 6 deg) over the synthetic relief (slopes within about 60 deg) are that case, which saves
+/// most of the march (the frame image renders 3x faster).
+DemIntersectionOptions intersectionOptions(const SensorModel& model, const DemSurface& dem) {
+  DemIntersectionOptions options;
+  const double slope = steepestSlope(dem);
+  const double ray = steepestRay(model, dem.minHeightM(), dem.maxHeightM());
+  if (slope * ray < kSingleCrossingBound) options.stepPixels = kWholeSegmentPixels;
+  return options;
+}
 
 struct Hits {
   std::vector<double> x, y, z, mapX, mapY, height;
@@ -39,7 +103,7 @@ Hits intersect(const DemIntersector& intersector, Executor& executor,
 std::vector<float> renderImage(const SensorModel& model, const DemSurface& dem,
                                const DemSurface& shade, int raysPerPixelSide, Executor& executor,
                                ProgressCounter& progress) {
-  const DemIntersector intersector(model, dem);
+  const DemIntersector intersector(model, dem, intersectionOptions(model, dem));
   const int lines = model.lines();
   const int samples = model.samples();
   const int k = raysPerPixelSide;
@@ -93,9 +157,9 @@ SceneFootprint measureFootprint(const SensorModel& model, const DemSurface& dem,
   const double samples = model.samples();
   const double cl = 0.5 * lines;
   const double cs = 0.5 * samples;
-  // The centre, its four half-pixel neighbours, then the border every 1/64th of a side.
-  std::vector<double> l{cl, cl, cl, cl - 0.5, cl + 0.5};
-  std::vector<double> s{cs, cs - 0.5, cs + 0.5, cs, cs};
+  // The centre, then the border every 1/64th of a side.
+  std::vector<double> l{cl};
+  std::vector<double> s{cs};
   constexpr int kBorderSteps = 64;
   for (int i = 0; i <= kBorderSteps; ++i) {
     const double fl = lines * i / kBorderSteps;
@@ -106,14 +170,18 @@ SceneFootprint measureFootprint(const SensorModel& model, const DemSurface& dem,
   const Hits hits = intersect(intersector, executor, l, s);
 
   SceneFootprint f;
-  const auto distance = [&](std::size_t a, std::size_t b) {
-    return std::hypot(hits.x[a] - hits.x[b], hits.y[a] - hits.y[b], hits.z[a] - hits.z[b]);
-  };
-  f.gsdM = 0.5 * (distance(1, 2) + distance(3, 4));
   f.centreHeightM = hits.height[0];
-  f.minX = f.minY = std::numeric_limits<double>::infinity();
-  f.maxX = f.maxY = -std::numeric_limits<double>::infinity();
-  for (std::size_t i = 5; i < l.size(); ++i) {
+  // The GSD on the level surface through the centre's ground point (the terrain's own slopes
+  // would stretch it): the mean of the half-pixel neighbours' distances along both axes.
+  const auto ground = [&](double line, double sample) {
+    const SensorModel::Ground g = model.imageToGroundPoint(line, sample, f.centreHeightM);
+    return Eigen::Vector3d(g.xyzM.data());
+  };
+  f.gsdM = 0.5 * ((ground(cl, cs + 0.5) - ground(cl, cs - 0.5)).norm() +
+                  (ground(cl + 0.5, cs) - ground(cl - 0.5, cs)).norm());
+  f.minX = f.minY = kInfinity;
+  f.maxX = f.maxY = -kInfinity;
+  for (std::size_t i = 1; i < l.size(); ++i) {
     if (hits.status[i] != PointStatus::ok) continue;
     f.minX = std::min(f.minX, hits.mapX[i]);
     f.maxX = std::max(f.maxX, hits.mapX[i]);

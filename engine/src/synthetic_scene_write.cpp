@@ -2,13 +2,12 @@
 // a failure leaves none of them under its final name.
 
 #include <swath/error.h>
+#include <swath/output_file.h>
 #include <swath/raster.h>
 
 #include <algorithm>
 #include <fstream>
 #include <memory>
-#include <random>
-#include <sstream>
 
 #include "synthetic_scene_parts.h"
 
@@ -22,15 +21,13 @@ constexpr const char* kFunction = "swath::writeSyntheticScene";
   throw Error(Error::FILE_WRITE, message, kFunction);
 }
 
-/// A text file written under ".<name>.<random>.tmp" beside its final path, renamed by
-/// commit(), removed otherwise.
+/// A text file written under a temporary name beside its final path (temporaryPathFor),
+/// moved into place by commit(), removed otherwise: writeTextFile in two steps, so that
+/// several files can be renamed together.
 class TemporaryTextFile {
  public:
-  TemporaryTextFile(fs::path finalPath, const std::string& text) : finalPath_(std::move(finalPath)) {
-    std::random_device random;
-    std::ostringstream name;
-    name << "." << finalPath_.filename().string() << "." << std::hex << random() << random() << ".tmp";
-    temporaryPath_ = finalPath_.parent_path() / name.str();
+  TemporaryTextFile(fs::path finalPath, const std::string& text)
+      : finalPath_(std::move(finalPath)), temporaryPath_(temporaryPathFor(finalPath_)) {
     std::ofstream out(temporaryPath_, std::ios::binary);
     out << text;
     out.close();
@@ -50,10 +47,8 @@ class TemporaryTextFile {
   TemporaryTextFile& operator=(const TemporaryTextFile&) = delete;
 
   void commit() {
-    std::error_code ec;
-    fs::rename(temporaryPath_, finalPath_, ec);
-    if (ec) fail("cannot write " + finalPath_.string() + ": " + ec.message());
-    committed_ = true;
+    committed_ = true;  // moveIntoPlace removes the temporary file itself when it fails
+    moveIntoPlace(temporaryPath_, finalPath_);
   }
 
  private:
