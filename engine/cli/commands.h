@@ -10,5 +10,6 @@ void addCheckCommand(CLI::App& app);
 void addInfoCommand(CLI::App& app);
 void addPointsCommands(CLI::App& app);
 void addCamtestCommand(CLI::App& app);
+void addOrthoGridCommand(CLI::App& app);
 
 }  // namespace swath::cli

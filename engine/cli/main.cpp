@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   swath::cli::addInfoCommand(app);
   swath::cli::addPointsCommands(app);
   swath::cli::addCamtestCommand(app);
+  swath::cli::addOrthoGridCommand(app);
   swath::cli::addCheckCommand(app);
   swath::cli::addBenchCommand(app);
 

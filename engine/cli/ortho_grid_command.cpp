@@ -1,0 +1,81 @@
+// swath ortho-grid: GDAL geolocation arrays of an image (where every step-th pixel sees the
+// DEM or the ellipsoid), and the VRT that lets gdalwarp -geoloc orthorectify the image.
+#include "commands.h"
+#include "raster_options.h"
+
+#include <swath/ortho_grid.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+namespace swath::cli {
+namespace {
+
+struct OrthoGridArgs {
+  std::string isd;
+  std::string out;
+  std::string dem;
+  double height = 0.0;
+  int step = 1;
+  std::string image;
+  std::string vrt;
+  RasterCommandOptions raster;
+};
+
+void run(const OrthoGridArgs& a) {
+  const auto start = std::chrono::steady_clock::now();
+  const SensorModel model = SensorModel::fromIsdFile(a.isd);
+  OrthoGridOptions options;
+  options.step = a.step;
+  if (!a.dem.empty()) options.dem = a.dem;
+  options.heightM = a.height;
+  if (!a.image.empty()) options.image = a.image;
+  options.vrtPath = a.vrt;
+  options.creationOptions = a.raster.creationOptions;
+  Executor executor = a.raster.executor();
+  const Progress progress = a.raster.progress();
+  const OrthoGridResult r = writeOrthoGrid(model, a.out, options, executor, progress);
+  for (const std::string& w : r.warnings) std::cerr << "swath: warning: " << w << "\n";
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!a.raster.quiet) {
+    std::fprintf(stderr,
+                 "ortho-grid: %d x %d points (every %d pixels), %zu on the %s, %zu without; "
+                 "%.2f s; wrote %s%s%s\n",
+                 r.columns, r.rows, a.step, r.points.count(PointStatus::ok),
+                 a.dem.empty() ? "ellipsoid" : "DEM", r.points.failures(), seconds, a.out.c_str(),
+                 r.vrt.empty() ? "" : " and ", r.vrt.c_str());
+  }
+  a.raster.writePreviewIfAsked(a.out, PreviewStyle::falseColour);
+}
+
+}  // namespace
+
+void addOrthoGridCommand(CLI::App& app) {
+  auto a = std::make_shared<OrthoGridArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "ortho-grid",
+      "Geolocation arrays of an image: for every N-th pixel the longitude, latitude and height "
+      "where its ray meets the DEM (first crossing) or the ellipsoid at a height, as a GeoTIFF "
+      "of bands longitude,latitude,height; with --image, a VRT of the image carrying the "
+      "GEOLOCATION metadata for gdalwarp -geoloc.\n"
+      "Example: swath ortho-grid ctx.json grid.tif --dem dem.tif --image ctx.tif --step 4 && "
+      "gdalwarp -geoloc grid.vrt ortho.tif");
+  cmd->add_option("ISD", a->isd, "The ISD of the image (JSON or MessagePack)")->required();
+  cmd->add_option("OUT", a->out, "Output GeoTIFF of the geolocation arrays")->required();
+  auto* dem = cmd->add_option("--dem", a->dem, "DEM GeoTIFF (any SRS of the body) the rays meet");
+  cmd->add_option("--height", a->height,
+                  "Without --dem: height above the ISD's ellipsoid, metres (default 0)")
+      ->excludes(dem);
+  cmd->add_option("--step", a->step, "Sample every N-th pixel in both directions (default 1)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--image", a->image,
+                  "The image (same size as the ISD's): also write a VRT of it with the arrays");
+  cmd->add_option("--vrt", a->vrt, "Where the VRT goes (default: OUT with extension .vrt)");
+  addRasterOptions(cmd, a->raster);
+  cmd->callback([a] { run(*a); });
+}
+
+}  // namespace swath::cli
