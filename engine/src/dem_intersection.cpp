@@ -61,7 +61,7 @@ struct Scratch {
   std::vector<double> ax, ay, az, bx, by, bz;
   std::vector<PointStatus> statusA, statusB;
   // The search: the last step's parameter and value, the step count, the bracket.
-  std::vector<double> sPrev, fPrev, sLo, fLo, sHi, fHi;
+  std::vector<double> sPrev, fPrev, sLo, fLo, sHi, fHi, segmentM;
   std::vector<long> steps, step;
   std::vector<int> side;
   // Points still searching, and their trial points (body-fixed in, map out).
@@ -70,7 +70,7 @@ struct Scratch {
   std::vector<PointStatus> tstatus;
 
   void resize(std::size_t n) {
-    for (auto* v : {&ax, &ay, &az, &bx, &by, &bz, &sPrev, &fPrev, &sLo, &fLo, &sHi, &fHi}) {
+    for (auto* v : {&ax, &ay, &az, &bx, &by, &bz, &sPrev, &fPrev, &sLo, &fLo, &sHi, &fHi, &segmentM}) {
       v->resize(n);
     }
     statusA.resize(n);
@@ -181,9 +181,13 @@ BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels
       continue;
     }
     const double dx = s.bx[i] - s.ax[i], dy = s.by[i] - s.ay[i], dz = s.bz[i] - s.az[i];
-    const double r = std::hypot(s.ax[i], s.ay[i], s.az[i]);
+    // Plain square roots: glibc's three-argument hypot is an order of magnitude slower, and
+    // these lengths are far from overflow.
+    const double r = std::sqrt(s.ax[i] * s.ax[i] + s.ay[i] * s.ay[i] + s.az[i] * s.az[i]);
     const double radial = (dx * s.ax[i] + dy * s.ay[i] + dz * s.az[i]) / r;
-    const double across = std::sqrt(std::max(0.0, dx * dx + dy * dy + dz * dz - radial * radial));
+    const double lengthSquared = dx * dx + dy * dy + dz * dz;
+    const double across = std::sqrt(std::max(0.0, lengthSquared - radial * radial));
+    s.segmentM[i] = std::sqrt(lengthSquared);
     s.steps[i] = std::clamp(static_cast<long>(std::ceil(across / stepM)), 1L, kMaxSteps);
     s.step[i] = 0;
     s.sPrev[i] = 0.0;
@@ -254,9 +258,8 @@ BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels
       const double t = s.sPrev[i];
       const double f = s.ts[k];
       ++iterations[i];
-      const double segmentM = std::hypot(s.bx[i] - s.ax[i], s.by[i] - s.ay[i], s.bz[i] - s.az[i]);
       const bool converged = std::abs(f) <= options.toleranceM ||
-                             (s.sHi[i] - s.sLo[i]) * segmentM <= 1e-3 * options.toleranceM;
+                             (s.sHi[i] - s.sLo[i]) * s.segmentM[i] <= 1e-3 * options.toleranceM;
       if (std::isnan(f)) {
         // Between two heights on the DEM the ray passed over nodata: no surface to meet.
         fill(i, PointStatus::noIntersection);
