@@ -86,6 +86,27 @@ if(EXISTS "${SWATH_SHARED_DIR}/isds/ctx_isd.json")
                     ${SWATH_SHARED_DIR}/isds/orbitalSar.json)
 endif()
 
+# swath synth: a small scene and its summary; refused output folders and options, which leave
+# nothing behind.
+set(synth_dir ${CMAKE_CURRENT_BINARY_DIR}/cli_synth)
+file(MAKE_DIRECTORY ${synth_dir})
+file(WRITE ${synth_dir}/a_file "not a folder\n")
+swath_cli_test(synth_small
+  "linescan.json .*frame.json .*dem.tif .*shaded_relief.tif .*linescan_image.tif .*frame_image.tif .*line scanner +centre 137.40000 E -4.60000 N.*GSD 20"
+  synth ${synth_dir}/scene --size 32 --seed 3 --threads 2 --preview ${synth_dir}/scene.png)
+swath_cli_test(synth_help "OUTDIR.*--seed.*--size.*--threads.*--preview" synth --help)
+swath_cli_failure(synth_outdir_is_a_file "a_file: exists and is not a folder" synth
+                  ${synth_dir}/a_file --size 32)
+swath_cli_failure(synth_bad_size "--size: Value 8 not in range" synth ${synth_dir}/never --size 8)
+swath_cli_failure(synth_bad_creation_option "cannot write .*never/" synth ${synth_dir}/never
+                  --size 32 --co COMPRESS=NO_SUCH_CODEC)
+set_tests_properties(cli.synth_bad_creation_option PROPERTIES FIXTURES_SETUP synth_failed)
+# ... and the folder that run was to create is not there (cat fails on a missing folder's file).
+add_test(NAME cli.synth_failure_left_nothing
+         COMMAND ${CMAKE_COMMAND} -E cat ${synth_dir}/never/linescan.json)
+set_tests_properties(cli.synth_failure_left_nothing PROPERTIES LABELS cli WILL_FAIL TRUE
+                     FIXTURES_REQUIRED synth_failed)
+
 # The affine batch kernels are vectorised by g++ (its -fopt-info-vec report).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_test(NAME vectorise.affine_kernels

@@ -3,6 +3,7 @@
 #include "commands.h"
 #include "raster_options.h"
 
+#include <swath/error.h>
 #include <swath/synthetic_scene.h>
 
 #include <chrono>
@@ -43,6 +44,12 @@ void printFootprint(const char* name, const SceneFootprint& f) {
 }
 
 void runSynth(const SynthArgs& a) {
+  // An impossible folder is refused before the work, not after it (writeSyntheticScene checks
+  // again, and also what cannot be seen beforehand).
+  std::error_code ec;
+  if (fs::exists(a.outdir, ec) && !fs::is_directory(a.outdir, ec)) {
+    throw Error(Error::FILE_WRITE, a.outdir + ": exists and is not a folder", "swath synth");
+  }
   Executor executor = a.raster.executor();
   const Progress progress = a.raster.progress();
   const auto t0 = std::chrono::steady_clock::now();
