@@ -23,9 +23,10 @@ constexpr int kMinSize = 16;
 /// it a map metre is at most 15 % off a ground metre east-west.
 constexpr double kMaxLatitudeDeg = 30.0;
 constexpr int kMaxRaysPerPixelSide = 4;
-/// The share of the DEM's extent the footprints take (the rest is margin for the relief's
-/// parallax and the rays' search).
+/// The share of the DEM's extent that the footprints, with their parallax, take.
 constexpr double kFootprintShare = 0.8;
+/// The synthetic DEM's heights stay within about this (synthetic_dem.h), m.
+constexpr double kReliefBoundM = 5000.0;
 /// DEM pixels are rounded up to this (m), and reference heights outwards to this (m).
 constexpr double kPixelRoundingM = 0.1;
 constexpr double kHeightRoundingM = 100.0;
@@ -52,7 +53,8 @@ SensorModel modelOf(const nlohmann::json& isd, const char* name) {
 }
 
 /// The largest distance, along map x or y from (cx, cy), of the border of either image on the
-/// sphere (height 0).
+/// sphere, at heights +-kReliefBoundM: the footprint with its parallax over any relief the DEM
+/// can have.
 double halfExtentOnSphere(const SceneDesign& design, const Srs& srs, double cx, double cy) {
   constexpr int kSteps = 32;
   double half = 0.0;
@@ -64,14 +66,16 @@ double halfExtentOnSphere(const SceneDesign& design, const Srs& srs, double cx, 
       const double s = model.samples() * static_cast<double>(i) / kSteps;
       for (const auto& [line, sample] : {std::pair{l, 0.0}, {l, 1.0 * model.samples()},
                                          {0.0, s}, {1.0 * model.lines(), s}}) {
-        const SensorModel::Ground g = model.imageToGroundPoint(line, sample, 0.0);
-        if (g.status != PointStatus::ok) {
-          throw Error(Error::ALGORITHM, "synthetic scene: an image corner sees no ground",
-                      kFunction);
+        for (const double height : {-kReliefBoundM, kReliefBoundM}) {
+          const SensorModel::Ground g = model.imageToGroundPoint(line, sample, height);
+          if (g.status != PointStatus::ok) {
+            throw Error(Error::ALGORITHM, "synthetic scene: an image corner sees no ground",
+                        kFunction);
+          }
+          x.push_back(g.xyzM[0]);
+          y.push_back(g.xyzM[1]);
+          z.push_back(g.xyzM[2]);
         }
-        x.push_back(g.xyzM[0]);
-        y.push_back(g.xyzM[1]);
-        z.push_back(g.xyzM[2]);
       }
     }
     std::vector<PointStatus> status(x.size());

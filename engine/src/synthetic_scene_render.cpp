@@ -91,10 +91,40 @@ struct Hits {
   DemHitsOut out() { return {{x, y, z}, mapX, mapY, height}; }
 };
 
+
 Hits intersect(const DemIntersector& intersector, Executor& executor,
                const std::vector<double>& lines, const std::vector<double>& samples) {
   Hits hits(lines.size());
   intersector.intersect(executor, {lines, samples}, hits.out(), hits.status);
+  return hits;
+}
+
+/// `fast`'s hits, and `thorough`'s for the rays `fast` found none for. A one-step search fails
+/// where a ray's upper end lies off the DEM (near its edges, on small scenes); the march from
+/// there finds the crossing if there is one.
+Hits intersect(const DemIntersector& fast, const DemIntersector& thorough, Executor& executor,
+               const std::vector<double>& lines, const std::vector<double>& samples) {
+  Hits hits = intersect(fast, executor, lines, samples);
+  std::vector<std::size_t> missed;
+  std::vector<double> l, s;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (hits.status[i] == PointStatus::ok) continue;
+    missed.push_back(i);
+    l.push_back(lines[i]);
+    s.push_back(samples[i]);
+  }
+  if (missed.empty()) return hits;
+  const Hits again = intersect(thorough, executor, l, s);
+  for (std::size_t k = 0; k < missed.size(); ++k) {
+    const std::size_t i = missed[k];
+    hits.x[i] = again.x[k];
+    hits.y[i] = again.y[k];
+    hits.z[i] = again.z[k];
+    hits.mapX[i] = again.mapX[k];
+    hits.mapY[i] = again.mapY[k];
+    hits.height[i] = again.height[k];
+    hits.status[i] = again.status[k];
+  }
   return hits;
 }
 
@@ -104,6 +134,7 @@ std::vector<float> renderImage(const SensorModel& model, const DemSurface& dem,
                                const DemSurface& shade, int raysPerPixelSide, Executor& executor,
                                ProgressCounter& progress) {
   const DemIntersector intersector(model, dem, intersectionOptions(model, dem));
+  const DemIntersector thorough(model, dem);
   const int lines = model.lines();
   const int samples = model.samples();
   const int k = raysPerPixelSide;
@@ -125,7 +156,7 @@ std::vector<float> renderImage(const SensorModel& model, const DemSurface& dem,
         }
       }
     }
-    const Hits hits = intersect(intersector, executor, rayLine, raySample);
+    const Hits hits = intersect(intersector, thorough, executor, rayLine, raySample);
     float* out = image.data() + static_cast<std::size_t>(row0) * static_cast<std::size_t>(samples);
     executor.forEachSlice(pixels, [&](std::size_t begin, std::size_t end) {
       for (std::size_t p = begin; p < end; ++p) {

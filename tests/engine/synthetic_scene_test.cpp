@@ -321,14 +321,15 @@ TEST(SyntheticScene, FootprintsLieInsideTheDemAtAboutEightyPercent) {
       loY = std::min(loY, my[i]);
       hiY = std::max(hiY, my[i]);
     }
-    // Inside with a margin of at least 5 % of the extent on every side, and the larger of the
-    // two spans about 80 % of it.
+    // Inside with a margin of at least 5 % of the extent on every side. The DEM is sized for
+    // the footprints over +-5 km of relief (their parallax) to take 80 % of it: on this small
+    // scene the parallax is a large part of that, so the footprints take about half.
     EXPECT_GT(loX - minX, 0.05 * extent);
     EXPECT_GT(maxX - hiX, 0.05 * extent);
     EXPECT_GT(loY - minY, 0.05 * extent);
     EXPECT_GT(maxY - hiY, 0.05 * extent);
-    EXPECT_GT(std::max(hiX - loX, hiY - loY), 0.74 * extent);
-    EXPECT_LT(std::max(hiX - loX, hiY - loY), 0.84 * extent);
+    EXPECT_GT(std::max(hiX - loX, hiY - loY), 0.45 * extent);
+    EXPECT_LT(std::max(hiX - loX, hiY - loY), 0.8 * extent);
   }
   EXPECT_EQ(scene.facts.lineScan.pixelsWithoutGround, 0u);
   EXPECT_EQ(scene.facts.frame.pixelsWithoutGround, 0u);
@@ -338,8 +339,9 @@ TEST(SyntheticScene, GsdIsDesignedAndFinerThanTheDemPixel) {
   const SceneFacts& f = smallScene().facts;
   for (const SceneFootprint* fp : {&f.lineScan, &f.frame}) {
     EXPECT_NEAR(fp->gsdM, f.designGsdM, 0.02 * f.designGsdM);
+    // Finer than a DEM pixel (about 0.7 of one at the default size, 0.5 on this small scene).
     EXPECT_LT(fp->gsdM, 0.85 * f.demPixelM);
-    EXPECT_GT(fp->gsdM, 0.6 * f.demPixelM);
+    EXPECT_GT(fp->gsdM, 0.4 * f.demPixelM);
   }
 }
 
@@ -474,6 +476,12 @@ TEST(SyntheticScene, FilesReadBack) {
     EXPECT_EQ(image.height(), 64);
     EXPECT_EQ(image.bandTypeName(1), "Float32");
     EXPECT_FALSE(image.hasSrs());
+    // GDAL's default transform, (0, 1, 0, 0, 0, 1): pixel coordinates, no map.
+    const GeoTransform& gt = image.geoTransform();
+    EXPECT_EQ(gt.originX, 0.0);
+    EXPECT_EQ(gt.originY, 0.0);
+    EXPECT_EQ(gt.pixelWidth, 1.0);
+    EXPECT_EQ(gt.pixelHeight, 1.0);
     std::vector<float> values(64 * 64);
     image.read(1, {0, 0, 64, 64}, values);
     EXPECT_EQ(values, *pixels);
@@ -514,6 +522,20 @@ TEST(SyntheticScene, BadOutputFolderLeavesNothing) {
   std::size_t entries = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(base)) ++entries;
   EXPECT_EQ(entries, 2u);  // a_file and existing
+}
+
+TEST(SyntheticScene, SmallestAndOddSizesSeeGroundEverywhere) {
+  Executor executor(ParallelOptions{.threads = 2});
+  for (int size : {16, 17}) {
+    SyntheticSceneOptions o = smallOptions();
+    o.size = size;
+    const SyntheticScene scene = makeSyntheticScene(o, executor);
+    SCOPED_TRACE(size);
+    EXPECT_EQ(scene.facts.lineScan.pixelsWithoutGround, 0u);
+    EXPECT_EQ(scene.facts.frame.pixelsWithoutGround, 0u);
+    EXPECT_NEAR(scene.facts.frame.centreLatitudeDeg, o.centreLatitudeDeg, 1e-7);
+    EXPECT_NEAR(scene.facts.lineScan.centreLongitudeDeg, o.centreLongitudeDeg, 1e-7);
+  }
 }
 
 TEST(SyntheticScene, RefusesOptionsItCannotMake) {

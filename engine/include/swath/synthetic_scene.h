@@ -16,7 +16,9 @@
 /// centre.
 ///
 /// The DEM (makeSyntheticDem) is `size` x `size` pixels, its pixel chosen so that both
-/// footprints cover about 80 % of its extent; the image GSD is then about 3/4 of a DEM pixel.
+/// footprints, widened by their parallax over +-5 km of relief, take 80 % of its extent: the
+/// footprints themselves take about 78 % at the default size (29.1 m DEM pixels, the image GSD
+/// 0.69 of one), less on small scenes, where the parallax is a larger part.
 /// Every image pixel is the shaded relief (bilinear) where the pixel's ray first meets the DEM
 /// (DemIntersector). The same options give the same scene, bit for bit, whatever the thread
 /// count.
