@@ -6,6 +6,7 @@
 #include <swath/error.h>
 #include <swath/synthetic_scene.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -35,11 +36,12 @@ std::string describeBytes(const fs::path& path) {
 }
 
 void printFootprint(const char* name, const SceneFootprint& f) {
-  std::printf("  %-19s centre %.5f E %.5f N at %.0f m, GSD %.2f m, footprint %.1f x %.1f km\n", name,
-              f.centreLongitudeDeg, f.centreLatitudeDeg, f.centreHeightM, f.gsdM,
-              (f.maxX - f.minX) / 1000.0, (f.maxY - f.minY) / 1000.0);
+  std::fprintf(stderr,
+               "  %-19s centre %.5f E %.5f N at %.0f m, GSD %.2f m, footprint %.1f x %.1f km\n",
+               name, f.centreLongitudeDeg, f.centreLatitudeDeg, f.centreHeightM, f.gsdM,
+               (f.maxX - f.minX) / 1000.0, (f.maxY - f.minY) / 1000.0);
   if (f.pixelsWithoutGround > 0) {
-    std::printf("  %-19s %zu pixels see no DEM (NaN)\n", "", f.pixelsWithoutGround);
+    std::fprintf(stderr, "  %-19s %zu pixels see no DEM (NaN)\n", "", f.pixelsWithoutGround);
   }
 }
 
@@ -59,6 +61,9 @@ void runSynth(const SynthArgs& a) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   const SyntheticScenePaths paths = syntheticScenePaths(a.outdir);
+  a.raster.writePreviewIfAsked(paths.lineScanImage.string(), PreviewStyle::grey);
+  if (a.raster.quiet) return;
+  // The summary, on stderr as every raster command's.
   const SceneFacts& f = scene.facts;
   const int n = a.scene.size;
   float lowest = scene.dem.heightsM.empty() ? 0.0f : scene.dem.heightsM.front();
@@ -67,15 +72,17 @@ void runSynth(const SynthArgs& a) {
     lowest = std::min(lowest, h);
     highest = std::max(highest, h);
   }
-  std::printf("swath synth: %s (seed %llu, %d x %d, %d threads, %.1f s)\n", a.outdir.c_str(),
-              static_cast<unsigned long long>(a.scene.seed), n, n, executor.threads(), seconds);
+  std::fprintf(stderr, "swath synth: %s (seed %llu, %d x %d, %d threads, %.1f s)\n",
+               a.outdir.c_str(), static_cast<unsigned long long>(a.scene.seed), n, n,
+               executor.threads(), seconds);
   const auto file = [](const fs::path& path, const std::string& what) {
-    std::printf("  %-19s %-9s %s\n", path.filename().c_str(), describeBytes(path).c_str(),
-                what.c_str());
+    std::fprintf(stderr, "  %-19s %-9s %s\n", path.filename().c_str(), describeBytes(path).c_str(),
+                 what.c_str());
   };
   char text[256];
-  std::snprintf(text, sizeof text, "line-scan ISD, %d x %d, focal length %.1f mm, line time %.3f ms",
-                n, n, f.lineScanFocalLengthMm, 1000.0 * f.lineTimeS);
+  std::snprintf(text, sizeof text,
+                "line-scan ISD, %d x %d, focal length %.1f mm, line time %.3f ms", n, n,
+                f.lineScanFocalLengthMm, 1000.0 * f.lineTimeS);
   file(paths.lineScanIsd, text);
   std::snprintf(text, sizeof text, "frame ISD, %d x %d, focal length %.1f mm, exposed %.1f s later",
                 n, n, f.frameFocalLengthMm, f.frameTimeS - f.lineScanCentreTimeS);
@@ -91,12 +98,12 @@ void runSynth(const SynthArgs& a) {
   file(paths.lineScanImage, text);
   std::snprintf(text, sizeof text, "frame image, Float32 %d x %d", n, n);
   file(paths.frameImage, text);
-  std::printf("  %-19s circular, %.0f km up, %.1f m/s, period %.0f min, inclination %.1f deg\n",
-              "orbit", f.altitudeM / 1000.0, f.orbitalSpeedMPerS, f.orbitalPeriodS / 60.0,
-              f.inclinationDeg);
+  std::fprintf(stderr,
+               "  %-19s circular, %.0f km up, %.1f m/s, period %.0f min, inclination %.1f deg\n",
+               "orbit", f.altitudeM / 1000.0, f.orbitalSpeedMPerS, f.orbitalPeriodS / 60.0,
+               f.inclinationDeg);
   printFootprint("line scanner", f.lineScan);
   printFootprint("frame camera", f.frame);
-  a.raster.writePreviewIfAsked(paths.lineScanImage.string(), PreviewStyle::grey);
 }
 
 }  // namespace

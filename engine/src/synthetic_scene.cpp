@@ -40,7 +40,8 @@ void check(const SyntheticSceneOptions& o) {
     refuse("the centre latitude must be within +-30 degrees");
   }
   if (!std::isfinite(o.centreLongitudeDeg)) refuse("the centre longitude must be finite");
-  if (!(o.sun.elevationDeg > 0.0 && o.sun.elevationDeg <= 90.0) || !std::isfinite(o.sun.azimuthDeg)) {
+  if (!(o.sun.elevationDeg > 0.0 && o.sun.elevationDeg <= 90.0) ||
+      !std::isfinite(o.sun.azimuthDeg)) {
     refuse("the sun must be above the horizon (elevation in (0, 90] degrees)");
   }
   if (o.raysPerPixelSide < 1 || o.raysPerPixelSide > kMaxRaysPerPixelSide) {
@@ -64,8 +65,8 @@ double halfExtentOnSphere(const SceneDesign& design, const Srs& srs, double cx, 
     for (int i = 0; i <= kSteps; ++i) {
       const double l = model.lines() * static_cast<double>(i) / kSteps;
       const double s = model.samples() * static_cast<double>(i) / kSteps;
-      for (const auto& [line, sample] : {std::pair{l, 0.0}, {l, 1.0 * model.samples()},
-                                         {0.0, s}, {1.0 * model.lines(), s}}) {
+      for (const auto& [line, sample] :
+           {std::pair{l, 0.0}, {l, 1.0 * model.samples()}, {0.0, s}, {1.0 * model.lines(), s}}) {
         for (const double height : {-kReliefBoundM, kReliefBoundM}) {
           const SensorModel::Ground g = model.imageToGroundPoint(line, sample, height);
           if (g.status != PointStatus::ok) {
@@ -137,7 +138,8 @@ SyntheticScene makeSyntheticScene(const SyntheticSceneOptions& options, Executor
   const SensorModel frame = modelOf(scene.frameIsd, "frame.json");
   ProgressCounter counter(progress, static_cast<std::size_t>(lineScan.lines() + frame.lines()),
                           "rendering the synthetic images");
-  scene.lineScanImage = renderImage(lineScan, dem, shade, options.raysPerPixelSide, executor, counter);
+  scene.lineScanImage =
+      renderImage(lineScan, dem, shade, options.raysPerPixelSide, executor, counter);
   scene.frameImage = renderImage(frame, dem, shade, options.raysPerPixelSide, executor, counter);
   counter.finish();
 

@@ -2,8 +2,7 @@
 // of ../shared/isds/ctx_isd.json for the line scanner and messmdis_isd.json for the frame):
 // positions km and km/s in J2000, quaternions w, x, y, z, radii km, times ET seconds.
 
-#include <cmath>
-#include <numbers>
+#include <string>
 
 #include "synthetic_scene_parts.h"
 
@@ -180,7 +179,8 @@ json common(const SceneDesign& d, const CameraDesign& camera) {
   isd["image_samples"] = camera.samples;
   isd["name_platform"] = kPlatform;
   isd["name_sensor"] = camera.sensorName;
-  isd["reference_height"] = {{"maxheight", d.maxHeightM}, {"minheight", d.minHeightM}, {"unit", "m"}};
+  isd["reference_height"] = {
+      {"maxheight", d.maxHeightM}, {"minheight", d.minHeightM}, {"unit", "m"}};
   isd["radii"] = {{"semimajor", radiusKm}, {"semiminor", radiusKm}, {"unit", "km"}};
   isd["naif_keywords"] = naifKeywords(d, camera);
   isd["detector_sample_summing"] = 1;

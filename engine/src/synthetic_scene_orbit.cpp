@@ -65,8 +65,8 @@ Eigen::Vector3d sphereHit(const Eigen::Vector3d& origin, const Eigen::Vector3d& 
   return origin + (-b - std::sqrt(discriminant)) * direction;
 }
 
-/// A camera `lines` x `samples` with pixels of `pitchMm`, its focal length giving kGsdM at
-/// nadir from kAltitudeM.
+/// A `size` x `size` camera with pixels of `pitchMm`, its focal length giving kGsdM at nadir
+/// from kAltitudeM, its RADIAL distortion kEdgeRadial at `edgeRadiusMm` from the centre.
 CameraDesign camera(std::string name, int code, int size, double pitchMm, double edgeRadiusMm,
                     const Eigen::Vector3d& mount) {
   CameraDesign c;
@@ -97,9 +97,7 @@ Eigen::Quaterniond BodyRotation::j2000ToBody(double timeS) const {
   return Eigen::Quaterniond(Eigen::AngleAxisd(-angleRad(timeS), Eigen::Vector3d::UnitZ()));
 }
 
-Eigen::Vector3d BodyRotation::angularVelocity() const {
-  return {0.0, 0.0, rateRadPerS()};
-}
+Eigen::Vector3d BodyRotation::angularVelocity() const { return {0.0, 0.0, rateRadPerS()}; }
 
 Eigen::Vector3d CircularOrbit::positionM(double timeS) const {
   const double u = latitudeAtEpochRad + meanMotionRadPerS * (timeS - epochS);
@@ -108,7 +106,8 @@ Eigen::Vector3d CircularOrbit::positionM(double timeS) const {
 
 Eigen::Vector3d CircularOrbit::velocityMPerS(double timeS) const {
   const double u = latitudeAtEpochRad + meanMotionRadPerS * (timeS - epochS);
-  return planeToJ2000 * Eigen::Vector3d(-speedMPerS() * std::sin(u), speedMPerS() * std::cos(u), 0.0);
+  return planeToJ2000 *
+         Eigen::Vector3d(-speedMPerS() * std::sin(u), speedMPerS() * std::cos(u), 0.0);
 }
 
 Eigen::Matrix3d CircularOrbit::localFrameToJ2000(double timeS) const {
@@ -130,8 +129,8 @@ Eigen::Matrix3d SceneDesign::frameSpacecraftToJ2000() const {
   return frameCameraToJ2000 * frame.cameraToSpacecraft.transpose();
 }
 
-SceneDesign designScene(const SyntheticSceneOptions& options, double aimHeightM,
-                        double minHeightM, double maxHeightM) {
+SceneDesign designScene(const SyntheticSceneOptions& options, double aimHeightM, double minHeightM,
+                        double maxHeightM) {
   SceneDesign d;
   d.altitudeM = kAltitudeM;
   d.inclinationDeg = kInclinationDeg;
@@ -177,7 +176,8 @@ SceneDesign designScene(const SyntheticSceneOptions& options, double aimHeightM,
   const double node = ra - std::atan2(std::sin(u) * std::cos(inclination), std::cos(u));
   CircularOrbit& orbit = d.orbit;
   orbit.radiusM = kMarsRadiusM + kAltitudeM;
-  orbit.meanMotionRadPerS = std::sqrt(kMarsGmM3PerS2 / (orbit.radiusM * orbit.radiusM * orbit.radiusM));
+  orbit.meanMotionRadPerS =
+      std::sqrt(kMarsGmM3PerS2 / (orbit.radiusM * orbit.radiusM * orbit.radiusM));
   orbit.epochS = d.centreTimeS;
   orbit.latitudeAtEpochRad = u;
   orbit.planeToJ2000 = (Eigen::AngleAxisd(node, Eigen::Vector3d::UnitZ()) *
@@ -213,7 +213,8 @@ SceneDesign designScene(const SyntheticSceneOptions& options, double aimHeightM,
   const int nodes = std::max(kMinNodes, n / kLinesPerNode + 1);
   const double step = (end - start) / (nodes - 1);
   d.lineScanNodeTimesS.resize(static_cast<std::size_t>(nodes));
-  for (int k = 0; k < nodes; ++k) d.lineScanNodeTimesS[static_cast<std::size_t>(k)] = start + k * step;
+  for (int k = 0; k < nodes; ++k)
+    d.lineScanNodeTimesS[static_cast<std::size_t>(k)] = start + k * step;
 
   // The frame camera: boresight on the target where the body has turned it by then, focal-plane
   // x backwards along the track (as the line scanner's), y = z x x.
@@ -232,8 +233,8 @@ SceneDesign designScene(const SyntheticSceneOptions& options, double aimHeightM,
   const Eigen::Vector3d north = up.cross(east);
   const double az = options.sun.azimuthDeg * kDeg;
   const double el = options.sun.elevationDeg * kDeg;
-  const Eigen::Vector3d towardsSun = std::cos(el) * (std::sin(az) * east + std::cos(az) * north) +
-                                     std::sin(el) * up;
+  const Eigen::Vector3d towardsSun =
+      std::cos(el) * (std::sin(az) * east + std::cos(az) * north) + std::sin(el) * up;
   d.sunAtCentreTimeM = bodyToJ2000 * (d.targetBodyM + kSunDistanceM * towardsSun);
   // Prograde, perpendicular to the line of sight (any direction would do over seconds).
   Eigen::Vector3d along = Eigen::Vector3d::UnitZ().cross(d.sunAtCentreTimeM);

@@ -16,7 +16,6 @@
 #include <swath/synthetic_scene.h>
 
 #include <Eigen/Geometry>
-
 #include <array>
 #include <string>
 #include <vector>
@@ -52,8 +51,8 @@ struct CircularOrbit {
   Eigen::Matrix3d planeToJ2000 = Eigen::Matrix3d::Identity();
   double radiusM = 0.0;
   double meanMotionRadPerS = 0.0;
-  double epochS = 0.0;               ///< ET at which the argument of latitude is latitudeAtEpochRad
-  double latitudeAtEpochRad = 0.0;   ///< argument of latitude at epochS
+  double epochS = 0.0;              ///< ET at which the argument of latitude is latitudeAtEpochRad
+  double latitudeAtEpochRad = 0.0;  ///< argument of latitude at epochS
 
   double speedMPerS() const { return radiusM * meanMotionRadPerS; }
   Eigen::Vector3d positionM(double timeS) const;
@@ -87,7 +86,7 @@ struct SceneDesign {
   double inclinationDeg = 0.0;
   double designGsdM = 0.0;
   Eigen::Vector3d targetBodyM = Eigen::Vector3d::Zero();  ///< what both boresights meet
-  double minHeightM = 0.0;  ///< the ISDs' reference_height
+  double minHeightM = 0.0;                                ///< the ISDs' reference_height
   double maxHeightM = 0.0;
 
   CameraDesign lineScan;
@@ -112,14 +111,16 @@ struct SceneDesign {
   Eigen::Matrix3d lineScanSpacecraftToJ2000(double timeS) const;
   /// The same for the frame camera's spacecraft (its one attitude).
   Eigen::Matrix3d frameSpacecraftToJ2000() const;
-  Eigen::Vector3d sunM(double timeS) const { return sunAtCentreTimeM + sunVelocityMPerS * (timeS - centreTimeS); }
+  Eigen::Vector3d sunM(double timeS) const {
+    return sunAtCentreTimeM + sunVelocityMPerS * (timeS - centreTimeS);
+  }
 };
 
 /// The scene's geometry for `options`: the cameras aim at the point of the body at the DEM
 /// centre's longitude and latitude, `aimHeightM` above the sphere; reference heights from
 /// `minHeightM` to `maxHeightM`.
-SceneDesign designScene(const SyntheticSceneOptions& options, double aimHeightM,
-                        double minHeightM, double maxHeightM);
+SceneDesign designScene(const SyntheticSceneOptions& options, double aimHeightM, double minHeightM,
+                        double maxHeightM);
 
 /// The two ISDs of a design, every key as ALE writes it.
 nlohmann::json lineScanIsdJson(const SceneDesign& design);

@@ -91,7 +91,6 @@ struct Hits {
   DemHitsOut out() { return {{x, y, z}, mapX, mapY, height}; }
 };
 
-
 Hits intersect(const DemIntersector& intersector, Executor& executor,
                const std::vector<double>& lines, const std::vector<double>& samples) {
   Hits hits(lines.size());

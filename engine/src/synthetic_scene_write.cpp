@@ -59,8 +59,7 @@ class TemporaryTextFile {
 
 /// One Float32 band written whole, by rows of blocks, not yet committed.
 std::unique_ptr<RasterWriter> writeBand(const fs::path& path, RasterSpec spec,
-                                        std::span<const float> values,
-                                        ProgressCounter& progress) {
+                                        std::span<const float> values, ProgressCounter& progress) {
   auto writer = std::make_unique<RasterWriter>(path, std::move(spec));
   const int width = writer->width();
   const int height = writer->height();
@@ -119,9 +118,8 @@ bool prepareFolder(const fs::path& outdir) {
 }  // namespace
 
 SyntheticScenePaths syntheticScenePaths(const fs::path& outdir) {
-  return {outdir / "linescan.json",      outdir / "frame.json",
-          outdir / "dem.tif",            outdir / "shaded_relief.tif",
-          outdir / "linescan_image.tif", outdir / "frame_image.tif"};
+  return {outdir / "linescan.json",     outdir / "frame.json",         outdir / "dem.tif",
+          outdir / "shaded_relief.tif", outdir / "linescan_image.tif", outdir / "frame_image.tif"};
 }
 
 void writeSyntheticScene(const fs::path& outdir, const SyntheticScene& scene,
@@ -136,18 +134,21 @@ void writeSyntheticScene(const fs::path& outdir, const SyntheticScene& scene,
     const DemGrid& grid = scene.dem.grid;
     const RasterSpec lineScanSpec = imageSpec(scene.lineScanIsd, creationOptions);
     const RasterSpec frameSpec = imageSpec(scene.frameIsd, creationOptions);
-    if (scene.lineScanImage.size() != lineScanSpec.width * static_cast<std::size_t>(lineScanSpec.height) ||
+    if (scene.lineScanImage.size() !=
+            lineScanSpec.width * static_cast<std::size_t>(lineScanSpec.height) ||
         scene.frameImage.size() != frameSpec.width * static_cast<std::size_t>(frameSpec.height)) {
       throw Error(Error::INVALID_USE, "the scene's images are not the size its ISDs give",
                   kFunction);
     }
-    ProgressCounter counter(progress, static_cast<std::size_t>(2 * grid.height + lineScanSpec.height +
-                                                               frameSpec.height),
-                            "writing the synthetic scene");
-    const auto dem =
-        writeBand(paths.dem, gridSpec(grid, "height", creationOptions), scene.dem.heightsM, counter);
-    const auto shade = writeBand(paths.shadedRelief, gridSpec(grid, "shaded relief", creationOptions),
-                                 scene.shadedRelief, counter);
+    ProgressCounter counter(
+        progress,
+        static_cast<std::size_t>(2 * grid.height + lineScanSpec.height + frameSpec.height),
+        "writing the synthetic scene");
+    const auto dem = writeBand(paths.dem, gridSpec(grid, "height", creationOptions),
+                               scene.dem.heightsM, counter);
+    const auto shade =
+        writeBand(paths.shadedRelief, gridSpec(grid, "shaded relief", creationOptions),
+                  scene.shadedRelief, counter);
     const auto lineScanImage =
         writeBand(paths.lineScanImage, lineScanSpec, scene.lineScanImage, counter);
     const auto frameImage = writeBand(paths.frameImage, frameSpec, scene.frameImage, counter);

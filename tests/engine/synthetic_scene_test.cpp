@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -88,7 +89,8 @@ TEST(SyntheticScene, IsdsReadBackFieldByField) {
     EXPECT_EQ(isd.lines, 64);
     EXPECT_EQ(isd.samples, 64);
     EXPECT_EQ(isd.centerTimeS, document.at("center_ephemeris_time").get<double>());
-    EXPECT_EQ(isd.focalLengthMm, document.at("focal_length_model").at("focal_length").get<double>());
+    EXPECT_EQ(isd.focalLengthMm,
+              document.at("focal_length_model").at("focal_length").get<double>());
     for (int k = 0; k < 3; ++k) {
       EXPECT_EQ(isd.focal2PixelLines[k], document.at("focal2pixel_lines")[k].get<double>());
       EXPECT_EQ(isd.focal2PixelSamples[k], document.at("focal2pixel_samples")[k].get<double>());
@@ -98,22 +100,28 @@ TEST(SyntheticScene, IsdsReadBackFieldByField) {
     EXPECT_EQ(isd.lineSumming, 1.0);
     EXPECT_EQ(isd.sampleSumming, 1.0);
     EXPECT_EQ(isd.distortion, RADIAL);
-    EXPECT_EQ(isd.distortionCoefficients,
-              document.at("optical_distortion").at("radial").at("coefficients").get<std::vector<double>>());
+    EXPECT_EQ(isd.distortionCoefficients, document.at("optical_distortion")
+                                              .at("radial")
+                                              .at("coefficients")
+                                              .get<std::vector<double>>());
     // The Mars sphere of the DEM's SRS, exactly: km as ALE writes them, read back as metres.
     EXPECT_EQ(isd.semiMajorM, kMarsRadiusM);
     EXPECT_EQ(isd.semiMinorM, kMarsRadiusM);
     EXPECT_EQ(isd.semiMajorM, scene.dem.grid.srs.semiMajorM);
-    EXPECT_LE(isd.minHeightM, *std::min_element(scene.dem.heightsM.begin(), scene.dem.heightsM.end()));
-    EXPECT_GE(isd.maxHeightM, *std::max_element(scene.dem.heightsM.begin(), scene.dem.heightsM.end()));
+    EXPECT_LE(isd.minHeightM,
+              *std::min_element(scene.dem.heightsM.begin(), scene.dem.heightsM.end()));
+    EXPECT_GE(isd.maxHeightM,
+              *std::max_element(scene.dem.heightsM.begin(), scene.dem.heightsM.end()));
     // Ephemerides: km and km/s in the file, metres here; quaternions w first there, last here.
     const json& position = document.at("instrument_position");
-    EXPECT_EQ(isd.instrumentPosition.timesS, position.at("ephemeris_times").get<std::vector<double>>());
+    EXPECT_EQ(isd.instrumentPosition.timesS,
+              position.at("ephemeris_times").get<std::vector<double>>());
     EXPECT_EQ(isd.instrumentPosition.positionsM, flat(position.at("positions"), 1000.0));
     EXPECT_EQ(isd.instrumentPosition.velocitiesMPerS, flat(position.at("velocities"), 1000.0));
     EXPECT_EQ(isd.instrumentPosition.referenceFrame, 1);
     for (const auto* table : {&isd.instrumentPointing, &isd.bodyRotation}) {
-      const json& block = document.at(table == &isd.bodyRotation ? "body_rotation" : "instrument_pointing");
+      const json& block =
+          document.at(table == &isd.bodyRotation ? "body_rotation" : "instrument_pointing");
       const std::vector<double> wxyz = flat(block.at("quaternions"));
       ASSERT_EQ(table->quatsXyzw.size(), wxyz.size());
       for (std::size_t i = 0; i < wxyz.size() / 4; ++i) {
@@ -127,7 +135,8 @@ TEST(SyntheticScene, IsdsReadBackFieldByField) {
     const std::vector<double> constant =
         document.at("instrument_pointing").at("constant_rotation").get<std::vector<double>>();
     EXPECT_EQ(isd.instrumentPointing.constantRotationRowMajor, constant);
-    EXPECT_EQ(isd.sunPosition.positionsM, flat(document.at("sun_position").at("positions"), 1000.0));
+    EXPECT_EQ(isd.sunPosition.positionsM,
+              flat(document.at("sun_position").at("positions"), 1000.0));
   }
   const Isd ls = lineScanIsd();
   ASSERT_EQ(ls.lineScanRate.size(), 1u);
@@ -152,10 +161,12 @@ TEST(SyntheticScene, DesignFiguresAreWhatTheIsdsSay) {
   EXPECT_EQ(ls.centerTimeS, f.lineScanCentreTimeS);
   EXPECT_EQ(fr.centerTimeS, f.frameTimeS);
   // The centre line (64 / 2) is exposed at the centre time: T0 + dt (L - 0.5 + 0.5) = 0.
-  EXPECT_NEAR(ls.lineScanRate[0].startTimeS + ls.lineScanRate[0].integrationTimeS * 32.0, 0.0, 1e-15);
+  EXPECT_NEAR(ls.lineScanRate[0].startTimeS + ls.lineScanRate[0].integrationTimeS * 32.0, 0.0,
+              1e-15);
   EXPECT_EQ(f.orbitRadiusM, kMarsRadiusM + f.altitudeM);
   EXPECT_NEAR(f.orbitalSpeedMPerS, std::sqrt(kMarsGm / f.orbitRadiusM), 1e-9);
-  EXPECT_NEAR(f.orbitalPeriodS, 2.0 * std::numbers::pi * std::sqrt(std::pow(f.orbitRadiusM, 3) / kMarsGm), 1e-6);
+  EXPECT_NEAR(f.orbitalPeriodS,
+              2.0 * std::numbers::pi * std::sqrt(std::pow(f.orbitRadiusM, 3) / kMarsGm), 1e-6);
 }
 
 TEST(SyntheticScene, OrbitIsCircularAndKeplerian) {
@@ -220,7 +231,8 @@ TEST(SyntheticScene, SunStandsWhereAsked) {
   EXPECT_NEAR(sun.norm() / 149597870700.0, 1.5237, 1e-3);
   const double lon = scene.options.centreLongitudeDeg * kDeg;
   const double lat = scene.options.centreLatitudeDeg * kDeg;
-  const Eigen::Vector3d up(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat));
+  const Eigen::Vector3d up(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon),
+                           std::sin(lat));
   const Eigen::Vector3d east(-std::sin(lon), std::cos(lon), 0.0);
   const Eigen::Vector3d north = up.cross(east);
   const Eigen::Vector3d s = (sun - kMarsRadiusM * up).normalized();
@@ -233,7 +245,8 @@ TEST(SyntheticScene, SunStandsWhereAsked) {
 
 TEST(SyntheticScene, ModelsBuildAndRoundTrip) {
   const SyntheticScene& scene = smallScene();
-  const auto [lowest, highest] = std::minmax_element(scene.dem.heightsM.begin(), scene.dem.heightsM.end());
+  const auto [lowest, highest] =
+      std::minmax_element(scene.dem.heightsM.begin(), scene.dem.heightsM.end());
   for (const Isd& isd : {lineScanIsd(), frameIsd()}) {
     const SensorModel model = SensorModel::fromIsd(isd);
     SCOPED_TRACE(model.kindName());
@@ -288,8 +301,10 @@ TEST(SyntheticScene, ImageCentreSeesTheDemCentre) {
   }
   // The centre's longitude and latitude, back through the DEM's own SRS.
   for (const SceneFootprint* f : {&scene.facts.lineScan, &scene.facts.frame}) {
-    EXPECT_NEAR(f->centreLongitudeDeg, scene.options.centreLongitudeDeg, 1e-3 * pixel / kMarsRadiusM / kDeg);
-    EXPECT_NEAR(f->centreLatitudeDeg, scene.options.centreLatitudeDeg, 1e-3 * pixel / kMarsRadiusM / kDeg);
+    EXPECT_NEAR(f->centreLongitudeDeg, scene.options.centreLongitudeDeg,
+                1e-3 * pixel / kMarsRadiusM / kDeg);
+    EXPECT_NEAR(f->centreLatitudeDeg, scene.options.centreLatitudeDeg,
+                1e-3 * pixel / kMarsRadiusM / kDeg);
   }
 }
 
@@ -354,7 +369,8 @@ double shadeAt(const SyntheticScene& scene, double x, double y) {
   const int r = static_cast<int>(std::floor(v));
   const double fu = u - c, fv = v - r;
   const auto at = [&](int row, int col) {
-    return static_cast<double>(scene.shadedRelief[static_cast<std::size_t>(row) * scene.dem.grid.width + col]);
+    return static_cast<double>(
+        scene.shadedRelief[static_cast<std::size_t>(row) * scene.dem.grid.width + col]);
   };
   return (1 - fv) * ((1 - fu) * at(r, c) + fu * at(r, c + 1)) +
          fv * ((1 - fu) * at(r + 1, c) + fu * at(r + 1, c + 1));
@@ -363,8 +379,8 @@ double shadeAt(const SyntheticScene& scene, double x, double y) {
 TEST(SyntheticScene, PixelsAreTheShadedReliefWhereTheirRaysMeetTheDem) {
   const SyntheticScene& scene = smallScene();
   const DemSurface dem(scene.dem.grid, scene.dem.heightsM);
-  for (const auto& [isd, image] : {std::pair{lineScanIsd(), &scene.lineScanImage},
-                                   std::pair{frameIsd(), &scene.frameImage}}) {
+  for (const auto& [isd, image] :
+       {std::pair{lineScanIsd(), &scene.lineScanImage}, std::pair{frameIsd(), &scene.frameImage}}) {
     const SensorModel model = SensorModel::fromIsd(isd);
     ASSERT_EQ(image->size(), 64u * 64u);
     // An independent intersection (the default march) at spot pixels.
@@ -382,7 +398,8 @@ TEST(SyntheticScene, PixelsAreTheShadedReliefWhereTheirRaysMeetTheDem) {
     intersector.intersect({l, s}, {{x, y, z}, mx, my, h}, status);
     for (std::size_t k = 0; k < n; ++k) {
       ASSERT_EQ(status[k], PointStatus::ok);
-      const float value = (*image)[static_cast<std::size_t>(l[k]) * 64 + static_cast<std::size_t>(s[k])];
+      const float value =
+          (*image)[static_cast<std::size_t>(l[k]) * 64 + static_cast<std::size_t>(s[k])];
       EXPECT_NEAR(value, shadeAt(scene, mx[k], my[k]), 2e-6) << l[k] << ", " << s[k];
     }
     // A picture, not a constant: Lambertian values in [0, 1] with contrast.

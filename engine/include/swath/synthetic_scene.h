@@ -37,8 +37,8 @@
 namespace swath {
 
 struct SyntheticSceneOptions {
-  std::uint64_t seed = 1;   ///< of the DEM's relief
-  int size = 1024;          ///< image lines = samples, and DEM width = height; at least 16
+  std::uint64_t seed = 1;  ///< of the DEM's relief
+  int size = 1024;         ///< image lines = samples, and DEM width = height; at least 16
   double centreLongitudeDeg = 137.4;  ///< Gale crater, east-positive, planetocentric
   double centreLatitudeDeg = -4.6;    ///< within +-30 deg (the DEM's SRS is equirectangular)
   SunDirection sun;                   ///< above the centre; elevation in (0, 90]
@@ -67,7 +67,7 @@ struct SceneFacts {
   double altitudeM = 0.0;
   double orbitalSpeedMPerS = 0.0;  ///< sqrt(GM / r)
   double orbitalPeriodS = 0.0;
-  double inclinationDeg = 0.0;     ///< of the orbit plane to the J2000 equator (the body's)
+  double inclinationDeg = 0.0;       ///< of the orbit plane to the J2000 equator (the body's)
   double lineScanCentreTimeS = 0.0;  ///< ET
   double lineTimeS = 0.0;            ///< line scanner integration time
   double frameTimeS = 0.0;           ///< ET of the frame exposure
@@ -75,9 +75,9 @@ struct SceneFacts {
   double frameFocalLengthMm = 0.0;
   double lineScanPixelPitchMm = 0.0;
   double framePixelPitchMm = 0.0;
-  double designGsdM = 0.0;   ///< pitch x altitude / focal length
+  double designGsdM = 0.0;  ///< pitch x altitude / focal length
   double demPixelM = 0.0;
-  double centreX = 0.0;      ///< the DEM's centre, map metres
+  double centreX = 0.0;  ///< the DEM's centre, map metres
   double centreY = 0.0;
   double centreHeightM = 0.0;  ///< DEM height there, which the cameras aim at
   SceneFootprint lineScan;
@@ -87,9 +87,9 @@ struct SceneFacts {
 struct SyntheticScene {
   SyntheticSceneOptions options;
   SyntheticDem dem;
-  std::vector<float> shadedRelief;  ///< on dem.grid
-  nlohmann::json lineScanIsd;       ///< USGS_ASTRO_LINE_SCANNER_SENSOR_MODEL
-  nlohmann::json frameIsd;          ///< USGS_ASTRO_FRAME_SENSOR_MODEL
+  std::vector<float> shadedRelief;   ///< on dem.grid
+  nlohmann::json lineScanIsd;        ///< USGS_ASTRO_LINE_SCANNER_SENSOR_MODEL
+  nlohmann::json frameIsd;           ///< USGS_ASTRO_FRAME_SENSOR_MODEL
   std::vector<float> lineScanImage;  ///< size x size, row-major (line by line)
   std::vector<float> frameImage;     ///< size x size, row-major
   SceneFacts facts;
