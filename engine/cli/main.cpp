@@ -1,4 +1,5 @@
 #include "commands.h"
+#include "raster_options.h"
 
 #include <swath/error.h>
 #include <swath/version.h>
@@ -18,7 +19,8 @@ int main(int argc, char** argv) {
   swath::cli::addBenchCommand(app);
 
   try {
-    app.parse(argc, argv);
+    std::vector<std::string> arguments = swath::cli::gdalStyleArguments(argc, argv);
+    app.parse(arguments);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {

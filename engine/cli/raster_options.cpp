@@ -1,5 +1,6 @@
 #include "raster_options.h"
 
+#include <algorithm>
 #include <iostream>
 
 namespace swath::cli {
@@ -13,8 +14,9 @@ void RasterCommandOptions::writePreviewIfAsked(const std::string& raster, Previe
 void addRasterOptions(CLI::App* cmd, RasterCommandOptions& options) {
   cmd->add_option("--threads", options.threads, "Worker threads (default 0: every core)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("-co,--co", options.creationOptions,
-                  "GDAL GeoTIFF creation option KEY=VALUE, repeatable; over the defaults "
+  cmd->add_option("--co", options.creationOptions,
+                  "GDAL GeoTIFF creation option KEY=VALUE (also spelt -co, as in GDAL), repeatable; over "
+                  "the defaults "
                   "TILED=YES COMPRESS=DEFLATE BIGTIFF=IF_SAFER")
       ->check([](const std::string& value) -> std::string {
         const auto equals = value.find('=');
@@ -27,6 +29,21 @@ void addRasterOptions(CLI::App* cmd, RasterCommandOptions& options) {
   cmd->add_flag("-q,--quiet", options.quiet, "No progress bar and no summary on stderr");
   cmd->add_option("--preview", options.previewPng,
                   "Also write a quick-look PNG of the output to this path");
+}
+
+std::vector<std::string> gdalStyleArguments(int argc, char** argv) {
+  std::vector<std::string> out;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "-co" || arg.rfind("-co=", 0) == 0) {
+      out.push_back("-" + arg);
+    } else {
+      out.push_back(arg);
+    }
+  }
+  // CLI11 parses a vector of arguments from its back.
+  std::reverse(out.begin(), out.end());
+  return out;
 }
 
 }  // namespace swath::cli

@@ -24,8 +24,12 @@ struct RasterCommandOptions {
   void writePreviewIfAsked(const std::string& raster, PreviewStyle style) const;
 };
 
-/// Adds --threads, -co/--co, --quiet and --preview to `cmd`. -co values are checked to be
-/// KEY=VALUE.
+/// Adds --threads, --co (GDAL's -co: see gdalStyleArguments), --quiet and --preview to `cmd`.
+/// --co values are checked to be KEY=VALUE.
 void addRasterOptions(CLI::App* cmd, RasterCommandOptions& options);
+
+/// The command line with GDAL's single-dash multi-letter options ("-co") spelt as CLI11 wants
+/// them ("--co"): CLI11 accepts one-letter short options only.
+std::vector<std::string> gdalStyleArguments(int argc, char** argv);
 
 }  // namespace swath::cli
