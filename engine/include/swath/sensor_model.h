@@ -31,6 +31,10 @@ class SensorModel {
   int samples() const;
   EllipsoidRadii ellipsoid() const;
 
+  /// The line scanner behind the facade, or nullptr for a frame camera: for pipelines that use
+  /// what only the line scanner offers (its exact detector-line residual, a warm start).
+  const LineScanModel* lineScanModel() const { return std::get_if<LineScanModel>(&model_); }
+
   /// One point through the model's scalar face: body-fixed x, y, z (m) and a status.
   struct Ground {
     std::array<double, 3> xyzM;

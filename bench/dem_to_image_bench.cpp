@@ -1,0 +1,175 @@
+// The DEM-to-image lookup table (swath dem2image) in DEM pixels per second, I/O included: a
+// synthetic N x N DEM GeoTIFF over the footprint of ctx_isd.json (the line scanner; the
+// synthetic scene's ISDs will replace it) is read, and the two-band LUT GeoTIFF written, in a
+// temporary folder, on one thread and on every core; the same with an uncompressed output
+// (-co COMPRESS=NONE), to show what DEFLATE costs; and, for comparison, a scalar per-pixel loop
+// over SensorModel::groundToImagePoint (cold-started, the seed-compatible face) on the DEM's
+// body-fixed points (compute only, on a band of the DEM's rows so that it stays short). N is
+// the benchmark's argument (4096 for the figure, 512 for a quick run). Registration
+// is skipped when ../shared is absent. Counters: Mpx_per_s (items/s / 1e6), valid (fraction of
+// the DEM's pixels the image sees), residuals (exact residual evaluations a point).
+#include <swath/dem_to_image.h>
+#include <swath/executor.h>
+#include <swath/sensor_model.h>
+#include <swath/srs_transform.h>
+#include <swath/synthetic_dem.h>
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+namespace {
+
+using namespace swath;
+namespace fs = std::filesystem;
+
+fs::path isdPath() { return fs::path(SWATH_SHARED_DIR) / "isds" / "ctx_isd.json"; }
+
+const SensorModel& model() {
+  static const SensorModel m = SensorModel::fromIsdFile(isdPath());
+  return m;
+}
+
+/// A folder of this process's, removed at exit.
+struct TempDir {
+  fs::path path = fs::temp_directory_path() /
+                  ("swath_bench_dem2image_" + std::to_string(static_cast<long>(::getpid())));
+  TempDir() { fs::create_directories(path); }
+  ~TempDir() {
+    std::error_code ignored;
+    fs::remove_all(path, ignored);
+  }
+};
+
+const fs::path& tempDir() {
+  static const TempDir dir;
+  return dir.path;
+}
+
+/// The N x N DEM over the CTX footprint: equirectangular on the ISD's ellipsoid, centred on
+/// the image centre, its width 1.1 times the footprint's across-track extent (about the image's
+/// own 6 m pixels at N = 4096); the image sees the rows within its 2.4 km along the track.
+const fs::path& demFile(int n) {
+  static std::map<int, fs::path> cache;
+  auto it = cache.find(n);
+  if (it != cache.end()) return it->second;
+  const SensorModel& m = model();
+  const EllipsoidRadii r = m.ellipsoid();
+  const std::string srs = "+proj=eqc +a=" + std::to_string(r.semiMajorM) +
+                          " +b=" + std::to_string(r.semiMinorM) + " +units=m +no_defs";
+  const auto c = m.imageToGroundPoint(0.5 * m.lines(), 0.5 * m.samples(), 0.0);
+  const auto left = m.imageToGroundPoint(0.5 * m.lines(), 0.0, 0.0);
+  const auto right = m.imageToGroundPoint(0.5 * m.lines(), m.samples(), 0.0);
+  const double across = std::hypot(left.xyzM[0] - right.xyzM[0], left.xyzM[1] - right.xyzM[1],
+                                   left.xyzM[2] - right.xyzM[2]);
+  const Srs map = Srs::fromUserInput(srs);
+  std::vector<double> x{c.xyzM[0]}, y{c.xyzM[1]}, z{c.xyzM[2]};
+  std::vector<PointStatus> status(1);
+  SrsTransform(bodyFixedSrsOf(map), geographicSrsOf(map))
+      .transform(XyzIn{x, y, z}, XyzOut{x, y, z}, status);
+  SyntheticDemOptions o;
+  o.width = n;
+  o.height = n;
+  o.pixelSizeM = 1.1 * across / n;
+  o.centreLongitudeDeg = x[0];
+  o.centreLatitudeDeg = y[0];
+  o.srs = srs;
+  o.regionalAmplitudeM = 300.0;
+  o.roughAmplitudeM = 60.0;
+  Executor executor;
+  const SyntheticDem dem = makeSyntheticDem(o, executor);
+  const fs::path path = tempDir() / ("dem_" + std::to_string(n) + ".tif");
+  writeGridBand(path, dem.grid, dem.heightsM, "height");
+  return cache.emplace(n, path).first->second;
+}
+
+void setRate(benchmark::State& state, std::size_t pixels) {
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) *
+                          static_cast<int64_t>(pixels));
+  state.counters["Mpx_per_s"] =
+      benchmark::Counter(static_cast<double>(pixels) * 1e-6,
+                         benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void pipeline(benchmark::State& state, int threads, bool compressed) {
+  const int n = static_cast<int>(state.range(0));
+  const fs::path& dem = demFile(n);
+  const fs::path out = tempDir() / ("lut_" + std::to_string(n) + ".tif");
+  Executor executor(ParallelOptions{.threads = threads});
+  DemToImageOptions options;
+  if (!compressed) options.creationOptions = {"COMPRESS=NONE"};
+  DemToImageSummary s;
+  for (auto _ : state) {
+    s = demToImage(model(), dem, out, options, executor);
+    benchmark::DoNotOptimize(s.valid);
+  }
+  setRate(state, s.pixels);
+  state.counters["threads"] = executor.threads();
+  state.counters["valid"] = static_cast<double>(s.valid) / static_cast<double>(s.pixels);
+  state.counters["residuals"] = static_cast<double>(s.residualEvaluations) /
+                                static_cast<double>(s.pixels - s.demNodata);
+  std::error_code ignored;
+  fs::remove(out, ignored);
+}
+
+/// The seed-compatible face point by point, on the central rows of the DEM (at most 256 of
+/// them) where the image sees it.
+void scalarLoop(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const RasterReader dem(demFile(n), SrsRequirement::required);
+  const int rows = std::min(n, 256);
+  const RasterWindow window{0, (n - rows) / 2, n, rows};
+  const DemBodyPoints p = demBodyPoints(dem, window);
+  const SensorModel& m = model();
+  std::vector<double> line(p.x.size()), sample(p.x.size());
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < p.x.size(); ++i) {
+      const SensorModel::Pixel px = m.groundToImagePoint(p.x[i], p.y[i], p.z[i]);
+      line[i] = px.line;
+      sample[i] = px.sample;
+    }
+    benchmark::DoNotOptimize(line.data());
+    benchmark::DoNotOptimize(sample.data());
+    benchmark::ClobberMemory();
+  }
+  setRate(state, p.x.size());
+}
+
+// dem_to_image/ctx_isd/<threads_1|all_cores>[_uncompressed]/N and
+// dem_to_image/ctx_isd/scalar_loop/N.
+const bool kRegistered = [] {
+  if (!fs::exists(isdPath())) return false;
+  const struct {
+    const char* name;
+    int threads;
+    bool compressed;
+  } cases[] = {{"dem_to_image/ctx_isd/threads_1", 1, true},
+               {"dem_to_image/ctx_isd/all_cores", 0, true},
+               {"dem_to_image/ctx_isd/threads_1_uncompressed", 1, false},
+               {"dem_to_image/ctx_isd/all_cores_uncompressed", 0, false}};
+  for (const auto& c : cases) {
+    benchmark::RegisterBenchmark(c.name,
+                                 [threads = c.threads, compressed = c.compressed](
+                                     benchmark::State& s) { pipeline(s, threads, compressed); })
+        ->Arg(512)
+        ->Arg(4096)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+  }
+  benchmark::RegisterBenchmark("dem_to_image/ctx_isd/scalar_loop", scalarLoop)
+      ->Arg(512)
+      ->Arg(4096)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
+  return true;
+}();
+
+}  // namespace

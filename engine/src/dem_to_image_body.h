@@ -1,0 +1,67 @@
+#pragma once
+// Map coordinates and heights of a DEM's pixel centres -> body-fixed X, Y, Z of the DEM's own
+// ellipsoid, a tile at a time: the closed form on a separable grid, OGR's batch transformation
+// otherwise. Internal to dem_to_image*.cpp.
+
+#include <swath/geo_transform.h>
+#include <swath/soa_views.h>
+#include <swath/srs.h>
+#include <swath/srs_transform.h>
+
+#include <mutex>
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace swath::dem_to_image {
+
+/// The part of a separable grid that does not depend on the height: each row's cos and sin of
+/// latitude and the two radii of curvature terms of bodyFromGeodetic (ellipsoid.h), each
+/// column's cos and sin of longitude.
+struct SeparableTables {
+  std::vector<double> cosLat, sinLat, radiusU, radiusZ;  // one per row
+  std::vector<double> cosLon, sinLon;                    // one per column
+};
+
+SeparableTables makeSeparableTables(const SeparableGeodeticGrid& grid, double semiMajorM,
+                                    double semiMinorM);
+
+/// bodyFromGeodetic (ellipsoid.h) with the row's and column's trigonometry looked up: the same
+/// operations in the same order.
+inline void bodyFromTables(const SeparableTables& t, int row, int column, double heightM,
+                           double& x, double& y, double& z) {
+  const auto r = static_cast<std::size_t>(row);
+  const auto c = static_cast<std::size_t>(column);
+  const double u = t.cosLat[r] * (t.radiusU[r] + heightM);
+  z = t.sinLat[r] * (t.radiusZ[r] + heightM);
+  x = u * t.cosLon[c];
+  y = u * t.sinLon[c];
+}
+
+/// How a pipeline turns a DEM's pixels into body-fixed points. Shared by all threads; each
+/// thread keeps its own OGR transformation (OgrScratch), cloned under the clone mutex.
+class MapToBody {
+ public:
+  /// `forceOgr`: the OGR path even on a separable grid.
+  MapToBody(const Srs& demSrs, const GeoTransform& gt, int width, int height, bool forceOgr);
+
+  bool separable() const { return tables_.has_value(); }
+
+  struct OgrScratch {
+    std::optional<SrsTransform> transform;
+    std::vector<PointStatus> status;
+  };
+
+  /// Body-fixed points of the window (x0, y0, width, height) of the DEM, row-major, from its
+  /// heights (NaN where the DEM has none: those points come out NaN).
+  void tile(int x0, int y0, int width, int height, std::span<const double> heightsM, XyzOut out,
+            OgrScratch& scratch) const;
+
+ private:
+  GeoTransform gt_;
+  std::optional<SeparableTables> tables_;
+  std::optional<SrsTransform> prototype_;
+  mutable std::mutex cloneMutex_;
+};
+
+}  // namespace swath::dem_to_image
