@@ -86,6 +86,54 @@ if(EXISTS "${SWATH_SHARED_DIR}/isds/ctx_isd.json")
                     ${SWATH_SHARED_DIR}/isds/orbitalSar.json)
 endif()
 
+# swath dem2image on CTX: a flat 64 x 64 DEM 100 m above the ISD's ellipsoid around the image
+# centre (equirectangular on the ISD's radii; 50 m pixels, 3.2 km square: the image's 2.4 km
+# along the track leaves rows unseen), made by gdal_create; the errors of section 1 of issue 7,
+# after which the failure folder must hold nothing.
+find_program(SWATH_GDAL_CREATE gdal_create)
+if(EXISTS "${SWATH_SHARED_DIR}/isds/ctx_isd.json" AND SWATH_GDAL_CREATE)
+  set(d2i_dir ${CMAKE_CURRENT_BINARY_DIR}/cli_dem2image)
+  set(d2i_fail ${d2i_dir}/failures)
+  file(MAKE_DIRECTORY ${d2i_dir} ${d2i_fail})
+  set(ctx ${SWATH_SHARED_DIR}/isds/ctx_isd.json)
+  set(d2i_grid -outsize 64 64 -bands 1 -burn 100 -ot Float32
+      -a_ullr -10134808.5 -4752636.7 -10131608.5 -4755836.7)
+  add_test(NAME cli.dem2image_setup COMMAND ${SWATH_GDAL_CREATE} -q -of GTiff ${d2i_grid}
+           -a_srs "+proj=eqc +a=3396190 +b=3376200 +units=m +no_defs" ${d2i_dir}/dem.tif)
+  add_test(NAME cli.dem2image_setup_no_srs COMMAND ${SWATH_GDAL_CREATE} -q -of GTiff ${d2i_grid}
+           ${d2i_dir}/no_srs.tif)
+  set_tests_properties(cli.dem2image_setup cli.dem2image_setup_no_srs PROPERTIES
+                       LABELS cli FIXTURES_SETUP dem2image_dems)
+  swath_cli_test(dem2image_ctx
+                 "dem2image: 4096 pixels, [1-9][0-9]* valid; nodata: 0 DEM nodata, [1-9][0-9]* outside the image, 0 without.*preview: "
+                 dem2image ${ctx} ${d2i_dir}/dem.tif ${d2i_dir}/lut.tif --threads 2
+                 --preview ${d2i_dir}/lut.png)
+  swath_cli_test(dem2image_float32 "dem2image: 4096 pixels, [1-9][0-9]* valid"
+                 dem2image ${ctx} ${d2i_dir}/dem.tif ${d2i_dir}/lut32.tif --type Float32
+                 --nodata -1 --threads 1)
+  swath_cli_test(dem2image_help "line and sample.*--type.*--nodata.*--threads.*--preview"
+                 dem2image --help)
+  swath_cli_failure(dem2image_no_srs "no_srs.tif has no spatial reference system"
+                    dem2image ${ctx} ${d2i_dir}/no_srs.tif ${d2i_fail}/lut.tif)
+  swath_cli_failure(dem2image_missing_dem "cannot open /no/such/dem.tif"
+                    dem2image ${ctx} /no/such/dem.tif ${d2i_fail}/lut.tif)
+  swath_cli_failure(dem2image_not_an_isd "hello.json"
+                    dem2image ${SWATH_SHARED_DIR}/isds/hello.json ${d2i_dir}/dem.tif
+                    ${d2i_fail}/lut.tif)
+  swath_cli_failure(dem2image_bad_output "cannot write ${d2i_fail}/no/such/dir/lut.tif"
+                    dem2image ${ctx} ${d2i_dir}/dem.tif ${d2i_fail}/no/such/dir/lut.tif)
+  swath_cli_failure(dem2image_bad_type "--type: Float16 not in"
+                    dem2image ${ctx} ${d2i_dir}/dem.tif ${d2i_fail}/lut.tif --type Float16)
+  set(d2i_failures cli.dem2image_no_srs cli.dem2image_missing_dem cli.dem2image_not_an_isd
+      cli.dem2image_bad_output cli.dem2image_bad_type)
+  set_tests_properties(cli.dem2image_ctx cli.dem2image_float32 ${d2i_failures} PROPERTIES
+                       FIXTURES_REQUIRED dem2image_dems)
+  add_test(NAME cli.dem2image_failures_leave_nothing
+           COMMAND sh -c "test -z \"$(ls -A ${d2i_fail})\" || { ls -A ${d2i_fail}; exit 1; }")
+  set_tests_properties(cli.dem2image_failures_leave_nothing PROPERTIES LABELS cli
+                       DEPENDS "${d2i_failures}")
+endif()
+
 # The affine batch kernels are vectorised by g++ (its -fopt-info-vec report).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_test(NAME vectorise.affine_kernels
