@@ -19,6 +19,9 @@ constexpr int kMaxEvaluations = 6;
 /// (measured: CTX's LUT entries are within 2e-10 px of the model's cold-started solution).
 constexpr double kNeighbourSlopeError = 1.0e-2;
 constexpr double kSecantSlopeError = 1.0e-3;
+/// A point whose root lies more than this beyond the first or last image line is classified
+/// outside the image from the residual at that line alone.
+constexpr double kOutsideMarginLines = 0.5;
 /// The line step of the two evaluations that measure the slope after a cold start.
 constexpr double kSlopeProbeLines = 1.0e-2;
 
@@ -58,7 +61,11 @@ ImageResult WarmLineScan::solve(double x, double y, double z, WarmCounters& coun
   const double p[3] = {x, y, z};
   if (!std::isfinite(chain_.line1) || !std::isfinite(chain_.slope)) return cold(p, counters);
 
-  double line = std::isfinite(chain_.line2) ? 2.0 * chain_.line1 - chain_.line2 : chain_.line1;
+  const double guess =
+      std::isfinite(chain_.line2) ? 2.0 * chain_.line1 - chain_.line2 : chain_.line1;
+  // A guess beyond the image starts at the image's nearest end line instead.
+  const double lastLine = model_.state().lines;
+  double line = std::clamp(guess, 0.0, lastLine);
   LineResidual r = model_.lineResidual(x, y, z, line);
   ++counters.evaluations;
   if (!(r.imagedSide && std::isfinite(r.offset) && std::isfinite(r.sample))) {
@@ -66,6 +73,24 @@ ImageResult WarmLineScan::solve(double x, double y, double z, WarmCounters& coun
   }
   double slope = chain_.slope;
   double rate = chain_.sampleRate;
+  if (line != guess) {
+    // The residual is monotone along the track (the one root that groundToImage brackets):
+    // its sign at the end line says on which side the root is. Beyond it by more than the
+    // margin, the point is outside the image and its line is only estimated (the pipeline
+    // needs no more); otherwise the secant goes on from here.
+    const double beyond = (line == 0.0 ? 1.0 : -1.0) * r.offset / slope;
+    if (beyond > kOutsideMarginLines) {
+      const double correction = -r.offset / slope;
+      out.line = line + correction;
+      out.sample = r.sample + rate * correction;
+      out.achievedPrecisionPx = std::abs(correction) * kNeighbourSlopeError;
+      out.iterations = 1;
+      out.status = PointStatus::ok;
+      chain_.line2 = chain_.line1;
+      chain_.line1 = out.line;
+      return out;
+    }
+  }
   // Relative error of the slope, absolute error of the rate, as they stand.
   double slopeError = kNeighbourSlopeError;
   double rateError = kNeighbourSlopeError * std::max(1.0, std::abs(rate));

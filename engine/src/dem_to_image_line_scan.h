@@ -12,6 +12,10 @@
 // over a short step (dem_to_image_line_scan.cpp). Typically: one evaluation at the
 // extrapolated line, one after its correction, accepted. Whatever does not settle within a few evaluations, or meets an invalid residual, is
 // handed to the model's own cold-started groundToImage, as is the first point of a row.
+// A point whose extrapolated line is beyond the image is first evaluated at the image's
+// nearest end line: when the residual there says the root is more than half a line further
+// out, the point is outside the image after one evaluation, and its line is only an estimate
+// (which is all the lookup table needs: it writes nodata there).
 
 #include <swath/line_scan_model.h>
 

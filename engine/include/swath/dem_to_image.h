@@ -24,10 +24,11 @@
 /// Executor; DEM windows are read and output blocks written under a mutex each (a GDAL dataset
 /// is not thread-safe). The line scanner's groundToImage is warm-started from the previous
 /// pixel of the same tile row (neighbouring DEM pixels are seen by neighbouring image lines):
-/// a secant on the model's exact detector-line residual (LineScanModel::lineResidual), which
-/// falls back to the model's own cold-started groundToImage whenever it does not converge at
-/// once. Each tile row starts afresh, so the output is identical bit for bit for any thread
-/// count.
+/// a secant on the model's exact detector-line residual (LineScanModel::lineResidual), about
+/// two residual evaluations a point, which hands a point to the model's own cold-started
+/// groundToImage when it does not settle within a few. Each tile row starts afresh (its first
+/// point cold), so the output is identical bit for bit for any thread count. The frame
+/// camera's groundToImage is closed-form up to its distortion and runs as a batch per tile.
 ///
 /// Output is written under a temporary name and renamed on success (RasterWriter): a failed
 /// or cancelled run throws swath::Error and leaves nothing under the output's name.
