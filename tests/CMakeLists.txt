@@ -94,3 +94,61 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
       -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_vectorised.cmake)
   set_tests_properties(vectorise.affine_kernels PROPERTIES LABELS vectorise)
 endif()
+
+# swath ortho on ctx_isd.json: an image of the ISD's size and a flat geographic DEM over its
+# footprint (80 S, 171 W), both made by gdal_create; then every bad input of the command, each
+# leaving nothing under its output name.
+find_program(GDAL_CREATE_PROGRAM gdal_create)
+if(EXISTS "${SWATH_SHARED_DIR}/isds/ctx_isd.json" AND GDAL_CREATE_PROGRAM)
+  set(ortho_dir ${CMAKE_CURRENT_BINARY_DIR}/cli_ortho)
+  file(MAKE_DIRECTORY ${ortho_dir})
+  set(ctx ${SWATH_SHARED_DIR}/isds/ctx_isd.json)
+  set(ortho_inputs
+    "image|-outsize|5056|400|-ot|Byte|-burn|100"
+    "image_small|-outsize|100|100|-ot|Byte"
+    "dem|-outsize|200|100|-ot|Float32|-burn|0|-a_srs|IAU_2015:49900|-a_ullr|-172.5|-79.93|-169.4|-80.25"
+    "dem_nosrs|-outsize|20|10|-ot|Float32")
+  foreach(input IN LISTS ortho_inputs)
+    string(REPLACE "|" ";" args "${input}")
+    list(POP_FRONT args name)
+    add_test(NAME cli.ortho_input_${name}
+             COMMAND ${GDAL_CREATE_PROGRAM} -q -of GTiff -bands 1 ${args} ${ortho_dir}/${name}.tif)
+    set_tests_properties(cli.ortho_input_${name} PROPERTIES LABELS cli FIXTURES_SETUP ortho_inputs)
+  endforeach()
+  swath_cli_test(ortho_ctx "ortho: 200 x 100 pixels, [1-9][0-9]* valid .*wrote.*preview: " ortho
+                 ${ctx} ${ortho_dir}/image.tif ${ortho_dir}/dem.tif ${ortho_dir}/ortho.tif --threads 2
+                 --preview ${ortho_dir}/ortho.png)
+  swath_cli_test(ortho_ctx_polar "ortho: [0-9]+ x [0-9]+ pixels, [1-9][0-9]* valid \\(.*cubic"
+                 ortho ${ctx} ${ortho_dir}/image.tif ${ortho_dir}/dem.tif ${ortho_dir}/ortho_polar.tif
+                 --t_srs IAU_2015:49935 --tr 100 -r cubic --nodata -1)
+  set(ortho_good ${ctx} ${ortho_dir}/image.tif ${ortho_dir}/dem.tif)
+  swath_cli_failure(ortho_missing_image "cannot open .*no_such_image.tif" ortho ${ctx}
+                    ${ortho_dir}/no_such_image.tif ${ortho_dir}/dem.tif ${ortho_dir}/never.tif)
+  swath_cli_failure(ortho_missing_dem "cannot open .*no_such_dem.tif" ortho ${ctx}
+                    ${ortho_dir}/image.tif ${ortho_dir}/no_such_dem.tif ${ortho_dir}/never.tif)
+  swath_cli_failure(ortho_dem_without_srs "dem_nosrs.tif has no spatial reference" ortho ${ctx}
+                    ${ortho_dir}/image.tif ${ortho_dir}/dem_nosrs.tif ${ortho_dir}/never.tif)
+  swath_cli_failure(ortho_image_size
+                    "image_small.tif: it is 100 lines x 100 samples, .*ctx_isd.json describes 400 lines x 5056 samples"
+                    ortho ${ctx} ${ortho_dir}/image_small.tif ${ortho_dir}/dem.tif ${ortho_dir}/never.tif)
+  swath_cli_failure(ortho_bad_t_srs "--t_srs: .*bogus:123" ortho ${ortho_good}
+                    ${ortho_dir}/never.tif --t_srs bogus:123)
+  swath_cli_failure(ortho_other_body "--t_srs: no transformation .*Moon" ortho ${ortho_good}
+                    ${ortho_dir}/never.tif --t_srs IAU_2015:30100)
+  swath_cli_failure(ortho_bad_method "-r: lanczos not in" ortho ${ortho_good}
+                    ${ortho_dir}/never.tif -r lanczos)
+  swath_cli_failure(ortho_bad_tr "--tr: Value -5 not in range" ortho ${ortho_good}
+                    ${ortho_dir}/never.tif --tr -5)
+  set(ortho_failures ortho_missing_image ortho_missing_dem ortho_dem_without_srs ortho_image_size
+      ortho_bad_t_srs ortho_other_body ortho_bad_method ortho_bad_tr)
+  foreach(t IN LISTS ortho_failures ITEMS ortho_ctx ortho_ctx_polar)
+    set_tests_properties(cli.${t} PROPERTIES FIXTURES_REQUIRED ortho_inputs)
+  endforeach()
+  # None of the failures left never.tif, or a temporary file of it.
+  file(WRITE ${ortho_dir}/nothing_left.cmake
+       "file(GLOB left \"${ortho_dir}/*never*\" \"${ortho_dir}/.*never*\")\n"
+       "if(left)\n  message(FATAL_ERROR \"left behind: \${left}\")\nendif()\n")
+  add_test(NAME cli.ortho_failures_leave_nothing COMMAND ${CMAKE_COMMAND} -P ${ortho_dir}/nothing_left.cmake)
+  list(TRANSFORM ortho_failures PREPEND cli.)
+  set_tests_properties(cli.ortho_failures_leave_nothing PROPERTIES LABELS cli DEPENDS "${ortho_failures}")
+endif()

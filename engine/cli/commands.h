@@ -11,5 +11,6 @@ void addInfoCommand(CLI::App& app);
 void addPointsCommands(CLI::App& app);
 void addCamtestCommand(CLI::App& app);
 void addOrthoGridCommand(CLI::App& app);
+void addOrthoCommand(CLI::App& app);
 
 }  // namespace swath::cli

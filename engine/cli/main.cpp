@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   swath::cli::addPointsCommands(app);
   swath::cli::addCamtestCommand(app);
   swath::cli::addOrthoGridCommand(app);
+  swath::cli::addOrthoCommand(app);
   swath::cli::addCheckCommand(app);
   swath::cli::addBenchCommand(app);
 

@@ -224,10 +224,10 @@ OrthoSummary writeOrthoimage(const SensorModel& model, const std::filesystem::pa
   Plan plan;
   plan.model = &model;
   plan.dem = &dem;
-  plan.grid = orthoGrid(dem, options.grid);
   plan.method = options.method;
   if (options.nodata) plan.nodata = static_cast<float>(*options.nodata);
 
+  // The image first: it is the cheapest thing to get wrong.
   {
     const RasterReader reader(image);
     if (reader.width() != model.samples() || reader.height() != model.lines()) {
@@ -244,6 +244,7 @@ OrthoSummary writeOrthoimage(const SensorModel& model, const std::filesystem::pa
   plan.image = image;
   plan.lines = model.lines();
   plan.samples = model.samples();
+  plan.grid = orthoGrid(dem, options.grid);
 
   const DemGrid& demGrid = dem.grid();
   const bool demSrs = plan.grid.srs.wkt == demGrid.srs.wkt;
@@ -296,6 +297,9 @@ OrthoSummary writeOrthoimage(const SensorModel& model, const std::filesystem::pa
   counter.finish();
 
   OrthoSummary result;
+  const EllipsoidRadii radii = model.ellipsoid();
+  const RadiiComparison radiiCheck = compareRadii(demGrid.srs, radii.semiMajorM, radii.semiMinorM);
+  if (!radiiCheck.agree) result.warnings.push_back(radiiCheck.warning);
   result.grid = plan.grid;
   result.pixels = plan.grid.pixelCount();
   result.valid = counts.valid;

@@ -83,10 +83,11 @@ DemGrid orthoGrid(const DemSurface& dem, const OrthoGridOptions& options) {
     std::optional<SrsTransform> toTarget;
     try {
       toTarget.emplace(demGrid.srs, target);
-    } catch (const Error& e) {
+    } catch (const Error&) {
+      // SrsTransform's message carries both WKTs; the names say enough on one line.
       throw Error(Error::INVALID_USE,
                   "no transformation from the DEM's SRS (" + demGrid.srs.name + ") to " +
-                      target.name + ": " + e.getMessage(),
+                      target.name + " (another body?)",
                   kFunction);
     }
     toTarget->transform(XyIn{x, y}, XyOut{x, y}, status);

@@ -92,6 +92,8 @@ struct OrthoSummary {
   /// The model's groundToImage statuses over the pixels that had a ground point.
   BatchSummary groundToImage;
   double seconds = 0.0;  ///< wall time of the whole run, I/O included
+  /// For the user: the DEM's radii not being the model's (compareRadii).
+  std::vector<std::string> warnings;
 };
 
 /// "nearest", "bilinear" or "cubic" (GDAL's -r names); nothing for any other name.
