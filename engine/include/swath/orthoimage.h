@@ -33,7 +33,13 @@
 /// its size must be the ISD's lines x samples. It is read by windows, not whole: each tile reads
 /// the bounding box of its points' (line, sample) widened by the kernel's reach
 /// (resampleSupport), through a RasterReader of its own worker thread, so memory stays that of
-/// a few windows whatever the image's size.
+/// a few windows whatever the image's size (a window is about a tile's size times the ratio of
+/// output to image pixel sizes, on each side).
+///
+/// Resampling is point sampling at the pixel centre's image point, with the kernel at the
+/// image's own scale: an output pixel much larger than the image's takes no average over the
+/// image pixels it covers (gdalwarp widens its kernels when it reduces; swath does not), so an
+/// orthoimage coarser than its image aliases. Use an output resolution near the image's.
 ///
 /// Output: one Float32 band (description "orthoimage"), GeoTIFF through RasterWriter
 /// (temporary name, renamed on success; nothing under the final name on failure or
