@@ -1,6 +1,8 @@
 // swath ortho's pipeline: output pixel centres -> DEM heights -> body-fixed points -> the
 // sensor model's image coordinates -> the image resampled there, tile by tile under the
 // Executor, each tile written as it is done (orthoimage.h states the rules).
+#include "dem_to_image_line_scan.h"
+
 #include <swath/orthoimage.h>
 
 #include <swath/ellipsoid.h>
@@ -26,6 +28,9 @@ constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 // A tile of a striped output (TILED=NO) is as many whole strips as make this many pixels: a
 // one-row tile would spend more on the per-tile set-up than on its points.
 constexpr std::size_t kMinTilePixels = 65536;
+// The warm-started line scanner's acceptance bound (dem_to_image.h's default): its pixels
+// are within about this of the cold-started groundToImage's.
+constexpr double kWarmTolerancePx = 1.0e-9;
 
 /// bodyFromGeodetic (ellipsoid.h) on a separable grid, with the trigonometry and the
 /// meridian ellipse's support function done once per column and per row instead of per pixel:
@@ -58,6 +63,7 @@ struct SeparableBody {
 /// What every tile reads: built once, shared read-only by the workers.
 struct Plan {
   const SensorModel* model = nullptr;
+  const LineScanModel* lineScan = nullptr;  // the model's, when it is a line scanner
   const DemSurface* dem = nullptr;
   DemGrid grid;                    // the output's
   bool onDemGrid = false;          // the output grid is the DEM's
@@ -143,8 +149,26 @@ BatchSummary orthoTile(const Plan& p, const Tile& t, Scratch& s, TileCounts& cou
     s.toBody->transform(XyzIn{s.x, s.y, s.h}, XyzOut{s.gx, s.gy, s.gz}, s.status);
   }
 
-  // 4. Image coordinates.
-  p.model->groundToImage(XyzIn{s.gx, s.gy, s.gz}, LineSampleOut{s.line, s.sample}, {}, s.status);
+  // 4. Image coordinates. A line scanner's warm-started along each tile row, as dem2image
+  // does (dem_to_image_line_scan.h): neighbouring ground points are seen by neighbouring
+  // lines. Each row starts cold, so tiles, not threads, decide the chains.
+  if (p.lineScan != nullptr) {
+    dem_to_image::WarmLineScan warm(*p.lineScan, kWarmTolerancePx);
+    dem_to_image::WarmCounters warmCounts;
+    for (int r = 0; r < t.height; ++r) {
+      warm.reset();
+      const std::size_t row = static_cast<std::size_t>(r) * t.width;
+      for (std::size_t i = row; i < row + static_cast<std::size_t>(t.width); ++i) {
+        const ImageResult px = warm.solve(s.gx[i], s.gy[i], s.gz[i], warmCounts);
+        s.line[i] = px.line;
+        s.sample[i] = px.sample;
+        s.status[i] = px.status;
+      }
+    }
+  } else {
+    p.model->groundToImage(XyzIn{s.gx, s.gy, s.gz}, LineSampleOut{s.line, s.sample}, {},
+                           s.status);
+  }
 
   // The points that are resampled, and the box of image coordinates they need.
   BatchSummary summary;
@@ -223,6 +247,7 @@ OrthoSummary writeOrthoimage(const SensorModel& model, const std::filesystem::pa
   const auto start = std::chrono::steady_clock::now();
   Plan plan;
   plan.model = &model;
+  plan.lineScan = model.lineScanModel();
   plan.dem = &dem;
   plan.method = options.method;
   if (options.nodata) plan.nodata = static_cast<float>(*options.nodata);
