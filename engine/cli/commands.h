@@ -13,5 +13,6 @@ void addCamtestCommand(CLI::App& app);
 void addOrthoGridCommand(CLI::App& app);
 void addDem2imageCommand(CLI::App& app);
 void addSynthCommand(CLI::App& app);
+void addOrthoCommand(CLI::App& app);
 
 }  // namespace swath::cli

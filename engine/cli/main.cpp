@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   swath::cli::addOrthoGridCommand(app);
   swath::cli::addDem2imageCommand(app);
   swath::cli::addSynthCommand(app);
+  swath::cli::addOrthoCommand(app);
   swath::cli::addCheckCommand(app);
   swath::cli::addBenchCommand(app);
 
