@@ -11,13 +11,14 @@ int main(int argc, char** argv) {
                "Run `swath COMMAND --help` for the options of a command."};
   app.set_version_flag("--version", swath::versionString());
   app.require_subcommand(0, 1);
+  // The raster pipelines first: they are the main job.
+  swath::cli::addDem2imageCommand(app);
+  swath::cli::addOrthoGridCommand(app);
+  swath::cli::addOrthoCommand(app);
+  swath::cli::addSynthCommand(app);
   swath::cli::addInfoCommand(app);
   swath::cli::addPointsCommands(app);
   swath::cli::addCamtestCommand(app);
-  swath::cli::addOrthoGridCommand(app);
-  swath::cli::addDem2imageCommand(app);
-  swath::cli::addSynthCommand(app);
-  swath::cli::addOrthoCommand(app);
   swath::cli::addCheckCommand(app);
   swath::cli::addBenchCommand(app);
 

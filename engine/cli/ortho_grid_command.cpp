@@ -3,7 +3,7 @@
 #include "commands.h"
 #include "raster_options.h"
 
-#include <swath/ortho_grid.h>
+#include <swath/geolocation_grid.h>
 
 #include <chrono>
 #include <cstdio>
@@ -27,7 +27,7 @@ struct OrthoGridArgs {
 void run(const OrthoGridArgs& a) {
   const auto start = std::chrono::steady_clock::now();
   const SensorModel model = SensorModel::fromIsdFile(a.isd);
-  OrthoGridOptions options;
+  GeolocationGridOptions options;
   options.step = a.step;
   if (!a.dem.empty()) options.dem = a.dem;
   options.heightM = a.height;
@@ -36,7 +36,7 @@ void run(const OrthoGridArgs& a) {
   options.creationOptions = a.raster.creationOptions;
   Executor executor = a.raster.executor();
   const Progress progress = a.raster.progress();
-  const OrthoGridResult r = writeOrthoGrid(model, a.out, options, executor, progress);
+  const GeolocationGridResult r = writeGeolocationGrid(model, a.out, options, executor, progress);
   for (const std::string& w : r.warnings) std::cerr << "swath: warning: " << w << "\n";
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

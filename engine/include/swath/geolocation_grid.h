@@ -29,7 +29,7 @@ namespace swath {
 /// The arrays' nodata: no longitude, latitude or planetary height comes near it.
 inline constexpr double kGeolocationNodata = -1.0e30;
 
-struct OrthoGridOptions {
+struct GeolocationGridOptions {
   /// Every step-th pixel, in both directions; step 1 gives one element per image pixel.
   int step = 1;
   /// The terrain; without one, the ISD's ellipsoid at heightM.
@@ -41,7 +41,7 @@ struct OrthoGridOptions {
   std::vector<std::string> creationOptions;
 };
 
-struct OrthoGridResult {
+struct GeolocationGridResult {
   int columns = 0;
   int rows = 0;
   BatchSummary points;
@@ -54,8 +54,8 @@ struct OrthoGridResult {
 /// the final names on failure or cancellation). Throws swath::Error naming the file or option
 /// at fault: an unreadable DEM or image, a DEM without SRS, an image whose size is not the
 /// ISD's, a step below 1, an unwritable output.
-OrthoGridResult writeOrthoGrid(const SensorModel& model, const std::filesystem::path& out,
-                               const OrthoGridOptions& options, Executor& executor,
+GeolocationGridResult writeGeolocationGrid(const SensorModel& model, const std::filesystem::path& out,
+                               const GeolocationGridOptions& options, Executor& executor,
                                const Progress& progress = Progress::quiet());
 
 }  // namespace swath

@@ -5,7 +5,7 @@
 #include <swath/dem_surface.h>
 #include <swath/ellipsoid.h>
 #include <swath/error.h>
-#include <swath/ortho_grid.h>
+#include <swath/geolocation_grid.h>
 #include <swath/raster.h>
 #include <swath/srs_transform.h>
 #include <swath/synthetic_dem.h>
@@ -30,7 +30,7 @@ namespace fs = std::filesystem;
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
 fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "swath_ortho_grid_test" / name;
+  const fs::path dir = fs::temp_directory_path() / "swath_geolocation_grid_test" / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -92,16 +92,16 @@ fs::path coordinateImage(const SensorModel& model, const fs::path& dir) {
   return path;
 }
 
-TEST(OrthoGrid, ElementsAreWhereTheirPixelsMeetTheDem) {
+TEST(GeolocationGrid, ElementsAreWhereTheirPixelsMeetTheDem) {
   SWATH_REQUIRE_SHARED();
   const fs::path dir = freshDir("elements");
   const SensorModel model = SensorModel::fromIsdFile(test::sharedDir() / "isds" / "ctx_isd.json");
   const fs::path demPath = ctxDem(model, dir, 256, 24.0);
-  OrthoGridOptions o;
+  GeolocationGridOptions o;
   o.step = 16;
   o.dem = demPath;
   Executor executor({2});
-  const OrthoGridResult r = writeOrthoGrid(model, dir / "grid.tif", o, executor);
+  const GeolocationGridResult r = writeGeolocationGrid(model, dir / "grid.tif", o, executor);
   EXPECT_EQ(r.columns, (5056 + 15) / 16);
   EXPECT_EQ(r.rows, 25);
   EXPECT_TRUE(r.warnings.empty());
@@ -136,15 +136,15 @@ TEST(OrthoGrid, ElementsAreWhereTheirPixelsMeetTheDem) {
   EXPECT_GT(off, 500);  // the DEM covers the middle of the swath only
 }
 
-TEST(OrthoGrid, EllipsoidHeightWithoutDem) {
+TEST(GeolocationGrid, EllipsoidHeightWithoutDem) {
   SWATH_REQUIRE_SHARED();
   const fs::path dir = freshDir("ellipsoid");
   const SensorModel model = SensorModel::fromIsdFile(test::sharedDir() / "isds" / "ctx_isd.json");
-  OrthoGridOptions o;
+  GeolocationGridOptions o;
   o.step = 100;
   o.heightM = -2500.0;
   Executor executor({1});
-  const OrthoGridResult r = writeOrthoGrid(model, dir / "grid.tif", o, executor);
+  const GeolocationGridResult r = writeGeolocationGrid(model, dir / "grid.tif", o, executor);
   EXPECT_EQ(r.points.count(PointStatus::ok), static_cast<std::size_t>(r.columns) * r.rows);
   const RasterReader grid(dir / "grid.tif");
   const std::vector<double> lon = band(grid, 1), lat = band(grid, 2), h = band(grid, 3);
@@ -162,17 +162,17 @@ TEST(OrthoGrid, EllipsoidHeightWithoutDem) {
   }
 }
 
-TEST(OrthoGrid, GdalwarpGeolocOrthorectifiesOntoSwathsPixels) {
+TEST(GeolocationGrid, GdalwarpGeolocOrthorectifiesOntoSwathsPixels) {
   SWATH_REQUIRE_SHARED();
   const fs::path dir = freshDir("gdalwarp");
   const SensorModel model = SensorModel::fromIsdFile(test::sharedDir() / "isds" / "ctx_isd.json");
   const fs::path demPath = ctxDem(model, dir, 192, 24.0);
-  OrthoGridOptions o;
+  GeolocationGridOptions o;
   o.step = 2;  // GDAL interpolates between the elements
   o.dem = demPath;
   o.image = coordinateImage(model, dir);
   Executor executor({2});
-  const OrthoGridResult r = writeOrthoGrid(model, dir / "grid.tif", o, executor);
+  const GeolocationGridResult r = writeGeolocationGrid(model, dir / "grid.tif", o, executor);
   ASSERT_EQ(r.vrt, dir / "grid.vrt");
 
   // gdalwarp -geoloc onto the DEM's own grid, through GDAL's library entry point.
@@ -230,23 +230,23 @@ TEST(OrthoGrid, GdalwarpGeolocOrthorectifiesOntoSwathsPixels) {
   EXPECT_LT(p95, 0.5);
 }
 
-TEST(OrthoGrid, BadInputsAreNamedAndLeaveNothing) {
+TEST(GeolocationGrid, BadInputsAreNamedAndLeaveNothing) {
   SWATH_REQUIRE_SHARED();
   const fs::path dir = freshDir("bad");
   const SensorModel model = SensorModel::fromIsdFile(test::sharedDir() / "isds" / "ctx_isd.json");
   Executor executor({1});
-  const auto messageOf = [&](const OrthoGridOptions& o) {
+  const auto messageOf = [&](const GeolocationGridOptions& o) {
     try {
-      writeOrthoGrid(model, dir / "grid.tif", o, executor);
+      writeGeolocationGrid(model, dir / "grid.tif", o, executor);
     } catch (const Error& e) {
       return e.getMessage();
     }
     return std::string("no error");
   };
-  OrthoGridOptions missingDem;
+  GeolocationGridOptions missingDem;
   missingDem.dem = dir / "nodem.tif";
   EXPECT_NE(messageOf(missingDem).find("nodem.tif"), std::string::npos);
-  OrthoGridOptions badStep;
+  GeolocationGridOptions badStep;
   badStep.step = 0;
   EXPECT_NE(messageOf(badStep).find("--step"), std::string::npos);
   // An image of another size.
@@ -258,7 +258,7 @@ TEST(OrthoGrid, BadInputsAreNamedAndLeaveNothing) {
     w.write(1, RasterWindow{0, 0, 10, 10}, std::span<const float>(v));
     w.commit();
   }
-  OrthoGridOptions wrongSize;
+  GeolocationGridOptions wrongSize;
   wrongSize.image = small;
   wrongSize.step = 50;
   const std::string m = messageOf(wrongSize);

@@ -1,4 +1,4 @@
-#include <swath/ortho_grid.h>
+#include <swath/geolocation_grid.h>
 
 #include <swath/dem_intersection.h>
 #include <swath/ellipsoid.h>
@@ -17,7 +17,7 @@ namespace swath {
 
 namespace {
 
-constexpr const char* kFunction = "writeOrthoGrid";
+constexpr const char* kFunction = "writeGeolocationGrid";
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 Srs srsOfEllipsoid(const EllipsoidRadii& r) {
@@ -70,8 +70,8 @@ bool straddlesAntimeridian(const SensorModel& model, double heightM, Executor& e
 
 }  // namespace
 
-OrthoGridResult writeOrthoGrid(const SensorModel& model, const std::filesystem::path& out,
-                               const OrthoGridOptions& options, Executor& executor,
+GeolocationGridResult writeGeolocationGrid(const SensorModel& model, const std::filesystem::path& out,
+                               const GeolocationGridOptions& options, Executor& executor,
                                const Progress& progress) {
   if (options.step < 1) {
     throw Error(Error::INVALID_USE, "--step must be at least 1, not " + std::to_string(options.step),
@@ -98,7 +98,7 @@ OrthoGridResult writeOrthoGrid(const SensorModel& model, const std::filesystem::
     }
   }
 
-  OrthoGridResult result;
+  GeolocationGridResult result;
   result.columns = (model.samples() + options.step - 1) / options.step;
   result.rows = (model.lines() + options.step - 1) / options.step;
 
