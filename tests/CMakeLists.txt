@@ -221,3 +221,61 @@ if(EXISTS "${SWATH_SHARED_DIR}/isds/ctx_isd.json" AND GDAL_CREATE_PROGRAM)
   list(TRANSFORM ortho_failures PREPEND cli.)
   set_tests_properties(cli.ortho_failures_leave_nothing PROPERTIES LABELS cli DEPENDS "${ortho_failures}")
 endif()
+
+# The main job through the command line, as scripts/demo runs it: synth makes a small scene,
+# then dem2image, ortho-grid (and GDAL's own gdalwarp -geoloc on its VRT) and ortho run on it;
+# then ortho-grid's bad inputs, each with its message, none leaving a file behind.
+set(chain_dir ${CMAKE_CURRENT_BINARY_DIR}/cli/chain)
+set(chain_scene ${chain_dir}/scene)
+file(REMOVE_RECURSE ${chain_dir})
+file(MAKE_DIRECTORY ${chain_dir})
+swath_cli_test(chain_synth "swath synth: .*linescan.json.*frame_image.tif" synth ${chain_scene} --size 96 --seed 3)
+set_tests_properties(cli.chain_synth PROPERTIES FIXTURES_SETUP chain_scene)
+swath_cli_test(chain_dem2image "dem2image: [0-9]+ pixels, [1-9][0-9]* valid.*preview: "
+               dem2image ${chain_scene}/linescan.json ${chain_scene}/dem.tif ${chain_dir}/lut.tif
+               --threads 2 --preview ${chain_dir}/lut.png)
+swath_cli_test(chain_ortho_grid "ortho-grid: 96 x 96 points .* on the DEM.*geoloc.vrt"
+               ortho-grid ${chain_scene}/linescan.json ${chain_dir}/geoloc.tif
+               --dem ${chain_scene}/dem.tif --image ${chain_scene}/linescan_image.tif)
+set_tests_properties(cli.chain_ortho_grid PROPERTIES FIXTURES_SETUP chain_geoloc)
+swath_cli_test(chain_ortho "ortho: [0-9]+ x [0-9]+ pixels, [1-9][0-9]* valid.*preview: "
+               ortho ${chain_scene}/frame.json ${chain_scene}/frame_image.tif ${chain_scene}/dem.tif
+               ${chain_dir}/ortho.tif -r cubic --co COMPRESS=LZW --preview ${chain_dir}/ortho.png)
+find_program(SWATH_GDALWARP gdalwarp)
+if(SWATH_GDALWARP)
+  add_test(NAME cli.chain_gdalwarp_geoloc
+           COMMAND ${SWATH_GDALWARP} -q -overwrite -geoloc ${chain_dir}/geoloc.vrt
+                   ${chain_dir}/gdalwarp.tif)
+  set_tests_properties(cli.chain_gdalwarp_geoloc PROPERTIES LABELS cli FIXTURES_REQUIRED chain_geoloc)
+endif()
+swath_cli_failure(ortho_grid_missing_dem "cannot open ${chain_dir}/no_dem.tif" ortho-grid
+                  ${chain_scene}/linescan.json ${chain_dir}/never.tif --dem ${chain_dir}/no_dem.tif)
+swath_cli_failure(ortho_grid_dem_and_height "--height excludes --dem|--dem excludes --height"
+                  ortho-grid ${chain_scene}/linescan.json ${chain_dir}/never.tif
+                  --dem ${chain_scene}/dem.tif --height 10)
+swath_cli_failure(ortho_grid_bad_step "--step: Value 0 not in range" ortho-grid
+                  ${chain_scene}/linescan.json ${chain_dir}/never.tif --step 0)
+swath_cli_failure(ortho_grid_bad_output "cannot write ${chain_dir}/no/such/dir/never.tif" ortho-grid
+                  ${chain_scene}/linescan.json ${chain_dir}/no/such/dir/never.tif --step 8)
+swath_cli_failure(ortho_grid_bad_creation_option "COMPRESS=NOPE|NOPE" ortho-grid
+                  ${chain_scene}/linescan.json ${chain_dir}/never.tif -co COMPRESS=NOPE)
+set(chain_failures ortho_grid_missing_dem ortho_grid_dem_and_height ortho_grid_bad_step
+    ortho_grid_bad_output ortho_grid_bad_creation_option)
+if(EXISTS "${SWATH_SHARED_DIR}/isds/ctx_isd.json")
+  swath_cli_failure(ortho_grid_image_size
+                    "frame_image.tif: it is 96 lines x 96 samples, but the ISD describes 400 lines"
+                    ortho-grid ${SWATH_SHARED_DIR}/isds/ctx_isd.json ${chain_dir}/never.tif
+                    --image ${chain_scene}/frame_image.tif)
+  list(APPEND chain_failures ortho_grid_image_size)
+endif()
+foreach(t IN LISTS chain_failures ITEMS chain_dem2image chain_ortho_grid chain_ortho)
+  if(TEST cli.${t})
+    set_tests_properties(cli.${t} PROPERTIES FIXTURES_REQUIRED chain_scene)
+  endif()
+endforeach()
+file(WRITE ${chain_dir}/nothing_left.cmake
+     "file(GLOB left \"${chain_dir}/*never*\" \"${chain_dir}/.*never*\")\n"
+     "if(left)\n  message(FATAL_ERROR \"left behind: \${left}\")\nendif()\n")
+add_test(NAME cli.ortho_grid_failures_leave_nothing COMMAND ${CMAKE_COMMAND} -P ${chain_dir}/nothing_left.cmake)
+list(TRANSFORM chain_failures PREPEND cli.)
+set_tests_properties(cli.ortho_grid_failures_leave_nothing PROPERTIES LABELS cli DEPENDS "${chain_failures}")

@@ -90,10 +90,11 @@ GeolocationGridResult writeGeolocationGrid(const SensorModel& model, const std::
     const RasterReader image(*options.image);
     if (image.width() != model.samples() || image.height() != model.lines()) {
       throw Error(Error::INVALID_USE,
-                  "image " + options.image->string() + " is " + std::to_string(image.width()) +
-                      " x " + std::to_string(image.height()) +
-                      " pixels (samples x lines) but the ISD describes " +
-                      std::to_string(model.samples()) + " x " + std::to_string(model.lines()),
+                  "image " + options.image->string() + ": it is " +
+                      std::to_string(image.height()) + " lines x " +
+                      std::to_string(image.width()) + " samples, but the ISD describes " +
+                      std::to_string(model.lines()) + " lines x " +
+                      std::to_string(model.samples()) + " samples",
                   kFunction);
     }
   }

@@ -263,7 +263,7 @@ TEST(GeolocationGrid, BadInputsAreNamedAndLeaveNothing) {
   wrongSize.step = 50;
   const std::string m = messageOf(wrongSize);
   EXPECT_NE(m.find("small.tif"), std::string::npos) << m;
-  EXPECT_NE(m.find("5056 x 400"), std::string::npos) << m;
+  EXPECT_NE(m.find("10 lines x 10 samples, but the ISD describes 400 lines x 5056 samples"), std::string::npos) << m;
   EXPECT_FALSE(fs::exists(dir / "grid.tif"));
   EXPECT_FALSE(fs::exists(dir / "grid.vrt"));
   for (const auto& e : fs::directory_iterator(dir)) {
