@@ -89,13 +89,12 @@ RasterSpec gridSpec(const DemGrid& grid, const std::string& description,
   return spec;
 }
 
-/// An image in the camera's own pixels: no SRS, and GDAL's default geotransform (0, 1, 0, 0,
-/// 0, 1), which GeoTIFF does not write, so that the file has no georeferencing.
+/// An image in the camera's own pixels: no SRS and no geotransform.
 RasterSpec imageSpec(const nlohmann::json& isd, const std::vector<std::string>& creationOptions) {
   RasterSpec spec;
   spec.width = isd.at("image_samples").get<int>();
   spec.height = isd.at("image_lines").get<int>();
-  spec.geoTransform = GeoTransform{0.0, 1.0, 0.0, 0.0, 0.0, 1.0};
+  spec.geoTransform = std::nullopt;
   spec.bandDescriptions = {"radiance"};
   spec.type = BandType::float32;
   spec.creationOptions = creationOptions;

@@ -17,6 +17,8 @@ struct TerminalBar {
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
   int lastTick = -1;
   bool shown = false;
+  bool finished = false;  // " - done." printed: a second report of 1 (a finish() after the
+                          // last add(), say) prints nothing more
 
   static constexpr int kTicks = 40;
 
@@ -27,7 +29,10 @@ struct TerminalBar {
     if (!shown && message != nullptr && *message != '\0') std::fprintf(out, "%s ", message);
     shown = true;
     const int tick = static_cast<int>(std::floor(fraction * kTicks));
-    if (tick < lastTick) lastTick = -1;  // a new bar, as GDALTermProgress restarts on a decrease
+    if (tick < lastTick) {
+      lastTick = -1;  // a new bar, as GDALTermProgress restarts on a decrease
+      finished = false;
+    }
     while (lastTick < tick) {
       ++lastTick;
       if (lastTick % 4 == 0) {
@@ -36,7 +41,10 @@ struct TerminalBar {
         std::fputc('.', out);
       }
     }
-    if (fraction >= 1.0) std::fputs(" - done.\n", out);
+    if (fraction >= 1.0 && !finished) {
+      std::fputs(" - done.\n", out);
+      finished = true;
+    }
     std::fflush(out);
   }
 

@@ -89,10 +89,13 @@ RasterWriter::RasterWriter(std::filesystem::path finalPath, RasterSpec spec)
          kFunction);
   }
   try {
-    const GeoTransform& g = spec_.geoTransform;
-    std::array<double, 6> gt{g.originX,        g.pixelWidth,  g.rowRotation,
-                             g.originY,        g.columnRotation, g.pixelHeight};
-    bool ok = dataset_->SetGeoTransform(gt.data()) == CE_None;
+    bool ok = true;
+    if (spec_.geoTransform) {
+      const GeoTransform& g = *spec_.geoTransform;
+      std::array<double, 6> gt{g.originX, g.pixelWidth,     g.rowRotation,
+                               g.originY, g.columnRotation, g.pixelHeight};
+      ok = dataset_->SetGeoTransform(gt.data()) == CE_None;
+    }
     if (spec_.srs) ok = ok && dataset_->SetSpatialRef(detail::makeOgrSrs(*spec_.srs).get()) == CE_None;
     for (int band = 1; ok && band <= bandCount(); ++band) {
       GDALRasterBand* b = dataset_->GetRasterBand(band);

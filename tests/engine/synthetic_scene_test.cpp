@@ -493,7 +493,8 @@ TEST(SyntheticScene, FilesReadBack) {
     EXPECT_EQ(image.height(), 64);
     EXPECT_EQ(image.bandTypeName(1), "Float32");
     EXPECT_FALSE(image.hasSrs());
-    // GDAL's default transform, (0, 1, 0, 0, 0, 1): pixel coordinates, no map.
+    // No georeferencing at all: GDAL reports its default transform (0, 1, 0, 0, 0, 1).
+    EXPECT_FALSE(image.hasGeoTransform());
     const GeoTransform& gt = image.geoTransform();
     EXPECT_EQ(gt.originX, 0.0);
     EXPECT_EQ(gt.originY, 0.0);

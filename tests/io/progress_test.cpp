@@ -39,6 +39,12 @@ TEST(Progress, TerminalBarJumpsAndStartsWithTheMessage) {
   EXPECT_EQ(contents(out), "dem2image 0...10...20...30...40...50");
   bar(1.0);
   EXPECT_EQ(contents(out), "dem2image 0...10...20...30...40...50...60...70...80...90...100 - done.\n");
+  bar(1.0);  // a counter's last add() and its finish() both report the end: one " - done."
+  EXPECT_EQ(contents(out), "dem2image 0...10...20...30...40...50...60...70...80...90...100 - done.\n");
+  bar(0.0);  // a new bar
+  bar(1.0);
+  EXPECT_EQ(contents(out), "dem2image 0...10...20...30...40...50...60...70...80...90...100 - done.\n"
+                           "0...10...20...30...40...50...60...70...80...90...100 - done.\n");
   std::fclose(out);
 }
 

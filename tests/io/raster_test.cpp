@@ -152,6 +152,22 @@ TEST(RasterWriter, Float32BandsReadAsFloatAndDouble) {
   EXPECT_EQ(*reader.nodata(), static_cast<double>(static_cast<float>(-1e30)));
 }
 
+TEST(RasterWriter, ImageWithoutGeoTransformHasNoGeoreferencing) {
+  const fs::path dir = freshDir();
+  const fs::path out = dir / "image.tif";
+  RasterSpec spec = twoBandSpec(BandType::float32);
+  spec.geoTransform = std::nullopt;
+  spec.srs = std::nullopt;
+  {
+    RasterWriter writer(out, spec);
+    writeByBlocks(writer);
+    writer.commit();
+  }
+  const RasterReader reader(out);
+  EXPECT_FALSE(reader.hasGeoTransform());
+  EXPECT_FALSE(reader.hasSrs());
+}
+
 TEST(RasterWriter, FileAppearsUnderItsNameOnlyAtCommit) {
   const fs::path dir = freshDir();
   const fs::path out = dir / "ortho.tif";

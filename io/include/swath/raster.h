@@ -119,7 +119,9 @@ class RasterReader {
 struct RasterSpec {
   int width = 0;
   int height = 0;
-  GeoTransform geoTransform;
+  /// Written when set; an image in its camera's pixels has none (GDAL then reports the
+  /// identity, and hasGeoTransform() is false).
+  std::optional<GeoTransform> geoTransform;
   /// Written when set. Any definition Srs::fromUserInput understands may build one.
   std::optional<Srs> srs;
   /// One entry a band; the band count is its size (at least 1). "" leaves a band undescribed.
