@@ -286,6 +286,19 @@ std::vector<float> shadedRelief(const DemGrid& grid, std::span<const float> heig
   return shade;
 }
 
+RasterSpec gridBandSpec(const DemGrid& grid, const std::string& description,
+                        const std::vector<std::string>& creationOptions) {
+  RasterSpec spec;
+  spec.width = grid.width;
+  spec.height = grid.height;
+  spec.geoTransform = grid.geoTransform;
+  spec.srs = grid.srs;
+  spec.bandDescriptions = {description};
+  spec.type = BandType::float32;
+  spec.creationOptions = creationOptions;
+  return spec;
+}
+
 void writeGridBand(const std::filesystem::path& path, const DemGrid& grid,
                    std::span<const float> values, const std::string& description,
                    const std::vector<std::string>& creationOptions, const Progress& progress) {
@@ -295,15 +308,7 @@ void writeGridBand(const std::filesystem::path& path, const DemGrid& grid,
                     " values for a grid of " + std::to_string(grid.pixelCount()) + " pixels",
                 "writeGridBand");
   }
-  RasterSpec spec;
-  spec.width = grid.width;
-  spec.height = grid.height;
-  spec.geoTransform = grid.geoTransform;
-  spec.srs = grid.srs;
-  spec.bandDescriptions = {description};
-  spec.type = BandType::float32;
-  spec.creationOptions = creationOptions;
-  RasterWriter writer(path, spec);
+  RasterWriter writer(path, gridBandSpec(grid, description, creationOptions));
   // Whole rows of blocks: contiguous in `values`, one RasterIO each.
   const int rows = std::max(1, writer.blockSize().height);
   ProgressCounter counter(progress, static_cast<std::size_t>(grid.height));

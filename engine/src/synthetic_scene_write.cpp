@@ -76,19 +76,6 @@ std::unique_ptr<RasterWriter> writeBand(const fs::path& path, RasterSpec spec,
   return writer;
 }
 
-RasterSpec gridSpec(const DemGrid& grid, const std::string& description,
-                    const std::vector<std::string>& creationOptions) {
-  RasterSpec spec;
-  spec.width = grid.width;
-  spec.height = grid.height;
-  spec.geoTransform = grid.geoTransform;
-  spec.srs = grid.srs;
-  spec.bandDescriptions = {description};
-  spec.type = BandType::float32;
-  spec.creationOptions = creationOptions;
-  return spec;
-}
-
 /// An image in the camera's own pixels: no SRS and no geotransform.
 RasterSpec imageSpec(const nlohmann::json& isd, const std::vector<std::string>& creationOptions) {
   RasterSpec spec;
@@ -143,10 +130,10 @@ void writeSyntheticScene(const fs::path& outdir, const SyntheticScene& scene,
         progress,
         static_cast<std::size_t>(2 * grid.height + lineScanSpec.height + frameSpec.height),
         "writing the synthetic scene");
-    const auto dem = writeBand(paths.dem, gridSpec(grid, "height", creationOptions),
+    const auto dem = writeBand(paths.dem, gridBandSpec(grid, "height", creationOptions),
                                scene.dem.heightsM, counter);
     const auto shade =
-        writeBand(paths.shadedRelief, gridSpec(grid, "shaded relief", creationOptions),
+        writeBand(paths.shadedRelief, gridBandSpec(grid, "shaded relief", creationOptions),
                   scene.shadedRelief, counter);
     const auto lineScanImage =
         writeBand(paths.lineScanImage, lineScanSpec, scene.lineScanImage, counter);

@@ -25,6 +25,7 @@
 #include <swath/executor.h>
 #include <swath/geo_transform.h>
 #include <swath/progress.h>
+#include <swath/raster.h>
 #include <swath/srs.h>
 
 #include <cstdint>
@@ -99,8 +100,13 @@ struct SunDirection {
 std::vector<float> shadedRelief(const DemGrid& grid, std::span<const float> heightsM,
                                 const SunDirection& sun, Executor& executor);
 
+/// The RasterSpec of one Float32 band on `grid` (size, geotransform, SRS), described as
+/// `description`, with `creationOptions` over the tiled/DEFLATE defaults.
+RasterSpec gridBandSpec(const DemGrid& grid, const std::string& description,
+                        const std::vector<std::string>& creationOptions = {});
+
 /// Writes one Float32 band on `grid` as a GeoTIFF through RasterWriter (temporary name, then
-/// renamed): band description `description`, optional nodata, `creationOptions` over the
+/// renamed): band description `description`, `creationOptions` over the
 /// tiled/DEFLATE defaults.
 void writeGridBand(const std::filesystem::path& path, const DemGrid& grid,
                    std::span<const float> values, const std::string& description,
