@@ -165,4 +165,20 @@ SyntheticScene makeSyntheticScene(const SyntheticSceneOptions& options, Executor
   return scene;
 }
 
+SyntheticDem sceneDemAtSize(const SyntheticScene& scene, int size, Executor& executor) {
+  if (size < 2) {
+    throw Error(Error::INVALID_USE, "a DEM needs at least 2 x 2 pixels, not " +
+                                        std::to_string(size), "swath::sceneDemAtSize");
+  }
+  const DemGrid& grid = scene.dem.grid;
+  SyntheticDemOptions o;
+  o.width = o.height = size;
+  o.pixelSizeM = grid.geoTransform.pixelWidth * grid.width / size;
+  o.centreLongitudeDeg = scene.options.centreLongitudeDeg;
+  o.centreLatitudeDeg = scene.options.centreLatitudeDeg;
+  o.srs = kDemSrs;
+  o.seed = scene.options.seed;
+  return makeSyntheticDem(o, executor);
+}
+
 }  // namespace swath

@@ -580,3 +580,39 @@ TEST(SyntheticScene, RefusesOptionsItCannotMake) {
 
 }  // namespace
 }  // namespace swath
+
+namespace swath {
+namespace {
+
+TEST(SyntheticScene, DemAtAnotherSizeCoversTheSameGroundWithTheSameRelief) {
+  const SyntheticScene& scene = smallScene();
+  Executor executor({2});
+  const SyntheticDem same = sceneDemAtSize(scene, scene.dem.grid.width, executor);
+  EXPECT_EQ(same.heightsM, scene.dem.heightsM);  // the scene's own DEM, bit for bit
+  const SyntheticDem fine = sceneDemAtSize(scene, 2 * scene.dem.grid.width, executor);
+  const GeoTransform& a = scene.dem.grid.geoTransform;
+  const GeoTransform& b = fine.grid.geoTransform;
+  EXPECT_NEAR(b.originX, a.originX, 1e-6);
+  EXPECT_NEAR(b.originY, a.originY, 1e-6);
+  EXPECT_NEAR(b.pixelWidth * fine.grid.width, a.pixelWidth * scene.dem.grid.width, 1e-6);
+  // The same terrain: the fine DEM at the coarse pixels' centres differs from the coarse one
+  // by the fine octaves only, a small part of the relief.
+  const DemSurface fineSurface(fine.grid, fine.heightsM);
+  double sumDifference = 0.0, sumRelief = 0.0, mean = 0.0;
+  for (float h : scene.dem.heightsM) mean += h;
+  mean /= static_cast<double>(scene.dem.heightsM.size());
+  for (int j = 0; j < scene.dem.grid.height; ++j) {
+    for (int i = 0; i < scene.dem.grid.width; ++i) {
+      double x = 0, y = 0;
+      mapFromPixel(a, j + 0.5, i + 0.5, x, y);
+      const double h = scene.dem.heightsM[static_cast<std::size_t>(j) * scene.dem.grid.width + i];
+      sumDifference += std::abs(fineSurface.heightAt(x, y) - h);
+      sumRelief += std::abs(h - mean);
+    }
+  }
+  EXPECT_LT(sumDifference, 0.2 * sumRelief);
+  EXPECT_THROW(sceneDemAtSize(scene, 1, executor), Error);
+}
+
+}  // namespace
+}  // namespace swath

@@ -101,6 +101,12 @@ struct SyntheticScene {
 SyntheticScene makeSyntheticScene(const SyntheticSceneOptions& options, Executor& executor,
                                   const Progress& progress = Progress::quiet());
 
+/// The scene's DEM evaluated again on `size` x `size` pixels over the same extent: the same
+/// relief (regional terrain and craters; the rough terrain's octaves reach down to the new
+/// pixels), for benchmarks and tests that want a DEM larger or smaller than the images.
+/// Throws swath::Error (INVALID_USE) for a size below 2.
+SyntheticDem sceneDemAtSize(const SyntheticScene& scene, int size, Executor& executor);
+
 /// The files writeSyntheticScene makes, in `outdir`.
 struct SyntheticScenePaths {
   std::filesystem::path lineScanIsd, frameIsd, dem, shadedRelief, lineScanImage, frameImage;
