@@ -5,11 +5,15 @@
 // every output pixel goes through groundToImage and the resampling. N is the benchmark's
 // argument: orthoimage/ctx_isd/512 for a quick run, 4096 for the 16.8 Mpx grid of the issue.
 // Counters: Mpx_per_s (output pixels, wall time), valid (fraction of pixels with a value).
-// Registration is skipped when ../shared is absent.
+// Registration is skipped when ../shared is absent. orthoimage/{linescan,frame}/...: the same
+// on the synthetic scene's cameras (synthetic_bench_scene.h), whose footprints cover 78 % of
+// the DEM; these need nothing from ../shared.
 #include <swath/orthoimage.h>
 #include <swath/raster.h>
 
 #include <benchmark/benchmark.h>
+
+#include "synthetic_bench_scene.h"
 
 #include <cmath>
 #include <filesystem>
@@ -84,15 +88,16 @@ const Scene& scene(int size) {
   return cache.emplace(size, std::move(s)).first->second;
 }
 
-void runOrtho(benchmark::State& state, int threads) {
+void runOrtho(benchmark::State& state, const SensorModel& model, const fs::path& image,
+              const fs::path& demPath, int threads) {
   const int size = static_cast<int>(state.range(0));
-  const Scene& s = scene(size);
   Executor executor({threads});
+  fs::create_directories(workDir());
   const fs::path out = workDir() / ("ortho_" + std::to_string(size) + ".tif");
   OrthoSummary summary;
   for (auto _ : state) {
-    const DemSurface dem = DemSurface::fromFile(s.dem);
-    summary = writeOrthoimage(*s.model, s.image, dem, out, {}, executor);
+    const DemSurface dem = DemSurface::fromFile(demPath);
+    summary = writeOrthoimage(model, image, dem, out, {}, executor);
   }
   fs::remove(out);
   const double pixels = static_cast<double>(size) * size;
@@ -103,12 +108,36 @@ void runOrtho(benchmark::State& state, int threads) {
   state.counters["threads"] = executor.threads();
 }
 
-// orthoimage/ctx_isd/<N>/<1_thread|all_cores>.
+void runCtx(benchmark::State& state, int threads) {
+  const Scene& s = scene(static_cast<int>(state.range(0)));
+  runOrtho(state, *s.model, s.image, s.dem, threads);
+}
+
+/// The synthetic scene's camera `isd` and `image`, over its DEM at the benchmark's size.
+void runSynthetic(benchmark::State& state, bool lineScan, int threads) {
+  bench::BenchScene& s = bench::BenchScene::instance();
+  static const SensorModel lineScanModel = SensorModel::fromIsdFile(s.paths.lineScanIsd);
+  static const SensorModel frameModel = SensorModel::fromIsdFile(s.paths.frameIsd);
+  runOrtho(state, lineScan ? lineScanModel : frameModel,
+           lineScan ? s.paths.lineScanImage : s.paths.frameImage,
+           s.dem(static_cast<int>(state.range(0))), threads);
+}
+
+// orthoimage/<linescan|frame|ctx_isd>/<1_thread|all_cores>/<N>.
 const bool kRegistered = [] {
-  if (!fs::exists(isdPath())) return false;
   for (const auto& [suffix, threads] : {std::pair{"1_thread", 1}, std::pair{"all_cores", 0}}) {
+    for (const bool lineScan : {true, false}) {
+      benchmark::RegisterBenchmark(
+          (std::string("orthoimage/") + (lineScan ? "linescan/" : "frame/") + suffix).c_str(),
+          [threads = threads, lineScan](benchmark::State& st) { runSynthetic(st, lineScan, threads); })
+          ->Arg(512)
+          ->Arg(4096)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
+    }
+    if (!fs::exists(isdPath())) continue;
     benchmark::RegisterBenchmark((std::string("orthoimage/ctx_isd/") + suffix).c_str(),
-                                 [threads = threads](benchmark::State& st) { runOrtho(st, threads); })
+                                 [threads = threads](benchmark::State& st) { runCtx(st, threads); })
         ->Arg(512)
         ->Arg(4096)
         ->Unit(benchmark::kMillisecond)
