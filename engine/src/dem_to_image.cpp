@@ -12,6 +12,7 @@
 #include <atomic>
 #include <cmath>
 #include <mutex>
+#include <optional>
 #include <string>
 
 namespace swath {
@@ -119,6 +120,8 @@ DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::pa
   const TileGrid grid(width, height, tileWidth, std::max(1, tileHeight));
 
   const LineScanModel* lineScan = model.lineScanModel();
+  std::optional<line_scan::LineScanProjector> projector;
+  if (lineScan != nullptr) projector.emplace(*lineScan);
   const double lines = model.lines();
   const double samples = model.samples();
   const double nodataValue = options.nodata;
@@ -150,23 +153,10 @@ DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::pa
     mapToBody.tile(tile.x0, tile.y0, tile.width, tile.height, s.heights, ground, s.ogr);
 
     const LineSampleOut pixels{s.line, s.sample};
-    if (lineScan != nullptr) {
-      dem_to_image::WarmLineScan warm(*lineScan, options.tolerancePx);
+    if (projector) {
       dem_to_image::WarmCounters wc;
-      for (int r = 0; r < tile.height; ++r) {
-        const std::size_t row = static_cast<std::size_t>(r) * static_cast<std::size_t>(tile.width);
-        warm.reset();
-        for (std::size_t i = row; i < row + static_cast<std::size_t>(tile.width); ++i) {
-          if (s.noHeight[i]) {
-            s.status[i] = PointStatus::invalidInput;
-            continue;
-          }
-          const ImageResult p = warm.solve(s.x[i], s.y[i], s.z[i], wc);
-          s.line[i] = p.line;
-          s.sample[i] = p.sample;
-          s.status[i] = p.status;
-        }
-      }
+      dem_to_image::lineScanTile(*projector, XyzIn(ground), s.noHeight, tile.width, tile.height,
+                                 pixels, s.status, wc);
       counts.evaluations += wc.evaluations;
       counts.coldStarts += wc.coldStarts;
     } else {

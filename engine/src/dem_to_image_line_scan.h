@@ -1,62 +1,34 @@
 #pragma once
-// The line scanner's groundToImage along a row of DEM pixels, warm-started from pixel to pixel.
-// Internal to dem_to_image*.cpp.
+// The line scanner's groundToImage over one tile of DEM pixels, warm-started from pixel to
+// pixel. Internal to dem_to_image*.cpp.
 //
-// Neighbouring DEM pixels are seen by neighbouring image lines, and the detector-line residual
-// r(L) of a point (LineScanModel::lineResidual: zero at the line that sees it) changes slope
-// slowly from one point to the next. So each point starts at the line extrapolated from the
-// two previous points' lines, with the previous point's slope dr/dL and sample rate dS/dL, and
-// takes secant steps on the exact residual. A correction c applied with a slope of relative
-// error e leaves an error of about |c| e: a point is accepted once that product is at most the
-// tolerance, with conservative bounds of e for the neighbour's slope and for a fresh secant
-// over a short step (dem_to_image_line_scan.cpp). Typically: one evaluation at the
-// extrapolated line, one after its correction, accepted. Whatever does not settle within a few evaluations, or meets an invalid residual, is
-// handed to the model's own cold-started groundToImage, as is the first point of a row.
-// A point whose extrapolated line is beyond the image is first evaluated at the image's
-// nearest end line: when the residual there says the root is more than half a line further
-// out, the point is outside the image after one evaluation, and its line is only an estimate
-// (which is all the lookup table needs: it writes nodata there).
+// Neighbouring DEM pixels are seen by neighbouring image pixels, so each point starts from
+// the line and sample extrapolated from the two previous points of its row (the first point
+// of a row from the first point of the row above) and is solved by the fast projector
+// (line_scan_projector.h): typically one or two evaluations of its tabulated-pose residual.
+// Only the tile's first point starts from the model's look-up tables. The chain never leaves
+// the tile, and tiles are fixed by the output's blocks, so the output is the same bit for bit
+// for any thread count.
 
-#include <swath/line_scan_model.h>
+#include "line_scan_projector.h"
+
+#include <swath/point_status.h>
+#include <swath/soa_views.h>
 
 #include <cstddef>
-#include <limits>
+#include <span>
 
 namespace swath::dem_to_image {
 
 struct WarmCounters {
-  std::size_t evaluations = 0;  ///< exact residual evaluations (cold starts' own not counted)
-  std::size_t coldStarts = 0;
+  std::size_t evaluations = 0;  ///< fast residual (pose) evaluations
+  std::size_t coldStarts = 0;   ///< points handed to the model's exact groundToImage
 };
 
-class WarmLineScan {
- public:
-  WarmLineScan(const LineScanModel& model, double tolerancePx)
-      : model_(model), tolerancePx_(tolerancePx) {}
-
-  /// Forget the previous points (the start of a row).
-  void reset() { chain_ = Chain{}; }
-
-  /// The pixel of body-fixed point (x, y, z); non-finite input is invalidInput and leaves the
-  /// chain as it was.
-  ImageResult solve(double x, double y, double z, WarmCounters& counters);
-
- private:
-  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-  struct Chain {
-    double line1 = kNaN;  // the last line solved
-    double line2 = kNaN;  // the one before, in the same row
-    double slope = kNaN;       // dr/dL where last measured
-    double sampleRate = kNaN;  // dS/dL there
-  };
-
-  ImageResult cold(const double p[3], WarmCounters& counters);
-  void accept(double line, double slope, double rate);
-
-  const LineScanModel& model_;
-  double tolerancePx_;
-  Chain chain_;
-};
+/// groundToImage of the tile's width x height points (row-major); points with noHeight set
+/// are skipped (status invalidInput, pixels untouched).
+void lineScanTile(const line_scan::LineScanProjector& projector, XyzIn ground,
+                  std::span<const unsigned char> noHeight, int width, int height,
+                  LineSampleOut pixels, std::span<PointStatus> status, WarmCounters& counters);
 
 }  // namespace swath::dem_to_image

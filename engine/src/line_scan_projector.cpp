@@ -1,0 +1,188 @@
+// The line scanner's fast groundToImage (line_scan_projector.h): the pose table and the
+// projector's set-up.
+#include "line_scan_projector.h"
+
+#include "line_scan_model_point.h"
+
+#include <swath/error.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace swath::line_scan {
+namespace {
+
+constexpr int kPoints = PoseTable::kDegree + 1;
+
+/// The Chebyshev points of the first kind on [-1, 1] and the inverse of their Vandermonde
+/// matrix: monomial coefficients = inverse * values. Well conditioned at degree 7 (the
+/// interpolant's values, which are what is evaluated, are exact to a few ulps).
+struct ChebyshevFit {
+  double x[kPoints];
+  Eigen::Matrix<double, kPoints, kPoints> inverse;
+  ChebyshevFit() {
+    Eigen::Matrix<double, kPoints, kPoints> v;
+    for (int i = 0; i < kPoints; ++i) {
+      x[i] = std::cos(std::numbers::pi * (2 * i + 1) / (2.0 * kPoints));
+      double power = 1.0;
+      for (int k = 0; k < kPoints; ++k) {
+        v(i, k) = power;
+        power *= x[i];
+      }
+    }
+    inverse = v.fullPivLu().inverse();
+  }
+};
+
+/// Lines in (a, b) where the stencil of grid g changes (its interval index trunc(f) moves
+/// on, f = (t - t0) / dt, for f in [1, nodes - 2]), within a row of the rate table with
+/// t(L) = t0Row + dtRow (L - L0Row + 0.5).
+void addStencilKnots(const LineScanModel::Grid& g, double a, double b, double t0Row,
+                     double dtRow, double l0Row, std::vector<double>& knots) {
+  if (g.nodes < 3 || dtRow == 0.0) return;
+  const auto fOf = [&](double line) {
+    return (t0Row + dtRow * (line - l0Row + 0.5) - g.t0) / g.dt;
+  };
+  const double fa = fOf(a), fb = fOf(b);
+  const double lo = std::max(1.0, std::ceil(std::min(fa, fb)));
+  const double hi = std::min(static_cast<double>(g.nodes - 2), std::floor(std::max(fa, fb)));
+  for (double k = lo; k <= hi; k += 1.0) {
+    const double line = l0Row - 0.5 + (g.t0 + k * g.dt - t0Row) / dtRow;
+    if (line > a && line < b) knots.push_back(line);
+  }
+}
+
+void poseValues(const LineScanModel& m, double line, double out[PoseTable::kComponents]) {
+  Pose p;
+  poseAt(m, lineTime(m.state(), line), p);
+  std::copy(p.c, p.c + 3, out);
+  std::copy(p.q, p.q + 4, out + 3);
+}
+
+}  // namespace
+
+PoseTable::PoseTable(const LineScanModel& model, double firstLine, double lastLine)
+    : first_(firstLine), last_(lastLine) {
+  const LineScanState& st = model.state();
+  std::vector<double> knots{firstLine, lastLine};
+  const auto& rate = st.lineScanRate;
+  for (std::size_t i = 0; i < rate.size(); ++i) {
+    // Row i holds the lines from its start to the next row's (row 0 also those before it).
+    const double rowBegin = i == 0 ? -std::numeric_limits<double>::infinity() : rate[i].startLine;
+    const double rowEnd =
+        i + 1 < rate.size() ? rate[i + 1].startLine : std::numeric_limits<double>::infinity();
+    const double a = std::max(rowBegin, firstLine), b = std::min(rowEnd, lastLine);
+    if (!(a < b)) continue;
+    if (a > firstLine) knots.push_back(a);
+    const LineScanRate& row = rate[i];
+    addStencilKnots(model.positionGrid(), a, b, row.startTimeS, row.integrationTimeS,
+                    row.startLine, knots);
+    if (!model.sharedStencil()) {
+      addStencilKnots(model.quatGrid(), a, b, row.startTimeS, row.integrationTimeS,
+                      row.startLine, knots);
+    }
+  }
+  std::sort(knots.begin(), knots.end());
+  knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
+
+  static const ChebyshevFit fit;
+  pieces_.resize(knots.size() - 1);
+  for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
+    Piece& piece = pieces_[i];
+    const double a = knots[i], b = knots[i + 1];
+    piece.begin = a;
+    piece.centre = 0.5 * (a + b);
+    const double half = 0.5 * (b - a);
+    piece.invHalf = 1.0 / half;
+    // Fitted to the values less the centre's, so that the coefficients of the small part
+    // carry no rounding of the large one (positions of thousands of km, moving metres).
+    double centre[kComponents];
+    poseValues(model, piece.centre, centre);
+    Eigen::Matrix<double, kPoints, kComponents> values;
+    for (int j = 0; j < kPoints; ++j) {
+      double v[kComponents];
+      poseValues(model, piece.centre + half * fit.x[j], v);
+      for (int c = 0; c < kComponents; ++c) values(j, c) = v[c] - centre[c];
+    }
+    const Eigen::Matrix<double, kPoints, kComponents> coefficients = fit.inverse * values;
+    for (int k = 0; k < kPoints; ++k) {
+      for (int c = 0; c < kComponents; ++c) piece.coefficient[k][c] = coefficients(k, c);
+    }
+    for (int c = 0; c < kComponents; ++c) piece.coefficient[0][c] += centre[c];
+  }
+}
+
+std::size_t PoseTable::locate(double line, std::size_t hint) const {
+  const std::size_t n = pieces_.size();
+  std::size_t i = hint < n ? hint : 0;
+  // Usually the hint or a neighbour; a few steps, then a binary search.
+  for (int steps = 0; steps < 4; ++steps) {
+    if (line < pieces_[i].begin) {
+      if (i == 0) return 0;
+      --i;
+    } else if (i + 1 < n && !(line < pieces_[i + 1].begin)) {
+      ++i;
+    } else {
+      return i;
+    }
+  }
+  const auto it = std::upper_bound(pieces_.begin(), pieces_.end(), line,
+                                   [](double l, const Piece& p) { return l < p.begin; });
+  return it == pieces_.begin() ? 0 : static_cast<std::size_t>(it - pieces_.begin()) - 1;
+}
+
+void PoseTable::evaluate(std::size_t i, double line, Pose& out) const {
+  const Piece& piece = pieces_[i];
+  const double x = (line - piece.centre) * piece.invHalf;
+  double value[kComponents], slope[kComponents];
+  for (int c = 0; c < kComponents; ++c) {
+    value[c] = piece.coefficient[kDegree][c];
+    slope[c] = 0.0;
+  }
+  // Horner's rule for the value and its derivative; the constant term (the large one) last.
+  for (int k = kDegree - 1; k >= 0; --k) {
+    for (int c = 0; c < kComponents; ++c) {
+      slope[c] = slope[c] * x + value[c];
+      value[c] = value[c] * x + piece.coefficient[k][c];
+    }
+  }
+  for (int c = 0; c < 3; ++c) {
+    out.c[c] = value[c];
+    out.dc[c] = slope[c] * piece.invHalf;
+  }
+  for (int c = 0; c < 4; ++c) {
+    out.q[c] = value[3 + c];
+    out.dq[c] = slope[3 + c] * piece.invHalf;
+  }
+  matrixFromQuat(out.q, out.r);
+}
+
+LineScanProjector::LineScanProjector(const LineScanModel& model)
+    : model_(model),
+      poses_(model, model.tables().lambda0,
+             model.tables().lambda0 +
+                 model.tables().lineStep * static_cast<double>(model.tables().nodes.size() - 1)) {
+  const LineScanState& st = model.state();
+  focalScale_ = st.interior.focalLengthMm * st.zDirection;
+  const FocalPlaneAffine& a = model.focalPlane();
+  // focalFromPixel is affine in the sample: (p12, p22) times the summing.
+  detectorDx_ = a.p12 * a.detector.sampleSumming;
+  detectorDy_ = a.p22 * a.detector.sampleSumming;
+  lineDx_ = a.detector.iTransL[1] / a.lineDivisor;
+  lineDy_ = a.detector.iTransL[2] / a.lineDivisor;
+  sampleDx_ = a.detector.iTransS[1] / a.sampleDivisor;
+  sampleDy_ = a.detector.iTransS[2] / a.sampleDivisor;
+}
+
+ImageResult LineScanProjector::solve(double x, double y, double z, ProjectorGuess& guess,
+                                     ProjectorCounters& counters) const {
+  return withDistortion([&](auto model, const auto& params) {
+    using M = typename decltype(model)::type;
+    return solve<M>(params, x, y, z, guess, counters);
+  });
+}
+
+}  // namespace swath::line_scan

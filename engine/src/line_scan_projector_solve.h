@@ -1,0 +1,196 @@
+#pragma once
+// The per-point templates of LineScanProjector, included at the end of line_scan_projector.h
+// (the equations and the acceptance rule are in its file comment).
+
+#include "line_scan_model_point.h"
+
+#include <swath/distortion/model_support.h>
+#include <swath/focal_plane.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+namespace swath::line_scan {
+
+template <class F>
+decltype(auto) LineScanProjector::withDistortion(F&& f) const {
+  return model_.distortion().visit([&](const auto& bound) -> decltype(auto) {
+    using M = typename std::decay_t<decltype(bound)>::ModelType;
+    return f(std::type_identity<M>{}, bound.params);
+  });
+}
+
+namespace projector_detail {
+
+/// The undistorted focal-plane point of a ground point and its derivative in the line.
+struct Projection {
+  double p[2];
+  double dp[2];
+};
+
+/// False when x is not on the imaged side of the camera (LineScanModel::Tables::viewSide).
+inline bool project(const PoseTable::Pose& pose, const double x[3], double viewSide,
+                    double focalScale, Projection& out) {
+  const double w[3] = {x[0] - pose.c[0], x[1] - pose.c[1], x[2] - pose.c[2]};
+  const double* r = pose.r;
+  // v = R^T w, as residualAt.
+  const double vx = r[0] * w[0] + r[3] * w[1] + r[6] * w[2];
+  const double vy = r[1] * w[0] + r[4] * w[1] + r[7] * w[2];
+  const double vz = r[2] * w[0] + r[5] * w[1] + r[8] * w[2];
+  if (!(vz * viewSide > 0.0)) return false;
+  // dR/dL = [omega]x R for R = R(q / |q|) body from sensor, with the body-frame rate
+  // omega = 2 vec(q' (x) q*) / |q|^2 (Hamilton product; the part of q' along q, which only
+  // changes |q|, drops out). Then v' = -R^T (omega x w + c').
+  const double* q = pose.q;
+  const double* dq = pose.dq;
+  const double k = 2.0 / (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  const double ox = k * (q[3] * dq[0] - dq[3] * q[0] + (q[1] * dq[2] - q[2] * dq[1]));
+  const double oy = k * (q[3] * dq[1] - dq[3] * q[1] + (q[2] * dq[0] - q[0] * dq[2]));
+  const double oz = k * (q[3] * dq[2] - dq[3] * q[2] + (q[0] * dq[1] - q[1] * dq[0]));
+  const double gx = oy * w[2] - oz * w[1] + pose.dc[0];
+  const double gy = oz * w[0] - ox * w[2] + pose.dc[1];
+  const double gz = ox * w[1] - oy * w[0] + pose.dc[2];
+  const double dvx = -(r[0] * gx + r[3] * gy + r[6] * gz);
+  const double dvy = -(r[1] * gx + r[4] * gy + r[7] * gz);
+  const double dvz = -(r[2] * gx + r[5] * gy + r[8] * gz);
+  // computeDetectorView: f zDirection (v_x, v_y) / v_z, as residualAt.
+  const double scale = focalScale / vz;
+  out.p[0] = vx * scale;
+  out.p[1] = vy * scale;
+  const double rz = dvz / vz;
+  out.dp[0] = scale * (dvx - vx * rz);
+  out.dp[1] = scale * (dvy - vy * rz);
+  return true;
+}
+
+}  // namespace projector_detail
+
+template <class M>
+LineScanProjector::Outcome LineScanProjector::newton(const typename M::Params& params,
+                                                     const double p[3], double& line,
+                                                     double& sample, std::size_t& piece,
+                                                     int maxEvaluations, bool cold,
+                                                     std::size_t& evaluations) const {
+  const double first = poses_.firstLine();
+  const double last = poses_.lastLine();
+  const LineScanModel::Tables& t = model_.tables();
+  const FocalPlaneAffine& fp = model_.focalPlane();
+  // The cold search's trust region, as groundToImage's: it doubles with every step.
+  double cap = cold ? 0.05 * model_.state().lines + 16.0 : std::numeric_limits<double>::infinity();
+  line = std::clamp(line, first, last);
+  for (int e = 0; e < maxEvaluations; ++e) {
+    piece = poses_.locate(line, piece);
+    PoseTable::Pose pose;
+    poses_.evaluate(piece, line, pose);
+    ++evaluations;
+    projector_detail::Projection pr;
+    if (!projector_detail::project(pose, p, t.viewSide, focalScale_, pr)) return Outcome::failed;
+    double step = 0.0;
+    if constexpr (M::kClosedForm == distortion::ClosedForm::remove) {
+      // F(L, s) = p(L) - U(d(s)); the sample solved on the line-linearised system.
+      double s = std::isfinite(sample) ? sample : t.sampleA + t.sampleB * pr.p[0] + t.sampleC * pr.p[1];
+      bool settled = false;
+      for (int k = 0; k < kMaxSampleSteps; ++k) {
+        double fx = 0.0, fy = 0.0;
+        focalFromPixel(fp, 0.0, s, fx, fy);
+        const distortion::Point2<double> u = M::undistort(params, fx, fy);
+        const distortion::Jacobian2<double> j = M::undistortJacobian(params, fx, fy);
+        const double dux = j.xx * detectorDx_ + j.xy * detectorDy_;
+        const double duy = j.yx * detectorDx_ + j.yy * detectorDy_;
+        const double fx0 = pr.p[0] - u.x;
+        const double fy0 = pr.p[1] - u.y;
+        // [dp  -du] (dL, ds) = -F, by Cramer's rule.
+        const double det = dux * pr.dp[1] - pr.dp[0] * duy;
+        step = (fx0 * duy - dux * fy0) / det;
+        const double ds = (pr.dp[1] * fx0 - pr.dp[0] * fy0) / det;
+        if (!(std::isfinite(step) && std::isfinite(ds))) return Outcome::failed;
+        s += ds;
+        if (std::abs(ds) <= kAcceptStepPx) {
+          settled = true;
+          break;
+        }
+      }
+      if (!settled) return Outcome::failed;
+      sample = s;
+    } else {
+      // The model's own residual: the line offset of D(p(L)); the sample from D(p(L)).
+      const distortion::Point2<double> d = M::distort(params, pr.p[0], pr.p[1]);
+      const distortion::Jacobian2<double> j = M::distortJacobian(params, pr.p[0], pr.p[1]);
+      double offset = 0.0, s = 0.0;
+      pixelFromFocal(fp, d.x, d.y, offset, s);
+      const double ddx = j.xx * pr.dp[0] + j.xy * pr.dp[1];
+      const double ddy = j.yx * pr.dp[0] + j.yy * pr.dp[1];
+      const double slope = lineDx_ * ddx + lineDy_ * ddy;
+      step = -offset / slope;
+      sample = s + (sampleDx_ * ddx + sampleDy_ * ddy) * step;
+      if (!(std::isfinite(step) && std::isfinite(sample))) return Outcome::failed;
+    }
+    double next = line + step;
+    if (std::abs(step) > cap) {
+      next = line + std::copysign(cap, step);
+      cap *= 2.0;
+    }
+    if (next < first || next > last) {
+      // The root is beyond the table (the residual is monotone along the track): from its
+      // end, the point is outside the image; otherwise look from the end first.
+      if (line == first || line == last) {
+        line = next;
+        return Outcome::outside;
+      }
+      next = std::clamp(next, first, last);
+    } else if (std::abs(step) <= kAcceptStepPx && next >= poses_.piece(piece).begin &&
+               next <= poses_.pieceEnd(piece)) {
+      line = next;
+      return Outcome::converged;
+    }
+    line = next;
+  }
+  return Outcome::failed;
+}
+
+template <class M>
+ImageResult LineScanProjector::solve(const typename M::Params& params, double x, double y,
+                                     double z, ProjectorGuess& guess,
+                                     ProjectorCounters& counters) const {
+  ImageResult out;
+  if (!(std::isfinite(x) && std::isfinite(y) && std::isfinite(z))) return out;
+  const double p[3] = {x, y, z};
+  std::size_t evaluations = 0;
+  double line = guess.line;
+  double sample = guess.sample;
+  std::size_t piece = guess.piece;
+  Outcome o = Outcome::failed;
+  if (std::isfinite(line)) {
+    o = newton<M>(params, p, line, sample, piece, kMaxWarmEvaluations, false, evaluations);
+  }
+  if (o == Outcome::failed) {
+    double slope = 0.0;
+    if (!tableRoot(model_, p, line, slope)) line = 0.5 * model_.state().lines;
+    sample = std::numeric_limits<double>::quiet_NaN();
+    o = newton<M>(params, p, line, sample, piece, kMaxColdEvaluations, true, evaluations);
+  }
+  counters.evaluations += evaluations;
+  if (o == Outcome::failed) {
+    ++counters.fallbacks;
+    out = model_.groundToImage(x, y, z);
+    if (out.status == PointStatus::ok) {
+      guess.line = out.line;
+      guess.sample = out.sample;
+    }
+    return out;
+  }
+  out.line = line;
+  out.sample = sample;
+  // Below kAcceptStepPx^2 times the curvature bound of the file comment.
+  out.achievedPrecisionPx = o == Outcome::converged ? 1.0e-11 : std::abs(line - guess.line);
+  out.iterations = static_cast<int>(evaluations);
+  out.status = PointStatus::ok;
+  guess.line = line;
+  guess.sample = sample;
+  guess.piece = piece;
+  return out;
+}
+
+}  // namespace swath::line_scan
