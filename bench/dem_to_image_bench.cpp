@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -57,9 +58,11 @@ const fs::path& tempDir() {
 /// The N x N DEM over the CTX footprint: equirectangular on the ISD's ellipsoid, centred on
 /// the image centre, its width 1.1 times the footprint's across-track extent (about the image's
 /// own 6 m pixels at N = 4096); the image sees the rows within its 2.4 km along the track.
-const fs::path& demFile(int n) {
-  static std::map<int, fs::path> cache;
-  auto it = cache.find(n);
+/// `inside`: its width 0.9 times the footprint's along-track extent instead, so that the image
+/// sees every pixel (the per-point cost of the points that are seen).
+const fs::path& demFile(int n, bool inside = false) {
+  static std::map<std::pair<int, bool>, fs::path> cache;
+  auto it = cache.find({n, inside});
   if (it != cache.end()) return it->second;
   const SensorModel& m = model();
   const EllipsoidRadii r = m.ellipsoid();
@@ -70,6 +73,10 @@ const fs::path& demFile(int n) {
   const auto right = m.imageToGroundPoint(0.5 * m.lines(), m.samples(), 0.0);
   const double across = std::hypot(left.xyzM[0] - right.xyzM[0], left.xyzM[1] - right.xyzM[1],
                                    left.xyzM[2] - right.xyzM[2]);
+  const auto top = m.imageToGroundPoint(0.0, 0.5 * m.samples(), 0.0);
+  const auto bottom = m.imageToGroundPoint(m.lines(), 0.5 * m.samples(), 0.0);
+  const double along = std::hypot(top.xyzM[0] - bottom.xyzM[0], top.xyzM[1] - bottom.xyzM[1],
+                                  top.xyzM[2] - bottom.xyzM[2]);
   const Srs map = Srs::fromUserInput(srs);
   std::vector<double> x{c.xyzM[0]}, y{c.xyzM[1]}, z{c.xyzM[2]};
   std::vector<PointStatus> status(1);
@@ -78,7 +85,7 @@ const fs::path& demFile(int n) {
   SyntheticDemOptions o;
   o.width = n;
   o.height = n;
-  o.pixelSizeM = 1.1 * across / n;
+  o.pixelSizeM = inside ? 0.9 * along / n : 1.1 * across / n;
   o.centreLongitudeDeg = x[0];
   o.centreLatitudeDeg = y[0];
   o.srs = srs;
@@ -86,9 +93,10 @@ const fs::path& demFile(int n) {
   o.roughAmplitudeM = 60.0;
   Executor executor;
   const SyntheticDem dem = makeSyntheticDem(o, executor);
-  const fs::path path = tempDir() / ("dem_" + std::to_string(n) + ".tif");
+  const fs::path path =
+      tempDir() / ("dem_" + std::string(inside ? "inside_" : "") + std::to_string(n) + ".tif");
   writeGridBand(path, dem.grid, dem.heightsM, "height");
-  return cache.emplace(n, path).first->second;
+  return cache.emplace(std::make_pair(n, inside), path).first->second;
 }
 
 void setRate(benchmark::State& state, std::size_t pixels) {
@@ -99,13 +107,14 @@ void setRate(benchmark::State& state, std::size_t pixels) {
                          benchmark::Counter::kIsIterationInvariantRate);
 }
 
-void pipeline(benchmark::State& state, int threads, bool compressed) {
+void pipeline(benchmark::State& state, int threads, bool compressed, bool inside) {
   const int n = static_cast<int>(state.range(0));
-  const fs::path& dem = demFile(n);
+  const fs::path& dem = demFile(n, inside);
   const fs::path out = tempDir() / ("lut_" + std::to_string(n) + ".tif");
   Executor executor(ParallelOptions{.threads = threads});
   DemToImageOptions options;
   if (!compressed) options.creationOptions = {"COMPRESS=NONE"};
+  if (const char* extra = std::getenv("SWATH_BENCH_CO")) options.creationOptions.push_back(extra);
   DemToImageSummary s;
   for (auto _ : state) {
     s = demToImage(model(), dem, out, options, executor);
@@ -116,6 +125,7 @@ void pipeline(benchmark::State& state, int threads, bool compressed) {
   state.counters["valid"] = static_cast<double>(s.valid) / static_cast<double>(s.pixels);
   state.counters["residuals"] = static_cast<double>(s.residualEvaluations) /
                                 static_cast<double>(s.pixels - s.demNodata);
+  state.counters["exact"] = static_cast<double>(s.coldStarts);
   std::error_code ignored;
   fs::remove(out, ignored);
 }
@@ -143,7 +153,7 @@ void scalarLoop(benchmark::State& state) {
   setRate(state, p.x.size());
 }
 
-// dem_to_image/ctx_isd/<threads_1|all_cores>[_uncompressed]/N and
+// dem_to_image/ctx_isd/[inside_]<threads_1|all_cores>[_uncompressed]/N and
 // dem_to_image/ctx_isd/scalar_loop/N.
 const bool kRegistered = [] {
   if (!fs::exists(isdPath())) return false;
@@ -151,14 +161,19 @@ const bool kRegistered = [] {
     const char* name;
     int threads;
     bool compressed;
-  } cases[] = {{"dem_to_image/ctx_isd/threads_1", 1, true},
-               {"dem_to_image/ctx_isd/all_cores", 0, true},
-               {"dem_to_image/ctx_isd/threads_1_uncompressed", 1, false},
-               {"dem_to_image/ctx_isd/all_cores_uncompressed", 0, false}};
+    bool inside;
+  } cases[] = {{"dem_to_image/ctx_isd/threads_1", 1, true, false},
+               {"dem_to_image/ctx_isd/all_cores", 0, true, false},
+               {"dem_to_image/ctx_isd/threads_1_uncompressed", 1, false, false},
+               {"dem_to_image/ctx_isd/all_cores_uncompressed", 0, false, false},
+               {"dem_to_image/ctx_isd/inside_threads_1", 1, true, true},
+               {"dem_to_image/ctx_isd/inside_all_cores", 0, true, true},
+               {"dem_to_image/ctx_isd/inside_threads_1_uncompressed", 1, false, true},
+               {"dem_to_image/ctx_isd/inside_all_cores_uncompressed", 0, false, true}};
   for (const auto& c : cases) {
-    benchmark::RegisterBenchmark(c.name,
-                                 [threads = c.threads, compressed = c.compressed](
-                                     benchmark::State& s) { pipeline(s, threads, compressed); })
+    benchmark::RegisterBenchmark(
+        c.name, [threads = c.threads, compressed = c.compressed, inside = c.inside](
+                    benchmark::State& s) { pipeline(s, threads, compressed, inside); })
         ->Arg(512)
         ->Arg(4096)
         ->Unit(benchmark::kMillisecond)

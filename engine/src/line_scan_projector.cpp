@@ -109,10 +109,30 @@ PoseTable::PoseTable(const LineScanModel& model, double firstLine, double lastLi
     }
     const Eigen::Matrix<double, kPoints, kComponents> coefficients = fit.inverse * values;
     for (int k = 0; k < kPoints; ++k) {
-      for (int c = 0; c < kComponents; ++c) piece.coefficient[k][c] = coefficients(k, c);
+      for (int c = 0; c < kStride; ++c) {
+        piece.coefficient[k][c] = c < kComponents ? coefficients(k, c) : 0.0;
+      }
     }
     for (int c = 0; c < kComponents; ++c) piece.coefficient[0][c] += centre[c];
+    // Trailing coefficients below a tenth of an ulp of every component's value dropped.
+    // Relative to the size of the position and of the quaternion (a component may be zero).
+    const double* c0 = piece.coefficient[0];
+    const double positionSize = std::hypot(c0[0], c0[1], c0[2]);
+    const double quatSize = std::sqrt(c0[3] * c0[3] + c0[4] * c0[4] + c0[5] * c0[5] + c0[6] * c0[6]);
+    piece.degree = kDegree;
+    while (piece.degree > 0) {
+      bool negligible = true;
+      for (int c = 0; c < kComponents; ++c) {
+        const double size = c < 3 ? positionSize : quatSize;
+        negligible = negligible &&
+                     std::abs(piece.coefficient[piece.degree][c]) <= kDropRelative * size;
+      }
+      if (!negligible) break;
+      --piece.degree;
+    }
   }
+  evaluate(0, firstLine, firstPose_);
+  evaluate(pieces_.size() - 1, lastLine, lastPose_);
 }
 
 std::size_t PoseTable::locate(double line, std::size_t hint) const {
@@ -134,20 +154,40 @@ std::size_t PoseTable::locate(double line, std::size_t hint) const {
   return it == pieces_.begin() ? 0 : static_cast<std::size_t>(it - pieces_.begin()) - 1;
 }
 
-void PoseTable::evaluate(std::size_t i, double line, Pose& out) const {
-  const Piece& piece = pieces_[i];
-  const double x = (line - piece.centre) * piece.invHalf;
-  double value[kComponents], slope[kComponents];
-  for (int c = 0; c < kComponents; ++c) {
-    value[c] = piece.coefficient[kDegree][c];
+namespace {
+
+/// Horner's rule for the values and derivatives of all components at once (the component
+/// loop is what vectorises); the constant terms, the large ones, added last.
+template <int D>
+void horner(const PoseTable::Piece& piece, double x, double value[PoseTable::kStride],
+            double slope[PoseTable::kStride]) {
+  for (int c = 0; c < PoseTable::kStride; ++c) {
+    value[c] = piece.coefficient[D][c];
     slope[c] = 0.0;
   }
-  // Horner's rule for the value and its derivative; the constant term (the large one) last.
-  for (int k = kDegree - 1; k >= 0; --k) {
-    for (int c = 0; c < kComponents; ++c) {
+  for (int k = D - 1; k >= 0; --k) {
+    for (int c = 0; c < PoseTable::kStride; ++c) {
       slope[c] = slope[c] * x + value[c];
       value[c] = value[c] * x + piece.coefficient[k][c];
     }
+  }
+}
+
+}  // namespace
+
+void PoseTable::evaluate(std::size_t i, double line, Pose& out) const {
+  const Piece& piece = pieces_[i];
+  const double x = (line - piece.centre) * piece.invHalf;
+  alignas(16) double value[kStride], slope[kStride];
+  switch (piece.degree) {
+    case 0: horner<0>(piece, x, value, slope); break;
+    case 1: horner<1>(piece, x, value, slope); break;
+    case 2: horner<2>(piece, x, value, slope); break;
+    case 3: horner<3>(piece, x, value, slope); break;
+    case 4: horner<4>(piece, x, value, slope); break;
+    case 5: horner<5>(piece, x, value, slope); break;
+    case 6: horner<6>(piece, x, value, slope); break;
+    default: horner<kDegree>(piece, x, value, slope); break;
   }
   for (int c = 0; c < 3; ++c) {
     out.c[c] = value[c];

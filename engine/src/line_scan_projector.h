@@ -52,6 +52,12 @@ class PoseTable {
   /// Degree of every piece's polynomial (the model's Lagrange order 8, less one).
   static constexpr int kDegree = 7;
   static constexpr int kComponents = 7;  ///< position x, y, z; quaternion x, y, z, w
+  /// Stored per coefficient: the components and a zero, an even count for the vector units.
+  static constexpr int kStride = 8;
+  /// A piece's trailing coefficients at most this fraction of the size of the position (or
+  /// of the quaternion) are dropped: a tenth of an ulp each, at most seven of them change a
+  /// value by less than its rounding.
+  static constexpr double kDropRelative = 1.0e-17;
 
   /// The lines [firstLine, lastLine] cut at every change of the model's stencil.
   PoseTable(const LineScanModel& model, double firstLine, double lastLine);
@@ -60,8 +66,9 @@ class PoseTable {
     double begin = 0.0;    ///< first line
     double centre = 0.0;   ///< of [begin, next piece's begin]
     double invHalf = 1.0;  ///< 2 / width
+    int degree = kDegree;  ///< of the polynomial kept
     /// coefficient[k][c]: of x^k, x = (line - centre) * invHalf, component c.
-    double coefficient[kDegree + 1][kComponents];
+    alignas(16) double coefficient[kDegree + 1][kStride];
   };
 
   /// The pose and its line derivatives at one line.
@@ -89,10 +96,17 @@ class PoseTable {
   /// Evaluates piece `i` at `line` (value, rotation, derivatives).
   void evaluate(std::size_t i, double line, Pose& out) const;
 
+  /// The pose at firstLine() and at lastLine(), evaluated once: where every point beyond
+  /// the table is classified.
+  const Pose& firstPose() const { return firstPose_; }
+  const Pose& lastPose() const { return lastPose_; }
+
  private:
   double first_ = 0.0;
   double last_ = 0.0;
   std::vector<Piece> pieces_;
+  Pose firstPose_{};
+  Pose lastPose_{};
 };
 
 /// What one solve did.

@@ -82,16 +82,27 @@ LineScanProjector::Outcome LineScanProjector::newton(const typename M::Params& p
   line = std::clamp(line, first, last);
   for (int e = 0; e < maxEvaluations; ++e) {
     piece = poses_.locate(line, piece);
-    PoseTable::Pose pose;
-    poses_.evaluate(piece, line, pose);
+    PoseTable::Pose evaluated;
+    const PoseTable::Pose* pose = &evaluated;
+    if (line == first) {
+      pose = &poses_.firstPose();
+    } else if (line == last) {
+      pose = &poses_.lastPose();
+    } else {
+      poses_.evaluate(piece, line, evaluated);
+    }
     ++evaluations;
     projector_detail::Projection pr;
-    if (!projector_detail::project(pose, p, t.viewSide, focalScale_, pr)) return Outcome::failed;
+    if (!projector_detail::project(*pose, p, t.viewSide, focalScale_, pr)) return Outcome::failed;
     double step = 0.0;
+    bool sampleSettled = true;
     if constexpr (M::kClosedForm == distortion::ClosedForm::remove) {
       // F(L, s) = p(L) - U(d(s)); the sample solved on the line-linearised system.
       double s = std::isfinite(sample) ? sample : t.sampleA + t.sampleB * pr.p[0] + t.sampleC * pr.p[1];
-      bool settled = false;
+      // At an end of the table only the direction of the root matters (the point is beyond
+      // the table, or the next evaluation is inside it): one step.
+      const bool atEnd = line == first || line == last;
+      sampleSettled = false;
       for (int k = 0; k < kMaxSampleSteps; ++k) {
         double fx = 0.0, fy = 0.0;
         focalFromPixel(fp, 0.0, s, fx, fy);
@@ -102,17 +113,15 @@ LineScanProjector::Outcome LineScanProjector::newton(const typename M::Params& p
         const double fx0 = pr.p[0] - u.x;
         const double fy0 = pr.p[1] - u.y;
         // [dp  -du] (dL, ds) = -F, by Cramer's rule.
-        const double det = dux * pr.dp[1] - pr.dp[0] * duy;
-        step = (fx0 * duy - dux * fy0) / det;
-        const double ds = (pr.dp[1] * fx0 - pr.dp[0] * fy0) / det;
+        const double inv = 1.0 / (dux * pr.dp[1] - pr.dp[0] * duy);
+        step = (fx0 * duy - dux * fy0) * inv;
+        const double ds = (pr.dp[1] * fx0 - pr.dp[0] * fy0) * inv;
         if (!(std::isfinite(step) && std::isfinite(ds))) return Outcome::failed;
         s += ds;
-        if (std::abs(ds) <= kAcceptStepPx) {
-          settled = true;
-          break;
-        }
+        sampleSettled = std::abs(ds) <= kAcceptStepPx;
+        if (sampleSettled || atEnd) break;
       }
-      if (!settled) return Outcome::failed;
+      if (!sampleSettled && !atEnd) return Outcome::failed;
       sample = s;
     } else {
       // The model's own residual: the line offset of D(p(L)); the sample from D(p(L)).
@@ -140,7 +149,8 @@ LineScanProjector::Outcome LineScanProjector::newton(const typename M::Params& p
         return Outcome::outside;
       }
       next = std::clamp(next, first, last);
-    } else if (std::abs(step) <= kAcceptStepPx && next >= poses_.piece(piece).begin &&
+    } else if (std::abs(step) <= kAcceptStepPx && sampleSettled &&
+               next >= poses_.piece(piece).begin &&
                next <= poses_.pieceEnd(piece)) {
       line = next;
       return Outcome::converged;

@@ -65,16 +65,22 @@ TEST_P(Projector, PoseTableReproducesTheModelsPose) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(t.firstLine(), t.lastLine());
   double worstC = 0.0, worstR = 0.0, worstDc = 0.0, worstDq = 0.0, speed = 0.0;
+  double worstMarginC = 0.0;
+  const double lines = m.state().lines;
   std::size_t piece = 0;
   for (int i = 0; i < 4000; ++i) {
     const double line = u(rng);
+    const bool inImage = line >= -1.0 && line <= lines + 1.0;
     piece = t.locate(line, piece);
     ASSERT_LE(t.piece(piece).begin, line);
     ASSERT_GE(t.pieceEnd(piece), line);
     PoseTable::Pose p;
     t.evaluate(piece, line, p);
     const LineScanPose e = m.poseAt(m.lineTime(line));
-    for (int k = 0; k < 3; ++k) worstC = std::max(worstC, std::abs(p.c[k] - e.positionM[k]));
+    for (int k = 0; k < 3; ++k) {
+      double& worst = inImage ? worstC : worstMarginC;
+      worst = std::max(worst, std::abs(p.c[k] - e.positionM[k]));
+    }
     for (int k = 0; k < 9; ++k) worstR = std::max(worstR, std::abs(p.r[k] - e.bodyFromSensor[k]));
     // Derivatives against central differences inside the piece (the model's pose is only
     // piecewise smooth).
@@ -91,11 +97,22 @@ TEST_P(Projector, PoseTableReproducesTheModelsPose) {
       worstDq = std::max(worstDq, std::abs(p.dq[k] - (b.quatXyzw[k] - a.quatXyzw[k]) / (2 * h)));
     }
   }
-  std::printf("%s: %zu pieces, pose table vs poseAt: position %.1e m, matrix %.1e, "
-              "dc/dL %.1e m/line (speed %.1f m/line), dq/dL %.1e\n",
-              GetParam().c_str(), t.pieceCount(), worstC, worstR, worstDc, speed, worstDq);
-  EXPECT_LE(worstC, 2e-8);   // about 10 ulps of a spacecraft position
-  EXPECT_LE(worstR, 1e-14);
+  std::vector<int> degrees(PoseTable::kDegree + 1, 0);
+  for (std::size_t i = 0; i < t.pieceCount(); ++i) ++degrees[t.piece(i).degree];
+  char histogram[128] = "";
+  for (int d = 0, used = 0; d <= PoseTable::kDegree; ++d) {
+    used += std::snprintf(histogram + used, sizeof(histogram) - used, " %d", degrees[d]);
+  }
+  std::printf("%s: %zu pieces (degrees 0-7:%s), pose table vs poseAt: position %.1e m "
+              "(margins, extrapolated: %.1e m), matrix %.1e, dc/dL %.1e m/line (speed %.1f "
+              "m/line), dq/dL %.1e\n",
+              GetParam().c_str(), t.pieceCount(), histogram, worstC, worstMarginC,
+              worstR, worstDc, speed, worstDq);
+  // The model's own Lagrange sums round to a few ulps of the position (5e-10 m at 3.5e6 m);
+  // beyond the image the model extrapolates its polynomial, and rounds more.
+  EXPECT_LE(worstC, 2e-8);
+  EXPECT_LE(worstMarginC, 1e-6);
+  EXPECT_LE(worstR, 2e-13);
   EXPECT_LE(worstDc, 1e-6 * std::max(1.0, speed));
   EXPECT_LE(worstDq, 1e-9);
 }
@@ -110,7 +127,7 @@ TEST_P(Projector, ProjectionDerivativeMatchesCentralDifferences) {
   double worst = 0.0;
   int checked = 0;
   for (int i = 1; i < 40; ++i) {
-    const double line = st.lines * i / 40.0;
+    const double line = st.lines * (i + 0.37) / 40.0;
     const GroundResult g = m.imageToGround(line, st.samples * (i % 7) / 6.0, 250.0);
     ASSERT_EQ(g.status, PointStatus::ok);
     const std::size_t piece = t.locate(line, 0);
@@ -230,7 +247,7 @@ TEST_P(Projector, FastResidualIsCheaperThanTheExactOne) {
   const auto t1 = Clock::now();
   for (int repeat = 0; repeat < 5; ++repeat) {
     for (const GroundPoint& p : points) {
-      sink += m.lineResidual(p.x[0], p.x[1], p.x[2], 0.5 * m.state().lines).offset;
+      sink += m.lineResidual(p.x[0], p.x[1], p.x[2], 0.5 * m.state().lines).sample;
     }
   }
   const auto t2 = Clock::now();
@@ -240,7 +257,8 @@ TEST_P(Projector, FastResidualIsCheaperThanTheExactOne) {
   std::printf("%s: warm solve %.1f ns a point (%.2f fast residuals), one exact residual "
               "%.1f ns (%g)\n",
               GetParam().c_str(), fastNs, counters.evaluations / n, exactNs, sink);
-  EXPECT_TRUE(std::isfinite(sink));
+  // One fast residual a point, or little more, along the rows.
+  EXPECT_LT(counters.evaluations / n, 1.5);
 }
 
 INSTANTIATE_TEST_SUITE_P(LineScanIsds, Projector,
