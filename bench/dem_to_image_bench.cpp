@@ -8,6 +8,8 @@
 // the benchmark's argument (4096 for the figure, 512 for a quick run). Registration
 // is skipped when ../shared is absent. Counters: Mpx_per_s (items/s / 1e6), valid (fraction of
 // the DEM's pixels the image sees), residuals (exact residual evaluations a point).
+#include "../engine/src/dem_to_image_line_scan.h"
+
 #include <swath/dem_to_image.h>
 #include <swath/executor.h>
 #include <swath/sensor_model.h>
@@ -153,7 +155,55 @@ void scalarLoop(benchmark::State& state) {
   setRate(state, p.x.size());
 }
 
-// dem_to_image/ctx_isd/[inside_]<threads_1|all_cores>[_uncompressed]/N and
+/// The pipeline's line-scanner solve alone (dem_to_image_line_scan.h: the fast projector,
+/// warm-started along tile rows of 256 x 256) on the central 256 rows of the DEM the image
+/// sees whole: the compute part of inside_threads_1, one thread.
+void projectorLoop(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const RasterReader dem(demFile(n, true), SrsRequirement::required);
+  const int rows = std::min(n, 256);
+  const RasterWindow window{0, (n - rows) / 2, n, rows};
+  const DemBodyPoints p = demBodyPoints(dem, window);
+  const line_scan::LineScanProjector projector(*model().lineScanModel());
+  constexpr int kTile = 256;
+  const std::size_t tilePixels = static_cast<std::size_t>(kTile) * static_cast<std::size_t>(rows);
+  std::vector<double> x(tilePixels), y(tilePixels), z(tilePixels), line(tilePixels),
+      sample(tilePixels);
+  std::vector<unsigned char> noHeight(tilePixels, 0);
+  std::vector<PointStatus> status(tilePixels);
+  dem_to_image::WarmCounters counters;
+  std::size_t points = 0;
+  for (auto _ : state) {
+    for (int x0 = 0; x0 < n; x0 += kTile) {
+      const int w = std::min(kTile, n - x0);
+      state.PauseTiming();
+      for (int r = 0; r < rows; ++r) {
+        for (int c = 0; c < w; ++c) {
+          const std::size_t from = static_cast<std::size_t>(r) * n + x0 + c;
+          const std::size_t to = static_cast<std::size_t>(r) * w + c;
+          x[to] = p.x[from];
+          y[to] = p.y[from];
+          z[to] = p.z[from];
+        }
+      }
+      state.ResumeTiming();
+      const std::size_t m = static_cast<std::size_t>(w) * rows;
+      dem_to_image::lineScanTile(projector, XyzIn{std::span(x).first(m), std::span(y).first(m),
+                                                  std::span(z).first(m)},
+                                 std::span(noHeight).first(m), w, rows,
+                                 LineSampleOut{std::span(line).first(m), std::span(sample).first(m)},
+                                 std::span(status).first(m), counters);
+      points += m;
+    }
+    benchmark::DoNotOptimize(line.data());
+    benchmark::ClobberMemory();
+  }
+  setRate(state, p.x.size());
+  state.counters["residuals"] = static_cast<double>(counters.evaluations) / points;
+  state.counters["exact"] = static_cast<double>(counters.coldStarts);
+}
+
+// dem_to_image/ctx_isd/[inside_]<threads_1|all_cores>[_uncompressed]/N, projector_loop/N and
 // dem_to_image/ctx_isd/scalar_loop/N.
 const bool kRegistered = [] {
   if (!fs::exists(isdPath())) return false;
@@ -179,6 +229,11 @@ const bool kRegistered = [] {
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
   }
+  benchmark::RegisterBenchmark("dem_to_image/ctx_isd/projector_loop", projectorLoop)
+      ->Arg(512)
+      ->Arg(4096)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
   benchmark::RegisterBenchmark("dem_to_image/ctx_isd/scalar_loop", scalarLoop)
       ->Arg(512)
       ->Arg(4096)

@@ -28,12 +28,15 @@
 // application inverts U to 1e-13 mm (distortionSolveOptions), about 1e-11 px.
 //
 // Convergence is decided without a further evaluation: after a Newton step of size |delta|
-// from a point in the same piece, the error left is of order K |delta|^2 with K the relative
-// curvature of F (the pose bends the residual over thousands of lines, the distortion over
-// thousands of samples: K < 1e-3 per pixel on every camera swath reads). A step of at most
-// kAcceptStepPx = 1e-4 px therefore leaves less than 1e-11 px. Along s the curvature is the
-// distortion's alone, and costs no pose: the sample is re-solved on the linearised line
-// equation until its own step is below kAcceptStepPx (inner iterations, a few flops each).
+// from a point in the same piece, the error left is K |delta|^2 with K the relative curvature
+// of the residual. Measured (one exact Newton step from 1e-3 to 0.3 lines off the root): K =
+// 3e-5 per line on CTX, 6e-5 on Kaguya TC, 3e-4 to 5e-4 on LRO NAC; along the sample the
+// distortion's own curvature, 2e-5 per pixel for CTX's radial. With a bound of
+// kCurvatureBound = 1e-3, a last step of at most kAcceptStepPx = 1e-4 px leaves less than
+// 1e-11 px. A step that would cross into another piece is not accepted (the pose's slope
+// jumps there): the next evaluation is in the piece of the root. Along s the curvature costs
+// no pose: the sample is re-solved on the line-linearised equations until its own step is at
+// most kAcceptStepPx (inner iterations, a few flops each).
 //
 // Every point is computed from its own guess, whatever thread runs it: a pipeline that keeps
 // its chain of guesses per tile gets the same output for any thread count.
@@ -127,6 +130,9 @@ class LineScanProjector {
  public:
   /// Accepted once the last Newton step is at most this (pixels; see the file comment).
   static constexpr double kAcceptStepPx = 1.0e-4;
+  /// The bound K (per pixel) of the relative curvature of the residual the file comment
+  /// assumes: the error left by a last step delta is at most K delta^2.
+  static constexpr double kCurvatureBound = 1.0e-3;
   /// Pose evaluations a warm point may take before the cold search takes over.
   static constexpr int kMaxWarmEvaluations = 6;
   /// Pose evaluations of the cold search before the model's exact groundToImage takes over.
@@ -163,7 +169,7 @@ class LineScanProjector {
   template <class M>
   Outcome newton(const typename M::Params& params, const double p[3], double& line,
                  double& sample, std::size_t& piece, int maxEvaluations, bool cold,
-                 std::size_t& evaluations) const;
+                 std::size_t& evaluations, double& lastStep) const;
 
   const LineScanModel& model_;
   PoseTable poses_;

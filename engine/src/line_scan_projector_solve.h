@@ -56,10 +56,11 @@ inline bool project(const PoseTable::Pose& pose, const double x[3], double viewS
   const double dvy = -(r[1] * gx + r[4] * gy + r[7] * gz);
   const double dvz = -(r[2] * gx + r[5] * gy + r[8] * gz);
   // computeDetectorView: f zDirection (v_x, v_y) / v_z, as residualAt.
-  const double scale = focalScale / vz;
+  const double invVz = 1.0 / vz;
+  const double scale = focalScale * invVz;
   out.p[0] = vx * scale;
   out.p[1] = vy * scale;
-  const double rz = dvz / vz;
+  const double rz = dvz * invVz;
   out.dp[0] = scale * (dvx - vx * rz);
   out.dp[1] = scale * (dvy - vy * rz);
   return true;
@@ -72,7 +73,8 @@ LineScanProjector::Outcome LineScanProjector::newton(const typename M::Params& p
                                                      const double p[3], double& line,
                                                      double& sample, std::size_t& piece,
                                                      int maxEvaluations, bool cold,
-                                                     std::size_t& evaluations) const {
+                                                     std::size_t& evaluations,
+                                                     double& lastStep) const {
   const double first = poses_.firstLine();
   const double last = poses_.lastLine();
   const LineScanModel::Tables& t = model_.tables();
@@ -136,6 +138,7 @@ LineScanProjector::Outcome LineScanProjector::newton(const typename M::Params& p
       sample = s + (sampleDx_ * ddx + sampleDy_ * ddy) * step;
       if (!(std::isfinite(step) && std::isfinite(sample))) return Outcome::failed;
     }
+    lastStep = step;
     double next = line + step;
     if (std::abs(step) > cap) {
       next = line + std::copysign(cap, step);
@@ -171,15 +174,18 @@ ImageResult LineScanProjector::solve(const typename M::Params& params, double x,
   double line = guess.line;
   double sample = guess.sample;
   std::size_t piece = guess.piece;
+  double lastStep = 0.0;
   Outcome o = Outcome::failed;
   if (std::isfinite(line)) {
-    o = newton<M>(params, p, line, sample, piece, kMaxWarmEvaluations, false, evaluations);
+    o = newton<M>(params, p, line, sample, piece, kMaxWarmEvaluations, false, evaluations,
+                  lastStep);
   }
   if (o == Outcome::failed) {
     double slope = 0.0;
     if (!tableRoot(model_, p, line, slope)) line = 0.5 * model_.state().lines;
     sample = std::numeric_limits<double>::quiet_NaN();
-    o = newton<M>(params, p, line, sample, piece, kMaxColdEvaluations, true, evaluations);
+    o = newton<M>(params, p, line, sample, piece, kMaxColdEvaluations, true, evaluations,
+                  lastStep);
   }
   counters.evaluations += evaluations;
   if (o == Outcome::failed) {
@@ -193,8 +199,10 @@ ImageResult LineScanProjector::solve(const typename M::Params& params, double x,
   }
   out.line = line;
   out.sample = sample;
-  // Below kAcceptStepPx^2 times the curvature bound of the file comment.
-  out.achievedPrecisionPx = o == Outcome::converged ? 1.0e-11 : std::abs(line - guess.line);
+  // Converged: the second-order error left by the last step; outside: the last step itself
+  // (the line is an estimate).
+  out.achievedPrecisionPx = o == Outcome::converged ? kCurvatureBound * lastStep * lastStep
+                                                    : std::abs(lastStep);
   out.iterations = static_cast<int>(evaluations);
   out.status = PointStatus::ok;
   guess.line = line;

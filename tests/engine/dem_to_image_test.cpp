@@ -244,9 +244,14 @@ TEST(DemToImage, LineScannerLutProjectsBackWithinAMicropixel) {
   // The DEM is 1.5 times the footprint along the track: about a third of it is not seen.
   EXPECT_GT(s.valid, s.pixels / 2);
   EXPECT_GT(s.outsideImage, s.pixels / 10);
-  // The warm start does what it is for: about two exact residuals a point, few cold starts.
+  // The warm start does what it is for: about two residuals a point, few cold starts.
   EXPECT_LT(s.residualEvaluations, 3 * (s.pixels - s.demNodata));
   EXPECT_LT(s.coldStarts, s.pixels / 20);
+  // The fast projector (engine/src/line_scan_projector.h) is the model's groundToImage to the
+  // rounding of the model's own arithmetic, far inside the micropixel the LUT promises, and
+  // never needs the exact search on this DEM.
+  EXPECT_LE(c.maxErrorPx, 1e-8);
+  EXPECT_EQ(s.coldStarts, 0u);
   std::printf("ctx: %zu valid, max error %.2e px, %.2f residuals a point, %zu cold starts\n",
               s.valid, c.maxErrorPx,
               static_cast<double>(s.residualEvaluations) / (s.pixels - s.demNodata), s.coldStarts);
