@@ -5,10 +5,11 @@
 // Neighbouring DEM pixels are seen by neighbouring image pixels, so each point starts from
 // the line and sample extrapolated from the two previous points of its row (the first point
 // of a row from the first point of the row above) and is solved by the fast projector
-// (line_scan_projector.h): typically one or two evaluations of its tabulated-pose residual.
-// Only the tile's first point starts from the model's look-up tables. The chain never leaves
-// the tile, and tiles are fixed by the output's blocks, so the output is the same bit for bit
-// for any thread count.
+// (line_scan_projector.h): typically one evaluation of its tabulated-pose residual. The
+// tile's rows are run as two halves side by side (two independent chains, whose latencies
+// the processor overlaps); only the first point of each half starts from the model's look-up
+// tables. The chains never leave the tile, and tiles are fixed by the output's blocks, so the
+// output is the same bit for bit for any thread count.
 
 #include "line_scan_projector.h"
 

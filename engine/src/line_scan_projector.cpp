@@ -115,20 +115,10 @@ PoseTable::PoseTable(const LineScanModel& model, double firstLine, double lastLi
     }
     for (int c = 0; c < kComponents; ++c) piece.coefficient[0][c] += centre[c];
     // Trailing coefficients below a tenth of an ulp of every component's value dropped.
-    // Relative to the size of the position and of the quaternion (a component may be zero).
-    const double* c0 = piece.coefficient[0];
-    const double positionSize = std::hypot(c0[0], c0[1], c0[2]);
-    const double quatSize = std::sqrt(c0[3] * c0[3] + c0[4] * c0[4] + c0[5] * c0[5] + c0[6] * c0[6]);
-    piece.degree = kDegree;
-    while (piece.degree > 0) {
-      bool negligible = true;
-      for (int c = 0; c < kComponents; ++c) {
-        const double size = c < 3 ? positionSize : quatSize;
-        negligible = negligible &&
-                     std::abs(piece.coefficient[piece.degree][c]) <= kDropRelative * size;
+    for (int k = 0; k < kDegree; ++k) {
+      for (int c = 0; c < kStride; ++c) {
+        piece.slope[k][c] = (k + 1) * piece.coefficient[k + 1][c] * piece.invHalf;
       }
-      if (!negligible) break;
-      --piece.degree;
     }
   }
   evaluate(0, firstLine, firstPose_);
@@ -154,48 +144,33 @@ std::size_t PoseTable::locate(double line, std::size_t hint) const {
   return it == pieces_.begin() ? 0 : static_cast<std::size_t>(it - pieces_.begin()) - 1;
 }
 
-namespace {
-
-/// Horner's rule for the values and derivatives of all components at once (the component
-/// loop is what vectorises); the constant terms, the large ones, added last.
-template <int D>
-void horner(const PoseTable::Piece& piece, double x, double value[PoseTable::kStride],
-            double slope[PoseTable::kStride]) {
-  for (int c = 0; c < PoseTable::kStride; ++c) {
-    value[c] = piece.coefficient[D][c];
-    slope[c] = 0.0;
-  }
-  for (int k = D - 1; k >= 0; --k) {
-    for (int c = 0; c < PoseTable::kStride; ++c) {
-      slope[c] = slope[c] * x + value[c];
-      value[c] = value[c] * x + piece.coefficient[k][c];
-    }
-  }
-}
-
-}  // namespace
-
 void PoseTable::evaluate(std::size_t i, double line, Pose& out) const {
+  static_assert(kDegree == 7, "evaluate's Estrin scheme is written for degree 7");
   const Piece& piece = pieces_[i];
   const double x = (line - piece.centre) * piece.invHalf;
+  const double x2 = x * x;
+  const double x4 = x2 * x2;
+  const auto& a = piece.coefficient;
+  const auto& d = piece.slope;
   alignas(16) double value[kStride], slope[kStride];
-  switch (piece.degree) {
-    case 0: horner<0>(piece, x, value, slope); break;
-    case 1: horner<1>(piece, x, value, slope); break;
-    case 2: horner<2>(piece, x, value, slope); break;
-    case 3: horner<3>(piece, x, value, slope); break;
-    case 4: horner<4>(piece, x, value, slope); break;
-    case 5: horner<5>(piece, x, value, slope); break;
-    case 6: horner<6>(piece, x, value, slope); break;
-    default: horner<kDegree>(piece, x, value, slope); break;
+  // Estrin's scheme rather than Horner's: the same terms in a tree of depth 4 instead of a
+  // chain of 7 (a point's solve is a chain of dependent operations, this its longest link);
+  // the constant term, the large one, added last.
+  for (int c = 0; c < kStride; ++c) {
+    const double low = a[1][c] * x + x2 * (a[2][c] + a[3][c] * x);
+    const double high = (a[4][c] + a[5][c] * x) + x2 * (a[6][c] + a[7][c] * x);
+    value[c] = a[0][c] + (low + x4 * high);
+    const double slopeLow = (d[0][c] + d[1][c] * x) + x2 * (d[2][c] + d[3][c] * x);
+    const double slopeHigh = (d[4][c] + d[5][c] * x) + x2 * d[6][c];
+    slope[c] = slopeLow + x4 * slopeHigh;
   }
   for (int c = 0; c < 3; ++c) {
     out.c[c] = value[c];
-    out.dc[c] = slope[c] * piece.invHalf;
+    out.dc[c] = slope[c];
   }
   for (int c = 0; c < 4; ++c) {
     out.q[c] = value[3 + c];
-    out.dq[c] = slope[3 + c] * piece.invHalf;
+    out.dq[c] = slope[3 + c];
   }
   matrixFromQuat(out.q, out.r);
 }

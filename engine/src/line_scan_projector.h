@@ -12,7 +12,7 @@
 //    pieces (knots at every node time of both grids and every rate-table row start, so no
 //    piece straddles a change of stencil) and stores each piece's polynomial, fitted through
 //    8 Chebyshev points of the exact poseAt: it reproduces the model's pose to the rounding of
-//    the values (positions about 1e-9 m), with derivatives, by Horner's rule. The rotation is
+//    the values (positions about 1e-9 m), with derivatives, by Estrin's scheme. The rotation is
 //    formed from the interpolated quaternion by the model's own matrixFromQuat.
 //  - The distortion. The model's residual applies the distortion, iteratively for models
 //    whose closed form is the removal (RADIAL and most others). The projector solves in the
@@ -57,11 +57,6 @@ class PoseTable {
   static constexpr int kComponents = 7;  ///< position x, y, z; quaternion x, y, z, w
   /// Stored per coefficient: the components and a zero, an even count for the vector units.
   static constexpr int kStride = 8;
-  /// A piece's trailing coefficients at most this fraction of the size of the position (or
-  /// of the quaternion) are dropped: a tenth of an ulp each, at most seven of them change a
-  /// value by less than its rounding.
-  static constexpr double kDropRelative = 1.0e-17;
-
   /// The lines [firstLine, lastLine] cut at every change of the model's stencil.
   PoseTable(const LineScanModel& model, double firstLine, double lastLine);
 
@@ -69,9 +64,10 @@ class PoseTable {
     double begin = 0.0;    ///< first line
     double centre = 0.0;   ///< of [begin, next piece's begin]
     double invHalf = 1.0;  ///< 2 / width
-    int degree = kDegree;  ///< of the polynomial kept
     /// coefficient[k][c]: of x^k, x = (line - centre) * invHalf, component c.
     alignas(16) double coefficient[kDegree + 1][kStride];
+    /// The derivative's, per line: (k + 1) coefficient[k + 1][c] invHalf.
+    alignas(16) double slope[kDegree][kStride];
   };
 
   /// The pose and its line derivatives at one line.

@@ -66,6 +66,13 @@ inline bool project(const PoseTable::Pose& pose, const double x[3], double viewS
   return true;
 }
 
+/// The undistorted image of detector pixel (0, s) and its derivative in s.
+struct DetectorPoint {
+  double s = std::numeric_limits<double>::quiet_NaN();
+  double u[2] = {0.0, 0.0};
+  double du[2] = {0.0, 0.0};
+};
+
 }  // namespace projector_detail
 
 template <class M>
@@ -82,6 +89,25 @@ LineScanProjector::Outcome LineScanProjector::newton(const typename M::Params& p
   // The cold search's trust region, as groundToImage's: it doubles with every step.
   double cap = cold ? 0.05 * model_.state().lines + 16.0 : std::numeric_limits<double>::infinity();
   line = std::clamp(line, first, last);
+  // The detector curve at the current sample: computed before the pose (it does not depend on
+  // it, so the processor works on both at once), and after each sample step for the next.
+  projector_detail::DetectorPoint curve;
+  auto curveAt = [&](double s) {
+    if constexpr (M::kClosedForm == distortion::ClosedForm::remove) {
+      double fx = 0.0, fy = 0.0;
+      focalFromPixel(fp, 0.0, s, fx, fy);
+      const distortion::Point2<double> u = M::undistort(params, fx, fy);
+      const distortion::Jacobian2<double> j = M::undistortJacobian(params, fx, fy);
+      curve.s = s;
+      curve.u[0] = u.x;
+      curve.u[1] = u.y;
+      curve.du[0] = j.xx * detectorDx_ + j.xy * detectorDy_;
+      curve.du[1] = j.yx * detectorDx_ + j.yy * detectorDy_;
+    }
+  };
+  if constexpr (M::kClosedForm == distortion::ClosedForm::remove) {
+    if (std::isfinite(sample)) curveAt(sample);
+  }
   for (int e = 0; e < maxEvaluations; ++e) {
     piece = poses_.locate(line, piece);
     PoseTable::Pose evaluated;
@@ -105,15 +131,11 @@ LineScanProjector::Outcome LineScanProjector::newton(const typename M::Params& p
       // the table, or the next evaluation is inside it): one step.
       const bool atEnd = line == first || line == last;
       sampleSettled = false;
+      if (!(curve.s == s)) curveAt(s);
       for (int k = 0; k < kMaxSampleSteps; ++k) {
-        double fx = 0.0, fy = 0.0;
-        focalFromPixel(fp, 0.0, s, fx, fy);
-        const distortion::Point2<double> u = M::undistort(params, fx, fy);
-        const distortion::Jacobian2<double> j = M::undistortJacobian(params, fx, fy);
-        const double dux = j.xx * detectorDx_ + j.xy * detectorDy_;
-        const double duy = j.yx * detectorDx_ + j.yy * detectorDy_;
-        const double fx0 = pr.p[0] - u.x;
-        const double fy0 = pr.p[1] - u.y;
+        const double fx0 = pr.p[0] - curve.u[0];
+        const double fy0 = pr.p[1] - curve.u[1];
+        const double dux = curve.du[0], duy = curve.du[1];
         // [dp  -du] (dL, ds) = -F, by Cramer's rule.
         const double inv = 1.0 / (dux * pr.dp[1] - pr.dp[0] * duy);
         step = (fx0 * duy - dux * fy0) * inv;
@@ -122,6 +144,7 @@ LineScanProjector::Outcome LineScanProjector::newton(const typename M::Params& p
         s += ds;
         sampleSettled = std::abs(ds) <= kAcceptStepPx;
         if (sampleSettled || atEnd) break;
+        curveAt(s);
       }
       if (!sampleSettled && !atEnd) return Outcome::failed;
       sample = s;

@@ -97,16 +97,10 @@ TEST_P(Projector, PoseTableReproducesTheModelsPose) {
       worstDq = std::max(worstDq, std::abs(p.dq[k] - (b.quatXyzw[k] - a.quatXyzw[k]) / (2 * h)));
     }
   }
-  std::vector<int> degrees(PoseTable::kDegree + 1, 0);
-  for (std::size_t i = 0; i < t.pieceCount(); ++i) ++degrees[t.piece(i).degree];
-  char histogram[128] = "";
-  for (int d = 0, used = 0; d <= PoseTable::kDegree; ++d) {
-    used += std::snprintf(histogram + used, sizeof(histogram) - used, " %d", degrees[d]);
-  }
-  std::printf("%s: %zu pieces (degrees 0-7:%s), pose table vs poseAt: position %.1e m "
+  std::printf("%s: %zu pieces, pose table vs poseAt: position %.1e m "
               "(margins, extrapolated: %.1e m), matrix %.1e, dc/dL %.1e m/line (speed %.1f "
               "m/line), dq/dL %.1e\n",
-              GetParam().c_str(), t.pieceCount(), histogram, worstC, worstMarginC,
+              GetParam().c_str(), t.pieceCount(), worstC, worstMarginC,
               worstR, worstDc, speed, worstDq);
   // The model's own Lagrange sums round to a few ulps of the position (5e-10 m at 3.5e6 m);
   // beyond the image the model extrapolates its polynomial, and rounds more.
