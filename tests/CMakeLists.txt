@@ -134,6 +134,27 @@ if(EXISTS "${SWATH_SHARED_DIR}/isds/ctx_isd.json" AND SWATH_GDAL_CREATE)
                        DEPENDS "${d2i_failures}")
 endif()
 
+# swath synth: a small scene and its summary; refused output folders and options, which leave
+# nothing behind.
+set(synth_dir ${CMAKE_CURRENT_BINARY_DIR}/cli_synth)
+file(MAKE_DIRECTORY ${synth_dir})
+file(WRITE ${synth_dir}/a_file "not a folder\n")
+swath_cli_test(synth_small
+  "linescan.json .*frame.json .*dem.tif .*shaded_relief.tif .*linescan_image.tif .*frame_image.tif .*line scanner +centre 137.40000 E -4.60000 N.*GSD 20"
+  synth ${synth_dir}/scene --size 32 --seed 3 --threads 2 --preview ${synth_dir}/scene.png)
+swath_cli_test(synth_help "OUTDIR.*--seed.*--size.*--threads.*--preview" synth --help)
+swath_cli_failure(synth_outdir_is_a_file "a_file: exists and is not a folder" synth
+                  ${synth_dir}/a_file --size 32)
+swath_cli_failure(synth_bad_size "--size: Value 8 not in range" synth ${synth_dir}/never --size 8)
+swath_cli_failure(synth_bad_creation_option "cannot write .*never/" synth ${synth_dir}/never
+                  --size 32 -co COMPRESS=NO_SUCH_CODEC)
+set_tests_properties(cli.synth_bad_creation_option PROPERTIES FIXTURES_SETUP synth_failed)
+# ... and the folder that run was to create is not there (cat fails on a missing folder's file).
+add_test(NAME cli.synth_failure_left_nothing
+         COMMAND ${CMAKE_COMMAND} -E cat ${synth_dir}/never/linescan.json)
+set_tests_properties(cli.synth_failure_left_nothing PROPERTIES LABELS cli WILL_FAIL TRUE
+                     FIXTURES_REQUIRED synth_failed)
+
 # The affine batch kernels are vectorised by g++ (its -fopt-info-vec report).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_test(NAME vectorise.affine_kernels
@@ -142,3 +163,119 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
       -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_vectorised.cmake)
   set_tests_properties(vectorise.affine_kernels PROPERTIES LABELS vectorise)
 endif()
+
+# swath ortho on ctx_isd.json: an image of the ISD's size and a flat geographic DEM over its
+# footprint (80 S, 171 W), both made by gdal_create; then every bad input of the command, each
+# leaving nothing under its output name.
+find_program(GDAL_CREATE_PROGRAM gdal_create)
+if(EXISTS "${SWATH_SHARED_DIR}/isds/ctx_isd.json" AND GDAL_CREATE_PROGRAM)
+  set(ortho_dir ${CMAKE_CURRENT_BINARY_DIR}/cli_ortho)
+  file(MAKE_DIRECTORY ${ortho_dir})
+  set(ctx ${SWATH_SHARED_DIR}/isds/ctx_isd.json)
+  set(ortho_inputs
+    "image|-outsize|5056|400|-ot|Byte|-burn|100"
+    "image_small|-outsize|100|100|-ot|Byte"
+    "dem|-outsize|200|100|-ot|Float32|-burn|0|-a_srs|IAU_2015:49900|-a_ullr|-172.5|-79.93|-169.4|-80.25"
+    "dem_nosrs|-outsize|20|10|-ot|Float32")
+  foreach(input IN LISTS ortho_inputs)
+    string(REPLACE "|" ";" args "${input}")
+    list(POP_FRONT args name)
+    add_test(NAME cli.ortho_input_${name}
+             COMMAND ${GDAL_CREATE_PROGRAM} -q -of GTiff -bands 1 ${args} ${ortho_dir}/${name}.tif)
+    set_tests_properties(cli.ortho_input_${name} PROPERTIES LABELS cli FIXTURES_SETUP ortho_inputs)
+  endforeach()
+  swath_cli_test(ortho_ctx "ortho: 200 x 100 pixels, [1-9][0-9]* valid .*wrote.*preview: " ortho
+                 ${ctx} ${ortho_dir}/image.tif ${ortho_dir}/dem.tif ${ortho_dir}/ortho.tif --threads 2
+                 --preview ${ortho_dir}/ortho.png)
+  swath_cli_test(ortho_ctx_polar "ortho: [0-9]+ x [0-9]+ pixels, [1-9][0-9]* valid \\(.*cubic"
+                 ortho ${ctx} ${ortho_dir}/image.tif ${ortho_dir}/dem.tif ${ortho_dir}/ortho_polar.tif
+                 --t_srs IAU_2015:49935 --tr 100 -r cubic --nodata -1)
+  set(ortho_good ${ctx} ${ortho_dir}/image.tif ${ortho_dir}/dem.tif)
+  swath_cli_failure(ortho_missing_image "cannot open .*no_such_image.tif" ortho ${ctx}
+                    ${ortho_dir}/no_such_image.tif ${ortho_dir}/dem.tif ${ortho_dir}/never.tif)
+  swath_cli_failure(ortho_missing_dem "cannot open .*no_such_dem.tif" ortho ${ctx}
+                    ${ortho_dir}/image.tif ${ortho_dir}/no_such_dem.tif ${ortho_dir}/never.tif)
+  swath_cli_failure(ortho_dem_without_srs "dem_nosrs.tif has no spatial reference" ortho ${ctx}
+                    ${ortho_dir}/image.tif ${ortho_dir}/dem_nosrs.tif ${ortho_dir}/never.tif)
+  swath_cli_failure(ortho_image_size
+                    "image_small.tif: it is 100 lines x 100 samples, .*ctx_isd.json describes 400 lines x 5056 samples"
+                    ortho ${ctx} ${ortho_dir}/image_small.tif ${ortho_dir}/dem.tif ${ortho_dir}/never.tif)
+  swath_cli_failure(ortho_bad_t_srs "--t_srs: .*bogus:123" ortho ${ortho_good}
+                    ${ortho_dir}/never.tif --t_srs bogus:123)
+  swath_cli_failure(ortho_other_body "--t_srs: no transformation .*Moon" ortho ${ortho_good}
+                    ${ortho_dir}/never.tif --t_srs IAU_2015:30100)
+  swath_cli_failure(ortho_bad_method "-r: lanczos not in" ortho ${ortho_good}
+                    ${ortho_dir}/never.tif -r lanczos)
+  swath_cli_failure(ortho_bad_tr "--tr: Value -5 not in range" ortho ${ortho_good}
+                    ${ortho_dir}/never.tif --tr -5)
+  set(ortho_failures ortho_missing_image ortho_missing_dem ortho_dem_without_srs ortho_image_size
+      ortho_bad_t_srs ortho_other_body ortho_bad_method ortho_bad_tr)
+  foreach(t IN LISTS ortho_failures ITEMS ortho_ctx ortho_ctx_polar)
+    set_tests_properties(cli.${t} PROPERTIES FIXTURES_REQUIRED ortho_inputs)
+  endforeach()
+  # None of the failures left never.tif, or a temporary file of it.
+  file(WRITE ${ortho_dir}/nothing_left.cmake
+       "file(GLOB left \"${ortho_dir}/*never*\" \"${ortho_dir}/.*never*\")\n"
+       "if(left)\n  message(FATAL_ERROR \"left behind: \${left}\")\nendif()\n")
+  add_test(NAME cli.ortho_failures_leave_nothing COMMAND ${CMAKE_COMMAND} -P ${ortho_dir}/nothing_left.cmake)
+  list(TRANSFORM ortho_failures PREPEND cli.)
+  set_tests_properties(cli.ortho_failures_leave_nothing PROPERTIES LABELS cli DEPENDS "${ortho_failures}")
+endif()
+
+# The main job through the command line, as scripts/demo runs it: synth makes a small scene,
+# then dem2image, ortho-grid (and GDAL's own gdalwarp -geoloc on its VRT) and ortho run on it;
+# then ortho-grid's bad inputs, each with its message, none leaving a file behind.
+set(chain_dir ${CMAKE_CURRENT_BINARY_DIR}/cli/chain)
+set(chain_scene ${chain_dir}/scene)
+file(REMOVE_RECURSE ${chain_dir})
+file(MAKE_DIRECTORY ${chain_dir})
+swath_cli_test(chain_synth "swath synth: .*linescan.json.*frame_image.tif" synth ${chain_scene} --size 96 --seed 3)
+set_tests_properties(cli.chain_synth PROPERTIES FIXTURES_SETUP chain_scene)
+swath_cli_test(chain_dem2image "dem2image: [0-9]+ pixels, [1-9][0-9]* valid.*preview: "
+               dem2image ${chain_scene}/linescan.json ${chain_scene}/dem.tif ${chain_dir}/lut.tif
+               --threads 2 --preview ${chain_dir}/lut.png)
+swath_cli_test(chain_ortho_grid "ortho-grid: 96 x 96 points .* on the DEM.*geoloc.vrt"
+               ortho-grid ${chain_scene}/linescan.json ${chain_dir}/geoloc.tif
+               --dem ${chain_scene}/dem.tif --image ${chain_scene}/linescan_image.tif)
+set_tests_properties(cli.chain_ortho_grid PROPERTIES FIXTURES_SETUP chain_geoloc)
+swath_cli_test(chain_ortho "ortho: [0-9]+ x [0-9]+ pixels, [1-9][0-9]* valid.*preview: "
+               ortho ${chain_scene}/frame.json ${chain_scene}/frame_image.tif ${chain_scene}/dem.tif
+               ${chain_dir}/ortho.tif -r cubic --co COMPRESS=LZW --preview ${chain_dir}/ortho.png)
+find_program(SWATH_GDALWARP gdalwarp)
+if(SWATH_GDALWARP)
+  add_test(NAME cli.chain_gdalwarp_geoloc
+           COMMAND ${SWATH_GDALWARP} -q -overwrite -geoloc ${chain_dir}/geoloc.vrt
+                   ${chain_dir}/gdalwarp.tif)
+  set_tests_properties(cli.chain_gdalwarp_geoloc PROPERTIES LABELS cli FIXTURES_REQUIRED chain_geoloc)
+endif()
+swath_cli_failure(ortho_grid_missing_dem "cannot open ${chain_dir}/no_dem.tif" ortho-grid
+                  ${chain_scene}/linescan.json ${chain_dir}/never.tif --dem ${chain_dir}/no_dem.tif)
+swath_cli_failure(ortho_grid_dem_and_height "--height excludes --dem|--dem excludes --height"
+                  ortho-grid ${chain_scene}/linescan.json ${chain_dir}/never.tif
+                  --dem ${chain_scene}/dem.tif --height 10)
+swath_cli_failure(ortho_grid_bad_step "--step: Value 0 not in range" ortho-grid
+                  ${chain_scene}/linescan.json ${chain_dir}/never.tif --step 0)
+swath_cli_failure(ortho_grid_bad_output "cannot write ${chain_dir}/no/such/dir/never.tif" ortho-grid
+                  ${chain_scene}/linescan.json ${chain_dir}/no/such/dir/never.tif --step 8)
+swath_cli_failure(ortho_grid_bad_creation_option "COMPRESS=NOPE|NOPE" ortho-grid
+                  ${chain_scene}/linescan.json ${chain_dir}/never.tif -co COMPRESS=NOPE)
+set(chain_failures ortho_grid_missing_dem ortho_grid_dem_and_height ortho_grid_bad_step
+    ortho_grid_bad_output ortho_grid_bad_creation_option)
+if(EXISTS "${SWATH_SHARED_DIR}/isds/ctx_isd.json")
+  swath_cli_failure(ortho_grid_image_size
+                    "frame_image.tif: it is 96 lines x 96 samples, but the ISD describes 400 lines"
+                    ortho-grid ${SWATH_SHARED_DIR}/isds/ctx_isd.json ${chain_dir}/never.tif
+                    --image ${chain_scene}/frame_image.tif)
+  list(APPEND chain_failures ortho_grid_image_size)
+endif()
+foreach(t IN LISTS chain_failures ITEMS chain_dem2image chain_ortho_grid chain_ortho)
+  if(TEST cli.${t})
+    set_tests_properties(cli.${t} PROPERTIES FIXTURES_REQUIRED chain_scene)
+  endif()
+endforeach()
+file(WRITE ${chain_dir}/nothing_left.cmake
+     "file(GLOB left \"${chain_dir}/*never*\" \"${chain_dir}/.*never*\")\n"
+     "if(left)\n  message(FATAL_ERROR \"left behind: \${left}\")\nendif()\n")
+add_test(NAME cli.ortho_grid_failures_leave_nothing COMMAND ${CMAKE_COMMAND} -P ${chain_dir}/nothing_left.cmake)
+list(TRANSFORM chain_failures PREPEND cli.)
+set_tests_properties(cli.ortho_grid_failures_leave_nothing PROPERTIES LABELS cli DEPENDS "${chain_failures}")
