@@ -12,6 +12,7 @@
 // output is the same bit for bit for any thread count.
 
 #include "line_scan_projector.h"
+#include "warm_secant_line_scan.h"
 
 #include <swath/point_status.h>
 #include <swath/soa_views.h>
@@ -20,11 +21,6 @@
 #include <span>
 
 namespace swath::dem_to_image {
-
-struct WarmCounters {
-  std::size_t evaluations = 0;  ///< fast residual (pose) evaluations
-  std::size_t coldStarts = 0;   ///< points handed to the model's exact groundToImage
-};
 
 /// groundToImage of the tile's width x height points (row-major); points with noHeight set
 /// are skipped (status invalidInput, pixels untouched).
