@@ -1,14 +1,21 @@
-// The DEM-to-image lookup table (swath dem2image) in DEM pixels per second, I/O included: a
-// synthetic N x N DEM GeoTIFF over the footprint of ctx_isd.json (the line scanner; the
-// synthetic scene's ISDs will replace it) is read, and the two-band LUT GeoTIFF written, in a
-// temporary folder, on one thread and on every core; the same with an uncompressed output
-// (-co COMPRESS=NONE), to show what DEFLATE costs; and, for comparison, a scalar per-pixel loop
-// over SensorModel::groundToImagePoint (cold-started, the seed-compatible face) on the DEM's
-// body-fixed points (compute only, on a band of the DEM's rows so that it stays short). N is
-// the benchmark's argument (4096 for the figure, 512 for a quick run). Registration
-// is skipped when ../shared is absent. Counters: Mpx_per_s (items/s / 1e6), valid (fraction of
-// the DEM's pixels the image sees), residuals (exact residual evaluations a point).
+// The DEM-to-image lookup table (swath dem2image) in DEM pixels per second, I/O included: an
+// N x N DEM GeoTIFF is read, and the two-band LUT GeoTIFF written, in a temporary folder, on
+// one thread and on every core, with the default DEFLATE output and uncompressed
+// (-co COMPRESS=NONE, to show what DEFLATE costs). DEMs: the synthetic scene's at size N under
+// its line scanner (dem_to_image/linescan, synthetic_bench_scene.h); one over the footprint of
+// ctx_isd.json (dem_to_image/ctx_isd), 1.1 times its across-track width, most of which the
+// 400-line image does not see; and one the CTX image sees whole (ctx_isd/inside_*). Compute
+// only, on the central 256 rows of the inside DEM: the fast projector as the pipeline runs it
+// (projector_loop), the exact-residual warm secant it replaced (warm_secant_loop), and a scalar
+// per-pixel loop over SensorModel::groundToImagePoint (cold-started, the seed-compatible face;
+// scalar_loop, on the other DEM). N is the benchmark's argument (4096 for the figure,
+// 512 for a quick run); SWATH_BENCH_CO adds one creation option (codec experiments). The
+// ctx_isd cases are skipped when ../shared is absent. Counters: Mpx_per_s (items/s / 1e6),
+// valid (fraction of the DEM's pixels the image sees), residuals (residual evaluations a
+// point: the fast projector's pose evaluations, or the secant's exact ones), exact (points
+// handed to the model's exact groundToImage).
 #include "../engine/src/dem_to_image_line_scan.h"
+#include "synthetic_bench_scene.h"
 
 #include <swath/dem_to_image.h>
 #include <swath/executor.h>
@@ -26,6 +33,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <unistd.h>
 #include <vector>
 
@@ -109,9 +117,9 @@ void setRate(benchmark::State& state, std::size_t pixels) {
                          benchmark::Counter::kIsIterationInvariantRate);
 }
 
-void pipeline(benchmark::State& state, int threads, bool compressed, bool inside) {
+void pipelineOn(benchmark::State& state, const SensorModel& m, const fs::path& dem,
+                int threads, bool compressed) {
   const int n = static_cast<int>(state.range(0));
-  const fs::path& dem = demFile(n, inside);
   const fs::path out = tempDir() / ("lut_" + std::to_string(n) + ".tif");
   Executor executor(ParallelOptions{.threads = threads});
   DemToImageOptions options;
@@ -119,7 +127,7 @@ void pipeline(benchmark::State& state, int threads, bool compressed, bool inside
   if (const char* extra = std::getenv("SWATH_BENCH_CO")) options.creationOptions.push_back(extra);
   DemToImageSummary s;
   for (auto _ : state) {
-    s = demToImage(model(), dem, out, options, executor);
+    s = demToImage(m, dem, out, options, executor);
     benchmark::DoNotOptimize(s.valid);
   }
   setRate(state, s.pixels);
@@ -130,6 +138,19 @@ void pipeline(benchmark::State& state, int threads, bool compressed, bool inside
   state.counters["exact"] = static_cast<double>(s.coldStarts);
   std::error_code ignored;
   fs::remove(out, ignored);
+}
+
+void pipeline(benchmark::State& state, int threads, bool compressed, bool inside) {
+  pipelineOn(state, model(), demFile(static_cast<int>(state.range(0)), inside), threads,
+             compressed);
+}
+
+/// The synthetic scene's line scanner over its DEM at the benchmark's size
+/// (synthetic_bench_scene.h).
+void syntheticPipeline(benchmark::State& state, int threads, bool compressed) {
+  bench::BenchScene& scene = bench::BenchScene::instance();
+  static const SensorModel lineScan = SensorModel::fromIsdFile(scene.paths.lineScanIsd);
+  pipelineOn(state, lineScan, scene.dem(static_cast<int>(state.range(0))), threads, compressed);
 }
 
 /// The seed-compatible face point by point, on the central rows of the DEM (at most 256 of
@@ -203,9 +224,56 @@ void projectorLoop(benchmark::State& state) {
   state.counters["exact"] = static_cast<double>(counters.coldStarts);
 }
 
-// dem_to_image/ctx_isd/[inside_]<threads_1|all_cores>[_uncompressed]/N, projector_loop/N and
-// dem_to_image/ctx_isd/scalar_loop/N.
+/// The same points through the exact-residual warm secant that dem2image used before the
+/// fast projector (warm_secant_line_scan.h; the orthoimage's still), rows warm-started the
+/// same way: the before of projector_loop.
+void warmSecantLoop(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const RasterReader dem(demFile(n, true), SrsRequirement::required);
+  const int rows = std::min(n, 256);
+  const DemBodyPoints p = demBodyPoints(dem, RasterWindow{0, (n - rows) / 2, n, rows});
+  dem_to_image::WarmLineScan warm(*model().lineScanModel(), 1e-9);
+  dem_to_image::WarmCounters counters;
+  std::vector<double> line(p.x.size());
+  std::size_t points = 0;
+  for (auto _ : state) {
+    for (int x0 = 0; x0 < n; x0 += 256) {
+      for (int r = 0; r < rows; ++r) {
+        warm.reset();
+        for (int c = x0; c < std::min(n, x0 + 256); ++c) {
+          const std::size_t i = static_cast<std::size_t>(r) * n + c;
+          line[i] = warm.solve(p.x[i], p.y[i], p.z[i], counters).line;
+          ++points;
+        }
+      }
+    }
+    benchmark::DoNotOptimize(line.data());
+    benchmark::ClobberMemory();
+  }
+  setRate(state, p.x.size());
+  state.counters["residuals"] = static_cast<double>(counters.evaluations) / points;
+  state.counters["exact"] = static_cast<double>(counters.coldStarts);
+}
+
+// dem_to_image/linescan/<threads_1|all_cores>[_uncompressed]/N (the synthetic scene's line
+// scanner), dem_to_image/ctx_isd/[inside_]<threads_1|all_cores>[_uncompressed]/N,
+// projector_loop/N, warm_secant_loop/N and dem_to_image/ctx_isd/scalar_loop/N.
 const bool kRegistered = [] {
+  for (const auto& [name, threads, compressed] :
+       {std::tuple{"dem_to_image/linescan/threads_1", 1, true},
+        std::tuple{"dem_to_image/linescan/all_cores", 0, true},
+        std::tuple{"dem_to_image/linescan/threads_1_uncompressed", 1, false},
+        std::tuple{"dem_to_image/linescan/all_cores_uncompressed", 0, false}}) {
+    benchmark::RegisterBenchmark(name,
+                                 [threads = threads, compressed = compressed](
+                                     benchmark::State& st) {
+                                   syntheticPipeline(st, threads, compressed);
+                                 })
+        ->Arg(512)
+        ->Arg(4096)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+  }
   if (!fs::exists(isdPath())) return false;
   const struct {
     const char* name;
@@ -230,6 +298,11 @@ const bool kRegistered = [] {
         ->UseRealTime();
   }
   benchmark::RegisterBenchmark("dem_to_image/ctx_isd/projector_loop", projectorLoop)
+      ->Arg(512)
+      ->Arg(4096)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
+  benchmark::RegisterBenchmark("dem_to_image/ctx_isd/warm_secant_loop", warmSecantLoop)
       ->Arg(512)
       ->Arg(4096)
       ->Unit(benchmark::kMillisecond)
