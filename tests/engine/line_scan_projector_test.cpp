@@ -222,7 +222,7 @@ TEST_P(Projector, PointsBeyondTheTableAreOutsideTheImage) {
   }
 }
 
-TEST_P(Projector, FastResidualIsCheaperThanTheExactOne) {
+TEST_P(Projector, WarmSolvesNeedAboutOneFastResidual) {
   SWATH_REQUIRE_SHARED();
   const LineScanModel m = model();
   const LineScanProjector projector(m);
