@@ -6,7 +6,7 @@
 // ctx_isd.json (dem_to_image/ctx_isd), 1.1 times its across-track width, most of which the
 // 400-line image does not see; and one the CTX image sees whole (ctx_isd/inside_*). Compute
 // only, on the central 256 rows of the inside DEM: the fast projector as the pipeline runs it
-// (projector_loop), the exact-residual warm secant it replaced (warm_secant_loop), and a scalar
+// (projector_loop) and a scalar
 // per-pixel loop over SensorModel::groundToImagePoint (cold-started, the seed-compatible face;
 // scalar_loop, on the other DEM). N is the benchmark's argument (4096 for the figure,
 // 512 for a quick run); SWATH_BENCH_CO adds one creation option (codec experiments). The
@@ -224,40 +224,9 @@ void projectorLoop(benchmark::State& state) {
   state.counters["exact"] = static_cast<double>(counters.coldStarts);
 }
 
-/// The same points through the exact-residual warm secant that dem2image used before the
-/// fast projector (warm_secant_line_scan.h; the orthoimage's still), rows warm-started the
-/// same way: the before of projector_loop.
-void warmSecantLoop(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
-  const RasterReader dem(demFile(n, true), SrsRequirement::required);
-  const int rows = std::min(n, 256);
-  const DemBodyPoints p = demBodyPoints(dem, RasterWindow{0, (n - rows) / 2, n, rows});
-  dem_to_image::WarmLineScan warm(*model().lineScanModel(), 1e-9);
-  dem_to_image::WarmCounters counters;
-  std::vector<double> line(p.x.size());
-  std::size_t points = 0;
-  for (auto _ : state) {
-    for (int x0 = 0; x0 < n; x0 += 256) {
-      for (int r = 0; r < rows; ++r) {
-        warm.reset();
-        for (int c = x0; c < std::min(n, x0 + 256); ++c) {
-          const std::size_t i = static_cast<std::size_t>(r) * n + c;
-          line[i] = warm.solve(p.x[i], p.y[i], p.z[i], counters).line;
-          ++points;
-        }
-      }
-    }
-    benchmark::DoNotOptimize(line.data());
-    benchmark::ClobberMemory();
-  }
-  setRate(state, p.x.size());
-  state.counters["residuals"] = static_cast<double>(counters.evaluations) / points;
-  state.counters["exact"] = static_cast<double>(counters.coldStarts);
-}
-
 // dem_to_image/linescan/<threads_1|all_cores>[_uncompressed]/N (the synthetic scene's line
 // scanner), dem_to_image/ctx_isd/[inside_]<threads_1|all_cores>[_uncompressed]/N,
-// projector_loop/N, warm_secant_loop/N and dem_to_image/ctx_isd/scalar_loop/N.
+// projector_loop/N and dem_to_image/ctx_isd/scalar_loop/N.
 const bool kRegistered = [] {
   for (const auto& [name, threads, compressed] :
        {std::tuple{"dem_to_image/linescan/threads_1", 1, true},
@@ -298,11 +267,6 @@ const bool kRegistered = [] {
         ->UseRealTime();
   }
   benchmark::RegisterBenchmark("dem_to_image/ctx_isd/projector_loop", projectorLoop)
-      ->Arg(512)
-      ->Arg(4096)
-      ->Unit(benchmark::kMillisecond)
-      ->UseRealTime();
-  benchmark::RegisterBenchmark("dem_to_image/ctx_isd/warm_secant_loop", warmSecantLoop)
       ->Arg(512)
       ->Arg(4096)
       ->Unit(benchmark::kMillisecond)

@@ -1,6 +1,6 @@
 #pragma once
 // The line scanner's groundToImage over one tile of DEM pixels, warm-started from pixel to
-// pixel. Internal to dem_to_image*.cpp.
+// pixel. Internal to the engine (dem2image and ortho).
 //
 // Neighbouring DEM pixels are seen by neighbouring image pixels, so each point starts from
 // the line and sample extrapolated from the two previous points of its row (the first point
@@ -12,7 +12,6 @@
 // output is the same bit for bit for any thread count.
 
 #include "line_scan_projector.h"
-#include "warm_secant_line_scan.h"
 
 #include <swath/point_status.h>
 #include <swath/soa_views.h>
@@ -21,6 +20,13 @@
 #include <span>
 
 namespace swath::dem_to_image {
+
+struct WarmCounters {
+  /// Evaluations of the fast projector's residual.
+  std::size_t evaluations = 0;
+  /// Points handed to the model's cold-started exact groundToImage.
+  std::size_t coldStarts = 0;
+};
 
 /// groundToImage of the tile's width x height points (row-major); points with noHeight set
 /// are skipped (status invalidInput, pixels untouched).

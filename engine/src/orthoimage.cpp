@@ -28,10 +28,6 @@ constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 // A tile of a striped output (TILED=NO) is as many whole strips as make this many pixels: a
 // one-row tile would spend more on the per-tile set-up than on its points.
 constexpr std::size_t kMinTilePixels = 65536;
-// The warm-started line scanner's acceptance bound (dem_to_image.h's default): its pixels
-// are within about this of the cold-started groundToImage's.
-constexpr double kWarmTolerancePx = 1.0e-9;
-
 /// bodyFromGeodetic (ellipsoid.h) on a separable grid, with the trigonometry and the
 /// meridian ellipse's support function done once per column and per row instead of per pixel:
 /// X = cos(lat) (a^2 / s + h) cos(lon), Y = ... sin(lon), Z = sin(lat) (b^2 / s + h),
@@ -63,7 +59,8 @@ struct SeparableBody {
 /// What every tile reads: built once, shared read-only by the workers.
 struct Plan {
   const SensorModel* model = nullptr;
-  const LineScanModel* lineScan = nullptr;  // the model's, when it is a line scanner
+  // The line scanner's fast projector (line_scan_projector.h), when the model is one.
+  std::optional<line_scan::LineScanProjector> lineScan;
   const DemSurface* dem = nullptr;
   DemGrid grid;                    // the output's
   bool onDemGrid = false;          // the output grid is the DEM's
@@ -82,6 +79,7 @@ struct Plan {
 struct Scratch {
   std::vector<double> x, y, h, gx, gy, gz, line, sample;
   std::vector<PointStatus> status;
+  std::vector<unsigned char> noHeight;
   std::vector<float> values, window;
   std::optional<SrsTransform> toDem, toBody;
   std::optional<RasterReader> image;
@@ -89,6 +87,7 @@ struct Scratch {
   void resize(std::size_t n) {
     for (auto* v : {&x, &y, &h, &gx, &gy, &gz, &line, &sample}) v->resize(n);
     status.resize(n);
+    noHeight.resize(n);
     values.resize(n);
   }
 };
@@ -149,22 +148,14 @@ BatchSummary orthoTile(const Plan& p, const Tile& t, Scratch& s, TileCounts& cou
     s.toBody->transform(XyzIn{s.x, s.y, s.h}, XyzOut{s.gx, s.gy, s.gz}, s.status);
   }
 
-  // 4. Image coordinates. A line scanner's warm-started along each tile row, as dem2image
-  // does (dem_to_image_line_scan.h): neighbouring ground points are seen by neighbouring
-  // lines. Each row starts cold, so tiles, not threads, decide the chains.
-  if (p.lineScan != nullptr) {
-    dem_to_image::WarmLineScan warm(*p.lineScan, kWarmTolerancePx);
+  // 4. Image coordinates. A line scanner's through dem2image's fast projector, warm-started
+  // along the tile's rows (dem_to_image_line_scan.h): neighbouring ground points are seen by
+  // neighbouring lines. The chains stay within the tile, so tiles, not threads, decide them.
+  if (p.lineScan) {
+    for (std::size_t i = 0; i < n; ++i) s.noHeight[i] = std::isnan(s.h[i]) ? 1 : 0;
     dem_to_image::WarmCounters warmCounts;
-    for (int r = 0; r < t.height; ++r) {
-      warm.reset();
-      const std::size_t row = static_cast<std::size_t>(r) * t.width;
-      for (std::size_t i = row; i < row + static_cast<std::size_t>(t.width); ++i) {
-        const ImageResult px = warm.solve(s.gx[i], s.gy[i], s.gz[i], warmCounts);
-        s.line[i] = px.line;
-        s.sample[i] = px.sample;
-        s.status[i] = px.status;
-      }
-    }
+    dem_to_image::lineScanTile(*p.lineScan, XyzIn{s.gx, s.gy, s.gz}, s.noHeight, t.width,
+                               t.height, LineSampleOut{s.line, s.sample}, s.status, warmCounts);
   } else {
     p.model->groundToImage(XyzIn{s.gx, s.gy, s.gz}, LineSampleOut{s.line, s.sample}, {},
                            s.status);
@@ -247,7 +238,7 @@ OrthoSummary writeOrthoimage(const SensorModel& model, const std::filesystem::pa
   const auto start = std::chrono::steady_clock::now();
   Plan plan;
   plan.model = &model;
-  plan.lineScan = model.lineScanModel();
+  if (const LineScanModel* lineScan = model.lineScanModel()) plan.lineScan.emplace(*lineScan);
   plan.dem = &dem;
   plan.method = options.method;
   if (options.nodata) plan.nodata = static_cast<float>(*options.nodata);

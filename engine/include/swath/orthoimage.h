@@ -11,9 +11,9 @@
 ///      form bodyFromGeodetic over the grid's column longitudes and row latitudes when the
 ///      output grid is the DEM's and its SRS is separable (separableGeodeticGrid), otherwise
 ///      one batch OGR transformation per tile (SrsTransform::bodyFromMap, a clone per worker);
-///   4. the sensor model's groundToImage: a line scanner's warm-started from pixel to pixel
-///      along each tile row (dem2image's WarmLineScan, within 1e-9 px of the cold solution;
-///      each row starts cold), a frame camera's as a batch per tile;
+///   4. the sensor model's groundToImage: a line scanner's through dem2image's fast projector,
+///      warm-started from pixel to pixel along the tile's rows (within 1e-8 px of the cold
+///      solution), a frame camera's as a batch per tile;
 ///   5. the image resampled at that (line, sample) (resample.h: nearest, bilinear, cubic).
 /// An output pixel is nodata where the DEM is nodata or off the DEM, the model's status is not
 /// ok, the point is outside [0, lines] x [0, samples], or the resampling needs an image pixel
