@@ -2,7 +2,8 @@
 // N x N DEM GeoTIFF is read, and the two-band LUT GeoTIFF written, in a temporary folder, on
 // one thread and on every core, with the default DEFLATE output and uncompressed
 // (-co COMPRESS=NONE, to show what DEFLATE costs). DEMs: the synthetic scene's at size N under
-// its line scanner (dem_to_image/linescan, synthetic_bench_scene.h); one over the footprint of
+// its line scanner and frame camera (dem_to_image/linescan, dem_to_image/frame,
+// synthetic_bench_scene.h; scalar_loop on its central 256 rows); one over the footprint of
 // ctx_isd.json (dem_to_image/ctx_isd), 1.1 times its across-track width, most of which the
 // 400-line image does not see; and one the CTX image sees whole (ctx_isd/inside_*). Compute
 // only, on the central 256 rows of the inside DEM: the fast projector as the pipeline runs it
@@ -145,23 +146,28 @@ void pipeline(benchmark::State& state, int threads, bool compressed, bool inside
              compressed);
 }
 
-/// The synthetic scene's line scanner over its DEM at the benchmark's size
-/// (synthetic_bench_scene.h).
-void syntheticPipeline(benchmark::State& state, int threads, bool compressed) {
+/// The synthetic scene's line scanner or frame camera (synthetic_bench_scene.h).
+const SensorModel& syntheticModel(bool lineScan) {
   bench::BenchScene& scene = bench::BenchScene::instance();
-  static const SensorModel lineScan = SensorModel::fromIsdFile(scene.paths.lineScanIsd);
-  pipelineOn(state, lineScan, scene.dem(static_cast<int>(state.range(0))), threads, compressed);
+  static const SensorModel lineScanModel = SensorModel::fromIsdFile(scene.paths.lineScanIsd);
+  static const SensorModel frameModel = SensorModel::fromIsdFile(scene.paths.frameIsd);
+  return lineScan ? lineScanModel : frameModel;
 }
 
-/// The seed-compatible face point by point, on the central rows of the DEM (at most 256 of
-/// them) where the image sees it.
-void scalarLoop(benchmark::State& state) {
+/// The synthetic scene's camera over its DEM at the benchmark's size.
+void syntheticPipeline(benchmark::State& state, bool lineScan, int threads, bool compressed) {
+  pipelineOn(state, syntheticModel(lineScan),
+             bench::BenchScene::instance().dem(static_cast<int>(state.range(0))), threads,
+             compressed);
+}
+
+/// The seed-compatible face point by point over the central rows (at most 256) of `demPath`.
+void scalarLoopOn(benchmark::State& state, const SensorModel& m, const fs::path& demPath) {
   const int n = static_cast<int>(state.range(0));
-  const RasterReader dem(demFile(n), SrsRequirement::required);
+  const RasterReader dem(demPath, SrsRequirement::required);
   const int rows = std::min(n, 256);
   const RasterWindow window{0, (n - rows) / 2, n, rows};
   const DemBodyPoints p = demBodyPoints(dem, window);
-  const SensorModel& m = model();
   std::vector<double> line(p.x.size()), sample(p.x.size());
   for (auto _ : state) {
     for (std::size_t i = 0; i < p.x.size(); ++i) {
@@ -174,6 +180,17 @@ void scalarLoop(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
   setRate(state, p.x.size());
+}
+
+void syntheticScalarLoop(benchmark::State& state, bool lineScan) {
+  scalarLoopOn(state, syntheticModel(lineScan),
+               bench::BenchScene::instance().dem(static_cast<int>(state.range(0))));
+}
+
+/// The seed-compatible face point by point, on the central rows of the CTX DEM where the
+/// image sees it.
+void scalarLoop(benchmark::State& state) {
+  scalarLoopOn(state, model(), demFile(static_cast<int>(state.range(0))));
 }
 
 /// The pipeline's line-scanner solve alone (dem_to_image_line_scan.h: the fast projector,
@@ -224,19 +241,29 @@ void projectorLoop(benchmark::State& state) {
   state.counters["exact"] = static_cast<double>(counters.coldStarts);
 }
 
-// dem_to_image/linescan/<threads_1|all_cores>[_uncompressed]/N (the synthetic scene's line
-// scanner), dem_to_image/ctx_isd/[inside_]<threads_1|all_cores>[_uncompressed]/N,
+// dem_to_image/<linescan|frame>/<threads_1|all_cores>[_uncompressed]/N and .../scalar_loop/N
+// (the synthetic scene's cameras), dem_to_image/ctx_isd/[inside_]<threads_1|all_cores>[_uncompressed]/N,
 // projector_loop/N and dem_to_image/ctx_isd/scalar_loop/N.
 const bool kRegistered = [] {
-  for (const auto& [name, threads, compressed] :
-       {std::tuple{"dem_to_image/linescan/threads_1", 1, true},
-        std::tuple{"dem_to_image/linescan/all_cores", 0, true},
-        std::tuple{"dem_to_image/linescan/threads_1_uncompressed", 1, false},
-        std::tuple{"dem_to_image/linescan/all_cores_uncompressed", 0, false}}) {
-    benchmark::RegisterBenchmark(name,
-                                 [threads = threads, compressed = compressed](
-                                     benchmark::State& st) {
-                                   syntheticPipeline(st, threads, compressed);
+  for (const bool lineScan : {true, false}) {
+    const std::string camera = lineScan ? "dem_to_image/linescan/" : "dem_to_image/frame/";
+    for (const auto& [suffix, threads, compressed] :
+         {std::tuple{"threads_1", 1, true}, std::tuple{"all_cores", 0, true},
+          std::tuple{"threads_1_uncompressed", 1, false},
+          std::tuple{"all_cores_uncompressed", 0, false}}) {
+      benchmark::RegisterBenchmark((camera + suffix).c_str(),
+                                   [lineScan, threads = threads, compressed = compressed](
+                                       benchmark::State& st) {
+                                     syntheticPipeline(st, lineScan, threads, compressed);
+                                   })
+          ->Arg(512)
+          ->Arg(4096)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
+    }
+    benchmark::RegisterBenchmark((camera + "scalar_loop").c_str(),
+                                 [lineScan](benchmark::State& st) {
+                                   syntheticScalarLoop(st, lineScan);
                                  })
         ->Arg(512)
         ->Arg(4096)
