@@ -58,6 +58,8 @@ swath_cli_test(help "Subcommands:.*info.*check.*bench" --help)
 swath_cli_test(check "every check passed" check --grid 50 --threads 2)
 swath_cli_test(bench_json "focal_from_pixel" bench --points 2000 --repetitions 1 --filter focal
                --json ${CMAKE_CURRENT_BINARY_DIR}/bench_cli.json)
+swath_cli_test(bench_dem2image "dem2image/linescan .*dem2image/frame" bench --points 10000
+               --repetitions 1 --filter dem2image)
 swath_cli_failure(info_missing_file "cannot open /no/such/isd.json" info /no/such/isd.json)
 swath_cli_failure(check_bad_grid "--grid: Value 1 not in range" check --grid 1)
 swath_cli_failure(unknown_command "bogus" bogus)

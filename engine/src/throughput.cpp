@@ -65,12 +65,17 @@ ThroughputReport measureThroughput(
     r.inputBytesPerPoint = w.inputBytesPerPoint();
     const double dn = static_cast<double>(n);
     r.scalarPerS = dn / medianSeconds(options.repetitions, [&] { w.runScalar(0, n); });
-    r.batchPerS = dn / medianSeconds(options.repetitions, [&] {
-      one.forEachSlice(n, [&](std::size_t b, std::size_t e) { w.runBatch(b, e); });
-    });
-    r.threadsPerS = dn / medianSeconds(options.repetitions, [&] {
-      many.forEachSlice(n, [&](std::size_t b, std::size_t e) { w.runBatch(b, e); });
-    });
+    if (w.hasWholeRun()) {
+      r.batchPerS = dn / medianSeconds(options.repetitions, [&] { w.runWhole(one); });
+      r.threadsPerS = dn / medianSeconds(options.repetitions, [&] { w.runWhole(many); });
+    } else {
+      r.batchPerS = dn / medianSeconds(options.repetitions, [&] {
+        one.forEachSlice(n, [&](std::size_t b, std::size_t e) { w.runBatch(b, e); });
+      });
+      r.threadsPerS = dn / medianSeconds(options.repetitions, [&] {
+        many.forEachSlice(n, [&](std::size_t b, std::size_t e) { w.runBatch(b, e); });
+      });
+    }
     r.memcpyBytesPerS = measureMemcpy(n * r.inputBytesPerPoint, options.repetitions);
     largestInput = std::max(largestInput, n * r.inputBytesPerPoint);
     if (largestInput == n * r.inputBytesPerPoint) report.memcpyBytesPerS = r.memcpyBytesPerS;

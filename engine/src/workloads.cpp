@@ -7,6 +7,7 @@ std::vector<std::unique_ptr<Workload>> makeWorkloads(const WorkloadConfig& confi
   addUtilityWorkloads(out);
   addDistortionWorkloads(out);
   addSensorWorkloads(config.isdDir, out);
+  addPipelineWorkloads(out);
   return out;
 }
 

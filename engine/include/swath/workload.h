@@ -4,6 +4,7 @@
 /// same workloads, so the figures in README.md and those a user measures on their own node come
 /// from one definition.
 
+#include <swath/executor.h>
 #include <swath/point_status.h>
 
 #include <cstddef>
@@ -37,6 +38,11 @@ class Workload {
   /// The arrays the last run wrote, one per output coordinate, and the batch face's statuses:
   /// what tests compare between the scalar face, the batch face and thread counts.
   virtual std::vector<std::span<const double>> outputs() const = 0;
+  /// A whole-raster pipeline (dem2image): its one-thread and T-thread figures time
+  /// runWhole() on an executor of that many threads, files in and out, instead of the batch
+  /// face over slices.
+  virtual bool hasWholeRun() const { return false; }
+  virtual void runWhole(Executor& /*executor*/) {}
   virtual std::span<const PointStatus> statuses() const = 0;
 };
 
@@ -54,5 +60,7 @@ void addUtilityWorkloads(WorkloadList& out);
 void addDistortionWorkloads(WorkloadList& out);
 /// The sensor models on the ISDs of throughput.md found in `isdDir` (none when it is empty).
 void addSensorWorkloads(const std::filesystem::path& isdDir, WorkloadList& out);
+/// dem2image on the synthetic scene's cameras.
+void addPipelineWorkloads(WorkloadList& out);
 
 }  // namespace swath
