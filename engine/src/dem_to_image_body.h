@@ -1,7 +1,7 @@
 #pragma once
 // Map coordinates and heights of a DEM's pixel centres -> body-fixed X, Y, Z of the DEM's own
 // ellipsoid, a tile at a time: the closed form on a separable grid, OGR's batch transformation
-// otherwise. Internal to dem_to_image*.cpp.
+// otherwise. Internal to the engine (dem2image; ortho uses the closed form's tables).
 
 #include <swath/geo_transform.h>
 #include <swath/soa_views.h>

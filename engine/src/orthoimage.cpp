@@ -1,6 +1,7 @@
 // swath ortho's pipeline: output pixel centres -> DEM heights -> body-fixed points -> the
 // sensor model's image coordinates -> the image resampled there, tile by tile under the
 // Executor, each tile written as it is done (orthoimage.h states the rules).
+#include "dem_to_image_body.h"
 #include "dem_to_image_line_scan.h"
 
 #include <swath/orthoimage.h>
@@ -24,38 +25,9 @@ namespace {
 
 constexpr const char* kFunction = "writeOrthoimage";
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 // A tile of a striped output (TILED=NO) is as many whole strips as make this many pixels: a
 // one-row tile would spend more on the per-tile set-up than on its points.
 constexpr std::size_t kMinTilePixels = 65536;
-/// bodyFromGeodetic (ellipsoid.h) on a separable grid, with the trigonometry and the
-/// meridian ellipse's support function done once per column and per row instead of per pixel:
-/// X = cos(lat) (a^2 / s + h) cos(lon), Y = ... sin(lon), Z = sin(lat) (b^2 / s + h),
-/// s = sqrt(a^2 cos^2(lat) + b^2 sin^2(lat)). The same operations in the same order as
-/// bodyFromGeodetic, hence the same values bit for bit.
-struct SeparableBody {
-  std::vector<double> cosLon, sinLon;               // one per column
-  std::vector<double> cosLat, sinLat, aTerm, bTerm;  // one per row: a^2 / s, b^2 / s
-
-  SeparableBody(const SeparableGeodeticGrid& grid, double a, double b) {
-    for (double lonDeg : grid.longitudeDeg) {
-      cosLon.push_back(std::cos(lonDeg * kRadPerDeg));
-      sinLon.push_back(std::sin(lonDeg * kRadPerDeg));
-    }
-    for (double latDeg : grid.latitudeDeg) {
-      const double c = std::cos(latDeg * kRadPerDeg);
-      const double s = std::sin(latDeg * kRadPerDeg);
-      const double an = a * c;
-      const double bn = b * s;
-      const double support = std::sqrt(an * an + bn * bn);
-      cosLat.push_back(c);
-      sinLat.push_back(s);
-      aTerm.push_back(a * a / support);
-      bTerm.push_back(b * b / support);
-    }
-  }
-};
-
 /// What every tile reads: built once, shared read-only by the workers.
 struct Plan {
   const SensorModel* model = nullptr;
@@ -64,7 +36,8 @@ struct Plan {
   const DemSurface* dem = nullptr;
   DemGrid grid;                    // the output's
   bool onDemGrid = false;          // the output grid is the DEM's
-  std::optional<SeparableBody> separable;  // on the DEM's grid, when its SRS allows
+  // bodyFromGeodetic's row and column terms, on the DEM's grid when its SRS is separable.
+  std::optional<dem_to_image::SeparableTables> separable;
   std::optional<SrsTransform> toDem;       // output map -> DEM map, when the SRSs differ
   std::optional<SrsTransform> toBody;      // DEM map (x, y, h) -> body-fixed, unless separable
   std::filesystem::path image;
@@ -131,16 +104,11 @@ BatchSummary orthoTile(const Plan& p, const Tile& t, Scratch& s, TileCounts& cou
 
   // 3. Body-fixed points.
   if (p.separable) {
-    const SeparableBody& b = *p.separable;
     for (int r = 0; r < t.height; ++r) {
-      const std::size_t row = static_cast<std::size_t>(t.y0 + r);
       for (int c = 0; c < t.width; ++c) {
         const std::size_t i = static_cast<std::size_t>(r) * t.width + c;
-        const std::size_t col = static_cast<std::size_t>(t.x0 + c);
-        const double u = b.cosLat[row] * (b.aTerm[row] + s.h[i]);
-        s.gx[i] = u * b.cosLon[col];
-        s.gy[i] = u * b.sinLon[col];
-        s.gz[i] = b.sinLat[row] * (b.bTerm[row] + s.h[i]);
+        dem_to_image::bodyFromTables(*p.separable, t.y0 + r, t.x0 + c, s.h[i], s.gx[i], s.gy[i],
+                                     s.gz[i]);
       }
     }
   } else {
@@ -274,7 +242,8 @@ OrthoSummary writeOrthoimage(const SensorModel& model, const std::filesystem::pa
   if (!demSrs) plan.toDem.emplace(plan.grid.srs, demGrid.srs);
   if (plan.onDemGrid) {
     if (auto g = separableGeodeticGrid(demGrid.srs, b, demGrid.width, demGrid.height)) {
-      plan.separable.emplace(*g, demGrid.srs.semiMajorM, demGrid.srs.semiMinorM);
+      plan.separable = dem_to_image::makeSeparableTables(*g, demGrid.srs.semiMajorM,
+                                                         demGrid.srs.semiMinorM);
     }
   }
   if (!plan.separable) plan.toBody.emplace(SrsTransform::bodyFromMap(demGrid.srs));
