@@ -208,7 +208,7 @@ if(EXISTS "${SWATH_SHARED_DIR}/isds/ctx_isd.json" AND GDAL_CREATE_PROGRAM)
                     ${ortho_dir}/never.tif --t_srs IAU_2015:30100)
   swath_cli_failure(ortho_bad_method "-r: lanczos not in" ortho ${ortho_good}
                     ${ortho_dir}/never.tif -r lanczos)
-  swath_cli_failure(ortho_bad_tr "--tr: Value -5 not in range" ortho ${ortho_good}
+  swath_cli_failure(ortho_bad_tr "--tr: '-5' is not a positive number" ortho ${ortho_good}
                     ${ortho_dir}/never.tif --tr -5)
   set(ortho_failures ortho_missing_image ortho_missing_dem ortho_dem_without_srs ortho_image_size
       ortho_bad_t_srs ortho_other_body ortho_bad_method ortho_bad_tr)

@@ -41,6 +41,10 @@ void run(const Dem2imageArgs& a) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // Warnings are printed even under --quiet: they change what the numbers mean.
   for (const std::string& w : s.warnings) std::cerr << "swath: warning: " << w << "\n";
+  if (s.valid == 0) {
+    std::cerr << "swath: warning: the image sees none of " << a.dem
+              << "'s pixels: does the DEM cover the image's footprint?\n";
+  }
   if (!a.raster.quiet) {
     std::fprintf(stderr,
                  "dem2image: %zu pixels, %zu valid; nodata: %zu DEM nodata, %zu outside the "

@@ -102,7 +102,7 @@ void addOrthoCommand(CLI::App& app) {
   cmd->add_option("--tr", a->resolution,
                   "Output pixel size in target SRS units (metres, or degrees for a geographic "
                   "SRS)")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber());
   cmd->add_option("--t_srs", a->targetSrs,
                   "Output SRS of the DEM's body: an authority code (IAU_2015:49900), a PROJ "
                   "string, WKT or PROJJSON (default: the DEM's)");

@@ -1,6 +1,8 @@
 #include "raster_options.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <iostream>
 
 namespace swath::cli {
@@ -29,6 +31,19 @@ void addRasterOptions(CLI::App* cmd, RasterCommandOptions& options) {
   cmd->add_flag("-q,--quiet", options.quiet, "No progress bar and no summary on stderr");
   cmd->add_option("--preview", options.previewPng,
                   "Also write a quick-look PNG of the output to this path");
+}
+
+CLI::Validator positiveNumber() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        char* end = nullptr;
+        const double x = std::strtod(value.c_str(), &end);
+        if (end == value.c_str() || *end != '\0' || !std::isfinite(x) || x <= 0.0) {
+          return "'" + value + "' is not a positive number";
+        }
+        return {};
+      },
+      "POSITIVE");
 }
 
 std::vector<std::string> gdalStyleArguments(int argc, char** argv) {

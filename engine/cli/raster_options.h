@@ -28,6 +28,10 @@ struct RasterCommandOptions {
 /// --co values are checked to be KEY=VALUE.
 void addRasterOptions(CLI::App* cmd, RasterCommandOptions& options);
 
+/// A validator of a finite number above zero ("'abc' is not a positive number"), clearer than
+/// CLI11's range check.
+CLI::Validator positiveNumber();
+
 /// The command line with GDAL's single-dash multi-letter options ("-co") spelt as CLI11 wants
 /// them ("--co"): CLI11 accepts one-letter short options only.
 std::vector<std::string> gdalStyleArguments(int argc, char** argv);

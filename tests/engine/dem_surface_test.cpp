@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "scratch.h"
+
 #include <cmath>
 #include <filesystem>
 #include <vector>
@@ -18,8 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path scratchDir() {
-  const fs::path dir = fs::temp_directory_path() / "swath_dem_surface_test";
-  fs::create_directories(dir);
+  static const fs::path dir = test::freshTestDir("dem_surface");
   return dir;
 }
 

@@ -18,6 +18,8 @@
 #include <gdal_priv.h>
 #include <gtest/gtest.h>
 
+#include "scratch.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -35,14 +37,7 @@ namespace fs = std::filesystem;
 constexpr double kDeg = 180.0 / std::numbers::pi;
 constexpr float kDemNodata = -32768.0f;
 
-fs::path freshDir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::path(SWATH_TEST_TMP_DIR) / "dem_to_image" /
-                       (std::string(info->test_suite_name()) + "." + info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path freshDir() { return test::freshTestDir("dem_to_image"); }
 
 std::vector<std::string> listing(const fs::path& dir) {
   std::vector<std::string> names;

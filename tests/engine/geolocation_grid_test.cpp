@@ -14,6 +14,8 @@
 #include <gdal_utils.h>
 #include <gtest/gtest.h>
 
+#include "scratch.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -30,8 +32,7 @@ namespace fs = std::filesystem;
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
 fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "swath_geolocation_grid_test" / name;
-  fs::remove_all(dir);
+  const fs::path dir = test::freshTestDir("geolocation_grid") / name;
   fs::create_directories(dir);
   return dir;
 }

@@ -14,6 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include "scratch.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -30,8 +32,8 @@ namespace fs = std::filesystem;
 class Pipelines : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new fs::path(fs::temp_directory_path() / "swath_pipelines_test");
-    fs::remove_all(*dir_);
+    // Each test is a process of its own under ctest: a folder per process.
+    dir_ = new fs::path(test::freshTestDir("pipelines"));
     SyntheticSceneOptions o;
     o.size = 256;
     o.seed = 7;
@@ -40,6 +42,8 @@ class Pipelines : public ::testing::Test {
     writeSyntheticScene(*dir_ / "scene", *scene_);
   }
   static void TearDownTestSuite() {
+    std::error_code ignored;
+    fs::remove_all(*dir_, ignored);
     delete scene_;
     delete dir_;
   }

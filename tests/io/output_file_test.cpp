@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "scratch.h"
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -15,12 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path freshDir() {
-  const fs::path dir = fs::temp_directory_path() / "swath_output_file_test";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path freshDir() { return test::freshTestDir("output_file"); }
 
 std::string contents(const fs::path& p) {
   std::ifstream in(p);

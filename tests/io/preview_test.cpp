@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "scratch.h"
+
 #include <filesystem>
 #include <vector>
 
@@ -16,8 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path scratchDir() {
-  const fs::path dir = fs::temp_directory_path() / "swath_preview_test";
-  fs::create_directories(dir);
+  static const fs::path dir = test::freshTestDir("preview");
   return dir;
 }
 

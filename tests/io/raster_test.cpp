@@ -8,6 +8,8 @@
 #include <gdal_priv.h>
 #include <gtest/gtest.h>
 
+#include "scratch.h"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -20,14 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 
 /// A fresh folder for one test (ctest runs tests in parallel, one process each).
-fs::path freshDir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir =
-      fs::path(SWATH_TEST_TMP_DIR) / "raster" / (std::string(info->test_suite_name()) + "." + info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path freshDir() { return test::freshTestDir("raster"); }
 
 /// Files in `dir`, by name.
 std::vector<std::string> listing(const fs::path& dir) {
