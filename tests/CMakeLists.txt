@@ -243,6 +243,9 @@ set_tests_properties(cli.chain_ortho_grid PROPERTIES FIXTURES_SETUP chain_geoloc
 swath_cli_test(chain_ortho "ortho: [0-9]+ x [0-9]+ pixels, [1-9][0-9]* valid.*preview: "
                ortho ${chain_scene}/frame.json ${chain_scene}/frame_image.tif ${chain_scene}/dem.tif
                ${chain_dir}/ortho.tif -r cubic --co COMPRESS=LZW --preview ${chain_dir}/ortho.png)
+swath_cli_test(chain_ortho_near "ortho: [0-9]+ x [0-9]+ pixels, [1-9][0-9]* valid .*near"
+               ortho ${chain_scene}/linescan.json ${chain_scene}/linescan_image.tif
+               ${chain_scene}/dem.tif ${chain_dir}/ortho_near.tif -r near --threads 1)
 find_program(SWATH_GDALWARP gdalwarp)
 if(SWATH_GDALWARP)
   add_test(NAME cli.chain_gdalwarp_geoloc
@@ -270,7 +273,7 @@ if(EXISTS "${SWATH_SHARED_DIR}/isds/ctx_isd.json")
                     --image ${chain_scene}/frame_image.tif)
   list(APPEND chain_failures ortho_grid_image_size)
 endif()
-foreach(t IN LISTS chain_failures ITEMS chain_dem2image chain_ortho_grid chain_ortho)
+foreach(t IN LISTS chain_failures ITEMS chain_dem2image chain_ortho_grid chain_ortho chain_ortho_near)
   if(TEST cli.${t})
     set_tests_properties(cli.${t} PROPERTIES FIXTURES_REQUIRED chain_scene)
   endif()

@@ -106,8 +106,10 @@ void addOrthoCommand(CLI::App& app) {
   cmd->add_option("--t_srs", a->targetSrs,
                   "Output SRS of the DEM's body: an authority code (IAU_2015:49900), a PROJ "
                   "string, WKT or PROJJSON (default: the DEM's)");
-  cmd->add_option("-r", a->method, "Resampling: nearest, bilinear (default) or cubic (Keys, as GDAL's)")
-      ->check(CLI::IsMember({"nearest", "bilinear", "cubic"}));
+  cmd->add_option("-r", a->method,
+                  "Resampling: near (or nearest, as GDAL's near), bilinear (default) or cubic "
+                  "(Keys, as GDAL's)")
+      ->check(CLI::IsMember({"near", "nearest", "bilinear", "cubic"}));
   cmd->add_option("--nodata", a->nodata, "Output nodata value (default NaN)");
   addRasterOptions(cmd, a->raster);
   cmd->callback([a] { run(*a); });

@@ -30,7 +30,7 @@ void addPixel(const GeoTransform& gt, double line, double sample, std::vector<do
 }  // namespace
 
 std::optional<ResampleMethod> resampleMethodFromName(std::string_view name) {
-  if (name == "nearest") return ResampleMethod::nearest;
+  if (name == "nearest" || name == "near") return ResampleMethod::nearest;  // GDAL says near
   if (name == "bilinear") return ResampleMethod::bilinear;
   if (name == "cubic") return ResampleMethod::cubic;
   return std::nullopt;

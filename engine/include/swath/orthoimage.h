@@ -104,7 +104,7 @@ struct OrthoSummary {
   std::vector<std::string> warnings;
 };
 
-/// "nearest", "bilinear" or "cubic" (GDAL's -r names); nothing for any other name.
+/// "near" (GDAL's -r name) or "nearest", "bilinear", "cubic"; nothing for any other name.
 std::optional<ResampleMethod> resampleMethodFromName(std::string_view name);
 const char* resampleMethodName(ResampleMethod method);
 
