@@ -48,11 +48,11 @@ void run(const Dem2imageArgs& a) {
   if (!a.raster.quiet) {
     std::fprintf(stderr,
                  "dem2image: %zu pixels, %zu valid; nodata: %zu DEM nodata, %zu outside the "
-                 "image, %zu without a pixel from the model; %.2f s, %.1f Mpx/s on %d threads; "
+                 "image, %zu without a pixel from the model; %.2f s, %.1f Mpx/s on %d thread%s; "
                  "wrote %s\n",
                  s.pixels, s.valid, s.demNodata, s.outsideImage, s.modelFailed, seconds,
                  seconds > 0.0 ? 1e-6 * static_cast<double>(s.pixels) / seconds : 0.0,
-                 executor.threads(), a.out.c_str());
+                 executor.threads(), executor.threads() == 1 ? "" : "s", a.out.c_str());
   }
   a.raster.writePreviewIfAsked(a.out, PreviewStyle::falseColour);
 }

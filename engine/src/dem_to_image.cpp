@@ -96,6 +96,7 @@ DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::pa
   spec.type = options.type;
   spec.nodata = options.nodata;
   spec.creationOptions = options.creationOptions;
+  spec.compressionThreads = executor.threads();
   RasterWriter writer(outPath, spec);
   writer.setMetadataItem(kImageCoordinatesKey, kImageCoordinatesValue);
   if (!options.isdName.empty()) writer.setMetadataItem("SWATH_ISD", options.isdName);

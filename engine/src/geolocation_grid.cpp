@@ -128,6 +128,7 @@ GeolocationGridResult writeGeolocationGrid(const SensorModel& model, const std::
   spec.type = BandType::float64;
   spec.nodata = kGeolocationNodata;
   spec.creationOptions = options.creationOptions;
+  spec.compressionThreads = executor.threads();
   RasterWriter writer(out, spec);
   writer.setMetadataItem("SWATH_GEOLOCATION_SRS", result.srs.wkt);
   writer.setMetadataItem("SWATH_STEP", std::to_string(options.step));

@@ -257,6 +257,7 @@ OrthoSummary writeOrthoimage(const SensorModel& model, const std::filesystem::pa
   spec.type = BandType::float32;
   spec.nodata = options.nodata ? *options.nodata : kNaN;
   spec.creationOptions = options.creationOptions;
+  spec.compressionThreads = executor.threads();
   RasterWriter writer(out, spec);
 
   const TileGrid tiles = tilesFor(plan.grid, writer.blockSize());

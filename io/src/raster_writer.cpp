@@ -28,10 +28,13 @@ std::filesystem::path auxPath(const std::filesystem::path& path) {
 }
 
 /// The defaults with `user` applied over them, key by key.
-CPLStringList creationOptions(const std::vector<std::string>& user,
+CPLStringList creationOptions(const std::vector<std::string>& user, int compressionThreads,
                               const std::filesystem::path& finalPath) {
   CPLStringList options;
   for (const std::string& option : kDefaultCreationOptions) options.AddString(option.c_str());
+  if (compressionThreads > 1) {
+    options.SetNameValue("NUM_THREADS", std::to_string(compressionThreads).c_str());
+  }
   for (const std::string& option : user) {
     const auto equals = option.find('=');
     if (equals == std::string::npos || equals == 0) {
@@ -73,7 +76,7 @@ RasterWriter::RasterWriter(std::filesystem::path finalPath, RasterSpec spec)
   if (driver == nullptr) {
     fail(Error::FILE_WRITE, "cannot write " + target + ": GDAL has no GTiff driver", kFunction);
   }
-  const CPLStringList options = creationOptions(spec_.creationOptions, finalPath_);
+  const CPLStringList options = creationOptions(spec_.creationOptions, spec_.compressionThreads, finalPath_);
   detail::GdalErrorCapture errors;
   if (GDALValidateCreationOptions(GDALDriver::ToHandle(driver), options.List()) == FALSE) {
     fail(Error::FILE_WRITE,

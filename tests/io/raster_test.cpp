@@ -8,6 +8,8 @@
 #include <gdal_priv.h>
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "scratch.h"
 
 #include <cmath>
@@ -145,6 +147,24 @@ TEST(RasterWriter, Float32BandsReadAsFloatAndDouble) {
   // Float32 holds -1e30 only to its own precision; GDAL reports the stored value.
   ASSERT_TRUE(reader.nodata().has_value());
   EXPECT_EQ(*reader.nodata(), static_cast<double>(static_cast<float>(-1e30)));
+}
+
+TEST(RasterWriter, CompressionThreadsChangeNoPixel) {
+  const fs::path dir = freshDir();
+  for (const int threads : {1, 2}) {
+    RasterSpec spec = twoBandSpec(BandType::float64);
+    spec.compressionThreads = threads;
+    RasterWriter writer(dir / ("lut" + std::to_string(threads) + ".tif"), spec);
+    writeByBlocks(writer);
+    writer.commit();
+  }
+  const RasterReader one(dir / "lut1.tif"), two(dir / "lut2.tif");
+  for (int band = 1; band <= 2; ++band) {
+    std::vector<double> a(static_cast<std::size_t>(one.width()) * one.height()), b(a.size());
+    one.read(band, RasterWindow{0, 0, one.width(), one.height()}, a);
+    two.read(band, RasterWindow{0, 0, two.width(), two.height()}, b);
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0) << band;
+  }
 }
 
 TEST(RasterWriter, ImageWithoutGeoTransformHasNoGeoreferencing) {

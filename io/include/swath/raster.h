@@ -132,6 +132,10 @@ struct RasterSpec {
   /// GDAL GeoTIFF creation options "KEY=VALUE" (the CLI's -co), applied over the defaults
   /// kDefaultCreationOptions: a key given here replaces the default's value.
   std::vector<std::string> creationOptions;
+  /// Threads GDAL may compress blocks with (the GeoTIFF driver's NUM_THREADS), as many as the
+  /// pipeline computes with: compression is otherwise a serial cost after all the parallel
+  /// work. Pixel values do not depend on it. A NUM_THREADS in creationOptions wins.
+  int compressionThreads = 1;
 };
 
 /// Tiled, DEFLATE-compressed GeoTIFF, BigTIFF when an uncompressed size would pass 4 GB.
