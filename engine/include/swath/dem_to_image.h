@@ -22,12 +22,13 @@
 ///
 /// Work is cut into tiles aligned with the output's GeoTIFF blocks and run under the
 /// Executor; DEM windows are read and output blocks written under a mutex each (a GDAL dataset
-/// is not thread-safe). The line scanner's groundToImage is warm-started from the previous
-/// pixel of the same tile row (neighbouring DEM pixels are seen by neighbouring image lines):
-/// a secant on the model's exact detector-line residual (LineScanModel::lineResidual), about
-/// two residual evaluations a point, which hands a point to the model's own cold-started
-/// groundToImage when it does not settle within a few. Each tile row starts afresh (its first
-/// point cold), so the output is identical bit for bit for any thread count. The frame
+/// is not thread-safe), and GDAL compresses with as many threads. The line scanner's
+/// groundToImage goes through a fast projector (engine/src/line_scan_projector.h: the model's
+/// pose as exact per-piece polynomials, Newton in the closed-form distortion plane), each
+/// point warm-started from its neighbours in the same tile (neighbouring DEM pixels are seen
+/// by neighbouring image lines), about one pose evaluation a point, within 1e-8 px of the
+/// model's exact groundToImage, to which it hands any point it cannot settle. The chains never
+/// leave a tile, so the output is identical bit for bit for any thread count. The frame
 /// camera's groundToImage is closed-form up to its distortion and runs as a batch per tile.
 ///
 /// Output is written under a temporary name and renamed on success (RasterWriter): a failed
@@ -61,11 +62,6 @@ struct DemToImageOptions {
   /// The ISD's file name, for the output's metadata (SWATH_ISD); empty: not written.
   std::string isdName;
   MapToBodyPath mapToBody = MapToBodyPath::automatic;
-  /// The warm-started secant's tolerance: a line is accepted once the correction it would
-  /// still apply, times an estimate of that correction's relative error, is at most this
-  /// (pixels). The remaining error is then of that order, far below the 1e-6 px the lookup
-  /// table promises.
-  double tolerancePx = 1.0e-9;
 };
 
 struct DemToImageSummary {
@@ -76,8 +72,8 @@ struct DemToImageSummary {
   std::size_t modelFailed = 0;      ///< groundToImage's status not ok (or no body-fixed point)
   /// groundToImage's status of the points that have one (DEM nodata excluded).
   BatchSummary modelStatus;
-  /// Line-scanner solves: exact residual evaluations of the warm-started secant, and how many
-  /// points fell back to the cold start.
+  /// Line-scanner solves: the fast projector's pose evaluations, and how many points it
+  /// handed to the model's exact, cold-started groundToImage.
   std::size_t residualEvaluations = 0;
   std::size_t coldStarts = 0;
   bool separableGrid = false;       ///< the closed-form map -> body-fixed path was taken
