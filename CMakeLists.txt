@@ -44,10 +44,12 @@ find_package(GDAL CONFIG REQUIRED)
 find_package(TBB REQUIRED)
 find_package(CLI11 REQUIRED)
 
-# The dependency arrow, one layer a folder: engine -> io -> kernels.
+# The dependency arrow, one layer a folder: engine -> io -> kernels. The workloads of
+# `swath bench` and `swath check` sit on top of the engine, beside the benchmarks.
 add_subdirectory(kernels)
 add_subdirectory(io)
 add_subdirectory(engine)
+add_subdirectory(bench/workloads)
 
 if(SWATH_BUILD_TESTS)
   enable_testing()

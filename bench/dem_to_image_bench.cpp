@@ -15,14 +15,14 @@
 // valid (fraction of the DEM's pixels the image sees), residuals (residual evaluations a
 // point: the fast projector's pose evaluations, or the secant's exact ones), exact (points
 // handed to the model's exact groundToImage).
-#include "../engine/src/dem_to_image_line_scan.h"
+#include "pipelines/dem_to_image_line_scan.h"
 #include "synthetic_bench_scene.h"
 
-#include <swath/dem_to_image.h>
-#include <swath/executor.h>
-#include <swath/sensor_model.h>
+#include <swath/execution/executor.h>
+#include <swath/pipelines/dem_to_image.h>
+#include <swath/sensors/sensor_model.h>
 #include <swath/srs_transform.h>
-#include <swath/synthetic_dem.h>
+#include <swath/synthetic/synthetic_dem.h>
 
 #include <benchmark/benchmark.h>
 

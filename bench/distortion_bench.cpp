@@ -6,8 +6,8 @@
 // reported as `ref_ns` beside each.
 #include <swath/distortion.h>
 #include <swath/distortion_batch.h>
-#include <swath/distortion_bench_sets.h>
 #include <swath/distortion_models.h>
+#include <swath/workloads/distortion_bench_sets.h>
 
 #include <benchmark/benchmark.h>
 #include <tbb/blocked_range.h>

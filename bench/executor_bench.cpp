@@ -1,8 +1,8 @@
 // How the executor's grain size and partitioner change the throughput of a bandwidth-bound
 // kernel (focal plane from pixel) and a compute-bound one (apply RADIAL distortion) over 1e7 and
 // 1e6 points on every core: the evidence behind ParallelOptions' defaults.
-#include <swath/executor.h>
-#include <swath/workload.h>
+#include <swath/execution/executor.h>
+#include <swath/workloads/workload.h>
 
 #include <benchmark/benchmark.h>
 

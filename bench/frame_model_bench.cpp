@@ -5,9 +5,9 @@
 // loop, the serial batch kernel on one thread, and the batch sliced over every core by the
 // Executor. `time_per_point` is wall-clock (the runs use real time); `ref_ns` is the
 // reference's single-thread ns/point.
-#include <swath/executor.h>
-#include <swath/frame_model.h>
+#include <swath/execution/executor.h>
 #include <swath/isd_reader.h>
+#include <swath/sensors/frame_model.h>
 
 #include <benchmark/benchmark.h>
 

@@ -5,8 +5,8 @@
 // on all cores. The model is built from the reference's own model_state (the ISD-to-state
 // builder lives elsewhere); registration is skipped when ../shared is absent. Counters:
 // ns_per_point (wall time per point, whole batch) and ref_ns (the reference, one thread).
-#include <swath/executor.h>
-#include <swath/line_scan_model.h>
+#include <swath/execution/executor.h>
+#include <swath/sensors/line_scan_model.h>
 
 #include <benchmark/benchmark.h>
 #include <nlohmann/json.hpp>

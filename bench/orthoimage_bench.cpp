@@ -8,7 +8,7 @@
 // Registration is skipped when ../shared is absent. orthoimage/{linescan,frame}/...: the same
 // on the synthetic scene's cameras (synthetic_bench_scene.h), whose footprints cover 78 % of
 // the DEM; these need nothing from ../shared.
-#include <swath/orthoimage.h>
+#include <swath/pipelines/orthoimage.h>
 #include <swath/raster.h>
 
 #include <benchmark/benchmark.h>

@@ -4,7 +4,7 @@
 // evaluated again at the benchmark's size (4096 x 4096 for the figure), so that the
 // DEM is as large as asked while the cameras, the footprints and the relief stay the same.
 
-#include <swath/synthetic_scene.h>
+#include <swath/synthetic/synthetic_scene.h>
 
 #include <filesystem>
 #include <map>

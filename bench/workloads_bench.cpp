@@ -1,11 +1,11 @@
-// Every workload of `swath bench` (engine/include/swath/workload.h) under Google Benchmark:
-// BM_<kernel>_Scalar (the seed-compatible function per point), BM_<kernel>_Batch (the batch face
-// on one thread) and BM_<kernel>_Threads (the batch face sliced by the engine's Executor on every
-// core), from 1e3 to 1e7 points, and BM_<kernel>_Memcpy: a memcpy of the same input bytes, so
+// Every workload of `swath bench` (bench/workloads/include/swath/workloads/workload.h) under
+// Google Benchmark: BM_<kernel>_Scalar (the seed-compatible function per point),
+// BM_<kernel>_Batch (the batch face on one thread) and BM_<kernel>_Threads (the batch face
+// sliced by the engine's Executor on every core), from 1e3 to 1e7 points, and BM_<kernel>_Memcpy: a memcpy of the same input bytes, so
 // that scripts/bench can put each kernel in proportion to the copy bandwidth. Inputs are built
 // outside the timed loop.
-#include <swath/executor.h>
-#include <swath/workload.h>
+#include <swath/execution/executor.h>
+#include <swath/workloads/workload.h>
 
 #include <benchmark/benchmark.h>
 

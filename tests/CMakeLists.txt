@@ -8,9 +8,14 @@ target_compile_definitions(swath_test_support INTERFACE
   SWATH_SHARED_DIR="${SWATH_SHARED_DIR}"
   SWATH_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 
-# One gtest executable per layer, mirroring the source tree.
-foreach(layer kernels io engine)
-  file(GLOB_RECURSE layer_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp")
+# One gtest executable per layer, mirroring the source tree (tests/<layer>/<part>/...; the
+# workloads of swath bench and swath check under tests/bench/workloads).
+foreach(layer kernels io engine workloads)
+  set(layer_dir ${layer})
+  if(layer STREQUAL "workloads")
+    set(layer_dir bench/workloads)
+  endif()
+  file(GLOB_RECURSE layer_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${layer_dir}/*.cpp")
   if(NOT layer_tests)
     continue()
   endif()
@@ -21,6 +26,8 @@ foreach(layer kernels io engine)
   gtest_discover_tests(swath_${layer}_tests DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS ${layer})
 endforeach()
+# The engine's tests reach its private headers (the line-scan projector) by their part's name.
+target_include_directories(swath_engine_tests PRIVATE ${CMAKE_SOURCE_DIR}/engine/src)
 
 # kernels/ may see only the standard library and Eigen.
 add_test(NAME layering.kernels_only_std_and_eigen

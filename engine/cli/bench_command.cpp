@@ -1,8 +1,8 @@
 #include "commands.h"
 
 #include <swath/error.h>
-#include <swath/throughput.h>
-#include <swath/workload.h>
+#include <swath/workloads/throughput.h>
+#include <swath/workloads/workload.h>
 
 #include <filesystem>
 #include <fstream>

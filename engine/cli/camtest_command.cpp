@@ -2,7 +2,7 @@
 // reference's cam_test tool, with the error and the time per point.
 #include "commands.h"
 
-#include <swath/sensor_model.h>
+#include <swath/sensors/sensor_model.h>
 
 #include <algorithm>
 #include <chrono>

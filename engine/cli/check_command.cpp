@@ -1,6 +1,6 @@
 #include "commands.h"
 
-#include <swath/self_check.h>
+#include <swath/workloads/self_check.h>
 
 #include <chrono>
 #include <cstdio>

@@ -3,8 +3,8 @@
 #include "commands.h"
 #include "raster_options.h"
 
-#include <swath/dem_to_image.h>
 #include <swath/error.h>
+#include <swath/pipelines/dem_to_image.h>
 
 #include <chrono>
 #include <cmath>

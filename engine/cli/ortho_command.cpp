@@ -1,10 +1,10 @@
 // swath ortho: the orthoimage, every output map pixel's ground point through the DEM to the
-// image, resampled (engine/include/swath/orthoimage.h has the rules).
+// image, resampled (engine/include/swath/pipelines/orthoimage.h has the rules).
 #include "commands.h"
 #include "raster_options.h"
 
 #include <swath/error.h>
-#include <swath/orthoimage.h>
+#include <swath/pipelines/orthoimage.h>
 
 #include <chrono>
 #include <cstdio>

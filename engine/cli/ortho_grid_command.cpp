@@ -3,7 +3,7 @@
 #include "commands.h"
 #include "raster_options.h"
 
-#include <swath/geolocation_grid.h>
+#include <swath/pipelines/geolocation_grid.h>
 
 #include <chrono>
 #include <cstdio>

@@ -4,7 +4,7 @@
 
 #include <swath/csv_table.h>
 #include <swath/error.h>
-#include <swath/sensor_model.h>
+#include <swath/sensors/sensor_model.h>
 
 #include <iostream>
 #include <string>

@@ -2,7 +2,7 @@
 // The options every raster command shares (--threads, -co, --quiet, --preview), parsed the
 // same way everywhere.
 
-#include <swath/executor.h>
+#include <swath/execution/executor.h>
 #include <swath/preview.h>
 #include <swath/progress.h>
 

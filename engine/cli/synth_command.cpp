@@ -4,7 +4,7 @@
 #include "raster_options.h"
 
 #include <swath/error.h>
-#include <swath/synthetic_scene.h>
+#include <swath/synthetic/synthetic_scene.h>
 
 #include <algorithm>
 #include <chrono>

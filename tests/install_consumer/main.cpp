@@ -1,3 +1,7 @@
+// Someone else's program on an installed swath: a seed function from kernels/, and the engine's
+// parts by their folders' names (<swath/execution/...>, <swath/sensors/...>).
+#include <swath/execution/executor.h>
+#include <swath/sensors/sensor_model.h>
 #include <swath/types.h>
 #include <swath/utilities.h>
 
@@ -7,6 +11,7 @@
 int main() {
   const swath::EcefVector v{3.0, 4.0, 12.0};
   const double n = swath::norm(v);
-  std::printf("norm = %.17g\n", n);
+  swath::Executor executor(swath::ParallelOptions{1});
+  std::printf("norm = %.17g, %d thread\n", n, executor.threads());
   return std::abs(n - 13.0) < 1e-12 ? 0 : 1;
 }

@@ -1,0 +1,128 @@
+#include <swath/execution/executor.h>
+#include <swath/workloads/throughput.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+
+namespace swath {
+namespace {
+
+template <class F>
+double medianSeconds(int repetitions, F&& run) {
+  std::vector<double> seconds;
+  for (int r = 0; r < std::max(1, repetitions); ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    run();
+    const auto t1 = std::chrono::steady_clock::now();
+    seconds.push_back(std::chrono::duration<double>(t1 - t0).count());
+  }
+  std::sort(seconds.begin(), seconds.end());
+  return seconds[seconds.size() / 2];
+}
+
+std::string fixed(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+}  // namespace
+
+double measureMemcpy(std::size_t bytes, int repetitions) {
+  std::vector<char> src(bytes, 1), dst(bytes, 0);
+  std::memcpy(dst.data(), src.data(), bytes);  // fault the pages in before timing
+  const double s = medianSeconds(repetitions, [&] {
+    std::memcpy(dst.data(), src.data(), bytes);
+    asm volatile("" : : "r"(dst.data()) : "memory");
+  });
+  return static_cast<double>(bytes) / s;
+}
+
+ThroughputReport measureThroughput(
+    std::vector<std::unique_ptr<Workload>>& workloads, const ThroughputOptions& options,
+    const std::function<void(std::size_t, std::size_t, const std::string&)>& progress) {
+  Executor one({1, 16384, Partitioner::automatic});
+  Executor many({options.threads, 16384, Partitioner::automatic});
+  ThroughputReport report;
+  report.host = hostName();
+  report.threads = many.threads();
+  const std::size_t n = options.points;
+  std::size_t largestInput = 0;
+  for (std::size_t i = 0; i < workloads.size(); ++i) {
+    Workload& w = *workloads[i];
+    if (progress) progress(i, workloads.size(), w.name());
+    w.prepare(n);
+    w.runBatch(0, std::min<std::size_t>(n, 1024));  // warm caches and lazy set-up
+    ThroughputResult r;
+    r.kernel = w.name();
+    r.detail = w.detail();
+    r.points = n;
+    r.inputBytesPerPoint = w.inputBytesPerPoint();
+    const double dn = static_cast<double>(n);
+    r.scalarPerS = dn / medianSeconds(options.repetitions, [&] { w.runScalar(0, n); });
+    if (w.hasWholeRun()) {
+      r.batchPerS = dn / medianSeconds(options.repetitions, [&] { w.runWhole(one); });
+      r.threadsPerS = dn / medianSeconds(options.repetitions, [&] { w.runWhole(many); });
+    } else {
+      r.batchPerS = dn / medianSeconds(options.repetitions, [&] {
+        one.forEachSlice(n, [&](std::size_t b, std::size_t e) { w.runBatch(b, e); });
+      });
+      r.threadsPerS = dn / medianSeconds(options.repetitions, [&] {
+        many.forEachSlice(n, [&](std::size_t b, std::size_t e) { w.runBatch(b, e); });
+      });
+    }
+    r.memcpyBytesPerS = measureMemcpy(n * r.inputBytesPerPoint, options.repetitions);
+    largestInput = std::max(largestInput, n * r.inputBytesPerPoint);
+    if (largestInput == n * r.inputBytesPerPoint) report.memcpyBytesPerS = r.memcpyBytesPerS;
+    w.prepare(0);  // release the buffers before the next workload
+    report.kernels.push_back(std::move(r));
+  }
+  return report;
+}
+
+std::string toMarkdown(const ThroughputReport& report) {
+  std::ostringstream out;
+  out << "Host `" << report.host << "`, " << report.threads << " threads; single-thread memcpy "
+      << fixed(report.memcpyBytesPerS / 1e9, 2) << " GB/s.\n\n"
+      << "| kernel | points | scalar Mpts/s | batch Mpts/s | threads Mpts/s | batch/scalar | "
+         "threads/batch | fraction of copy bandwidth |\n"
+      << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const auto& r : report.kernels) {
+    out << "| " << r.kernel << " | " << r.points << " | " << fixed(r.scalarPerS / 1e6, 1) << " | "
+        << fixed(r.batchPerS / 1e6, 1) << " | " << fixed(r.threadsPerS / 1e6, 1) << " | "
+        << fixed(r.batchPerS / r.scalarPerS, 2) << " | " << fixed(r.threadsPerS / r.batchPerS, 2)
+        << " | " << fixed(r.fractionOfCopy(), 2) << " |\n";
+  }
+  return out.str();
+}
+
+nlohmann::json toJson(const ThroughputReport& report) {
+  nlohmann::json kernels = nlohmann::json::array();
+  for (const auto& r : report.kernels) {
+    kernels.push_back({{"kernel", r.kernel},
+                       {"detail", r.detail},
+                       {"points", r.points},
+                       {"scalar_per_s", r.scalarPerS},
+                       {"batch_per_s", r.batchPerS},
+                       {"threads_per_s", r.threadsPerS},
+                       {"memcpy_bytes_per_s", r.memcpyBytesPerS},
+                       {"input_bytes_per_point", r.inputBytesPerPoint}});
+  }
+  return {{"host", report.host},
+          {"threads", report.threads},
+          {"memcpy_bytes_per_s", report.memcpyBytesPerS},
+          {"kernels", kernels}};
+}
+
+std::string hostName() {
+  char buf[256] = {};
+  if (gethostname(buf, sizeof buf - 1) != 0) return "unknown";
+  return buf;
+}
+
+}  // namespace swath

@@ -1,0 +1,61 @@
+#pragma once
+/// Orthorectification grids: for every step-th image pixel, the longitude, latitude and height
+/// where its ray meets the terrain (a DEM, through DemIntersector) or the ISD's ellipsoid at a
+/// constant height, written as GDAL geolocation arrays (GDAL RFC 4). With the image, a VRT
+/// carrying the GEOLOCATION metadata makes `gdalwarp -geoloc` orthorectify the image with it.
+///
+/// The arrays: a GeoTIFF of ceil(samples / step) x ceil(lines / step) pixels, Float64 bands
+/// "longitude", "latitude" (degrees, in the geographic CRS of the DEM's SRS, or of the ISD's
+/// ellipsoid with --height) and "height" (metres above that CRS's ellipsoid), element (i, j) at
+/// image position (sample, line) = ((i + 1/2) step, (j + 1/2) step), the centre of the block of
+/// step x step pixels it stands for (GDAL's reading of PIXEL_CENTER geolocation; at step 1, the
+/// pixel's own centre); nodata (kGeolocationNodata) where
+/// the ray meets no ground. Longitudes are continuous across the footprint: a footprint over
+/// the antimeridian gets longitudes in [0, 360) rather than a jump from +180 to -180.
+
+#include <swath/batch_summary.h>
+#include <swath/execution/executor.h>
+#include <swath/progress.h>
+#include <swath/sensors/sensor_model.h>
+#include <swath/srs.h>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace swath {
+
+/// The arrays' nodata: no longitude, latitude or planetary height comes near it.
+inline constexpr double kGeolocationNodata = -1.0e30;
+
+struct GeolocationGridOptions {
+  /// Every step-th pixel, in both directions; step 1 gives one element per image pixel.
+  int step = 1;
+  /// The terrain; without one, the ISD's ellipsoid at heightM.
+  std::optional<std::filesystem::path> dem;
+  double heightM = 0.0;
+  /// The image the arrays are for: with one, a VRT of it is written too (vrtPath).
+  std::optional<std::filesystem::path> image;
+  std::filesystem::path vrtPath;  ///< default: the arrays' path with extension .vrt
+  std::vector<std::string> creationOptions;
+};
+
+struct GeolocationGridResult {
+  int columns = 0;
+  int rows = 0;
+  BatchSummary points;
+  Srs srs;                     ///< of the longitudes and latitudes
+  std::filesystem::path vrt;   ///< "" when no image was given
+  std::vector<std::string> warnings;  ///< e.g. DEM radii that are not the ISD's
+};
+
+/// Computes and writes the arrays to `out` (temporary name, renamed when complete; nothing under
+/// the final names on failure or cancellation). Throws swath::Error naming the file or option
+/// at fault: an unreadable DEM or image, a DEM without SRS, an image whose size is not the
+/// ISD's, a step below 1, an unwritable output.
+GeolocationGridResult writeGeolocationGrid(const SensorModel& model, const std::filesystem::path& out,
+                               const GeolocationGridOptions& options, Executor& executor,
+                               const Progress& progress = Progress::quiet());
+
+}  // namespace swath

@@ -1,0 +1,30 @@
+#pragma once
+/// Building a sensor model's state from an ISD the way the reference does at construction
+/// (USGSCSM 2.1.0 constructStateFromIsd on ALE 1.1.3; notes/sensor_conventions.md §1): the one
+/// place where the ISD's J2000 ephemerides and rotations become body-fixed sensor states, for
+/// both models.
+///
+/// Frame camera: the single instrument-position node, rotated into the body-fixed frame at its
+/// own time (angular-velocity term in the velocity); the sensor-to-body quaternion
+/// body_rotation * instrument_pointing^-1 at that node, normalised; the sun likewise.
+/// Line scanner: max(25, n) equally spaced nodes over the instrument-position span, each the
+/// ISD ephemeris's cubic Hermite (ALE's SPLINE) rotated at its time; quaternions at equally
+/// spaced times over the union of the body and pointing node times.
+
+#include <swath/sensors/sensor_state.h>
+
+namespace swath {
+
+/// The camera interior of an ISD (detector, focal length, distortion), shared by both models.
+CameraInterior cameraInteriorFromIsd(const Isd& isd);
+
+/// The state of a frame camera. Throws swath::Error (SENSOR_MODEL_NOT_CONSTRUCTIBLE) naming the
+/// ISD's source when it is not a frame ISD, or when it has more than one instrument-position
+/// node or more than one sensor orientation time, as the reference refuses it.
+FrameState buildFrameState(const Isd& isd);
+
+/// The state of a line scanner. Throws swath::Error (SENSOR_MODEL_NOT_CONSTRUCTIBLE) naming the
+/// ISD's source when it is not a line-scan ISD or its ephemeris cannot be resampled.
+LineScanState buildLineScanState(const Isd& isd);
+
+}  // namespace swath

@@ -1,0 +1,68 @@
+#pragma once
+/// Where image pixels' rays meet a DEM: the first crossing of the terrain seen from the camera,
+/// so that a ridge hides what lies behind it.
+///
+/// Method. The ray of a pixel is the line through its ground points at two geodetic heights of
+/// the ISD's ellipsoid, one above the DEM's highest point and one below its lowest (the sensor
+/// model's imageToGround). Along that segment, from the camera's end, the height of the ray
+/// above the DEM's ellipsoid minus the DEM's height there is sampled every half DEM pixel of
+/// horizontal travel until it changes sign; the crossing is then refined by the Illinois
+/// variant of regula falsi. Every step runs on whole batches (one OGR transformation of the
+/// batch's points from the body-fixed frame to the DEM's map coordinates per step).
+///
+/// Statuses: ok; noIntersection (the ray misses the body, or crosses no DEM height inside the
+/// DEM, e.g. it leaves the raster or meets nodata first); the sensor model's own status where
+/// it has no ray; notConverged when the refinement does not reach the tolerance.
+
+#include <swath/batch_summary.h>
+#include <swath/execution/executor.h>
+#include <swath/point_status.h>
+#include <swath/sensors/sensor_model.h>
+#include <swath/soa_views.h>
+#include <swath/surface/dem_surface.h>
+
+#include <memory>
+#include <span>
+
+namespace swath {
+
+struct DemIntersectionOptions {
+  /// Refinement stops once the ray's height above the DEM is at most this (metres).
+  double toleranceM = 1.0e-6;
+  int maxIterations = 60;
+  /// Horizontal travel between samples of the search, DEM pixels.
+  double stepPixels = 0.5;
+};
+
+/// Where the rays met the DEM: body-fixed point, its map coordinates in the DEM's SRS, and its
+/// height above the DEM's ellipsoid (the DEM's height there, to the tolerance).
+struct DemHitsOut {
+  XyzOut bodyM;
+  std::span<double> mapX;
+  std::span<double> mapY;
+  std::span<double> heightM;
+};
+
+class DemIntersector {
+ public:
+  /// `model` and `dem` must outlive the intersector. The DEM and the ISD may have different
+  /// radii: heights are compared above the DEM's own ellipsoid.
+  DemIntersector(const SensorModel& model, const DemSurface& dem,
+                 DemIntersectionOptions options = {});
+  ~DemIntersector();
+  DemIntersector(DemIntersector&&) noexcept;
+
+  /// Every pixel's first crossing, serially. Every span has the batch's length: Error
+  /// (INVALID_USE) before any point is touched.
+  BatchSummary intersect(LineSampleIn pixels, DemHitsOut hits,
+                         std::span<PointStatus> status) const;
+  /// The same sliced over `executor`'s threads; identical results for any thread count.
+  BatchSummary intersect(Executor& executor, LineSampleIn pixels, DemHitsOut hits,
+                         std::span<PointStatus> status) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace swath

@@ -1,0 +1,221 @@
+// The DEM-to-image lookup table pipeline (dem_to_image.h): read a DEM tile, body-fixed points,
+// groundToImage, classify, write the tile.
+#include "dem_to_image_body.h"
+#include "dem_to_image_line_scan.h"
+
+#include <swath/error.h>
+#include <swath/execution/tiling.h>
+#include <swath/pipelines/dem_to_image.h>
+#include <swath/srs_transform.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <optional>
+#include <string>
+
+namespace swath {
+namespace {
+
+constexpr const char* kFunction = "demToImage";
+
+/// Tiles smaller than this (a strip-organised output) are grown to several whole block rows.
+constexpr std::size_t kMinTilePixels = 65536;
+
+struct Scratch {
+  std::vector<double> heights, x, y, z, line, sample;
+  std::vector<float> narrow;
+  std::vector<PointStatus> status;
+  std::vector<unsigned char> noHeight;
+  dem_to_image::MapToBody::OgrScratch ogr;
+
+  void resize(std::size_t n) {
+    for (auto* v : {&heights, &x, &y, &z, &line, &sample}) v->resize(n);
+    status.resize(n);
+    noHeight.resize(n);
+  }
+};
+
+struct Counts {
+  std::atomic<std::size_t> valid{0}, demNodata{0}, outsideImage{0}, modelFailed{0};
+  std::atomic<std::size_t> evaluations{0}, coldStarts{0};
+};
+
+void writeBand(RasterWriter& writer, std::mutex& mutex, int band, const RasterWindow& window,
+               std::span<const double> values, BandType type, std::vector<float>& narrow) {
+  if (type == BandType::float32) {
+    narrow.assign(values.begin(), values.end());
+    const std::lock_guard<std::mutex> lock(mutex);
+    writer.write(band, window, std::span<const float>(narrow));
+  } else {
+    const std::lock_guard<std::mutex> lock(mutex);
+    writer.write(band, window, values);
+  }
+}
+
+}  // namespace
+
+DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::path& demPath,
+                             const std::filesystem::path& outPath,
+                             const DemToImageOptions& options, Executor& executor,
+                             const Progress& progress) {
+  const RasterReader dem(demPath, SrsRequirement::required);
+  const Srs& srs = dem.srs();
+  if (srs.kind != SrsKind::geographic && srs.kind != SrsKind::projected) {
+    throw Error(Error::FILE_READ,
+                "cannot use " + demPath.string() + " as a DEM: its SRS ('" + srs.name +
+                    "') is neither geographic nor projected",
+                kFunction);
+  }
+  if (!dem.hasGeoTransform()) {
+    throw Error(Error::FILE_READ,
+                "cannot use " + demPath.string() + " as a DEM: it has no geotransform",
+                kFunction);
+  }
+  const int width = dem.width();
+  const int height = dem.height();
+
+  DemToImageSummary summary;
+  summary.pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  const EllipsoidRadii radii = model.ellipsoid();
+  const RadiiComparison radiiCheck = compareRadii(srs, radii.semiMajorM, radii.semiMinorM);
+  if (!radiiCheck.agree) summary.warnings.push_back(radiiCheck.warning);
+
+  const dem_to_image::MapToBody mapToBody(srs, dem.geoTransform(), width, height,
+                                          options.mapToBody == MapToBodyPath::ogr);
+  summary.separableGrid = mapToBody.separable();
+  const std::optional<double> demNodata = dem.nodata(1);
+
+  RasterSpec spec;
+  spec.width = width;
+  spec.height = height;
+  spec.geoTransform = dem.geoTransform();
+  spec.srs = srs;
+  spec.bandDescriptions = {"line", "sample"};
+  spec.type = options.type;
+  spec.nodata = options.nodata;
+  spec.creationOptions = options.creationOptions;
+  spec.compressionThreads = executor.threads();
+  RasterWriter writer(outPath, spec);
+  writer.setMetadataItem(kImageCoordinatesKey, kImageCoordinatesValue);
+  if (!options.isdName.empty()) writer.setMetadataItem("SWATH_ISD", options.isdName);
+  writer.setMetadataItem("SWATH_SENSOR_MODEL", model.kindName());
+  writer.setMetadataItem("SWATH_IMAGE_LINES", std::to_string(model.lines()));
+  writer.setMetadataItem("SWATH_IMAGE_SAMPLES", std::to_string(model.samples()));
+  writer.setMetadataItem("SWATH_DEM", demPath.filename().string());
+
+  // Tiles are the output's blocks; blocks of a strip layout are grouped into taller tiles.
+  const BlockSize block = writer.blockSize();
+  int tileWidth = std::max(1, std::min(block.width, width));
+  int tileHeight = std::max(1, block.height);
+  if (static_cast<std::size_t>(tileWidth) * static_cast<std::size_t>(tileHeight) <
+      kMinTilePixels) {
+    const std::size_t rows =
+        (kMinTilePixels + static_cast<std::size_t>(tileWidth) - 1) / static_cast<std::size_t>(tileWidth);
+    const std::size_t blocks = (rows + static_cast<std::size_t>(tileHeight) - 1) /
+                               static_cast<std::size_t>(tileHeight);
+    tileHeight = static_cast<int>(std::min<std::size_t>(blocks * static_cast<std::size_t>(tileHeight),
+                                                        static_cast<std::size_t>(height)));
+  }
+  const TileGrid grid(width, height, tileWidth, std::max(1, tileHeight));
+
+  const LineScanModel* lineScan = model.lineScanModel();
+  std::optional<line_scan::LineScanProjector> projector;
+  if (lineScan != nullptr) projector.emplace(*lineScan);
+  const double lines = model.lines();
+  const double samples = model.samples();
+  const double nodataValue = options.nodata;
+  std::mutex readMutex, writeMutex;
+  Counts counts;
+  ProgressCounter counter(progress, summary.pixels, "dem2image");
+
+  summary.modelStatus = forEachTile<Scratch>(executor, grid, [&](const Tile& tile, Scratch& s) {
+    BatchSummary tileStatus;
+    if (counter.cancelled()) return tileStatus;
+    const std::size_t n = tile.pixelCount();
+    s.resize(n);
+    const RasterWindow window{tile.x0, tile.y0, tile.width, tile.height};
+    {
+      const std::lock_guard<std::mutex> lock(readMutex);
+      dem.read(1, window, s.heights);
+    }
+    std::size_t noHeight = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double h = s.heights[i];
+      const bool missing = std::isnan(h) || (demNodata && h == *demNodata);
+      s.noHeight[i] = missing ? 1 : 0;
+      if (missing) {
+        s.heights[i] = std::numeric_limits<double>::quiet_NaN();
+        ++noHeight;
+      }
+    }
+    const XyzOut ground{s.x, s.y, s.z};
+    mapToBody.tile(tile.x0, tile.y0, tile.width, tile.height, s.heights, ground, s.ogr);
+
+    const LineSampleOut pixels{s.line, s.sample};
+    if (projector) {
+      dem_to_image::WarmCounters wc;
+      dem_to_image::lineScanTile(*projector, XyzIn(ground), s.noHeight, tile.width, tile.height,
+                                 pixels, s.status, wc);
+      counts.evaluations += wc.evaluations;
+      counts.coldStarts += wc.coldStarts;
+    } else {
+      model.groundToImage(XyzIn(ground), pixels, {}, s.status);
+    }
+
+    std::size_t valid = 0, outside = 0, failed = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      bool seen = false;
+      if (!s.noHeight[i]) {
+        const PointStatus st = s.status[i];
+        ++tileStatus.counts[static_cast<std::size_t>(st)];
+        if (st != PointStatus::ok) {
+          ++failed;
+          if (tileStatus.firstFailureIndex == BatchSummary::kNoFailure) {
+            const std::size_t r = i / static_cast<std::size_t>(tile.width);
+            const std::size_t c = i % static_cast<std::size_t>(tile.width);
+            tileStatus.firstFailureIndex =
+                (static_cast<std::size_t>(tile.y0) + r) * static_cast<std::size_t>(width) +
+                static_cast<std::size_t>(tile.x0) + c;
+            tileStatus.firstFailureStatus = st;
+          }
+        } else if (s.line[i] >= 0.0 && s.line[i] <= lines && s.sample[i] >= 0.0 &&
+                   s.sample[i] <= samples) {
+          seen = true;
+          ++valid;
+        } else {
+          ++outside;
+        }
+      }
+      if (!seen) {
+        s.line[i] = nodataValue;
+        s.sample[i] = nodataValue;
+      }
+    }
+    counts.valid += valid;
+    counts.demNodata += noHeight;
+    counts.outsideImage += outside;
+    counts.modelFailed += failed;
+
+    writeBand(writer, writeMutex, 1, window, s.line, options.type, s.narrow);
+    writeBand(writer, writeMutex, 2, window, s.sample, options.type, s.narrow);
+    counter.add(n);
+    return tileStatus;
+  });
+
+  if (counter.cancelled()) {
+    throw Error(Error::FILE_WRITE, "writing " + outPath.string() + " was cancelled", kFunction);
+  }
+  writer.commit();
+  counter.finish();
+  summary.valid = counts.valid;
+  summary.demNodata = counts.demNodata;
+  summary.outsideImage = counts.outsideImage;
+  summary.modelFailed = counts.modelFailed;
+  summary.residualEvaluations = counts.evaluations;
+  summary.coldStarts = counts.coldStarts;
+  return summary;
+}
+
+}  // namespace swath

@@ -1,0 +1,299 @@
+// swath ortho's pipeline: output pixel centres -> DEM heights -> body-fixed points -> the
+// sensor model's image coordinates -> the image resampled there, tile by tile under the
+// Executor, each tile written as it is done (orthoimage.h states the rules).
+#include "dem_to_image_body.h"
+#include "dem_to_image_line_scan.h"
+
+#include <swath/pipelines/orthoimage.h>
+
+#include <swath/ellipsoid.h>
+#include <swath/error.h>
+#include <swath/execution/tiling.h>
+#include <swath/raster.h>
+#include <swath/srs_transform.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <numbers>
+
+namespace swath {
+namespace {
+
+constexpr const char* kFunction = "writeOrthoimage";
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// A tile of a striped output (TILED=NO) is as many whole strips as make this many pixels: a
+// one-row tile would spend more on the per-tile set-up than on its points.
+constexpr std::size_t kMinTilePixels = 65536;
+/// What every tile reads: built once, shared read-only by the workers.
+struct Plan {
+  const SensorModel* model = nullptr;
+  // The line scanner's fast projector (line_scan_projector.h), when the model is one.
+  std::optional<line_scan::LineScanProjector> lineScan;
+  const DemSurface* dem = nullptr;
+  DemGrid grid;                    // the output's
+  bool onDemGrid = false;          // the output grid is the DEM's
+  // bodyFromGeodetic's row and column terms, on the DEM's grid when its SRS is separable.
+  std::optional<dem_to_image::SeparableTables> separable;
+  std::optional<SrsTransform> toDem;       // output map -> DEM map, when the SRSs differ
+  std::optional<SrsTransform> toBody;      // DEM map (x, y, h) -> body-fixed, unless separable
+  std::filesystem::path image;
+  int lines = 0;
+  int samples = 0;
+  std::optional<float> imageNodata;
+  ResampleMethod method = ResampleMethod::bilinear;
+  float nodata = std::numeric_limits<float>::quiet_NaN();
+};
+
+/// One worker's buffers and handles, reused from tile to tile.
+struct Scratch {
+  std::vector<double> x, y, h, gx, gy, gz, line, sample;
+  std::vector<PointStatus> status;
+  std::vector<unsigned char> noHeight;
+  std::vector<float> values, window;
+  std::optional<SrsTransform> toDem, toBody;
+  std::optional<RasterReader> image;
+
+  void resize(std::size_t n) {
+    for (auto* v : {&x, &y, &h, &gx, &gy, &gz, &line, &sample}) v->resize(n);
+    status.resize(n);
+    noHeight.resize(n);
+    values.resize(n);
+  }
+};
+
+struct TileCounts {
+  std::atomic<std::size_t> valid{0};
+  std::atomic<std::size_t> demNodata{0};
+};
+
+/// The orthoimage values of tile `t` into s.values; returns the groundToImage summary of its
+/// pixels with a DEM height (indices of the whole output raster).
+BatchSummary orthoTile(const Plan& p, const Tile& t, Scratch& s, TileCounts& counts) {
+  const std::size_t n = t.pixelCount();
+  s.resize(n);
+  const GeoTransform& gt = p.grid.geoTransform;
+  const auto outputWidth = static_cast<std::size_t>(p.grid.width);
+
+  // 1-2. Map coordinates of the pixel centres and the DEM's heights there.
+  for (int r = 0; r < t.height; ++r) {
+    for (int c = 0; c < t.width; ++c) {
+      const std::size_t i = static_cast<std::size_t>(r) * t.width + c;
+      mapFromPixel(gt, t.y0 + r + 0.5, t.x0 + c + 0.5, s.x[i], s.y[i]);
+    }
+  }
+  if (p.onDemGrid) {
+    const std::span<const float> heights = p.dem->heights();
+    for (int r = 0; r < t.height; ++r) {
+      const std::size_t row = static_cast<std::size_t>(t.y0 + r) * outputWidth + t.x0;
+      for (int c = 0; c < t.width; ++c) {
+        s.h[static_cast<std::size_t>(r) * t.width + c] = heights[row + c];
+      }
+    }
+  } else {
+    if (p.toDem) {
+      if (!s.toDem) s.toDem.emplace(p.toDem->clone());
+      // In place; a point OGR cannot transform becomes NaN, and so its height.
+      s.toDem->transform(XyIn{s.x, s.y}, XyOut{s.x, s.y}, s.status);
+    }
+    for (std::size_t i = 0; i < n; ++i) s.h[i] = p.dem->heightAt(s.x[i], s.y[i]);
+  }
+
+  // 3. Body-fixed points.
+  if (p.separable) {
+    for (int r = 0; r < t.height; ++r) {
+      for (int c = 0; c < t.width; ++c) {
+        const std::size_t i = static_cast<std::size_t>(r) * t.width + c;
+        dem_to_image::bodyFromTables(*p.separable, t.y0 + r, t.x0 + c, s.h[i], s.gx[i], s.gy[i],
+                                     s.gz[i]);
+      }
+    }
+  } else {
+    if (!s.toBody) s.toBody.emplace(p.toBody->clone());
+    s.toBody->transform(XyzIn{s.x, s.y, s.h}, XyzOut{s.gx, s.gy, s.gz}, s.status);
+  }
+
+  // 4. Image coordinates. A line scanner's through dem2image's fast projector, warm-started
+  // along the tile's rows (dem_to_image_line_scan.h): neighbouring ground points are seen by
+  // neighbouring lines. The chains stay within the tile, so tiles, not threads, decide them.
+  if (p.lineScan) {
+    for (std::size_t i = 0; i < n; ++i) s.noHeight[i] = std::isnan(s.h[i]) ? 1 : 0;
+    dem_to_image::WarmCounters warmCounts;
+    dem_to_image::lineScanTile(*p.lineScan, XyzIn{s.gx, s.gy, s.gz}, s.noHeight, t.width,
+                               t.height, LineSampleOut{s.line, s.sample}, s.status, warmCounts);
+  } else {
+    p.model->groundToImage(XyzIn{s.gx, s.gy, s.gz}, LineSampleOut{s.line, s.sample}, {},
+                           s.status);
+  }
+
+  // The points that are resampled, and the box of image coordinates they need.
+  BatchSummary summary;
+  std::size_t demNodata = 0;
+  double lineMin = std::numeric_limits<double>::infinity(), lineMax = -lineMin;
+  double sampleMin = lineMin, sampleMax = -lineMin;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (std::isnan(s.h[i])) {
+      ++demNodata;
+      s.line[i] = kNaN;
+      continue;
+    }
+    const PointStatus st = s.status[i];
+    ++summary.counts[static_cast<std::size_t>(st)];
+    if (st != PointStatus::ok) {
+      if (summary.firstFailureIndex == BatchSummary::kNoFailure) {
+        summary.firstFailureIndex = (t.y0 + i / t.width) * outputWidth + t.x0 + i % t.width;
+        summary.firstFailureStatus = st;
+      }
+      s.line[i] = kNaN;  // nodata, whatever the model left in the coordinates
+      continue;
+    }
+    const double l = s.line[i], sm = s.sample[i];
+    if (l >= 0.0 && l <= p.lines && sm >= 0.0 && sm <= p.samples) {
+      lineMin = std::min(lineMin, l);
+      lineMax = std::max(lineMax, l);
+      sampleMin = std::min(sampleMin, sm);
+      sampleMax = std::max(sampleMax, sm);
+    }
+  }
+  counts.demNodata += demNodata;
+
+  // 5. The image's window for those points, and the resampling.
+  const IndexRange rows = resampleSupport(p.method, lineMin, lineMax, p.lines);
+  const IndexRange cols = resampleSupport(p.method, sampleMin, sampleMax, p.samples);
+  if (rows.last < rows.first || cols.last < cols.first) {
+    std::fill(s.values.begin(), s.values.end(), p.nodata);
+    return summary;
+  }
+  const RasterWindow window{cols.first, rows.first, cols.last - cols.first + 1,
+                            rows.last - rows.first + 1};
+  s.window.resize(window.pixelCount());
+  if (!s.image) s.image.emplace(p.image);
+  s.image->read(1, window, std::span<float>(s.window));
+  for (float& v : s.window) {
+    if (p.imageNodata && v == *p.imageNodata) v = std::numeric_limits<float>::quiet_NaN();
+  }
+  const ImageWindow view{s.window.data(), window.width, window.y0, window.x0,
+                         window.height,   window.width, p.lines,   p.samples};
+  resampleBatch(p.method, view, LineSampleIn{s.line, s.sample}, s.values, p.nodata);
+  std::size_t valid = 0;
+  const bool nanNodata = std::isnan(p.nodata);
+  for (float v : s.values) valid += nanNodata ? !std::isnan(v) : v != p.nodata;
+  counts.valid += valid;
+  return summary;
+}
+
+/// Tiles of whole output blocks; whole strips up to kMinTilePixels for a striped output.
+TileGrid tilesFor(const DemGrid& grid, BlockSize block) {
+  int w = std::clamp(block.width, 1, grid.width);
+  int h = std::clamp(block.height, 1, grid.height);
+  const std::size_t pixels = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  if (pixels < kMinTilePixels) {
+    const std::size_t blocks = (kMinTilePixels + pixels - 1) / pixels;
+    h = static_cast<int>(std::min<std::size_t>(grid.height, blocks * h));
+  }
+  return TileGrid(grid.width, grid.height, w, h);
+}
+
+}  // namespace
+
+OrthoSummary writeOrthoimage(const SensorModel& model, const std::filesystem::path& image,
+                             const DemSurface& dem, const std::filesystem::path& out,
+                             const OrthoOptions& options, Executor& executor,
+                             const Progress& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  Plan plan;
+  plan.model = &model;
+  if (const LineScanModel* lineScan = model.lineScanModel()) plan.lineScan.emplace(*lineScan);
+  plan.dem = &dem;
+  plan.method = options.method;
+  if (options.nodata) plan.nodata = static_cast<float>(*options.nodata);
+
+  // The image first: it is the cheapest thing to get wrong.
+  {
+    const RasterReader reader(image);
+    if (reader.width() != model.samples() || reader.height() != model.lines()) {
+      throw Error(Error::FILE_READ,
+                  "cannot orthorectify " + image.string() + ": it is " +
+                      std::to_string(reader.height()) + " lines x " +
+                      std::to_string(reader.width()) + " samples, " + options.modelLabel +
+                      " describes " + std::to_string(model.lines()) + " lines x " +
+                      std::to_string(model.samples()) + " samples",
+                  kFunction);
+    }
+    if (const auto nd = reader.nodata(1)) plan.imageNodata = static_cast<float>(*nd);
+  }
+  plan.image = image;
+  plan.lines = model.lines();
+  plan.samples = model.samples();
+  plan.grid = orthoGrid(dem, options.grid);
+
+  const DemGrid& demGrid = dem.grid();
+  const bool demSrs = plan.grid.srs.wkt == demGrid.srs.wkt;
+  const GeoTransform& a = plan.grid.geoTransform;
+  const GeoTransform& b = demGrid.geoTransform;
+  plan.onDemGrid = demSrs && plan.grid.width == demGrid.width &&
+                   plan.grid.height == demGrid.height && a.originX == b.originX &&
+                   a.originY == b.originY && a.pixelWidth == b.pixelWidth &&
+                   a.pixelHeight == b.pixelHeight && a.rowRotation == b.rowRotation &&
+                   a.columnRotation == b.columnRotation;
+  if (!demSrs) plan.toDem.emplace(plan.grid.srs, demGrid.srs);
+  if (plan.onDemGrid) {
+    if (auto g = separableGeodeticGrid(demGrid.srs, b, demGrid.width, demGrid.height)) {
+      plan.separable = dem_to_image::makeSeparableTables(*g, demGrid.srs.semiMajorM,
+                                                         demGrid.srs.semiMinorM);
+    }
+  }
+  if (!plan.separable) plan.toBody.emplace(SrsTransform::bodyFromMap(demGrid.srs));
+
+  RasterSpec spec;
+  spec.width = plan.grid.width;
+  spec.height = plan.grid.height;
+  spec.geoTransform = plan.grid.geoTransform;
+  spec.srs = plan.grid.srs;
+  spec.bandDescriptions = {"orthoimage"};
+  spec.type = BandType::float32;
+  spec.nodata = options.nodata ? *options.nodata : kNaN;
+  spec.creationOptions = options.creationOptions;
+  spec.compressionThreads = executor.threads();
+  RasterWriter writer(out, spec);
+
+  const TileGrid tiles = tilesFor(plan.grid, writer.blockSize());
+  ProgressCounter counter(progress, plan.grid.pixelCount());
+  TileCounts counts;
+  std::mutex writing;
+  const BatchSummary summary =
+      forEachTile<Scratch>(executor, tiles, [&](const Tile& t, Scratch& s) {
+        if (counter.cancelled()) return BatchSummary{};
+        const BatchSummary tileSummary = orthoTile(plan, t, s, counts);
+        {
+          const std::lock_guard<std::mutex> lock(writing);
+          writer.write(1, RasterWindow{t.x0, t.y0, t.width, t.height},
+                       std::span<const float>(s.values.data(), t.pixelCount()));
+        }
+        counter.add(t.pixelCount());
+        return tileSummary;
+      });
+  if (counter.cancelled()) {
+    throw Error(Error::FILE_WRITE, "writing " + out.string() + " was cancelled", kFunction);
+  }
+  writer.commit();
+  counter.finish();
+
+  OrthoSummary result;
+  const EllipsoidRadii radii = model.ellipsoid();
+  const RadiiComparison radiiCheck = compareRadii(demGrid.srs, radii.semiMajorM, radii.semiMinorM);
+  if (!radiiCheck.agree) result.warnings.push_back(radiiCheck.warning);
+  result.grid = plan.grid;
+  result.pixels = plan.grid.pixelCount();
+  result.valid = counts.valid;
+  result.demNodata = counts.demNodata;
+  result.groundToImage = summary;
+  result.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace swath

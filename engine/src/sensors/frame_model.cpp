@@ -1,0 +1,302 @@
+#include <swath/distortion_models.h>
+#include <swath/ellipsoid.h>
+#include <swath/error.h>
+#include <swath/jitter.h>
+#include <swath/rotation_matrix.h>
+#include <swath/sensors/frame_model.h>
+#include <swath/sensors/sensor_state_builder.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <type_traits>
+#include <utility>
+
+namespace swath {
+namespace {
+
+constexpr const char* kFunction = "swath::FrameModel";
+
+/// Points a serial kernel stages at a time: the focal-plane scratch of a chunk stays in L1, and
+/// the distortion batch still gets whole lane groups.
+constexpr std::size_t kChunk = 128;
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+bool positiveFinite(double v) { return std::isfinite(v) && v > 0.0; }
+
+const FrameState& validated(const FrameState& s) {
+  const auto refuse = [&](const std::string& why) {
+    throw Error(Error::SENSOR_MODEL_NOT_CONSTRUCTIBLE, s.imageId + ": " + why, kFunction);
+  };
+  if (!positiveFinite(s.ellipsoid.semiMajorM) || !positiveFinite(s.ellipsoid.semiMinorM)) {
+    refuse("the body radii must be positive");
+  }
+  if (!positiveFinite(s.interior.focalLengthMm)) refuse("the focal length must be positive");
+  if (!positiveFinite(s.interior.detector.lineSumming) ||
+      !positiveFinite(s.interior.detector.sampleSumming)) {
+    refuse("the detector summing must be positive");
+  }
+  for (double v : s.positionM) {
+    if (!std::isfinite(v)) refuse("the sensor position is not finite");
+  }
+  if (!s.jitter.lineTimesS.empty() &&
+      s.jitter.lineCoefficients.size() != s.jitter.sampleCoefficients.size()) {
+    refuse("the line and sample jitter coefficients differ in number");
+  }
+  return s;
+}
+
+JitterParams jitterOf(const FrameState& s) {
+  return {s.jitter.lineCoefficients, s.jitter.sampleCoefficients, s.jitter.lineTimesS};
+}
+
+void checkSizes(const char* function, std::size_t n, std::size_t heights,
+                std::size_t precision) {
+  if ((heights != n && heights != 1) || (precision != 0 && precision != n)) {
+    throw Error(Error::INVALID_USE,
+                std::string(function) + ": heights must hold 1 or " + std::to_string(n) +
+                    " values and precision 0 or " + std::to_string(n) + " (got " +
+                    std::to_string(heights) + ", " + std::to_string(precision) + ")",
+                function);
+  }
+}
+
+}  // namespace
+
+FrameModel::FrameModel(FrameState state)
+    : state_(std::move(state)),
+      distortion_(validated(state_).interior.distortion, state_.interior.distortionCoefficients,
+                  state_.interior.focalLengthMm, kFunction),
+      affine_(makeFocalPlaneAffine(state_.interior.detector)) {
+  if (!affine_.focalFromPixelDefined) {
+    throw Error(Error::SENSOR_MODEL_NOT_CONSTRUCTIBLE,
+                state_.imageId + ": the focal2pixel matrix is singular", kFunction);
+  }
+  double q[4] = {state_.sensorToBodyXyzw[0], state_.sensorToBodyXyzw[1],
+                 state_.sensorToBodyXyzw[2], state_.sensorToBodyXyzw[3]};
+  if (!normalizeQuatXyzw(q)) {
+    throw Error(Error::SENSOR_MODEL_NOT_CONSTRUCTIBLE,
+                state_.imageId + ": the sensor quaternion has no direction", kFunction);
+  }
+  rotationMatrixFromQuatXyzw(q, cameraToBody_.data());
+
+  solve_.precision = kDistortionPrecisionMm;
+  surface_ = makeRaySurface(state_.ellipsoid.semiMajorM, state_.ellipsoid.semiMinorM,
+                            state_.positionM.data());
+
+  const DetectorParams& d = state_.interior.detector;
+  pixelsPerMm_ = std::max((std::abs(d.iTransL[1]) + std::abs(d.iTransL[2])) / d.lineSumming,
+                          (std::abs(d.iTransS[1]) + std::abs(d.iTransS[2])) / d.sampleSumming);
+  hasJitter_ = !state_.jitter.lineTimesS.empty();
+}
+
+FrameModel FrameModel::fromIsd(const Isd& isd) { return FrameModel(buildFrameState(isd)); }
+
+void FrameModel::groundChunk(std::size_t offset, std::size_t count, LineSampleIn pixels,
+                             std::span<const double> heightsM, XyzOut ground,
+                             std::span<double> precisionM, std::span<PointStatus> status) const {
+  double fx[kChunk];
+  double fy[kChunk];
+  double ux[kChunk];
+  double uy[kChunk];
+  PointStatus distortionStatus[kChunk];
+  const JitterParams jitter = jitterOf(state_);
+  for (std::size_t k = 0; k < count; ++k) {
+    double line = pixels.line[offset + k];
+    double sample = pixels.sample[offset + k];
+    if (hasJitter_) removeJitterPoint(jitter, line, sample, line, sample);
+    focalFromPixel(affine_, line, sample, fx[k], fy[k]);
+  }
+  if (count == 1) {
+    // One point (the scalar face): the one-point solver, which equals the batch bit for bit
+    // without filling a lane group.
+    const DistortionPoint u = removeDistortionPoint(distortion_, fx[0], fy[0], solve_);
+    ux[0] = u.x;
+    uy[0] = u.y;
+    distortionStatus[0] = u.status;
+  } else {
+    removeDistortionBatch(distortion_, XyIn{{fx, count}, {fy, count}},
+                          XyOut{{ux, count}, {uy, count}}, {distortionStatus, count}, solve_);
+  }
+
+  const double* m = cameraToBody_.data();
+  const double f = state_.interior.focalLengthMm;
+  const double* c = state_.positionM.data();
+  const bool oneHeight = heightsM.size() == 1;
+  const InflatedSurface common = inflatedSurface(surface_, heightsM[0]);
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t i = offset + k;
+    const PointStatus ds = distortionStatus[k];
+    RayHit hit;
+    if (ds == PointStatus::ok || ds == PointStatus::singular) {
+      // The frame camera looks along +z: the ray of (x, y) is M (x, y, f).
+      const double d[3] = {m[0] * ux[k] + m[1] * uy[k] + m[2] * f,
+                           m[3] * ux[k] + m[4] * uy[k] + m[5] * f,
+                           m[6] * ux[k] + m[7] * uy[k] + m[8] * f};
+      hit = intersectAtHeight(surface_,
+                              oneHeight ? common : inflatedSurface(surface_, heightsM[i]), c, d);
+      if (ds == PointStatus::singular && hit.status == PointStatus::ok) {
+        hit.status = PointStatus::singular;
+      }
+    } else {
+      hit.status = ds;
+    }
+    ground.x[i] = hit.x;
+    ground.y[i] = hit.y;
+    ground.z[i] = hit.z;
+    if (!precisionM.empty()) precisionM[i] = hit.achievedPrecisionM;
+    status[i] = hit.status;
+  }
+}
+
+void FrameModel::imageChunk(std::size_t offset, std::size_t count, XyzIn ground,
+                            LineSampleOut pixels, std::span<double> precisionPx,
+                            std::span<PointStatus> status) const {
+  double ux[kChunk];
+  double uy[kChunk];
+  double dx[kChunk];
+  double dy[kChunk];
+  PointStatus distortionStatus[kChunk];
+  PointStatus viewStatus[kChunk];
+  const double* m = cameraToBody_.data();
+  const double f = state_.interior.focalLengthMm;
+  const double* c = state_.positionM.data();
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t i = offset + k;
+    const double px = ground.x[i] - c[0];
+    const double py = ground.y[i] - c[1];
+    const double pz = ground.z[i] - c[2];
+    // v = M^T (X - C), the point in camera coordinates.
+    const double vx = m[0] * px + m[3] * py + m[6] * pz;
+    const double vy = m[1] * px + m[4] * py + m[7] * pz;
+    const double vz = m[2] * px + m[5] * py + m[8] * pz;
+    const bool finite = std::isfinite(px) && std::isfinite(py) && std::isfinite(pz);
+    // Only a point in front of the camera (v_z > 0) is seen by a pixel.
+    viewStatus[k] = !finite ? PointStatus::invalidInput
+                            : (vz > 0.0 ? PointStatus::ok : PointStatus::outOfDomain);
+    ux[k] = viewStatus[k] == PointStatus::ok ? f * vx / vz : 0.0;
+    uy[k] = viewStatus[k] == PointStatus::ok ? f * vy / vz : 0.0;
+  }
+  if (count == 1) {
+    const DistortionPoint p = applyDistortionPoint(distortion_, ux[0], uy[0], solve_);
+    dx[0] = p.x;
+    dy[0] = p.y;
+    distortionStatus[0] = p.status;
+  } else {
+    applyDistortionBatch(distortion_, XyIn{{ux, count}, {uy, count}},
+                         XyOut{{dx, count}, {dy, count}}, {distortionStatus, count}, solve_);
+  }
+
+  const JitterParams jitter = jitterOf(state_);
+  distortion_.visit([&](const auto& bound) {
+    using Model = typename std::decay_t<decltype(bound)>::ModelType;
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::size_t i = offset + k;
+      PointStatus st = viewStatus[k] != PointStatus::ok ? viewStatus[k] : distortionStatus[k];
+      double line = kNaN;
+      double sample = kNaN;
+      double precision = kInf;
+      if (st == PointStatus::ok) {
+        pixelFromFocal(affine_, dx[k], dy[k], line, sample);
+        // Where the distortion was applied iteratively, its closed-form inverse measures how
+        // far the distorted point is from mapping back; otherwise it is exact but for rounding.
+        double residualMm = 0.0;
+        if constexpr (requires { Model::undistort(bound.params, dx[k], dy[k]); }) {
+          const auto back = Model::undistort(bound.params, dx[k], dy[k]);
+          residualMm = std::max(std::abs(back.x - ux[k]), std::abs(back.y - uy[k]));
+        }
+        precision = residualMm * pixelsPerMm_ +
+                    4.0 * kEps * (std::abs(line) + std::abs(sample) + 1.0);
+        if (hasJitter_) {
+          if (!addJitterPoint(jitter, line, sample, kJitterTolerancePx, kJitterMaxIterations,
+                              line, sample)) {
+            st = PointStatus::notConverged;
+          }
+          precision += kJitterTolerancePx;
+        }
+      }
+      pixels.line[i] = line;
+      pixels.sample[i] = sample;
+      if (!precisionPx.empty()) precisionPx[i] = precision;
+      status[i] = st;
+    }
+  });
+}
+
+GroundPoint FrameModel::imageToGround(double line, double sample, double heightM) const {
+  double x = 0.0, y = 0.0, z = 0.0, precision = 0.0;
+  PointStatus st = PointStatus::invalidInput;
+  groundChunk(0, 1, LineSampleIn{{&line, 1}, {&sample, 1}}, {&heightM, 1},
+              XyzOut{{&x, 1}, {&y, 1}, {&z, 1}}, {&precision, 1}, {&st, 1});
+  return {x, y, z, precision, st};
+}
+
+ImagePoint FrameModel::groundToImage(double x, double y, double z) const {
+  double line = 0.0, sample = 0.0, precision = 0.0;
+  PointStatus st = PointStatus::invalidInput;
+  imageChunk(0, 1, XyzIn{{&x, 1}, {&y, 1}, {&z, 1}}, LineSampleOut{{&line, 1}, {&sample, 1}},
+             {&precision, 1}, {&st, 1});
+  return {line, sample, precision, st};
+}
+
+BatchSummary FrameModel::imageToGround(LineSampleIn pixels, std::span<const double> heightsM,
+                                       XyzOut ground, std::span<double> precisionM,
+                                       std::span<PointStatus> status) const {
+  const std::size_t n = status.size();
+  checkBatchSizes("FrameModel::imageToGround", n, pixels, ground);
+  checkSizes("FrameModel::imageToGround", n, heightsM.size(), precisionM.size());
+  for (std::size_t first = 0; first < n; first += kChunk) {
+    groundChunk(first, std::min(kChunk, n - first), pixels, heightsM, ground, precisionM, status);
+  }
+  return BatchSummary::of(status);
+}
+
+BatchSummary FrameModel::groundToImage(XyzIn ground, LineSampleOut pixels,
+                                       std::span<double> precisionPx,
+                                       std::span<PointStatus> status) const {
+  const std::size_t n = status.size();
+  checkBatchSizes("FrameModel::groundToImage", n, ground, pixels);
+  checkSizes("FrameModel::groundToImage", n, 1, precisionPx.size());
+  for (std::size_t first = 0; first < n; first += kChunk) {
+    imageChunk(first, std::min(kChunk, n - first), ground, pixels, precisionPx, status);
+  }
+  return BatchSummary::of(status);
+}
+
+BatchSummary FrameModel::imageToGround(Executor& executor, LineSampleIn pixels,
+                                       std::span<const double> heightsM, XyzOut ground,
+                                       std::span<double> precisionM,
+                                       std::span<PointStatus> status) const {
+  const std::size_t n = status.size();
+  checkBatchSizes("FrameModel::imageToGround", n, pixels, ground);
+  checkSizes("FrameModel::imageToGround", n, heightsM.size(), precisionM.size());
+  return executor.summarise(n, [&](std::size_t begin, std::size_t end) {
+    const std::size_t count = end - begin;
+    return imageToGround(pixels.subview(begin, count),
+                         heightsM.size() == 1 ? heightsM : heightsM.subspan(begin, count),
+                         ground.subview(begin, count),
+                         precisionM.empty() ? precisionM : precisionM.subspan(begin, count),
+                         status.subspan(begin, count))
+        .offsetBy(begin);
+  });
+}
+
+BatchSummary FrameModel::groundToImage(Executor& executor, XyzIn ground, LineSampleOut pixels,
+                                       std::span<double> precisionPx,
+                                       std::span<PointStatus> status) const {
+  const std::size_t n = status.size();
+  checkBatchSizes("FrameModel::groundToImage", n, ground, pixels);
+  checkSizes("FrameModel::groundToImage", n, 1, precisionPx.size());
+  return executor.summarise(n, [&](std::size_t begin, std::size_t end) {
+    const std::size_t count = end - begin;
+    return groundToImage(ground.subview(begin, count), pixels.subview(begin, count),
+                         precisionPx.empty() ? precisionPx : precisionPx.subspan(begin, count),
+                         status.subspan(begin, count))
+        .offsetBy(begin);
+  });
+}
+
+}  // namespace swath

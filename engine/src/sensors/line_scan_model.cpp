@@ -1,0 +1,215 @@
+// Construction of the line scanner: state checks, interpolation set-up, and the look-up tables
+// groundToImage starts from.
+#include "line_scan_model_point.h"
+
+#include <swath/error.h>
+#include <swath/sensors/line_scan_model.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace swath {
+namespace {
+
+constexpr const char* kConstructor = "LineScanModel";
+
+[[noreturn]] void badState(const std::string& what) {
+  throw Error(Error::INVALID_SENSOR_MODEL_STATE, "Line scanner state: " + what, kConstructor);
+}
+
+LineScanModel::Grid makeGrid(std::size_t values, int components, double t0, double dt,
+                             const char* name) {
+  if (values == 0 || values % static_cast<std::size_t>(components) != 0) {
+    badState(std::string(name) + " must hold a whole number (at least one) of " +
+             std::to_string(components) + "-vectors, got " + std::to_string(values) +
+             " values");
+  }
+  LineScanModel::Grid g;
+  g.nodes = static_cast<int>(values / static_cast<std::size_t>(components));
+  g.t0 = t0;
+  g.dt = dt;
+  if (!std::isfinite(t0) || (g.nodes > 1 && !(std::isfinite(dt) && dt != 0.0))) {
+    badState(std::string(name) + ": node times must be finite and distinct");
+  }
+  return g;
+}
+
+const LineScanState& checked(const LineScanState& s) {
+  if (s.lines <= 0 || s.samples <= 0) badState("the image must have lines and samples");
+  if (s.lineScanRate.empty()) badState("the line scan rate table is empty");
+  for (const LineScanRate& row : s.lineScanRate) {
+    if (!std::isfinite(row.startLine) || !std::isfinite(row.startTimeS) ||
+        !std::isfinite(row.integrationTimeS)) {
+      badState("the line scan rate table has a value that is not finite");
+    }
+  }
+  const CameraInterior& in = s.interior;
+  if (!(in.focalLengthMm > 0.0)) badState("the focal length must be positive");
+  if (!(in.detector.lineSumming > 0.0) || !(in.detector.sampleSumming > 0.0)) {
+    badState("detector summing must be positive");
+  }
+  if (!(s.ellipsoid.semiMajorM > 0.0) || !(s.ellipsoid.semiMinorM > 0.0)) {
+    badState("the ellipsoid radii must be positive");
+  }
+  if (!(s.zDirection == 1.0 || s.zDirection == -1.0)) badState("zDirection must be 1 or -1");
+  return s;
+}
+
+}  // namespace
+
+LineScanModel::LineScanModel(LineScanState state)
+    : state_((checked(state), std::move(state))),
+      affine_(makeFocalPlaneAffine(state_.interior.detector)),
+      distortion_(state_.interior.distortion, state_.interior.distortionCoefficients,
+                  state_.interior.focalLengthMm, kConstructor) {
+  positionGrid_ =
+      makeGrid(state_.positionsM.size(), 3, state_.t0EphemS, state_.dtEphemS, "positions");
+  quatGrid_ = makeGrid(state_.quatsXyzw.size(), 4, state_.t0QuatS, state_.dtQuatS, "quaternions");
+  sharedStencil_ = positionGrid_.nodes == quatGrid_.nodes && positionGrid_.t0 == quatGrid_.t0 &&
+                   positionGrid_.dt == quatGrid_.dt;
+  if (!affine_.focalFromPixelDefined) badState("the focal-plane-to-pixel map is singular");
+  buildTables();
+}
+
+double LineScanModel::lineTime(double line) const { return line_scan::lineTime(state_, line); }
+
+LineScanPose LineScanModel::poseAt(double timeS) const {
+  line_scan::Pose p;
+  line_scan::poseAt(*this, timeS, p);
+  LineScanPose out;
+  std::copy(p.c, p.c + 3, out.positionM.begin());
+  std::copy(p.q, p.q + 4, out.quatXyzw.begin());
+  std::copy(p.r, p.r + 9, out.bodyFromSensor.begin());
+  return out;
+}
+
+void LineScanModel::buildTables() {
+  Tables& t = tables_;
+  const double a = state_.ellipsoid.semiMajorM, b = state_.ellipsoid.semiMinorM;
+  t.invA2 = 1.0 / (a * a);
+  t.invB2 = 1.0 / (b * b);
+  t.axisRatio = a / b;
+  const DetectorParams& d = state_.interior.detector;
+  t.lineA = (d.iTransL[0] + d.lineOrigin - d.startingLine) / d.lineSumming;
+  t.lineB = d.iTransL[1] / d.lineSumming;
+  t.lineC = d.iTransL[2] / d.lineSumming;
+  t.sampleA = (d.iTransS[0] + d.sampleOrigin - d.startingSample) / d.sampleSumming;
+  t.sampleB = d.iTransS[1] / d.sampleSumming;
+  t.sampleC = d.iTransS[2] / d.sampleSumming;
+
+  // Trajectory and attitude every few lines over the image and a margin. At most 2049 nodes
+  // (under 200 KB, L2-resident), at most a line apart: linear interpolation between them is
+  // then within about 1e-4 px of the exact model on orbital images.
+  const double lines = static_cast<double>(state_.lines);
+  const double pad = 0.25 * lines + 16.0;
+  const double span = lines + 2.0 * pad;
+  const int nodeCount = static_cast<int>(std::min(2049.0, std::max(65.0, std::ceil(span) + 1.0)));
+  t.lambda0 = -pad;
+  t.lineStep = span / (nodeCount - 1);
+  t.invLineStep = 1.0 / t.lineStep;
+  t.nodes.resize(static_cast<std::size_t>(nodeCount));
+  for (int j = 0; j < nodeCount; ++j) {
+    line_scan::Pose p;
+    line_scan::poseAt(*this, lineTime(t.lambda0 + j * t.lineStep), p);
+    TableNode& node = t.nodes[static_cast<std::size_t>(j)];
+    std::copy(p.c, p.c + 3, node.c);
+    for (int row = 0; row < 3; ++row) {
+      for (int col = 0; col < 3; ++col) node.rt[3 * row + col] = p.r[3 * col + row];
+    }
+  }
+
+  // The bend: the undistorted image of the detector line, as a line offset over the
+  // undistorted sample, resampled on equal steps of that sample.
+  constexpr int kBendNodes = 257;
+  const double samples = static_cast<double>(state_.samples);
+  const double padS = 0.25 * samples + 16.0;
+  std::vector<double> sigma, offset;
+  distortion_.visit([&](const auto& bound) {
+    using M = typename std::decay_t<decltype(bound)>::ModelType;
+    for (int k = 0; k < kBendNodes; ++k) {
+      const double s = -padS + (samples + 2.0 * padS) * k / (kBendNodes - 1);
+      double fx = 0.0, fy = 0.0, ux = 0.0, uy = 0.0;
+      focalFromPixel(affine_, 0.0, s, fx, fy);
+      if (!line_scan::removeOne<M>(bound.params, fx, fy, ux, uy)) continue;
+      sigma.push_back(t.sampleA + t.sampleB * ux + t.sampleC * uy);
+      offset.push_back(t.lineA + t.lineB * ux + t.lineC * uy);
+    }
+  });
+  bool monotone = sigma.size() >= 2;
+  for (std::size_t k = 1; monotone && k < sigma.size(); ++k) monotone = sigma[k] > sigma[k - 1];
+  if (!monotone) {
+    // No usable bend (a distortion that folds the detector line): no correction; the exact
+    // search then starts a little further from the root.
+    t.sigma0 = 0.0;
+    t.sampleStep = 1.0;
+    t.invSampleStep = 1.0;
+    t.bend = {0.0, 0.0};
+  } else {
+    t.sigma0 = sigma.front();
+    t.sampleStep = (sigma.back() - sigma.front()) / (kBendNodes - 1);
+    t.invSampleStep = 1.0 / t.sampleStep;
+    t.bend.resize(kBendNodes);
+    std::size_t k = 0;
+    for (int i = 0; i < kBendNodes; ++i) {
+      const double s = t.sigma0 + i * t.sampleStep;
+      while (k + 2 < sigma.size() && sigma[k + 1] < s) ++k;
+      const double u = (s - sigma[k]) / (sigma[k + 1] - sigma[k]);
+      t.bend[static_cast<std::size_t>(i)] = offset[k] + u * (offset[k + 1] - offset[k]);
+    }
+  }
+
+  // Which side of the camera the imaged ground lies on: that of the image centre's point.
+  t.viewSide = -1.0;
+  const GroundResult centre = imageToGround(0.5 * lines, 0.5 * samples, 0.0);
+  if (centre.status == PointStatus::ok) {
+    line_scan::Pose p;
+    line_scan::poseAt(*this, lineTime(0.5 * lines), p);
+    double vz = 0.0;
+    for (int i = 0; i < 3; ++i) vz += p.r[3 * i + 2] * (centre.xyzM[i] - p.c[i]);
+    t.viewSide = vz > 0.0 ? 1.0 : -1.0;
+  }
+
+  // The first guess of the table search: the line as an affine function of the ground point,
+  // fitted by least squares to the image's footprint at height 0.
+  std::vector<std::array<double, 3>> ground;
+  std::vector<double> groundLine;
+  const int lineStride = std::max(1, nodeCount / 16);
+  for (int j = 0; j < nodeCount; j += lineStride) {
+    const double line = t.lambda0 + j * t.lineStep;
+    for (int k = 0; k <= 4; ++k) {
+      const GroundResult g = imageToGround(line, samples * k / 4.0, 0.0);
+      if (g.status != PointStatus::ok) continue;
+      ground.push_back(g.xyzM);
+      groundLine.push_back(line);
+    }
+  }
+  t.fitLine0 = 0.5 * lines;
+  t.fitGradient = {0.0, 0.0, 0.0};
+  t.fitCentre = {0.0, 0.0, 0.0};
+  if (ground.size() >= 4) {
+    for (const auto& g : ground) {
+      for (int i = 0; i < 3; ++i) t.fitCentre[i] += g[i] / static_cast<double>(ground.size());
+    }
+    Eigen::MatrixXd a(static_cast<Eigen::Index>(ground.size()), 4);
+    Eigen::VectorXd b(static_cast<Eigen::Index>(ground.size()));
+    for (std::size_t i = 0; i < ground.size(); ++i) {
+      const auto r = static_cast<Eigen::Index>(i);
+      for (int c = 0; c < 3; ++c) a(r, c) = ground[i][c] - t.fitCentre[c];
+      a(r, 3) = 1.0;
+      b(r) = groundLine[i];
+    }
+    const Eigen::Vector4d sol = a.completeOrthogonalDecomposition().solve(b);
+    if (sol.allFinite()) {
+      t.fitGradient = {sol(0), sol(1), sol(2)};
+      t.fitLine0 = sol(3);
+    }
+  }
+}
+
+}  // namespace swath

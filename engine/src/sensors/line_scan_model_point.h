@@ -1,0 +1,643 @@
+#pragma once
+// The line scanner's per-point geometry, shared by its scalar and batch faces so that they
+// cannot drift apart: templates on the distortion model, chosen once per call or batch.
+// Internal to the engine (line_scan_model*.cpp); the API is line_scan_model.h.
+
+#include <swath/distortion/direction.h>
+#include <swath/distortion/newton_solver.h>
+#include <swath/ellipsoid.h>
+#include <swath/focal_plane.h>
+#include <swath/sensors/line_scan_model.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace swath::line_scan {
+
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+inline constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+/// Distortion solves as tight as the arithmetic allows: the line scanner's round trip must hold
+/// to 1e-8 px (about 1e-10 mm on the focal plane).
+inline distortion::SolveOptions distortionSolveOptions() {
+  distortion::SolveOptions o;
+  o.precision = 1.0e-13;
+  o.tolerance = 1.0e-9;
+  o.maxIterations = 50;
+  return o;
+}
+
+/// 1 / prod_{i != j} (j - i) for the Lagrange orders 2, 4, 6, 8 (index order / 2 - 1): the
+/// reference divides by these integers; multiplying by their reciprocals changes a weight by
+/// at most an ulp and saves eight divisions per interpolation.
+struct LagrangeReciprocals {
+  double value[4][8] = {};
+  constexpr LagrangeReciprocals() {
+    for (int o = 0; o < 4; ++o) {
+      const int order = 2 * (o + 1);
+      for (int j = 0; j < order; ++j) {
+        double den = 1.0;
+        for (int i = 0; i < order; ++i) {
+          if (i != j) den *= static_cast<double>(j - i);
+        }
+        value[o][j] = 1.0 / den;
+      }
+    }
+  }
+};
+inline constexpr LagrangeReciprocals kLagrangeReciprocals{};
+
+/// Which nodes to combine, and with which weights: the reference's rule (lagrange.h): interval
+/// k = clamp(trunc(f), 0, n - 2), order 8, 6, 4 or 2 as the nodes exist, capped by the grid's
+/// limit; a one-node grid is constant.
+/// clamp(trunc(f), 0, last) for last >= 0, without a libm call (the baseline x86-64 target
+/// has no rounding instruction): clamped first, then converted, which truncates; on [0, last]
+/// truncation and floor agree. A NaN lands on `last` (its weights stay NaN).
+inline int clampedIndex(double f, int last) {
+  const double top = static_cast<double>(last);
+  double c = f < top ? f : top;
+  c = c > 0.0 ? c : 0.0;
+  return static_cast<int>(c);
+}
+
+struct Stencil {
+  int first = 0;
+  int order = 1;
+  double weight[8] = {1.0};
+};
+
+/// The weights of order O at tau, nodes 1 - O/2 ... O/2: products of (tau - m_i) before and
+/// after j, times the reciprocal denominators. O a compile-time constant, so the loops unroll.
+template <int O>
+inline void lagrangeWeights(double tau, double* weight) {
+  constexpr int kFirstNode = 1 - O / 2;
+  double before[O];
+  double after[O];
+  before[0] = 1.0;
+  for (int j = 1; j < O; ++j) before[j] = before[j - 1] * (tau - (kFirstNode + (j - 1)));
+  after[O - 1] = 1.0;
+  for (int j = O - 2; j >= 0; --j) after[j] = after[j + 1] * (tau - (kFirstNode + (j + 1)));
+  const double* reciprocal = kLagrangeReciprocals.value[O / 2 - 1];
+  for (int j = 0; j < O; ++j) weight[j] = before[j] * after[j] * reciprocal[j];
+}
+
+inline Stencil stencilAt(const LineScanModel::Grid& g, double time) {
+  Stencil s;
+  if (g.nodes < 2) return s;
+  const double f = (time - g.t0) / g.dt;
+  const int index = clampedIndex(f, g.nodes - 2);
+  const double tau = f - index;
+  int order = 2;
+  if (index >= 3 && index < g.nodes - 4) {
+    order = 8;
+  } else if (index >= 2 && index < g.nodes - 3) {
+    order = 6;
+  } else if (index >= 1 && index < g.nodes - 2) {
+    order = 4;
+  }
+  order = std::min(order, g.orderLimit);
+  s.order = order;
+  s.first = index - order / 2 + 1;
+  switch (order) {
+    case 8: lagrangeWeights<8>(tau, s.weight); break;
+    case 6: lagrangeWeights<6>(tau, s.weight); break;
+    case 4: lagrangeWeights<4>(tau, s.weight); break;
+    default: lagrangeWeights<2>(tau, s.weight); break;
+  }
+  return s;
+}
+
+template <int O, int N>
+inline void combineOrder(const Stencil& s, const double* values, double out[N]) {
+  const double* node = values + static_cast<long>(s.first) * N;
+  for (int c = 0; c < N; ++c) out[c] = s.weight[0] * node[c];
+  for (int j = 1; j < O; ++j) {
+    for (int c = 0; c < N; ++c) out[c] += s.weight[j] * node[j * N + c];
+  }
+}
+
+/// out = sum_j weight_j * node_{first + j}, N components per node, in increasing j.
+template <int N>
+inline void combine(const Stencil& s, const double* values, double out[N]) {
+  switch (s.order) {
+    case 8: combineOrder<8, N>(s, values, out); break;
+    case 6: combineOrder<6, N>(s, values, out); break;
+    case 4: combineOrder<4, N>(s, values, out); break;
+    case 2: combineOrder<2, N>(s, values, out); break;
+    default: combineOrder<1, N>(s, values, out); break;
+  }
+}
+
+/// Row-major body-from-sensor matrix of quaternion q = (x, y, z, w), any non-zero length: the
+/// homogeneous form (rotation_matrix.h) divided by |q|^2, which is the matrix of q / |q|.
+inline void matrixFromQuat(const double q[4], double r[9]) {
+  const double x = q[0], y = q[1], z = q[2], w = q[3];
+  const double inv = 1.0 / (x * x + y * y + z * z + w * w);
+  const double xx = x * x, yy = y * y, zz = z * z, ww = w * w;
+  r[0] = (xx - yy - zz + ww) * inv;
+  r[1] = 2.0 * (x * y - z * w) * inv;
+  r[2] = 2.0 * (x * z + y * w) * inv;
+  r[3] = 2.0 * (x * y + z * w) * inv;
+  r[4] = (-xx + yy - zz + ww) * inv;
+  r[5] = 2.0 * (y * z - x * w) * inv;
+  r[6] = 2.0 * (x * z - y * w) * inv;
+  r[7] = 2.0 * (y * z + x * w) * inv;
+  r[8] = (-xx - yy + zz + ww) * inv;
+}
+
+/// Time of image line `line`, relative to the centre time (notes §2.2: +0.5).
+inline double lineTime(const LineScanState& st, double line) {
+  const auto& rate = st.lineScanRate;
+  std::size_t i = 0;
+  // upper_bound - 1, clamped to row 0; tables have one row or a few, so a scan is cheapest.
+  while (i + 1 < rate.size() && !(line < rate[i + 1].startLine)) ++i;
+  const LineScanRate& row = rate[i];
+  return row.startTimeS + row.integrationTimeS * (line - row.startLine + 0.5);
+}
+
+struct Pose {
+  double c[3];
+  double q[4];
+  double r[9];
+};
+
+inline void poseAt(const LineScanModel& m, double time, Pose& p) {
+  const LineScanState& st = m.state();
+  const Stencil sp = stencilAt(m.positionGrid(), time);
+  combine<3>(sp, st.positionsM.data(), p.c);
+  if (m.sharedStencil()) {
+    combine<4>(sp, st.quatsXyzw.data(), p.q);
+  } else {
+    const Stencil sq = stencilAt(m.quatGrid(), time);
+    combine<4>(sq, st.quatsXyzw.data(), p.q);
+  }
+  matrixFromQuat(p.q, p.r);
+}
+
+template <class M>
+inline bool removeOne(const typename M::Params& params, double dx, double dy, double& ux,
+                      double& uy) {
+  distortion::LaneSolution<1> s;
+  distortion::removeLanes<M, 1>(params, distortion::Lanes<1>::Constant(dx),
+                                distortion::Lanes<1>::Constant(dy), distortionSolveOptions(), s);
+  ux = s.x(0);
+  uy = s.y(0);
+  return s.status[0] == PointStatus::ok;
+}
+
+template <class M>
+inline bool applyOne(const typename M::Params& params, double ux, double uy, double& dx,
+                     double& dy) {
+  distortion::LaneSolution<1> s;
+  distortion::applyLanes<M, 1>(params, distortion::Lanes<1>::Constant(ux),
+                               distortion::Lanes<1>::Constant(uy), distortionSolveOptions(), s);
+  dx = s.x(0);
+  dy = s.y(0);
+  return s.status[0] == PointStatus::ok;
+}
+
+// ---- imageToGround ----------------------------------------------------------------------
+
+/// Geodetic height of p with the outward unit normal at its foot.
+struct HeightAndNormal {
+  double height;
+  double normal[3];
+  bool ok;
+  double precision;  ///< of the height
+};
+
+inline HeightAndNormal heightAndNormal(const double p[3], double a, double b,
+                                       double precisionM) {
+  double nu = 0.0, nz = 0.0;
+  const detail::EllipseFoot foot =
+      detail::meridianFoot(p[0], p[1], p[2], a, b, precisionM, kEllipsoidMaxIterations, nu, nz);
+  HeightAndNormal h{foot.height, {0.0, 0.0, nz}, foot.status == PointStatus::ok, foot.achieved};
+  const double u = std::hypot(p[0], p[1]);
+  if (u > 0.0) {
+    h.normal[0] = nu * p[0] / u;
+    h.normal[1] = nu * p[1] / u;
+  }
+  return h;
+}
+
+/// Where the line c + s d (d a unit vector) meets the surface at geodetic height h: the
+/// crossing nearest the camera. As in the reference, the look vector fixes a line, not a
+/// direction: its (-x, -y, -f) convention points away from the body for real ISDs (CTX, LRO,
+/// Kaguya) and towards it for USGSCSM's synthetic orbits, and the reference takes the root of
+/// smaller magnitude, of either sign. So d is first turned towards the body. At h = 0 the
+/// surface is the ellipsoid itself, solved in closed form; otherwise the inflated ellipsoid
+/// (a + h, b + h) (the reference's surface, QUIRKS S1) gives the first guess and Newton along
+/// the ray on geodeticHeight - h, kept in a bracket, the root.
+///
+/// The quadratic is solved in the frame where the inflated ellipsoid is a sphere of radius a'
+/// (z scaled by a'/b'): with m the point of the (scaled) ray nearest the centre,
+/// A = |d'|^2, D/(4A) = a'^2 - |m|^2, C = (|c'| - a')(|c'| + a') and q = -c'.d' + sqrt(A D/(4A)),
+/// the near root is C / q: no difference of nearly equal terms (Numerical Recipes §5.6 on
+/// the quadratic, with the discriminant from the closest-approach distance).
+inline GroundResult intersectAtHeight(const double c[3], const double lineDir[3],
+                                      const LineScanModel::Tables& body, double a, double b,
+                                      double h, const ImageToGroundOptions& o) {
+  GroundResult out;
+  out.status = PointStatus::noIntersection;
+  const double ai = a + h;
+  const double bi = b + h;
+  if (!(ai > 0.0 && bi > 0.0)) return out;
+  const double k = h == 0.0 ? body.axisRatio : ai / bi;
+  const double cs[3] = {c[0], c[1], c[2] * k};
+  const double towards =
+      (cs[0] * lineDir[0] + cs[1] * lineDir[1] + cs[2] * lineDir[2] * k) > 0.0 ? -1.0 : 1.0;
+  const double d[3] = {towards * lineDir[0], towards * lineDir[1], towards * lineDir[2]};
+  const double ds[3] = {d[0], d[1], d[2] * k};
+  const double A = ds[0] * ds[0] + ds[1] * ds[1] + ds[2] * ds[2];
+  const double half = cs[0] * ds[0] + cs[1] * ds[1] + cs[2] * ds[2];
+  const double sMid = -half / A;  // closest approach of the scaled ray to the centre
+  const double m[3] = {cs[0] + sMid * ds[0], cs[1] + sMid * ds[1], cs[2] + sMid * ds[2]};
+  const double mm = m[0] * m[0] + m[1] * m[1] + m[2] * m[2];
+  const double cNorm = std::sqrt(cs[0] * cs[0] + cs[1] * cs[1] + cs[2] * cs[2]);
+  const double C = (cNorm - ai) * (cNorm + ai);
+  const double discOverA = (ai - std::sqrt(mm)) * (ai + std::sqrt(mm));
+  const bool inflatedHit = C > 0.0 && half < 0.0 && discOverA >= 0.0;
+  double s = kNaN;
+  if (inflatedHit) s = C / (-half + std::sqrt(A * discOverA));
+
+  if (h == 0.0) {
+    if (!inflatedHit) return out;
+    const double p[3] = {c[0] + s * d[0], c[1] + s * d[1], c[2] + s * d[2]};
+    // Height error to first order: |F| / |grad F|, F = (x^2 + y^2) / a^2 + z^2 / b^2 - 1.
+    const double ia2 = body.invA2, ib2 = body.invB2;
+    const double rr = p[0] * p[0] + p[1] * p[1];
+    const double f = rr * ia2 + p[2] * p[2] * ib2 - 1.0;
+    const double g = 2.0 * std::sqrt(rr * ia2 * ia2 + p[2] * p[2] * ib2 * ib2);
+    out.xyzM = {p[0], p[1], p[2]};
+    out.achievedPrecisionM = std::abs(f) / g + kEps * std::sqrt(rr + p[2] * p[2]);
+    out.status = PointStatus::ok;
+    return out;
+  }
+
+  // Newton on g(s) = height(c + s d) - h, bracket [lo, hi]: g(lo) > 0, g(hi) < 0 once known.
+  // 0: the foot iterates to the rounding level of the coordinates (ellipsoid.h).
+  const double footPrecision = 0.0;
+  const HeightAndNormal atCamera = heightAndNormal(c, a, b, footPrecision);
+  if (!atCamera.ok || !(atCamera.height > h)) return out;
+  double lo = 0.0;
+  double hi = std::numeric_limits<double>::infinity();
+  bool triedMid = false;
+  if (!inflatedHit) {
+    // The reference's surface is missed; the true one may still be met near the ray's lowest
+    // point.
+    if (!(sMid > 0.0)) return out;
+    s = sMid;
+    triedMid = true;
+  }
+  for (int it = 1; it <= o.maxIterations; ++it) {
+    const double p[3] = {c[0] + s * d[0], c[1] + s * d[1], c[2] + s * d[2]};
+    const HeightAndNormal hn = heightAndNormal(p, a, b, footPrecision);
+    if (!hn.ok) {
+      out.status = PointStatus::notConverged;
+      return out;
+    }
+    const double g = hn.height - h;
+    const double slope = hn.normal[0] * d[0] + hn.normal[1] * d[1] + hn.normal[2] * d[2];
+    // The height itself is only known to about the rounding of the coordinates; a step that
+    // small is noise.
+    const double noise = 4.0 * kEps * std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) /
+                         std::max(std::abs(slope), 1e-3);
+    const double newton = -g / slope;
+    if (slope < 0.0 && (std::abs(newton) <= o.precisionM || std::abs(newton) <= noise)) {
+      s += newton;
+      out.xyzM = {c[0] + s * d[0], c[1] + s * d[1], c[2] + s * d[2]};
+      out.achievedPrecisionM = std::abs(g) + hn.precision;
+      out.iterations = it;
+      out.status = PointStatus::ok;
+      return out;
+    }
+    if (g > 0.0) {
+      lo = std::max(lo, s);
+    } else {
+      hi = std::min(hi, s);
+    }
+    double next = s + newton;
+    if (g > 0.0 && !(slope < 0.0) && !(hi < std::numeric_limits<double>::infinity())) {
+      // Climbing and above h with no point below h seen: the lowest point of the ray is
+      // behind; look there once, else the ray never reaches h.
+      if (triedMid || !(sMid > lo)) return out;
+      triedMid = true;
+      next = sMid;
+    } else if (!(next > lo && next < hi)) {
+      if (!(hi < std::numeric_limits<double>::infinity())) {
+        if (triedMid || !(sMid > lo)) return out;
+        triedMid = true;
+        next = sMid;
+      } else {
+        next = 0.5 * (lo + hi);
+      }
+    }
+    if (hi - lo <= noise) {
+      // Bisected down to the noise: the bracket's middle.
+      s = 0.5 * (lo + hi);
+      out.xyzM = {c[0] + s * d[0], c[1] + s * d[1], c[2] + s * d[2]};
+      out.achievedPrecisionM = std::abs(g) + hn.precision;
+      out.iterations = it;
+      out.status = PointStatus::ok;
+      return out;
+    }
+    s = next;
+  }
+  out.status = PointStatus::notConverged;
+  out.iterations = o.maxIterations;
+  return out;
+}
+
+/// The ray of pixel (line, sample): origin in pose.c, unit direction in dir. False where the
+/// distortion cannot be removed.
+template <class M>
+inline bool rayOf(const LineScanModel& m, const typename M::Params& params, double line,
+                  double sample, Pose& pose, double dir[3]) {
+  const LineScanState& st = m.state();
+  poseAt(m, lineTime(st, line), pose);
+  double fx = 0.0, fy = 0.0;
+  focalFromPixel(m.focalPlane(), 0.0, sample, fx, fy);
+  double ux = 0.0, uy = 0.0;
+  if (!removeOne<M>(params, fx, fy, ux, uy)) return false;
+  // createCameraLookVector (QUIRKS U3), with one division for the three components.
+  const double zd = st.zDirection;
+  const double lx = -ux * zd, ly = -uy * zd, lz = -st.interior.focalLengthMm;
+  const double inv = 1.0 / std::sqrt(lx * lx + ly * ly + lz * lz);
+  const double look[3] = {lx * inv, ly * inv, lz * inv};
+  const double* r = pose.r;
+  dir[0] = r[0] * look[0] + r[1] * look[1] + r[2] * look[2];
+  dir[1] = r[3] * look[0] + r[4] * look[1] + r[5] * look[2];
+  dir[2] = r[6] * look[0] + r[7] * look[1] + r[8] * look[2];
+  return true;
+}
+
+template <class M>
+inline GroundResult imageToGroundPoint(const LineScanModel& m, const typename M::Params& params,
+                                       double line, double sample, double h,
+                                       const ImageToGroundOptions& o) {
+  GroundResult out;
+  if (!(std::isfinite(line) && std::isfinite(sample) && std::isfinite(h))) return out;
+  Pose pose;
+  double dir[3];
+  if (!rayOf<M>(m, params, line, sample, pose, dir)) {
+    out.status = PointStatus::outOfDomain;
+    return out;
+  }
+  const LineScanState& st = m.state();
+  return intersectAtHeight(pose.c, dir, m.tables(), st.ellipsoid.semiMajorM,
+                           st.ellipsoid.semiMinorM, h, o);
+}
+
+// ---- groundToImage ----------------------------------------------------------------------
+
+/// The detector-line residual of ground point x at image line `line` (notes §2.2): the image
+/// line offset from the detector line of x's distorted focal-plane point, seen at the time of
+/// `line`; zero on the line that sees x. `sample` is x's sample there.
+struct Residual {
+  double offset = kNaN;
+  double sample = kNaN;
+  bool valid = false;       ///< finite, and on the imaged side
+  bool imagedSide = false;
+};
+
+template <class M>
+inline Residual residualAt(const LineScanModel& m, const typename M::Params& params,
+                           const double x[3], double line) {
+  Residual out;
+  const LineScanState& st = m.state();
+  Pose pose;
+  poseAt(m, lineTime(st, line), pose);
+  const double w[3] = {x[0] - pose.c[0], x[1] - pose.c[1], x[2] - pose.c[2]};
+  const double* r = pose.r;
+  // v = R^T w: the point in sensor coordinates.
+  const double vx = r[0] * w[0] + r[3] * w[1] + r[6] * w[2];
+  const double vy = r[1] * w[0] + r[4] * w[1] + r[7] * w[2];
+  const double vz = r[2] * w[0] + r[5] * w[1] + r[8] * w[2];
+  // The imaging locus is a line (see intersectAtHeight) of which only the side the camera
+  // sees the body on counts (Tables::viewSide): the other is a spurious root.
+  out.imagedSide = vz * m.tables().viewSide > 0.0;
+  // computeDetectorView: (x, y) = f (v_x, v_y) / v_z; zDirection (always 1 from ISDs) as
+  // imageToGround's look vector has it, so that the two stay inverse for any value.
+  const double scale = st.interior.focalLengthMm * st.zDirection / vz;
+  double dx = 0.0, dy = 0.0;
+  if (!applyOne<M>(params, vx * scale, vy * scale, dx, dy)) return out;
+  pixelFromFocal(m.focalPlane(), dx, dy, out.offset, out.sample);
+  out.valid = out.imagedSide && std::isfinite(out.offset) && std::isfinite(out.sample);
+  return out;
+}
+
+/// The look-up-table model of the residual and its derivative in the line (first guess):
+/// position and attitude linear between table nodes, distortion as the tabulated bend of the
+/// detector line. `valid` is false where x is not on the side of the camera it images.
+struct TableResidual {
+  double value = kNaN;
+  double slope = kNaN;
+  bool valid = false;
+};
+
+inline TableResidual tableResidual(const LineScanModel& m, const double x[3], double line) {
+  TableResidual out;
+  const LineScanModel::Tables& t = m.tables();
+  const int n = static_cast<int>(t.nodes.size());
+  const double f = (line - t.lambda0) * t.invLineStep;
+  const int j = clampedIndex(f, n - 2);
+  const double tau = f - j;
+  const LineScanModel::TableNode& n0 = t.nodes[j];
+  const LineScanModel::TableNode& n1 = t.nodes[j + 1];
+  const double invStep = t.invLineStep;
+  double w[3], dw[3];
+  for (int i = 0; i < 3; ++i) {
+    const double dc = n1.c[i] - n0.c[i];
+    w[i] = x[i] - (n0.c[i] + tau * dc);
+    dw[i] = -dc * invStep;
+  }
+  double v[3], dv[3];
+  for (int row = 0; row < 3; ++row) {
+    double vr = 0.0, dvr = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const double e0 = n0.rt[3 * row + i];
+      const double de = n1.rt[3 * row + i] - e0;
+      const double e = e0 + tau * de;
+      vr += e * w[i];
+      dvr += de * invStep * w[i] + e * dw[i];
+    }
+    v[row] = vr;
+    dv[row] = dvr;
+  }
+  if (!(v[2] * t.viewSide > 0.0)) return out;
+  const double fz = m.state().interior.focalLengthMm * m.state().zDirection;
+  const double iz = 1.0 / v[2];
+  const double ux = fz * v[0] * iz, uy = fz * v[1] * iz;
+  const double dux = fz * (dv[0] * v[2] - v[0] * dv[2]) * iz * iz;
+  const double duy = fz * (dv[1] * v[2] - v[1] * dv[2]) * iz * iz;
+  const double lineOffset = t.lineA + t.lineB * ux + t.lineC * uy;
+  const double dLine = t.lineB * dux + t.lineC * duy;
+  const double sigma = t.sampleA + t.sampleB * ux + t.sampleC * uy;
+  const double dSigma = t.sampleB * dux + t.sampleC * duy;
+  const int nb = static_cast<int>(t.bend.size());
+  const double fb = (sigma - t.sigma0) * t.invSampleStep;
+  const int b = clampedIndex(fb, nb - 2);
+  const double db = t.bend[b + 1] - t.bend[b];
+  const double bend = t.bend[b] + (fb - b) * db;
+  out.value = lineOffset - bend;
+  out.slope = dLine - db * t.invSampleStep * dSigma;
+  out.valid = std::isfinite(out.value) && std::isfinite(out.slope);
+  return out;
+}
+
+/// The first guess: the root of the table model, by Newton from the fitted line, clamped to
+/// the table. Returns false when the table model gives no usable root.
+inline bool tableRoot(const LineScanModel& m, const double x[3], double& line, double& slope) {
+  const LineScanModel::Tables& t = m.tables();
+  const double lo = t.lambda0;
+  const double hi = t.lambda0 + t.lineStep * static_cast<double>(t.nodes.size() - 1);
+  double l = t.fitLine0 + t.fitGradient[0] * (x[0] - t.fitCentre[0]) +
+             t.fitGradient[1] * (x[1] - t.fitCentre[1]) +
+             t.fitGradient[2] * (x[2] - t.fitCentre[2]);
+  if (!std::isfinite(l)) return false;
+  l = std::min(std::max(l, lo), hi);
+  constexpr int kMaxTableSteps = 16;
+  for (int it = 0; it < kMaxTableSteps; ++it) {
+    const TableResidual r = tableResidual(m, x, l);
+    if (!r.valid || r.slope == 0.0) return false;
+    const double step = -r.value / r.slope;
+    const double next = std::min(std::max(l + step, lo), hi);
+    slope = r.slope;
+    if (std::abs(next - l) <= 1.0e-7) {
+      line = next;
+      return true;
+    }
+    if (next == l) return false;  // pinned at an end of the table
+    l = next;
+  }
+  line = l;
+  return true;
+}
+
+/// groundToImage of one point: the table's root, then a safeguarded secant on the exact
+/// residual (see line_scan_model_image.cpp).
+template <class M>
+inline ImageResult groundToImagePoint(const LineScanModel& m, const typename M::Params& params,
+                                      double gx, double gy, double gz,
+                                      const GroundToImageOptions& o) {
+  ImageResult out;
+  const double x[3] = {gx, gy, gz};
+  if (!(std::isfinite(gx) && std::isfinite(gy) && std::isfinite(gz))) return out;
+  const LineScanState& st = m.state();
+
+  double line = o.initialLine;
+  double slope = kNaN;
+  if (!std::isfinite(line)) {
+    if (!tableRoot(m, x, line, slope)) {
+      line = 0.5 * st.lines;
+      slope = kNaN;
+    }
+  }
+
+  int evaluations = 0;
+  Residual r = residualAt<M>(m, params, x, line);
+  ++evaluations;
+  if (!r.valid) {
+    out.status = PointStatus::outOfDomain;
+    out.iterations = evaluations;
+    return out;
+  }
+  if (!std::isfinite(slope) || slope == 0.0) {
+    // No slope from the table: one probe a line away.
+    const Residual probe = residualAt<M>(m, params, x, line + 1.0);
+    ++evaluations;
+    if (probe.valid && probe.offset != r.offset) {
+      slope = probe.offset - r.offset;
+    } else {
+      slope = -1.0;  // the reference's implicit slope (line = L + offset)
+    }
+  }
+
+  // Bracket: a line with a negative and one with a positive residual, once seen.
+  double negLine = kNaN, posLine = kNaN;
+  auto record = [&](double l, double value) {
+    if (value < 0.0) negLine = l;
+    if (value > 0.0) posLine = l;
+  };
+  record(line, r.offset);
+  double prevLine = kNaN, prevSample = kNaN;
+  double widthBefore = std::numeric_limits<double>::infinity();
+  double stepCap = 0.05 * st.lines + 16.0;
+  int slowSteps = 0;
+
+  auto finish = [&](double correction, PointStatus status) {
+    double sampleRate = 0.0;
+    if (std::isfinite(prevLine) && prevLine != line) {
+      sampleRate = (r.sample - prevSample) / (line - prevLine);
+    }
+    out.line = line + correction;
+    out.sample = r.sample + sampleRate * correction;
+    out.achievedPrecisionPx = std::abs(correction) * std::max(1.0, std::abs(sampleRate));
+    out.iterations = evaluations;
+    out.status = status;
+    return out;
+  };
+
+  while (true) {
+    if (r.offset == 0.0) return finish(0.0, PointStatus::ok);
+    const double correction = -r.offset / slope;
+    if (std::abs(correction) <= o.tolerancePx) return finish(correction, PointStatus::ok);
+    if (evaluations >= o.maxIterations) {
+      return finish(std::isfinite(correction) ? correction : 0.0, PointStatus::notConverged);
+    }
+
+    double next = line + correction;
+    const bool bracketed = std::isfinite(negLine) && std::isfinite(posLine);
+    if (!bracketed) {
+      // No root enclosed yet: a trust region that doubles with every step, so a wild secant
+      // far from the root (the residual is the tangent of a large angle there) cannot throw
+      // the search off the trajectory.
+      if (std::abs(correction) > stepCap) next = line + std::copysign(stepCap, correction);
+      stepCap *= 2.0;
+    } else {
+      const double lo = std::min(negLine, posLine), hi = std::max(negLine, posLine);
+      // Bisect when the secant leaves the bracket or has not halved it in two steps.
+      if (!(next > lo && next < hi) || slowSteps >= 2) {
+        next = 0.5 * (lo + hi);
+        slowSteps = 0;
+      }
+    }
+    Residual rn = residualAt<M>(m, params, x, next);
+    ++evaluations;
+    // x not on the imaged side of the camera there, or the distortion has no inverse: step
+    // back halfway.
+    while (!rn.valid && evaluations < o.maxIterations) {
+      next = 0.5 * (line + next);
+      rn = residualAt<M>(m, params, x, next);
+      ++evaluations;
+    }
+    if (!rn.valid) return finish(0.0, PointStatus::notConverged);
+    const double stepTaken = next - line;
+    if (std::abs(stepTaken) <= 8.0 * kEps * std::max(1.0, std::abs(line))) {
+      // The step is at the rounding level of the line: nothing better can be resolved.
+      prevLine = line;
+      prevSample = r.sample;
+      line = next;
+      r = rn;
+      return finish(-r.offset / slope, PointStatus::ok);
+    }
+    const double secant = (rn.offset - r.offset) / stepTaken;
+    // Keep the old slope where the new one is useless or says the residual turned back.
+    if (std::isfinite(secant) && secant != 0.0 && (secant > 0.0) == (slope > 0.0)) {
+      slope = secant;
+    }
+    record(next, rn.offset);
+    if (std::isfinite(negLine) && std::isfinite(posLine)) {
+      const double width = std::abs(posLine - negLine);
+      slowSteps = width > 0.5 * widthBefore ? slowSteps + 1 : 0;
+      widthBefore = width;
+    }
+    prevLine = line;
+    prevSample = r.sample;
+    line = next;
+    r = rn;
+  }
+}
+
+}  // namespace swath::line_scan

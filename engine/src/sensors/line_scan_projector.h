@@ -1,0 +1,181 @@
+#pragma once
+// A fast groundToImage for the line scanner, for pipelines that project millions of
+// neighbouring points (dem2image): the same root as LineScanModel::groundToImage, to the
+// rounding of the model's own arithmetic, at a fraction of the cost of its exact residual.
+// Internal to the engine (engine/src).
+//
+// Where the exact residual spends its time, and what replaces it:
+//  - The pose. The model interpolates position and quaternion with an order-8 Lagrange
+//    stencil that depends on trunc((t - t0) / dt) only (line_scan_model_point.h, stencilAt):
+//    between two node times, and within one row of the line-rate table, the pose is therefore
+//    one polynomial of degree <= 7 in the image line. PoseTable cuts the lines into those
+//    pieces (knots at every node time of both grids and every rate-table row start, so no
+//    piece straddles a change of stencil) and stores each piece's polynomial, fitted through
+//    8 Chebyshev points of the exact poseAt: it reproduces the model's pose to the rounding of
+//    the values (positions about 1e-9 m), with derivatives, by Estrin's scheme. The rotation is
+//    formed from the interpolated quaternion by the model's own matrixFromQuat.
+//  - The distortion. The model's residual applies the distortion, iteratively for models
+//    whose closed form is the removal (RADIAL and most others). The projector solves in the
+//    plane where the closed form lives. With a closed-form removal U, the unknowns are the
+//    line L and the sample s, and the equations the undistorted point of the ground point at
+//    L equal to the undistorted image of detector pixel (0, s):
+//        F(L, s) = p(L) - U(d(s)) = 0,  p = f zDirection (v_x, v_y) / v_z,  v = R^T (X - c),
+//    d(s) = focalFromPixel(0, s); Newton on (L, s) with the analytic Jacobian. With a
+//    closed-form application D the line's residual is the model's own (the line offset of
+//    D(p(L)), zero on the detector line) and the sample follows from D(p(L)) by the affine
+//    map; Newton on L alone.
+// Both find the point where the model's residual vanishes: the model's iterative
+// application inverts U to 1e-13 mm (distortionSolveOptions), about 1e-11 px.
+//
+// Convergence is decided without a further evaluation: after a Newton step of size |delta|
+// from a point in the same piece, the error left is K |delta|^2 with K the relative curvature
+// of the residual. Measured (one exact Newton step from 1e-3 to 0.3 lines off the root): K =
+// 3e-5 per line on CTX, 6e-5 on Kaguya TC, 3e-4 to 5e-4 on LRO NAC; along the sample the
+// distortion's own curvature, 2e-5 per pixel for CTX's radial. With a bound of
+// kCurvatureBound = 1e-3, a last step of at most kAcceptStepPx = 1e-4 px leaves less than
+// 1e-11 px. A step that would cross into another piece is not accepted (the pose's slope
+// jumps there): the next evaluation is in the piece of the root. Along s the curvature costs
+// no pose: the sample is re-solved on the line-linearised equations until its own step is at
+// most kAcceptStepPx (inner iterations, a few flops each).
+//
+// Every point is computed from its own guess, whatever thread runs it: a pipeline that keeps
+// its chain of guesses per tile gets the same output for any thread count.
+
+#include <swath/sensors/line_scan_model.h>
+
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+namespace swath::line_scan {
+
+/// The model's pose as piecewise polynomials of the image line (see the file comment).
+class PoseTable {
+ public:
+  /// Degree of every piece's polynomial (the model's Lagrange order 8, less one).
+  static constexpr int kDegree = 7;
+  static constexpr int kComponents = 7;  ///< position x, y, z; quaternion x, y, z, w
+  /// Stored per coefficient: the components and a zero, an even count for the vector units.
+  static constexpr int kStride = 8;
+  /// The lines [firstLine, lastLine] cut at every change of the model's stencil.
+  PoseTable(const LineScanModel& model, double firstLine, double lastLine);
+
+  struct Piece {
+    double begin = 0.0;    ///< first line
+    double centre = 0.0;   ///< of [begin, next piece's begin]
+    double invHalf = 1.0;  ///< 2 / width
+    /// coefficient[k][c]: of x^k, x = (line - centre) * invHalf, component c.
+    alignas(16) double coefficient[kDegree + 1][kStride];
+    /// The derivative's, per line: (k + 1) coefficient[k + 1][c] invHalf.
+    alignas(16) double slope[kDegree][kStride];
+  };
+
+  /// The pose and its line derivatives at one line.
+  struct Pose {
+    double c[3];
+    double q[4];
+    double r[9];   ///< body from sensor, row-major (matrixFromQuat)
+    double dc[3];  ///< d c / d line, m per line
+    double dq[4];  ///< d q / d line
+  };
+
+  double firstLine() const { return first_; }
+  double lastLine() const { return last_; }
+  std::size_t pieceCount() const { return pieces_.size(); }
+  const Piece& piece(std::size_t i) const { return pieces_[i]; }
+  /// The first line after piece i (the next piece's begin, or lastLine()).
+  double pieceEnd(std::size_t i) const {
+    return i + 1 < pieces_.size() ? pieces_[i + 1].begin : last_;
+  }
+
+  /// The piece holding `line` (clamped to the table), searched from `hint` (the previous
+  /// point's piece: usually the same or a neighbour).
+  std::size_t locate(double line, std::size_t hint) const;
+
+  /// Evaluates piece `i` at `line` (value, rotation, derivatives).
+  void evaluate(std::size_t i, double line, Pose& out) const;
+
+  /// The pose at firstLine() and at lastLine(), evaluated once: where every point beyond
+  /// the table is classified.
+  const Pose& firstPose() const { return firstPose_; }
+  const Pose& lastPose() const { return lastPose_; }
+
+ private:
+  double first_ = 0.0;
+  double last_ = 0.0;
+  std::vector<Piece> pieces_;
+  Pose firstPose_{};
+  Pose lastPose_{};
+};
+
+/// What one solve did.
+struct ProjectorCounters {
+  std::size_t evaluations = 0;  ///< pose evaluations (the fast residual)
+  std::size_t fallbacks = 0;    ///< points handed to the model's exact groundToImage
+};
+
+/// A point's starting guess: a line and a sample (NaN: none, the projector starts from the
+/// model's own look-up table).
+struct ProjectorGuess {
+  double line = std::numeric_limits<double>::quiet_NaN();
+  double sample = std::numeric_limits<double>::quiet_NaN();
+  std::size_t piece = 0;  ///< where to start looking for the line's piece
+};
+
+class LineScanProjector {
+ public:
+  /// Accepted once the last Newton step is at most this (pixels; see the file comment).
+  static constexpr double kAcceptStepPx = 1.0e-4;
+  /// The bound K (per pixel) of the relative curvature of the residual the file comment
+  /// assumes: the error left by a last step delta is at most K delta^2.
+  static constexpr double kCurvatureBound = 1.0e-3;
+  /// Pose evaluations a warm point may take before the cold search takes over.
+  static constexpr int kMaxWarmEvaluations = 6;
+  /// Pose evaluations of the cold search before the model's exact groundToImage takes over.
+  static constexpr int kMaxColdEvaluations = 40;
+  /// Solves of the sample on one linearised line equation (remove-closed models).
+  static constexpr int kMaxSampleSteps = 8;
+
+  explicit LineScanProjector(const LineScanModel& model);
+
+  const LineScanModel& model() const { return model_; }
+  const PoseTable& poses() const { return poses_; }
+
+  /// f(type_identity<M>, params) with the model's distortion M: one dispatch for many points.
+  template <class F>
+  decltype(auto) withDistortion(F&& f) const;
+
+  /// The pixel of body-fixed point (x, y, z), from `guess` (on success, set to the solution).
+  /// A root beyond the table's ends (the image and a margin of a quarter of its lines) is
+  /// reported as an estimated line there with status ok: the point is outside the image,
+  /// which is all a lookup table needs to know. A point the fast search does not settle is
+  /// solved by the model's groundToImage. Not on the imaged side of the camera anywhere near
+  /// the guess, non-finite: as groundToImage says.
+  template <class M>
+  ImageResult solve(const typename M::Params& params, double x, double y, double z,
+                    ProjectorGuess& guess, ProjectorCounters& counters) const;
+
+  /// solve() with the distortion dispatched for this one point (tests, tools).
+  ImageResult solve(double x, double y, double z, ProjectorGuess& guess,
+                    ProjectorCounters& counters) const;
+
+ private:
+  enum class Outcome { converged, outside, failed };
+
+  template <class M>
+  Outcome newton(const typename M::Params& params, const double p[3], double& line,
+                 double& sample, std::size_t& piece, int maxEvaluations, bool cold,
+                 std::size_t& evaluations, double& lastStep) const;
+
+  const LineScanModel& model_;
+  PoseTable poses_;
+  double focalScale_;  ///< f zDirection
+  /// d(focal-plane x, y)/d sample along the detector line.
+  double detectorDx_, detectorDy_;
+  /// d(image line)/d(distorted focal x, y) and d(sample)/d(...), of pixelFromFocal.
+  double lineDx_, lineDy_, sampleDx_, sampleDy_;
+};
+
+}  // namespace swath::line_scan
+
+#include "line_scan_projector_solve.h"

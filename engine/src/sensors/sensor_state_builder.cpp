@@ -1,0 +1,171 @@
+#include <swath/error.h>
+#include <swath/sensors/ale_interpolation.h>
+#include <swath/sensors/sensor_state_builder.h>
+
+#include <algorithm>
+#include <string>
+
+namespace swath {
+namespace {
+
+constexpr const char* kFrameFunction = "swath::buildFrameState";
+constexpr const char* kLineScanFunction = "swath::buildLineScanState";
+
+/// The reference's line scanner resamples its ephemeris at no fewer nodes than this.
+constexpr std::size_t kMinLineScanNodes = 25;
+
+[[noreturn]] void refuse(const Isd& isd, const std::string& why, const char* function) {
+  throw Error(Error::SENSOR_MODEL_NOT_CONSTRUCTIBLE, isd.source + ": " + why, function);
+}
+
+/// The sensor-to-body-fixed rotation: body_rotation (J2000 to body) after the inverse of
+/// instrument_pointing (J2000 to sensor), at the union of their node times.
+ale::Orientations sensorToBody(const Isd& isd) {
+  const ale::Orientations body = ale::Orientations::fromTable(isd.bodyRotation);
+  const ale::Orientations pointing = ale::Orientations::fromTable(isd.instrumentPointing);
+  return body * pointing.inverse();
+}
+
+/// A unit quaternion as x, y, z, w (the state's order).
+std::array<double, 4> xyzw(const Eigen::Quaterniond& q) {
+  const Eigen::Quaterniond u = q.normalized();
+  return {u.x(), u.y(), u.z(), u.w()};
+}
+
+template <class Array>
+void put(std::vector<double>& out, const Array& v) {
+  for (int k = 0; k < 3; ++k) out.push_back(v[k]);
+}
+
+}  // namespace
+
+CameraInterior cameraInteriorFromIsd(const Isd& isd) {
+  CameraInterior c;
+  c.detector.sampleOrigin = isd.detectorCenterSample;
+  c.detector.lineOrigin = isd.detectorCenterLine;
+  c.detector.sampleSumming = isd.sampleSumming;
+  c.detector.lineSumming = isd.lineSumming;
+  c.detector.startingSample = isd.startingDetectorSample;
+  c.detector.startingLine = isd.startingDetectorLine;
+  c.detector.iTransS = isd.focal2PixelSamples;
+  c.detector.iTransL = isd.focal2PixelLines;
+  c.focalLengthMm = isd.focalLengthMm;
+  c.distortion = isd.distortion;
+  c.distortionCoefficients = isd.distortionCoefficients;
+  return c;
+}
+
+FrameState buildFrameState(const Isd& isd) {
+  if (isd.kind != SensorModelKind::frame) {
+    refuse(isd, "not a frame camera ISD (name_model " + isd.modelName + ")", kFrameFunction);
+  }
+  const ale::States position = ale::States::fromTable(isd.instrumentPosition);
+  if (position.times().size() != 1) {
+    // The reference: "Sensor position does not have 3 values".
+    refuse(isd,
+           "a frame camera needs exactly one instrument_position node, the ISD has " +
+               std::to_string(position.times().size()),
+           kFrameFunction);
+  }
+  const ale::Orientations body = ale::Orientations::fromTable(isd.bodyRotation);
+  const ale::Orientations toBody = sensorToBody(isd);
+  if (toBody.times().size() != 1) {
+    // The reference: "Sensor quaternion does not have 4 values".
+    refuse(isd,
+           "a frame camera needs one orientation time; instrument_pointing and body_rotation "
+           "give " +
+               std::to_string(toBody.times().size()),
+           kFrameFunction);
+  }
+
+  FrameState s;
+  s.imageId = isd.imageId;
+  s.lines = isd.lines;
+  s.samples = isd.samples;
+  s.interior = cameraInteriorFromIsd(isd);
+  s.ellipsoid = {isd.semiMajorM, isd.semiMinorM};
+  s.minHeightM = isd.minHeightM;
+  s.maxHeightM = isd.maxHeightM;
+  s.ephemerisTimeS = isd.centerTimeS;
+
+  // At the node's own time, not the centre time (the reference does not interpolate).
+  const double t = position.times()[0];
+  const ale::StateVector sensor = body.rotateState(t, position.node(0));
+  for (int k = 0; k < 3; ++k) {
+    s.positionM[k] = sensor.position[k];
+    s.velocityMPerS[k] = sensor.velocity[k];
+  }
+  s.sensorToBodyXyzw = xyzw(toBody.at(toBody.times()[0]));
+
+  const ale::States sun = ale::States::fromTable(isd.sunPosition);
+  // One sun node (every frame ISD): rotated at its own time, as the reference. Several: swath
+  // takes the sun at the exposure (the reference keeps them all; only one is ever used).
+  const double sunTime = sun.times().size() == 1 ? sun.times()[0] : t;
+  const ale::StateVector sunState =
+      body.rotateState(sunTime, sun.times().size() == 1 ? sun.node(0) : sun.at(t));
+  for (int k = 0; k < 3; ++k) s.sunPositionM[k] = sunState.position[k];
+
+  s.jitter = isd.jitter;
+  return s;
+}
+
+LineScanState buildLineScanState(const Isd& isd) {
+  if (isd.kind != SensorModelKind::lineScan) {
+    refuse(isd, "not a line scanner ISD (name_model " + isd.modelName + ")", kLineScanFunction);
+  }
+  const ale::States position = ale::States::fromTable(isd.instrumentPosition);
+  const ale::States sun = ale::States::fromTable(isd.sunPosition);
+  const ale::Orientations body = ale::Orientations::fromTable(isd.bodyRotation);
+  const ale::Orientations toBody = sensorToBody(isd);
+  const std::vector<double>& times = position.times();
+  if (times.size() < 2 || !position.hasVelocity()) {
+    refuse(isd,
+           "a line scanner needs at least two instrument_position nodes with velocities",
+           kLineScanFunction);
+  }
+  if (toBody.times().size() < 2) {
+    refuse(isd, "a line scanner needs at least two orientation times", kLineScanFunction);
+  }
+
+  LineScanState s;
+  s.imageId = isd.imageId;
+  s.lines = isd.lines;
+  s.samples = isd.samples;
+  s.interior = cameraInteriorFromIsd(isd);
+  s.ellipsoid = {isd.semiMajorM, isd.semiMinorM};
+  s.minHeightM = isd.minHeightM;
+  s.maxHeightM = isd.maxHeightM;
+  s.centerTimeS = isd.centerTimeS;
+  s.lineScanRate = isd.lineScanRate;
+  s.zDirection = 1.0;
+
+  const std::size_t nodes = std::max(kMinLineScanNodes, times.size());
+  const double start = times.front();
+  s.dtEphemS = (times.back() - start) / static_cast<double>(nodes - 1);
+  s.t0EphemS = start - isd.centerTimeS;
+  s.positionsM.reserve(3 * nodes);
+  s.velocitiesMPerS.reserve(3 * nodes);
+  s.sunPositionsM.reserve(3 * nodes);
+  for (std::size_t k = 0; k < nodes; ++k) {
+    // Absolute time, formed as the reference forms it.
+    const double t = start + static_cast<double>(k) * s.dtEphemS;
+    const ale::StateVector sensor = body.rotateState(t, position.at(t));
+    put(s.positionsM, sensor.position);
+    put(s.velocitiesMPerS, sensor.velocity);
+    put(s.sunPositionsM, body.rotateState(t, sun.at(t)).position);
+  }
+
+  const std::vector<double>& quatTimes = toBody.times();
+  const std::size_t quats = quatTimes.size();
+  s.dtQuatS = (quatTimes.back() - quatTimes.front()) / static_cast<double>(quats - 1);
+  s.t0QuatS = quatTimes.front() - isd.centerTimeS;
+  s.quatsXyzw.reserve(4 * quats);
+  for (std::size_t k = 0; k < quats; ++k) {
+    const std::array<double, 4> q =
+        xyzw(toBody.at(quatTimes.front() + static_cast<double>(k) * s.dtQuatS));
+    s.quatsXyzw.insert(s.quatsXyzw.end(), q.begin(), q.end());
+  }
+  return s;
+}
+
+}  // namespace swath

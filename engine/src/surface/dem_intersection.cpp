@@ -1,0 +1,332 @@
+#include <swath/surface/dem_intersection.h>
+
+#include <swath/error.h>
+#include <swath/srs_transform.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <oneapi/tbb/enumerable_thread_specific.h>
+#include <vector>
+
+namespace swath {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr const char* kFunction = "DemIntersector::intersect";
+// Points handled together by one serial call: one batch transformation per step over them.
+constexpr std::size_t kChunk = 4096;
+// No ray is searched in more steps than this (a ray grazing a vast DEM).
+constexpr long kMaxSteps = 1 << 20;
+
+/// The smallest ground distance (m) between neighbouring pixel centres at the DEM's centre and
+/// corners: the search's step, whatever the SRS's units.
+double smallestGroundPixelM(const DemGrid& grid) {
+  const SrsTransform toBody = SrsTransform::bodyFromMap(grid.srs);
+  const double lines[5] = {0.5, 0.5, grid.height - 0.5, grid.height - 0.5, grid.height / 2.0};
+  const double samples[5] = {0.5, grid.width - 0.5, 0.5, grid.width - 0.5, grid.width / 2.0};
+  std::vector<double> x(15), y(15), z(15, 0.0);
+  for (int k = 0; k < 5; ++k) {
+    // The pixel, its neighbour across (towards the inside) and its neighbour down.
+    const double across = samples[k] < grid.width / 2.0 ? 1.0 : -1.0;
+    const double down = lines[k] < grid.height / 2.0 ? 1.0 : -1.0;
+    mapFromPixel(grid.geoTransform, lines[k], samples[k], x[3 * k], y[3 * k]);
+    mapFromPixel(grid.geoTransform, lines[k], samples[k] + across, x[3 * k + 1], y[3 * k + 1]);
+    mapFromPixel(grid.geoTransform, lines[k] + down, samples[k], x[3 * k + 2], y[3 * k + 2]);
+  }
+  std::vector<PointStatus> status(15);
+  toBody.transform(XyzIn{x, y, z}, XyzOut{x, y, z}, status);
+  double smallest = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 5; ++k) {
+    for (int j = 1; j <= 2; ++j) {
+      const double d = std::hypot(x[3 * k + j] - x[3 * k], y[3 * k + j] - y[3 * k],
+                                  z[3 * k + j] - z[3 * k]);
+      if (std::isfinite(d) && d > 0.0) smallest = std::min(smallest, d);
+    }
+  }
+  if (!std::isfinite(smallest)) {
+    throw Error(Error::INVALID_USE,
+                "the DEM's pixel size cannot be measured on the ground (its SRS does not cover "
+                "its own grid)",
+                "DemIntersector");
+  }
+  return smallest;
+}
+
+/// Per-chunk arrays, reused by a thread from chunk to chunk.
+struct Scratch {
+  // The segment of each ray from above the DEM's highest point (a) to below its lowest (b).
+  std::vector<double> ax, ay, az, bx, by, bz;
+  std::vector<PointStatus> statusA, statusB;
+  // The search: the last step's parameter and value, the step count, the bracket.
+  std::vector<double> sPrev, fPrev, sLo, fLo, sHi, fHi, segmentM;
+  std::vector<long> steps, step;
+  std::vector<int> side;
+  // Points still searching, and their trial points (body-fixed in, map out).
+  std::vector<std::size_t> active;
+  std::vector<double> tx, ty, tz, ts;
+  std::vector<PointStatus> tstatus;
+
+  void resize(std::size_t n) {
+    for (auto* v : {&ax, &ay, &az, &bx, &by, &bz, &sPrev, &fPrev, &sLo, &fLo, &sHi, &fHi, &segmentM}) {
+      v->resize(n);
+    }
+    statusA.resize(n);
+    statusB.resize(n);
+    steps.resize(n);
+    step.resize(n);
+    side.resize(n);
+    active.reserve(n);
+    for (auto* v : {&tx, &ty, &tz, &ts}) v->resize(n);
+    tstatus.resize(n);
+  }
+};
+
+}  // namespace
+
+struct DemIntersector::Impl {
+  const SensorModel& model;
+  const DemSurface& dem;
+  DemIntersectionOptions options;
+  double topHeightM = kNaN;
+  double bottomHeightM = kNaN;
+  double stepM = kNaN;
+  SrsTransform prototype;
+  std::mutex cloning;  // clone() reads the prototype's OGR object, which is not thread-safe
+  tbb::enumerable_thread_specific<SrsTransform> transforms;
+  tbb::enumerable_thread_specific<Scratch> scratch;
+
+  Impl(const SensorModel& m, const DemSurface& d, DemIntersectionOptions o)
+      : model(m),
+        dem(d),
+        options(o),
+        prototype(SrsTransform::mapFromBody(d.grid().srs)),
+        transforms([this] {
+          const std::lock_guard lock(cloning);
+          return prototype.clone();
+        }) {
+    if (!(options.toleranceM > 0.0) || options.maxIterations < 1 || !(options.stepPixels > 0.0)) {
+      throw Error(Error::INVALID_USE,
+                  "DEM intersection options need a positive tolerance, step and iteration limit",
+                  "DemIntersector");
+    }
+    if (std::isnan(dem.minHeightM())) return;  // no finite height: every ray misses
+    // Heights of the ISD's ellipsoid bracketing the DEM's, whatever the two ellipsoids' radii.
+    const EllipsoidRadii isd = model.ellipsoid();
+    const double radiiGap = std::max(std::abs(isd.semiMajorM - dem.grid().srs.semiMajorM),
+                                     std::abs(isd.semiMinorM - dem.grid().srs.semiMinorM));
+    const double margin = 1.0 + 1.01 * radiiGap + 1e-3 * (dem.maxHeightM() - dem.minHeightM());
+    topHeightM = dem.maxHeightM() + margin;
+    bottomHeightM = dem.minHeightM() - margin;
+    stepM = options.stepPixels * smallestGroundPixelM(dem.grid());
+  }
+
+  /// Ray height above the DEM minus the DEM's height, at the trial points tx, ty, tz of the
+  /// first `count` active points (turned into map x, y, height in place); NaN off the DEM.
+  void evaluate(Scratch& s, std::size_t count, SrsTransform& toMap) const {
+    const std::span<double> x(s.tx.data(), count), y(s.ty.data(), count), z(s.tz.data(), count);
+    toMap.transform(XyzIn{x, y, z}, XyzOut{x, y, z}, std::span(s.tstatus.data(), count));
+    for (std::size_t k = 0; k < count; ++k) {
+      s.ts[k] = z[k] - dem.heightAt(x[k], y[k]);
+    }
+  }
+
+  /// Puts the point at parameter t of ray i's segment into trial slot `slot`.
+  static void pointOnRay(Scratch& s, std::size_t i, double t, std::size_t slot) {
+    s.tx[slot] = s.ax[i] + t * (s.bx[i] - s.ax[i]);
+    s.ty[slot] = s.ay[i] + t * (s.by[i] - s.ay[i]);
+    s.tz[slot] = s.az[i] + t * (s.bz[i] - s.az[i]);
+  }
+
+  BatchSummary chunk(std::size_t offset, LineSampleIn pixels, DemHitsOut hits,
+                     std::span<PointStatus> status);
+};
+
+BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels, DemHitsOut hits,
+                                         std::span<PointStatus> status) {
+  const std::size_t n = status.size();
+  const auto fill = [&](std::size_t i, PointStatus st) {
+    hits.bodyM.x[i] = hits.bodyM.y[i] = hits.bodyM.z[i] = kNaN;
+    hits.mapX[i] = hits.mapY[i] = hits.heightM[i] = kNaN;
+    status[i] = st;
+  };
+  if (std::isnan(topHeightM)) {
+    for (std::size_t i = 0; i < n; ++i) fill(i, PointStatus::noIntersection);
+    return BatchSummary::of(status, offset);
+  }
+  Scratch& s = scratch.local();
+  SrsTransform& toMap = transforms.local();
+  s.resize(n);
+  const double top[1] = {topHeightM};
+  const double bottom[1] = {bottomHeightM};
+  const auto first = [n](std::vector<double>& v) { return std::span(v.data(), n); };
+  model.imageToGround(pixels, top, XyzOut{first(s.ax), first(s.ay), first(s.az)}, {},
+                      std::span(s.statusA.data(), n));
+  model.imageToGround(pixels, bottom, XyzOut{first(s.bx), first(s.by), first(s.bz)}, {},
+                      std::span(s.statusB.data(), n));
+
+  // Every ray starts its search at its top point; the step count keeps the horizontal travel of
+  // a step within stepM (the travel across the radial direction at the top point).
+  s.active.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (s.statusA[i] != PointStatus::ok) {
+      fill(i, s.statusA[i]);
+      continue;
+    }
+    if (s.statusB[i] != PointStatus::ok) {
+      // The ray meets the top shell but not the bottom one: it grazes the body near the limb.
+      fill(i, s.statusB[i]);
+      continue;
+    }
+    const double dx = s.bx[i] - s.ax[i], dy = s.by[i] - s.ay[i], dz = s.bz[i] - s.az[i];
+    // Plain square roots: glibc's three-argument hypot is an order of magnitude slower, and
+    // these lengths are far from overflow.
+    const double r = std::sqrt(s.ax[i] * s.ax[i] + s.ay[i] * s.ay[i] + s.az[i] * s.az[i]);
+    const double radial = (dx * s.ax[i] + dy * s.ay[i] + dz * s.az[i]) / r;
+    const double lengthSquared = dx * dx + dy * dy + dz * dz;
+    const double across = std::sqrt(std::max(0.0, lengthSquared - radial * radial));
+    s.segmentM[i] = std::sqrt(lengthSquared);
+    s.steps[i] = std::clamp(static_cast<long>(std::ceil(across / stepM)), 1L, kMaxSteps);
+    s.step[i] = 0;
+    s.sPrev[i] = 0.0;
+    s.active.push_back(i);
+  }
+
+  // March: step k evaluates s = k / steps; a sign change from above (f > 0) to on or below the
+  // DEM brackets the first crossing. A value off the DEM breaks the chain of comparisons.
+  std::vector<std::size_t>& active = s.active;
+  std::vector<std::size_t> bracketed;
+  bracketed.reserve(n);
+  while (!active.empty()) {
+    for (std::size_t k = 0; k < active.size(); ++k) {
+      const std::size_t i = active[k];
+      pointOnRay(s, i, static_cast<double>(s.step[i]) / static_cast<double>(s.steps[i]), k);
+    }
+    evaluate(s, active.size(), toMap);
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < active.size(); ++k) {
+      const std::size_t i = active[k];
+      const double t = static_cast<double>(s.step[i]) / static_cast<double>(s.steps[i]);
+      const double f = s.ts[k];
+      if (s.step[i] > 0 && s.fPrev[i] > 0.0 && f <= 0.0) {
+        s.sLo[i] = s.sPrev[i];
+        s.fLo[i] = s.fPrev[i];
+        s.sHi[i] = t;
+        s.fHi[i] = f;
+        s.side[i] = 0;
+        if (f == 0.0) {
+          s.sLo[i] = t;
+          s.fLo[i] = 0.0;
+        }
+        bracketed.push_back(i);
+        continue;
+      }
+      s.sPrev[i] = t;
+      s.fPrev[i] = f;
+      if (s.step[i] == s.steps[i]) {
+        fill(i, PointStatus::noIntersection);
+        continue;
+      }
+      ++s.step[i];
+      active[kept++] = i;
+    }
+    active.resize(kept);
+  }
+
+  // Refine each bracket [lo, hi] (f(lo) > 0 >= f(hi)) by the Illinois method: regula falsi
+  // that halves the value kept at an end which survived two steps running.
+  std::vector<int> iterations(n, 0);
+  // (A march that landed on the surface exactly has lo = hi there; f(hi) = 0 re-evaluates it.)
+  active.assign(bracketed.begin(), bracketed.end());
+  while (!active.empty()) {
+    for (std::size_t k = 0; k < active.size(); ++k) {
+      const std::size_t i = active[k];
+      double t = s.sHi[i];
+      if (s.fHi[i] != 0.0) {
+        t = (s.sLo[i] * s.fHi[i] - s.sHi[i] * s.fLo[i]) / (s.fHi[i] - s.fLo[i]);
+        if (!(t > s.sLo[i] && t < s.sHi[i])) t = 0.5 * (s.sLo[i] + s.sHi[i]);
+      }
+      s.sPrev[i] = t;
+      pointOnRay(s, i, t, k);
+    }
+    evaluate(s, active.size(), toMap);
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < active.size(); ++k) {
+      const std::size_t i = active[k];
+      const double t = s.sPrev[i];
+      const double f = s.ts[k];
+      ++iterations[i];
+      const bool converged = std::abs(f) <= options.toleranceM ||
+                             (s.sHi[i] - s.sLo[i]) * s.segmentM[i] <= 1e-3 * options.toleranceM;
+      if (std::isnan(f)) {
+        // Between two heights on the DEM the ray passed over nodata: no surface to meet.
+        fill(i, PointStatus::noIntersection);
+        continue;
+      }
+      if (converged || iterations[i] >= options.maxIterations) {
+        hits.bodyM.x[i] = s.ax[i] + t * (s.bx[i] - s.ax[i]);
+        hits.bodyM.y[i] = s.ay[i] + t * (s.by[i] - s.ay[i]);
+        hits.bodyM.z[i] = s.az[i] + t * (s.bz[i] - s.az[i]);
+        hits.mapX[i] = s.tx[k];
+        hits.mapY[i] = s.ty[k];
+        hits.heightM[i] = s.tz[k];
+        status[i] = converged ? PointStatus::ok : PointStatus::notConverged;
+        continue;
+      }
+      if (f > 0.0) {
+        s.sLo[i] = t;
+        s.fLo[i] = f;
+        if (s.side[i] == +1) s.fHi[i] *= 0.5;
+        s.side[i] = +1;
+      } else {
+        s.sHi[i] = t;
+        s.fHi[i] = f;
+        if (s.side[i] == -1) s.fLo[i] *= 0.5;
+        s.side[i] = -1;
+      }
+      active[kept++] = i;
+    }
+    active.resize(kept);
+  }
+  return BatchSummary::of(status, offset);
+}
+
+DemIntersector::DemIntersector(const SensorModel& model, const DemSurface& dem,
+                               DemIntersectionOptions options)
+    : impl_(std::make_unique<Impl>(model, dem, options)) {}
+
+DemIntersector::~DemIntersector() = default;
+DemIntersector::DemIntersector(DemIntersector&&) noexcept = default;
+
+BatchSummary DemIntersector::intersect(LineSampleIn pixels, DemHitsOut hits,
+                                       std::span<PointStatus> status) const {
+  const std::size_t n = status.size();
+  checkBatchSizes(kFunction, n, pixels, hits.bodyM, XyOut{hits.mapX, hits.mapY},
+                  XyOut{hits.heightM, hits.heightM});
+  BatchSummary total;
+  for (std::size_t begin = 0; begin < n; begin += kChunk) {
+    const std::size_t count = std::min(kChunk, n - begin);
+    const DemHitsOut part{hits.bodyM.subview(begin, count), hits.mapX.subspan(begin, count),
+                          hits.mapY.subspan(begin, count), hits.heightM.subspan(begin, count)};
+    total.merge(impl_->chunk(begin, pixels.subview(begin, count), part, status.subspan(begin, count)));
+  }
+  return total;
+}
+
+BatchSummary DemIntersector::intersect(Executor& executor, LineSampleIn pixels, DemHitsOut hits,
+                                       std::span<PointStatus> status) const {
+  const std::size_t n = status.size();
+  checkBatchSizes(kFunction, n, pixels, hits.bodyM, XyOut{hits.mapX, hits.mapY},
+                  XyOut{hits.heightM, hits.heightM});
+  return executor.summarise(n, kChunk, [&](std::size_t begin, std::size_t end) {
+    const std::size_t count = end - begin;
+    const DemHitsOut part{hits.bodyM.subview(begin, count), hits.mapX.subspan(begin, count),
+                          hits.mapY.subspan(begin, count), hits.heightM.subspan(begin, count)};
+    return intersect(pixels.subview(begin, count), part, status.subspan(begin, count))
+        .offsetBy(begin);
+  });
+}
+
+}  // namespace swath

@@ -1,0 +1,75 @@
+// Every batch kernel swath has, through the workloads that `swath bench` times: the batch face
+// sliced by the Executor gives the same bits for 1, 2 and 3 threads and any grain, and the same
+// values as the seed-compatible scalar face where that one is defined (ok points).
+#include <gtest/gtest.h>
+#include <swath/execution/executor.h>
+#include <swath/workloads/workload.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "reference.h"
+
+namespace swath {
+namespace {
+
+struct Snapshot {
+  std::vector<std::vector<double>> values;
+  std::vector<PointStatus> status;
+};
+
+Snapshot snapshot(const Workload& w) {
+  Snapshot s;
+  for (auto out : w.outputs()) s.values.emplace_back(out.begin(), out.end());
+  s.status.assign(w.statuses().begin(), w.statuses().end());
+  return s;
+}
+
+bool sameBits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+TEST(Workloads, EveryBatchKernelIsThreadCountIndependentAndAgreesWithItsScalarFace) {
+  WorkloadConfig config;
+  if (test::haveShared()) config.isdDir = test::sharedDir() / "isds";
+  auto workloads = makeWorkloads(config);
+  // 11 utilities, 18 distortion directions, and with the reference ISDs 8 sensor-model ones.
+  ASSERT_GE(workloads.size(), test::haveShared() ? 37u : 29u);
+  const std::size_t n = 20011;
+  for (auto& w : workloads) {
+    SCOPED_TRACE(w->name());
+    w->prepare(n);
+    Executor serial({1});
+    serial.forEachSlice(n, [&](std::size_t b, std::size_t e) { w->runBatch(b, e); });
+    const Snapshot reference = snapshot(*w);
+    ASSERT_FALSE(reference.values.empty());
+    for (const ParallelOptions options : {ParallelOptions{2, 1000, Partitioner::automatic},
+                                          ParallelOptions{3, 333, Partitioner::simple},
+                                          ParallelOptions{2, 4096, Partitioner::staticSplit}}) {
+      w->prepare(n);
+      Executor parallel(options);
+      parallel.forEachSlice(n, [&](std::size_t b, std::size_t e) { w->runBatch(b, e); });
+      const Snapshot s = snapshot(*w);
+      for (std::size_t c = 0; c < s.values.size(); ++c) {
+        ASSERT_TRUE(sameBits(reference.values[c], s.values[c])) << options.threads << " threads";
+      }
+      ASSERT_EQ(reference.status, s.status);
+    }
+    w->prepare(n);
+    w->runScalar(0, n);
+    const Snapshot scalar = snapshot(*w);
+    std::size_t compared = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (reference.status[i] != PointStatus::ok) continue;
+      for (std::size_t c = 0; c < scalar.values.size(); ++c) {
+        const double a = reference.values[c][i], b = scalar.values[c][i];
+        ASSERT_NEAR(a, b, 1e-9 * std::max(1.0, std::abs(a))) << "point " << i << " output " << c;
+      }
+      ++compared;
+    }
+    EXPECT_GT(compared, n / 2);
+  }
+}
+
+}  // namespace
+}  // namespace swath

@@ -1,0 +1,273 @@
+// The fast line-scanner projector of dem2image (engine/src/sensors/line_scan_projector.h)
+// against the exact model on the real and USGSCSM line-scan ISDs: its pose table reproduces poseAt and
+// its derivatives, the projection's line derivative matches central differences (the
+// attitude-rate formula), and its solutions, cold and warm, are the model's cold-started
+// groundToImage to 1e-8 px over the whole image and beyond its edges, at heights from -3 to
+// +5 km; also for a closed-form-apply distortion (TRANSVERSE) put on the CTX camera.
+
+#include "sensors/line_scan_projector.h"
+#include "reference.h"
+
+#include <swath/sensors/line_scan_model.h>
+#include <swath/sensors/sensor_model.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+
+namespace swath {
+namespace {
+
+using line_scan::LineScanProjector;
+using line_scan::PoseTable;
+using line_scan::ProjectorCounters;
+using line_scan::ProjectorGuess;
+
+LineScanModel modelOf(const std::string& isd) {
+  const SensorModel m = SensorModel::fromIsdFile(test::sharedDir() / "isds" / isd);
+  return *m.lineScanModel();
+}
+
+/// The CTX camera with a TRANSVERSE distortion near the identity (a closed-form apply).
+LineScanModel ctxTransverse() {
+  LineScanState st = modelOf("ctx_isd.json").state();
+  std::vector<double> c(20, 0.0);
+  c[1] = 1.0;        // dx = ux + ...
+  c[10 + 2] = 1.0;   // dy = uy + ...
+  c[6] = 2.0e-5;     // x^3
+  c[8] = 1.0e-5;     // x y^2
+  c[10 + 7] = 3.0e-5;  // x^2 y
+  c[10 + 3] = 1.0e-4;  // x^2 in dy: bends the detector line
+  st.interior.distortion = TRANSVERSE;
+  st.interior.distortionCoefficients = c;
+  return LineScanModel(st);
+}
+
+class Projector : public ::testing::TestWithParam<std::string> {
+ protected:
+  LineScanModel model() const {
+    if (GetParam() == "ctx_transverse") return ctxTransverse();
+    return modelOf(GetParam());
+  }
+};
+
+TEST_P(Projector, PoseTableReproducesTheModelsPose) {
+  SWATH_REQUIRE_SHARED();
+  const LineScanModel m = model();
+  const LineScanProjector projector(m);
+  const PoseTable& t = projector.poses();
+  ASSERT_GT(t.pieceCount(), 0u);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(t.firstLine(), t.lastLine());
+  double worstC = 0.0, worstR = 0.0, worstDc = 0.0, worstDq = 0.0, speed = 0.0;
+  double worstMarginC = 0.0;
+  const double lines = m.state().lines;
+  std::size_t piece = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const double line = u(rng);
+    const bool inImage = line >= -1.0 && line <= lines + 1.0;
+    piece = t.locate(line, piece);
+    ASSERT_LE(t.piece(piece).begin, line);
+    ASSERT_GE(t.pieceEnd(piece), line);
+    PoseTable::Pose p;
+    t.evaluate(piece, line, p);
+    const LineScanPose e = m.poseAt(m.lineTime(line));
+    for (int k = 0; k < 3; ++k) {
+      double& worst = inImage ? worstC : worstMarginC;
+      worst = std::max(worst, std::abs(p.c[k] - e.positionM[k]));
+    }
+    for (int k = 0; k < 9; ++k) worstR = std::max(worstR, std::abs(p.r[k] - e.bodyFromSensor[k]));
+    // Derivatives against central differences inside the piece (the model's pose is only
+    // piecewise smooth).
+    const double h = 1e-3 * (t.pieceEnd(piece) - t.piece(piece).begin);
+    if (line - h < t.piece(piece).begin || line + h > t.pieceEnd(piece)) continue;
+    const LineScanPose a = m.poseAt(m.lineTime(line - h));
+    const LineScanPose b = m.poseAt(m.lineTime(line + h));
+    for (int k = 0; k < 3; ++k) {
+      const double d = (b.positionM[k] - a.positionM[k]) / (2 * h);
+      speed = std::max(speed, std::abs(d));
+      worstDc = std::max(worstDc, std::abs(p.dc[k] - d));
+    }
+    for (int k = 0; k < 4; ++k) {
+      worstDq = std::max(worstDq, std::abs(p.dq[k] - (b.quatXyzw[k] - a.quatXyzw[k]) / (2 * h)));
+    }
+  }
+  std::printf("%s: %zu pieces, pose table vs poseAt: position %.1e m "
+              "(margins, extrapolated: %.1e m), matrix %.1e, dc/dL %.1e m/line (speed %.1f "
+              "m/line), dq/dL %.1e\n",
+              GetParam().c_str(), t.pieceCount(), worstC, worstMarginC,
+              worstR, worstDc, speed, worstDq);
+  // The model's own Lagrange sums round to a few ulps of the position (5e-10 m at 3.5e6 m);
+  // beyond the image the model extrapolates its polynomial, and rounds more.
+  EXPECT_LE(worstC, 2e-8);
+  EXPECT_LE(worstMarginC, 1e-6);
+  EXPECT_LE(worstR, 2e-13);
+  EXPECT_LE(worstDc, 1e-6 * std::max(1.0, speed));
+  EXPECT_LE(worstDq, 1e-9);
+}
+
+TEST_P(Projector, ProjectionDerivativeMatchesCentralDifferences) {
+  SWATH_REQUIRE_SHARED();
+  const LineScanModel m = model();
+  const LineScanProjector projector(m);
+  const PoseTable& t = projector.poses();
+  const LineScanState& st = m.state();
+  const double focalScale = st.interior.focalLengthMm * st.zDirection;
+  double worst = 0.0;
+  int checked = 0;
+  for (int i = 1; i < 40; ++i) {
+    const double line = st.lines * (i + 0.37) / 40.0;
+    const GroundResult g = m.imageToGround(line, st.samples * (i % 7) / 6.0, 250.0);
+    ASSERT_EQ(g.status, PointStatus::ok);
+    const std::size_t piece = t.locate(line, 0);
+    const double h = 1e-3 * (t.pieceEnd(piece) - t.piece(piece).begin);
+    if (line - h < t.piece(piece).begin || line + h > t.pieceEnd(piece)) continue;
+    line_scan::projector_detail::Projection p, a, b;
+    PoseTable::Pose pose;
+    t.evaluate(piece, line, pose);
+    ASSERT_TRUE(line_scan::projector_detail::project(pose, g.xyzM.data(), m.tables().viewSide,
+                                                     focalScale, p));
+    t.evaluate(piece, line - h, pose);
+    ASSERT_TRUE(line_scan::projector_detail::project(pose, g.xyzM.data(), m.tables().viewSide,
+                                                     focalScale, a));
+    t.evaluate(piece, line + h, pose);
+    ASSERT_TRUE(line_scan::projector_detail::project(pose, g.xyzM.data(), m.tables().viewSide,
+                                                     focalScale, b));
+    for (int k = 0; k < 2; ++k) {
+      const double d = (b.p[k] - a.p[k]) / (2 * h);
+      worst = std::max(worst, std::abs(p.dp[k] - d) / std::max(std::abs(p.dp[0]), std::abs(p.dp[1])));
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 20);
+  EXPECT_LE(worst, 1e-5) << GetParam();
+}
+
+/// Ground points of image pixels over the image and a little beyond, at heights from -3 to
+/// +5 km.
+struct GroundPoint {
+  double x[3];
+};
+
+std::vector<GroundPoint> groundGrid(const LineScanModel& m, int n) {
+  std::vector<GroundPoint> out;
+  const LineScanState& st = m.state();
+  for (int i = 0; i <= n; ++i) {
+    for (int j = 0; j <= n; ++j) {
+      const double line = -0.05 * st.lines + 1.1 * st.lines * i / n;
+      const double sample = -0.05 * st.samples + 1.1 * st.samples * j / n;
+      const double h = -3000.0 + 8000.0 * ((i * 7 + j * 3) % 11) / 10.0;
+      const GroundResult g = m.imageToGround(line, sample, h);
+      if (g.status == PointStatus::ok) out.push_back({{g.xyzM[0], g.xyzM[1], g.xyzM[2]}});
+    }
+  }
+  return out;
+}
+
+TEST_P(Projector, ColdAndWarmSolutionsAreTheModels) {
+  SWATH_REQUIRE_SHARED();
+  const LineScanModel m = model();
+  const LineScanProjector projector(m);
+  const std::vector<GroundPoint> points = groundGrid(m, 60);
+  ASSERT_GT(points.size(), 3000u);
+  ProjectorCounters cold, warm;
+  ProjectorGuess chain;
+  double worstCold = 0.0, worstWarm = 0.0;
+  for (const GroundPoint& p : points) {
+    const ImageResult e = m.groundToImage(p.x[0], p.x[1], p.x[2]);
+    ASSERT_EQ(e.status, PointStatus::ok);
+    ProjectorGuess none;
+    const ImageResult c = projector.solve(p.x[0], p.x[1], p.x[2], none, cold);
+    // Warm: from the previous point of the grid (a neighbour, or the start of the next row).
+    const ImageResult w = projector.solve(p.x[0], p.x[1], p.x[2], chain, warm);
+    ASSERT_EQ(c.status, PointStatus::ok);
+    ASSERT_EQ(w.status, PointStatus::ok);
+    worstCold = std::max({worstCold, std::abs(c.line - e.line), std::abs(c.sample - e.sample)});
+    worstWarm = std::max({worstWarm, std::abs(w.line - e.line), std::abs(w.sample - e.sample)});
+  }
+  std::printf("%s: %zu points, max |fast - exact|: cold %.2e px, warm %.2e px; evaluations a "
+              "point: cold %.2f, warm %.2f; fallbacks %zu, %zu\n",
+              GetParam().c_str(), points.size(), worstCold, worstWarm,
+              static_cast<double>(cold.evaluations) / points.size(),
+              static_cast<double>(warm.evaluations) / points.size(), cold.fallbacks,
+              warm.fallbacks);
+  EXPECT_LE(worstCold, 1e-8);
+  EXPECT_LE(worstWarm, 1e-8);
+  EXPECT_EQ(cold.fallbacks, 0u);
+  EXPECT_EQ(warm.fallbacks, 0u);
+}
+
+TEST_P(Projector, PointsBeyondTheTableAreOutsideTheImage) {
+  SWATH_REQUIRE_SHARED();
+  const LineScanModel m = model();
+  const LineScanProjector projector(m);
+  const LineScanState& st = m.state();
+  for (const double line : {-0.5 * st.lines - 40.0, 1.5 * st.lines + 40.0}) {
+    const GroundResult g = m.imageToGround(line, 0.5 * st.samples, 0.0);
+    ASSERT_EQ(g.status, PointStatus::ok);
+    ProjectorCounters counters;
+    ProjectorGuess guess;
+    guess.line = line < 0 ? 0.0 : st.lines;
+    guess.sample = 0.5 * st.samples;
+    const ImageResult r = projector.solve(g.xyzM[0], g.xyzM[1], g.xyzM[2], guess, counters);
+    EXPECT_EQ(r.status, PointStatus::ok);
+    EXPECT_TRUE(r.line < projector.poses().firstLine() || r.line > projector.poses().lastLine())
+        << GetParam() << ": " << r.line;
+    EXPECT_EQ((r.line < 0), (line < 0));
+  }
+}
+
+TEST_P(Projector, WarmSolvesNeedAboutOneFastResidual) {
+  SWATH_REQUIRE_SHARED();
+  const LineScanModel m = model();
+  const LineScanProjector projector(m);
+  const std::vector<GroundPoint> points = groundGrid(m, 40);
+  using Clock = std::chrono::steady_clock;
+  // Warm solves along the grid's rows, and one exact residual a point at its solution.
+  ProjectorCounters counters;
+  ProjectorGuess chain;
+  double sink = 0.0;
+  const auto t0 = Clock::now();
+  for (int repeat = 0; repeat < 5; ++repeat) {
+    for (const GroundPoint& p : points) {
+      sink += projector.solve(p.x[0], p.x[1], p.x[2], chain, counters).line;
+    }
+  }
+  const auto t1 = Clock::now();
+  for (int repeat = 0; repeat < 5; ++repeat) {
+    for (const GroundPoint& p : points) {
+      sink += m.lineResidual(p.x[0], p.x[1], p.x[2], 0.5 * m.state().lines).sample;
+    }
+  }
+  const auto t2 = Clock::now();
+  const double n = 5.0 * points.size();
+  const double fastNs = std::chrono::duration<double, std::nano>(t1 - t0).count() / n;
+  const double exactNs = std::chrono::duration<double, std::nano>(t2 - t1).count() / n;
+  std::printf("%s: warm solve %.1f ns a point (%.2f fast residuals), one exact residual "
+              "%.1f ns (%g)\n",
+              GetParam().c_str(), fastNs, counters.evaluations / n, exactNs, sink);
+  // One fast residual a point, or little more, along the rows.
+  EXPECT_LT(counters.evaluations / n, 1.5);
+}
+
+INSTANTIATE_TEST_SUITE_P(LineScanIsds, Projector,
+                         ::testing::Values("ctx_isd.json", "ctxLineScan.json",
+                                           "kaguyatc_isd.json", "lrolroc_isd.json",
+                                           "toughLroNacLineScan.json", "orbitalLineScan.json",
+                                           "flippedOrbitalLineScan.json",
+                                           "synthetic_kplo_shadowcam_from_lrolroc_isd.json",
+                                           "ctx_transverse"),
+                         [](const auto& info) {
+                           std::string s = info.param;
+                           s = s.substr(0, s.find('.'));
+                           std::replace(s.begin(), s.end(), '-', '_');
+                           return s;
+                         });
+
+}  // namespace
+}  // namespace swath

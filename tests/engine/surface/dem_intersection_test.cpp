@@ -1,0 +1,202 @@
+// DemIntersector on real ISDs over synthetic DEMs made for their footprints: every hit lies on
+// its pixel's ray (groundToImage gives the pixel back) and on the DEM (height above the DEM's
+// ellipsoid equals the DEM's there), no part of the ray before it is below the terrain (the
+// first crossing), a flat DEM gives imageToGround at that height, rays off the DEM have no
+// hit, and thread counts give identical results.
+
+#include <swath/ellipsoid.h>
+#include <swath/error.h>
+#include <swath/srs_transform.h>
+#include <swath/surface/dem_intersection.h>
+#include <swath/synthetic/synthetic_dem.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "reference.h"
+
+namespace swath {
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+struct Scene {
+  SensorModel model;
+  DemSurface dem;
+};
+
+/// A synthetic DEM of `size` pixels of `pixelM` metres centred on the footprint centre, in an
+/// equirectangular SRS on the ISD's own ellipsoid (or on the sphere of its equatorial radius).
+Scene sceneFor(const std::string& isd, int size, double pixelM, double reliefScale = 1.0,
+               bool onSphere = false) {
+  SensorModel model = SensorModel::fromIsdFile(test::sharedDir() / "isds" / isd);
+  const auto centre = model.imageToGroundPoint(model.lines() / 2.0, model.samples() / 2.0, 0.0);
+  EllipsoidRadii r = model.ellipsoid();
+  if (onSphere) r.semiMinorM = r.semiMajorM;
+  const GeodeticPoint g = geodeticFromBody(centre.xyzM[0], centre.xyzM[1], centre.xyzM[2],
+                                           r.semiMajorM, r.semiMinorM, 1e-9);
+  SyntheticDemOptions o;
+  o.width = o.height = size;
+  o.pixelSizeM = pixelM;
+  o.centreLongitudeDeg = g.longitudeRad * kDeg;
+  o.centreLatitudeDeg = g.latitudeRad * kDeg;
+  o.srs = "+proj=eqc +lat_ts=" + std::to_string(o.centreLatitudeDeg) +
+          " +lon_0=" + std::to_string(o.centreLongitudeDeg) + " +a=" + std::to_string(r.semiMajorM) +
+          " +b=" + std::to_string(r.semiMinorM) + " +units=m +no_defs";
+  o.regionalAmplitudeM *= reliefScale;
+  o.roughAmplitudeM *= reliefScale;
+  o.craterCount = 30;
+  Executor executor({1});
+  SyntheticDem dem = makeSyntheticDem(o, executor);
+  return Scene{std::move(model), DemSurface(dem.grid, std::move(dem.heightsM))};
+}
+
+struct Pixels {
+  std::vector<double> line, sample;
+};
+
+Pixels gridOfPixels(const SensorModel& m, int across) {
+  Pixels p;
+  for (int j = 0; j < across; ++j) {
+    for (int i = 0; i < across; ++i) {
+      p.line.push_back((j + 0.5) * m.lines() / across);
+      p.sample.push_back((i + 0.5) * m.samples() / across);
+    }
+  }
+  return p;
+}
+
+struct Hits {
+  std::vector<double> x, y, z, mx, my, h;
+  std::vector<PointStatus> status;
+  explicit Hits(std::size_t n) : x(n), y(n), z(n), mx(n), my(n), h(n), status(n) {}
+  DemHitsOut out() { return DemHitsOut{XyzOut{x, y, z}, mx, my, h}; }
+};
+
+/// Checks every hit against the ray and the DEM; returns the number of hits.
+int checkHits(const Scene& s, const Pixels& p, const Hits& hits) {
+  const SrsTransform toMap = SrsTransform::mapFromBody(s.dem.grid().srs);
+  int ok = 0;
+  for (std::size_t k = 0; k < p.line.size(); ++k) {
+    if (hits.status[k] != PointStatus::ok) {
+      EXPECT_TRUE(std::isnan(hits.x[k])) << k;
+      continue;
+    }
+    ++ok;
+    const auto back = s.model.groundToImagePoint(hits.x[k], hits.y[k], hits.z[k]);
+    EXPECT_NEAR(back.line, p.line[k], 1e-6) << k;
+    EXPECT_NEAR(back.sample, p.sample[k], 1e-6) << k;
+    EXPECT_NEAR(hits.h[k], s.dem.heightAt(hits.mx[k], hits.my[k]), 1e-6) << k;
+    // The ray above the hit, sampled between it and the point 3 km higher, is above the DEM.
+    const EllipsoidRadii r = s.model.ellipsoid();
+    const double isdHeight = geodeticHeight(hits.x[k], hits.y[k], hits.z[k], r.semiMajorM,
+                                            r.semiMinorM, 1e-9).heightM;
+    const auto above = s.model.imageToGroundPoint(p.line[k], p.sample[k], isdHeight + 3000.0);
+    std::vector<double> x, y, z;
+    for (int t = 1; t <= 200; ++t) {
+      const double f = t / 200.0;
+      x.push_back(hits.x[k] + f * (above.xyzM[0] - hits.x[k]));
+      y.push_back(hits.y[k] + f * (above.xyzM[1] - hits.y[k]));
+      z.push_back(hits.z[k] + f * (above.xyzM[2] - hits.z[k]));
+    }
+    std::vector<PointStatus> st(x.size());
+    toMap.transform(XyzIn{x, y, z}, XyzOut{x, y, z}, st);
+    for (std::size_t t = 0; t < x.size(); ++t) {
+      const double dem = s.dem.heightAt(x[t], y[t]);
+      if (!std::isnan(dem)) {
+        EXPECT_GT(z[t], dem - 1e-6) << "pixel " << k << " step " << t;
+      }
+    }
+  }
+  return ok;
+}
+
+TEST(DemIntersector, LineScannerHitsLieOnTheirRaysAndOnTheDem) {
+  SWATH_REQUIRE_SHARED();
+  // CTX: 6 m pixels, a 30 km swath; the DEM (20 m pixels, 7.7 km) covers its middle only.
+  const Scene s = sceneFor("ctx_isd.json", 384, 20.0);
+  const Pixels p = gridOfPixels(s.model, 24);
+  Hits hits(p.line.size());
+  const DemIntersector intersector(s.model, s.dem);
+  const BatchSummary summary = intersector.intersect({p.line, p.sample}, hits.out(), hits.status);
+  const int ok = checkHits(s, p, hits);
+  EXPECT_EQ(static_cast<std::size_t>(ok), summary.count(PointStatus::ok));
+  EXPECT_GT(ok, 100);
+  // Samples far from the middle look beyond the DEM.
+  EXPECT_GT(summary.count(PointStatus::noIntersection), 200u);
+  EXPECT_EQ(summary.count(PointStatus::noIntersection) + summary.count(PointStatus::ok), p.line.size());
+}
+
+TEST(DemIntersector, FrameCameraHitsLieOnTheirRaysAndOnTheDem) {
+  SWATH_REQUIRE_SHARED();
+  const Scene s = sceneFor("messmdis_isd.json", 256, 400.0, 1.5);
+  const Pixels p = gridOfPixels(s.model, 20);
+  Hits hits(p.line.size());
+  const DemIntersector intersector(s.model, s.dem);
+  intersector.intersect({p.line, p.sample}, hits.out(), hits.status);
+  EXPECT_GT(checkHits(s, p, hits), 100);
+}
+
+TEST(DemIntersector, DemOnAnotherEllipsoidStillMeetsItsOwnHeights) {
+  SWATH_REQUIRE_SHARED();
+  // The Mars sphere under CTX's oblate ISD, at 80 S: the two ellipsoids' heights there differ
+  // by 19 km.
+  const Scene sphere = sceneFor("ctx_isd.json", 256, 20.0, 1.0, true);
+  const Pixels p = gridOfPixels(sphere.model, 16);
+  Hits hits(p.line.size());
+  DemIntersector(sphere.model, sphere.dem).intersect({p.line, p.sample}, hits.out(), hits.status);
+  EXPECT_GT(checkHits(sphere, p, hits), 30);
+}
+
+TEST(DemIntersector, FlatDemGivesImageToGroundAtItsHeight) {
+  SWATH_REQUIRE_SHARED();
+  Scene s = sceneFor("ctx_isd.json", 128, 100.0);
+  std::vector<float> flat(s.dem.heights().size(), -1234.5f);
+  const DemSurface dem(s.dem.grid(), flat);
+  const Pixels p = gridOfPixels(s.model, 16);
+  Hits hits(p.line.size());
+  DemIntersector(s.model, dem).intersect({p.line, p.sample}, hits.out(), hits.status);
+  int ok = 0;
+  for (std::size_t k = 0; k < p.line.size(); ++k) {
+    if (hits.status[k] != PointStatus::ok) continue;
+    ++ok;
+    const auto expected = s.model.imageToGroundPoint(p.line[k], p.sample[k], -1234.5);
+    EXPECT_NEAR(hits.x[k], expected.xyzM[0], 1e-5);
+    EXPECT_NEAR(hits.y[k], expected.xyzM[1], 1e-5);
+    EXPECT_NEAR(hits.z[k], expected.xyzM[2], 1e-5);
+    EXPECT_NEAR(hits.h[k], -1234.5, 1e-6);
+  }
+  EXPECT_GT(ok, 40);
+}
+
+TEST(DemIntersector, NodataDemHasNoHitsAndThreadsGiveIdenticalResults) {
+  SWATH_REQUIRE_SHARED();
+  Scene s = sceneFor("ctx_isd.json", 256, 20.0);
+  const Pixels p = gridOfPixels(s.model, 64);
+  Hits one(p.line.size()), two(p.line.size());
+  const DemIntersector intersector(s.model, s.dem);
+  Executor e1({1}), e2({2, 256, Partitioner::automatic});
+  intersector.intersect(e1, {p.line, p.sample}, one.out(), one.status);
+  intersector.intersect(e2, {p.line, p.sample}, two.out(), two.status);
+  EXPECT_EQ(one.status, two.status);
+  for (std::size_t k = 0; k < p.line.size(); ++k) {
+    if (one.status[k] != PointStatus::ok) continue;
+    EXPECT_EQ(one.x[k], two.x[k]);
+    EXPECT_EQ(one.z[k], two.z[k]);
+    EXPECT_EQ(one.h[k], two.h[k]);
+  }
+  const DemSurface empty(s.dem.grid(), std::vector<float>(s.dem.heights().size(), NAN));
+  Hits none(p.line.size());
+  const BatchSummary summary =
+      DemIntersector(s.model, empty).intersect({p.line, p.sample}, none.out(), none.status);
+  EXPECT_EQ(summary.count(PointStatus::noIntersection), p.line.size());
+  std::vector<double> shortSpan(3);
+  EXPECT_THROW(intersector.intersect({p.line, shortSpan}, one.out(), one.status), Error);
+}
+
+}  // namespace
+}  // namespace swath
