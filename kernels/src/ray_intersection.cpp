@@ -42,23 +42,38 @@ RayHit intersectAlongRay(const RaySurface& surface, const double c[3], const dou
     nearSide = true;
     restarted = true;
   }
-  for (int iteration = 0; iteration < kRayMaxIterations; ++iteration) {
+  constexpr double kEps = std::numeric_limits<double>::epsilon();
+  const double dLength = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  for (int iteration = 0; iteration < surface.maxIterations; ++iteration) {
     pointAt(s, hit);
-    const GeodeticPoint g =
-        geodeticFromBody(hit.x, hit.y, hit.z, a, b, 0.1 * surface.desiredPrecisionM);
-    if (g.status == PointStatus::invalidInput) return RayHit{};
-    const double residual = g.heightM - heightM;
-    const double cosLat = std::cos(g.latitudeRad);
-    const double slope = cosLat * std::cos(g.longitudeRad) * d[0] +
-                         cosLat * std::sin(g.longitudeRad) * d[1] +
-                         std::sin(g.latitudeRad) * d[2];
-    hit.iterations = iteration;
-    if (std::abs(residual) <= surface.desiredPrecisionM) {
-      hit.achievedPrecisionM = std::abs(residual) + g.achievedPrecisionM;
+    double normalU = 0.0;
+    double normalZ = 0.0;
+    const EllipseFoot foot =
+        meridianFoot(hit.x, hit.y, hit.z, a, b, 0.1 * surface.desiredPrecisionM,
+                     kEllipsoidMaxIterations, normalU, normalZ);
+    if (foot.status == PointStatus::invalidInput) return RayHit{};
+    const double residual = foot.height - heightM;
+    // The outward unit normal at the foot, from the meridian's (normalU, normalZ).
+    const double u = std::hypot(hit.x, hit.y);
+    const double slope =
+        (u > 0.0 ? normalU * (hit.x * d[0] + hit.y * d[1]) / u : 0.0) + normalZ * d[2];
+    const bool towardsRoot = side * slope > 0.0;
+    // The height is known to a few ulps of the point; along the ray that is this much of s.
+    const double pointSize = std::max({std::abs(hit.x), std::abs(hit.y), std::abs(hit.z)});
+    const double noise = 4.0 * kEps * pointSize / std::max(std::abs(slope), 1e-3 * dLength);
+    const double step = towardsRoot ? -residual / slope : 0.0;
+    if (std::abs(residual) <= surface.desiredPrecisionM ||
+        (towardsRoot && std::abs(step) <= noise)) {
+      // Converged: the last Newton step costs nothing and leaves the residual quadratically
+      // smaller; the bound stays that of the point evaluated.
+      s += step;
+      pointAt(s, hit);
+      hit.iterations = iteration + 1;
+      hit.achievedPrecisionM = std::abs(residual) + foot.achieved;
       hit.status = PointStatus::ok;
       return hit;
     }
-    if (!(side * slope > 0.0)) {
+    if (!towardsRoot) {
       // Moving away from the root. On the near side that proves a miss (convexity: the ray
       // has passed its lowest height above h); a guess past the minimum restarts once.
       if (nearSide || restarted) return miss();
@@ -69,10 +84,11 @@ RayHit intersectAlongRay(const RaySurface& surface, const double c[3], const dou
     }
     // The tangent of a convex function lies below it: after this step the point is on the
     // near side, whichever side it was on.
-    s -= residual / slope;
+    s += step;
     if (above) s = std::max(s, 0.0);
     nearSide = true;
   }
+  hit.iterations = surface.maxIterations;
   hit.status = PointStatus::notConverged;
   hit.achievedPrecisionM = std::numeric_limits<double>::infinity();
   return hit;

@@ -1,5 +1,6 @@
 // The ray / surface-at-height intersection: exact points built from geodetic coordinates, the
-// long-range conditioning, the S1 miss and the S7 choice of root.
+// long-range conditioning, the S1 miss and the S7 choice of root; the line form of the line
+// scanner (either orientation of the look vector, the crossing nearest the sensor).
 #include <swath/ellipsoid.h>
 #include <swath/ray_intersection.h>
 
@@ -145,6 +146,63 @@ TEST(RayIntersection, ASurfaceBehindTheSensorOrBesideTheRayIsAMiss) {
   }
   const double nan[3] = {std::nan(""), 0.0, 0.0};
   EXPECT_EQ(intersectAtHeight(surface, c, nan, 0.0).status, PointStatus::invalidInput);
+}
+
+/// intersectLineAtHeight as the line scanner calls it: the sensor placed per ray.
+RayHit lineHit(double a, double b, const double c[3], const double d[3], double h,
+               double precisionM = 1e-9) {
+  RaySurface surface;
+  surface.semiMajorM = a;
+  surface.semiMinorM = b;
+  surface.desiredPrecisionM = precisionM;
+  const InflatedSurface inflated = inflatedSurface(surface, h);
+  placeSensor(surface, c, !inflated.exact);
+  return intersectLineAtHeight(surface, inflated, c, d);
+}
+
+TEST(RayIntersection, ALineMeetsTheSurfaceNearestTheSensorWhicheverWayItPoints) {
+  // The look vector of a line scanner fixes a line: pointing at the body or away from it, the
+  // same point, the crossing nearest the sensor, at true geodetic height.
+  const double a = 3396.19e3, b = 3376.2e3;
+  for (double h : {0.0, -3000.0, 2500.0}) {
+    for (double lat : {-60.0 * kDeg, 4.0 * kDeg, 75.0 * kDeg}) {
+      const double lon = 137.0 * kDeg;
+      const Vec p = toVec(bodyFromGeodetic(lat, lon, h, a, b));
+      double c[3], d[3];
+      cameraLookingAt(p, tilted(normalAt(lat, lon), 0.25), 3e5, c, d);
+      const double away[3] = {-d[0], -d[1], -d[2]};
+      for (const double* dir : {static_cast<const double*>(d), static_cast<const double*>(away)}) {
+        const RayHit hit = lineHit(a, b, c, dir, h);
+        ASSERT_EQ(hit.status, PointStatus::ok) << h << " " << lat;
+        EXPECT_NEAR(hit.x, p.v[0], 1e-6) << h << " " << lat;
+        EXPECT_NEAR(hit.y, p.v[1], 1e-6);
+        EXPECT_NEAR(hit.z, p.v[2], 1e-6);
+        EXPECT_NEAR(geodeticHeight(hit.x, hit.y, hit.z, a, b, 0.0).heightM, h, 1e-8);
+        EXPECT_GE(hit.achievedPrecisionM, 0.0);
+        EXPECT_LE(hit.achievedPrecisionM, 1e-6);
+      }
+    }
+  }
+}
+
+TEST(RayIntersection, ALineFromBelowTheSurfaceOrBesideTheBodyHasNoCrossing) {
+  const double a = 1000e3, b = 900e3;
+  // Below h (at 990 m over a body asked for 2000 m, the constVelocity ISDs' case): either
+  // crossing is as near, none is on the side the sensor sees.
+  const Vec inside = toVec(bodyFromGeodetic(10.0 * kDeg, 20.0 * kDeg, 990.0, a, b));
+  const double c[3] = {inside.v[0], inside.v[1], inside.v[2]};
+  const double d[3] = {0.3, -0.2, 0.1};
+  EXPECT_EQ(lineHit(a, b, c, d, 2000.0).status, PointStatus::noIntersection);
+  // Above a sphere's surface at h (the closed-form branch): a crossing.
+  EXPECT_EQ(lineHit(a, a, c, d, -0.01 * a).status, PointStatus::ok);
+  // A line that passes beside the body, at every height.
+  const double far[3] = {2000e3, 0.0, 0.0};
+  const double beside[3] = {0.0, 1.0, 0.0};
+  for (double h : {0.0, 500.0, -500.0}) {
+    EXPECT_EQ(lineHit(a, b, far, beside, h).status, PointStatus::noIntersection) << h;
+  }
+  const double nan[3] = {std::nan(""), 0.0, 0.0};
+  EXPECT_EQ(lineHit(a, b, far, nan, 0.0).status, PointStatus::invalidInput);
 }
 
 }  // namespace

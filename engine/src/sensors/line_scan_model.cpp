@@ -91,10 +91,6 @@ LineScanPose LineScanModel::poseAt(double timeS) const {
 
 void LineScanModel::buildTables() {
   Tables& t = tables_;
-  const double a = state_.ellipsoid.semiMajorM, b = state_.ellipsoid.semiMinorM;
-  t.invA2 = 1.0 / (a * a);
-  t.invB2 = 1.0 / (b * b);
-  t.axisRatio = a / b;
   const DetectorParams& d = state_.interior.detector;
   t.lineA = (d.iTransL[0] + d.lineOrigin - d.startingLine) / d.lineSumming;
   t.lineB = d.iTransL[1] / d.lineSumming;

@@ -7,6 +7,7 @@
 #include <swath/distortion/newton_solver.h>
 #include <swath/ellipsoid.h>
 #include <swath/focal_plane.h>
+#include <swath/ray_intersection.h>
 #include <swath/sensors/line_scan_model.h>
 
 #include <algorithm>
@@ -199,153 +200,24 @@ inline bool applyOne(const typename M::Params& params, double ux, double uy, dou
 
 // ---- imageToGround ----------------------------------------------------------------------
 
-/// Geodetic height of p with the outward unit normal at its foot.
-struct HeightAndNormal {
-  double height;
-  double normal[3];
-  bool ok;
-  double precision;  ///< of the height
-};
-
-inline HeightAndNormal heightAndNormal(const double p[3], double a, double b,
-                                       double precisionM) {
-  double nu = 0.0, nz = 0.0;
-  const detail::EllipseFoot foot =
-      detail::meridianFoot(p[0], p[1], p[2], a, b, precisionM, kEllipsoidMaxIterations, nu, nz);
-  HeightAndNormal h{foot.height, {0.0, 0.0, nz}, foot.status == PointStatus::ok, foot.achieved};
-  const double u = std::hypot(p[0], p[1]);
-  if (u > 0.0) {
-    h.normal[0] = nu * p[0] / u;
-    h.normal[1] = nu * p[1] / u;
-  }
-  return h;
-}
-
-/// Where the line c + s d (d a unit vector) meets the surface at geodetic height h: the
-/// crossing nearest the camera. As in the reference, the look vector fixes a line, not a
-/// direction: its (-x, -y, -f) convention points away from the body for real ISDs (CTX, LRO,
-/// Kaguya) and towards it for USGSCSM's synthetic orbits, and the reference takes the root of
-/// smaller magnitude, of either sign. So d is first turned towards the body. At h = 0 the
-/// surface is the ellipsoid itself, solved in closed form; otherwise the inflated ellipsoid
-/// (a + h, b + h) (the reference's surface, QUIRKS S1) gives the first guess and Newton along
-/// the ray on geodeticHeight - h, kept in a bracket, the root.
-///
-/// The quadratic is solved in the frame where the inflated ellipsoid is a sphere of radius a'
-/// (z scaled by a'/b'): with m the point of the (scaled) ray nearest the centre,
-/// A = |d'|^2, D/(4A) = a'^2 - |m|^2, C = (|c'| - a')(|c'| + a') and q = -c'.d' + sqrt(A D/(4A)),
-/// the near root is C / q: no difference of nearly equal terms (Numerical Recipes §5.6 on
-/// the quadratic, with the discriminant from the closest-approach distance).
-inline GroundResult intersectAtHeight(const double c[3], const double lineDir[3],
-                                      const LineScanModel::Tables& body, double a, double b,
-                                      double h, const ImageToGroundOptions& o) {
+/// Where the line c + s d (d the look vector) meets the surface at geodetic height h: the
+/// crossing nearest the camera, by the intersection the frame camera uses too
+/// (ray_intersection.h's intersectLineAtHeight; the line convention is explained there).
+inline GroundResult intersectAtHeight(const double c[3], const double lineDir[3], double a,
+                                      double b, double h, const ImageToGroundOptions& o) {
+  RaySurface surface;
+  surface.semiMajorM = a;
+  surface.semiMinorM = b;
+  surface.desiredPrecisionM = o.precisionM;
+  surface.maxIterations = o.maxIterations;
+  const InflatedSurface inflated = inflatedSurface(surface, h);
+  placeSensor(surface, c, !inflated.exact);
+  const RayHit hit = intersectLineAtHeight(surface, inflated, c, lineDir);
   GroundResult out;
-  out.status = PointStatus::noIntersection;
-  const double ai = a + h;
-  const double bi = b + h;
-  if (!(ai > 0.0 && bi > 0.0)) return out;
-  const double k = h == 0.0 ? body.axisRatio : ai / bi;
-  const double cs[3] = {c[0], c[1], c[2] * k};
-  const double towards =
-      (cs[0] * lineDir[0] + cs[1] * lineDir[1] + cs[2] * lineDir[2] * k) > 0.0 ? -1.0 : 1.0;
-  const double d[3] = {towards * lineDir[0], towards * lineDir[1], towards * lineDir[2]};
-  const double ds[3] = {d[0], d[1], d[2] * k};
-  const double A = ds[0] * ds[0] + ds[1] * ds[1] + ds[2] * ds[2];
-  const double half = cs[0] * ds[0] + cs[1] * ds[1] + cs[2] * ds[2];
-  const double sMid = -half / A;  // closest approach of the scaled ray to the centre
-  const double m[3] = {cs[0] + sMid * ds[0], cs[1] + sMid * ds[1], cs[2] + sMid * ds[2]};
-  const double mm = m[0] * m[0] + m[1] * m[1] + m[2] * m[2];
-  const double cNorm = std::sqrt(cs[0] * cs[0] + cs[1] * cs[1] + cs[2] * cs[2]);
-  const double C = (cNorm - ai) * (cNorm + ai);
-  const double discOverA = (ai - std::sqrt(mm)) * (ai + std::sqrt(mm));
-  const bool inflatedHit = C > 0.0 && half < 0.0 && discOverA >= 0.0;
-  double s = kNaN;
-  if (inflatedHit) s = C / (-half + std::sqrt(A * discOverA));
-
-  if (h == 0.0) {
-    if (!inflatedHit) return out;
-    const double p[3] = {c[0] + s * d[0], c[1] + s * d[1], c[2] + s * d[2]};
-    // Height error to first order: |F| / |grad F|, F = (x^2 + y^2) / a^2 + z^2 / b^2 - 1.
-    const double ia2 = body.invA2, ib2 = body.invB2;
-    const double rr = p[0] * p[0] + p[1] * p[1];
-    const double f = rr * ia2 + p[2] * p[2] * ib2 - 1.0;
-    const double g = 2.0 * std::sqrt(rr * ia2 * ia2 + p[2] * p[2] * ib2 * ib2);
-    out.xyzM = {p[0], p[1], p[2]};
-    out.achievedPrecisionM = std::abs(f) / g + kEps * std::sqrt(rr + p[2] * p[2]);
-    out.status = PointStatus::ok;
-    return out;
-  }
-
-  // Newton on g(s) = height(c + s d) - h, bracket [lo, hi]: g(lo) > 0, g(hi) < 0 once known.
-  // 0: the foot iterates to the rounding level of the coordinates (ellipsoid.h).
-  const double footPrecision = 0.0;
-  const HeightAndNormal atCamera = heightAndNormal(c, a, b, footPrecision);
-  if (!atCamera.ok || !(atCamera.height > h)) return out;
-  double lo = 0.0;
-  double hi = std::numeric_limits<double>::infinity();
-  bool triedMid = false;
-  if (!inflatedHit) {
-    // The reference's surface is missed; the true one may still be met near the ray's lowest
-    // point.
-    if (!(sMid > 0.0)) return out;
-    s = sMid;
-    triedMid = true;
-  }
-  for (int it = 1; it <= o.maxIterations; ++it) {
-    const double p[3] = {c[0] + s * d[0], c[1] + s * d[1], c[2] + s * d[2]};
-    const HeightAndNormal hn = heightAndNormal(p, a, b, footPrecision);
-    if (!hn.ok) {
-      out.status = PointStatus::notConverged;
-      return out;
-    }
-    const double g = hn.height - h;
-    const double slope = hn.normal[0] * d[0] + hn.normal[1] * d[1] + hn.normal[2] * d[2];
-    // The height itself is only known to about the rounding of the coordinates; a step that
-    // small is noise.
-    const double noise = 4.0 * kEps * std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) /
-                         std::max(std::abs(slope), 1e-3);
-    const double newton = -g / slope;
-    if (slope < 0.0 && (std::abs(newton) <= o.precisionM || std::abs(newton) <= noise)) {
-      s += newton;
-      out.xyzM = {c[0] + s * d[0], c[1] + s * d[1], c[2] + s * d[2]};
-      out.achievedPrecisionM = std::abs(g) + hn.precision;
-      out.iterations = it;
-      out.status = PointStatus::ok;
-      return out;
-    }
-    if (g > 0.0) {
-      lo = std::max(lo, s);
-    } else {
-      hi = std::min(hi, s);
-    }
-    double next = s + newton;
-    if (g > 0.0 && !(slope < 0.0) && !(hi < std::numeric_limits<double>::infinity())) {
-      // Climbing and above h with no point below h seen: the lowest point of the ray is
-      // behind; look there once, else the ray never reaches h.
-      if (triedMid || !(sMid > lo)) return out;
-      triedMid = true;
-      next = sMid;
-    } else if (!(next > lo && next < hi)) {
-      if (!(hi < std::numeric_limits<double>::infinity())) {
-        if (triedMid || !(sMid > lo)) return out;
-        triedMid = true;
-        next = sMid;
-      } else {
-        next = 0.5 * (lo + hi);
-      }
-    }
-    if (hi - lo <= noise) {
-      // Bisected down to the noise: the bracket's middle.
-      s = 0.5 * (lo + hi);
-      out.xyzM = {c[0] + s * d[0], c[1] + s * d[1], c[2] + s * d[2]};
-      out.achievedPrecisionM = std::abs(g) + hn.precision;
-      out.iterations = it;
-      out.status = PointStatus::ok;
-      return out;
-    }
-    s = next;
-  }
-  out.status = PointStatus::notConverged;
-  out.iterations = o.maxIterations;
+  if (hit.status == PointStatus::ok) out.xyzM = {hit.x, hit.y, hit.z};
+  out.achievedPrecisionM = hit.achievedPrecisionM;
+  out.iterations = hit.iterations;
+  out.status = hit.status;
   return out;
 }
 
@@ -385,8 +257,7 @@ inline GroundResult imageToGroundPoint(const LineScanModel& m, const typename M:
     return out;
   }
   const LineScanState& st = m.state();
-  return intersectAtHeight(pose.c, dir, m.tables(), st.ellipsoid.semiMajorM,
-                           st.ellipsoid.semiMinorM, h, o);
+  return intersectAtHeight(pose.c, dir, st.ellipsoid.semiMajorM, st.ellipsoid.semiMinorM, h, o);
 }
 
 // ---- groundToImage ----------------------------------------------------------------------

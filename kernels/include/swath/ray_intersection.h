@@ -1,6 +1,9 @@
 #pragma once
 /// Where a ray from a sensor first meets the surface at geodetic height h above a biaxial
-/// ellipsoid: the per-point intersection both sensor models share (QUIRKS S1, S7).
+/// ellipsoid: the one intersection both sensor models use (QUIRKS S1, S7). The frame camera
+/// intersects a half-line (intersectAtHeight); the line scanner, whose look vector fixes a line
+/// and not a direction, the crossing of that line nearest the sensor (intersectLineAtHeight,
+/// which orients the line and then calls the same code).
 ///
 /// The reference intersects the "inflated" ellipsoid with semi-axes (a + h, b + h). That is the
 /// surface at height h only for h = 0 or a sphere; elsewhere it is off by up to
@@ -20,7 +23,9 @@
 ///    with g > 0 and g' >= 0 proves that the ray never comes down to h (a miss, S1). A start
 ///    on the wrong side (g < 0) is moved to the near side by one Newton step (the tangent of
 ///    a convex function lies below it); a start past the minimum falls back to where the ray
-///    enters the sphere of radius max(a, b) + |h|, which contains the surface.
+///    enters the sphere of radius max(a, b) + |h|, which contains the surface. Newton stops
+///    when |g| is at most the desired precision, or when its step is below the rounding noise
+///    of the height (a few ulps of the point, seen along the ray), and takes that last step.
 /// The intersection taken is the first one in FRONT of the sensor (s > 0), also for a sensor
 /// below h (a rover inside the ellipsoid, S7: the root where the ray leaves).
 
@@ -43,6 +48,7 @@ struct RayHit {
   double z = std::numeric_limits<double>::quiet_NaN();
   /// A bound on |height(point) - h|, metres; infinity when there is no point.
   double achievedPrecisionM = std::numeric_limits<double>::infinity();
+  /// Points Newton evaluated along the ray (0 for the closed form: h = 0 or a sphere).
   int iterations = 0;
   /// ok; noIntersection (the ray never reaches height h in front of the sensor);
   /// notConverged (the latest point); invalidInput (a non-finite ray or height).
@@ -59,21 +65,34 @@ struct RaySurface {
   /// Newton along the ray stops once |height - h| is at most this.
   double desiredPrecisionM = 1e-6;
   /// The rounding of a closed-form intersection, about an ulp of the sensor's range and of the
-  /// point (makeRaySurface sets it).
+  /// point (placeSensor sets it).
   double roundingM = 0.0;
+  /// Newton steps allowed along the ray before a point is notConverged.
+  int maxIterations = kRayMaxIterations;
 };
+
+/// Puts the sensor of `surface` at c: the rounding of its intersections and, when
+/// `needsHeight` (h != 0 on a flattened body: the only case that reads it), its height.
+inline void placeSensor(RaySurface& surface, const double c[3], bool needsHeight) noexcept {
+  constexpr double kEps = std::numeric_limits<double>::epsilon();
+  const double range = std::max({std::abs(c[0]), std::abs(c[1]), std::abs(c[2])});
+  surface.roundingM = 8.0 * kEps * (range + std::max(surface.semiMajorM, surface.semiMinorM));
+  if (needsHeight) {
+    surface.sensorHeightM =
+        geodeticHeight(c[0], c[1], c[2], surface.semiMajorM, surface.semiMinorM, 1e-9).heightM;
+  }
+}
 
 /// A RaySurface for a sensor at c above the ellipsoid (a, b), its height found once.
 inline RaySurface makeRaySurface(double semiMajorM, double semiMinorM, const double c[3],
-                                 double desiredPrecisionM = 1e-6) noexcept {
-  constexpr double kEps = std::numeric_limits<double>::epsilon();
+                                 double desiredPrecisionM = 1e-6,
+                                 int maxIterations = kRayMaxIterations) noexcept {
   RaySurface s;
   s.semiMajorM = semiMajorM;
   s.semiMinorM = semiMinorM;
-  s.sensorHeightM = geodeticHeight(c[0], c[1], c[2], semiMajorM, semiMinorM, 1e-9).heightM;
   s.desiredPrecisionM = desiredPrecisionM;
-  const double range = std::max({std::abs(c[0]), std::abs(c[1]), std::abs(c[2])});
-  s.roundingM = 8.0 * kEps * (range + std::max(semiMajorM, semiMinorM));
+  s.maxIterations = maxIterations;
+  placeSensor(s, c, true);
   return s;
 }
 
@@ -164,6 +183,35 @@ inline RayHit intersectAtHeight(const RaySurface& surface, const InflatedSurface
 inline RayHit intersectAtHeight(const RaySurface& surface, const double c[3], const double d[3],
                                 double heightM) noexcept {
   return intersectAtHeight(surface, inflatedSurface(surface, heightM), c, d);
+}
+
+/// The crossing nearest the sensor of the line c + s d (s of either sign) with the surface at
+/// the height `inflated` was made for: the line scanner's convention, where the look vector
+/// fixes a line and not a direction (its (-x, -y, -f) points away from the body for real ISDs
+/// such as CTX, LRO and Kaguya, towards it for USGSCSM's synthetic orbits, and the reference
+/// takes the root of smaller magnitude, of either sign). The line is turned towards the body
+/// and intersected as a ray. A sensor on or below that surface has no nearest crossing on
+/// the side it sees: noIntersection. `surface` must hold the sensor's height where the
+/// intersection needs it (placeSensor with needsHeight = !inflated.exact).
+inline RayHit intersectLineAtHeight(const RaySurface& surface, const InflatedSurface& inflated,
+                                    const double c[3], const double d[3]) noexcept {
+  if (!std::isfinite(d[0]) || !std::isfinite(d[1]) || !std::isfinite(d[2]) ||
+      !std::isfinite(inflated.heightM)) {
+    return RayHit{};
+  }
+  RayHit miss;
+  miss.status = PointStatus::noIntersection;
+  if (!inflated.valid) return miss;
+  const double k = inflated.k;
+  const bool sensorAbove =
+      inflated.exact
+          ? c[0] * c[0] + c[1] * c[1] + k * c[2] * c[2] > inflated.radius * inflated.radius
+          : surface.sensorHeightM > inflated.heightM;
+  if (!sensorAbove) return miss;
+  const double outward = c[0] * d[0] + c[1] * d[1] + k * c[2] * d[2];
+  const double towards = outward > 0.0 ? -1.0 : 1.0;
+  const double ray[3] = {towards * d[0], towards * d[1], towards * d[2]};
+  return intersectAtHeight(surface, inflated, c, ray);
 }
 
 }  // namespace swath

@@ -500,7 +500,8 @@ TEST(LineScanSynthetic, CentreSampleLooksAtNadirAtEveryHeight) {
       EXPECT_NEAR(g.xyzM[0], r * std::cos(th), 1e-6);
       EXPECT_NEAR(g.xyzM[1], 0.0, 1e-6);
       EXPECT_NEAR(g.xyzM[2], r * std::sin(th), 1e-6);
-      EXPECT_EQ(g.iterations > 0, h != 0.0);
+      // A sphere: the surface at every height is the inflated one, solved in closed form.
+      EXPECT_EQ(g.iterations, 0) << h;
     }
   }
 }

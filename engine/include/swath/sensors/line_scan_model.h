@@ -48,7 +48,8 @@ class Executor;
 
 /// How imageToGround intersects.
 struct ImageToGroundOptions {
-  /// Newton along the ray stops once a step is at most this (metres), for h != 0.
+  /// Newton along the ray (h != 0 on a flattened body) stops once |height - h| is at most this
+  /// (metres), or its step is below the rounding of the point (ray_intersection.h).
   double precisionM = 1.0e-9;
   int maxIterations = 30;
 };
@@ -72,7 +73,7 @@ struct GroundResult {
                              std::numeric_limits<double>::quiet_NaN()};
   /// |geodetic height of the point - requested height|, an estimate (m), >= 0.
   double achievedPrecisionM = std::numeric_limits<double>::quiet_NaN();
-  int iterations = 0;  ///< Newton steps along the ray (0 at h = 0: closed form)
+  int iterations = 0;  ///< points Newton evaluated along the ray (0 at h = 0: closed form)
   PointStatus status = PointStatus::invalidInput;
 };
 
@@ -179,8 +180,6 @@ class LineScanModel {
     double rt[9];
   };
   struct Tables {
-    /// 1 / a^2, 1 / b^2 and a / b of the ellipsoid (the closed-form intersection at h = 0).
-    double invA2 = 1.0, invB2 = 1.0, axisRatio = 1.0;
     double lambda0 = 0.0;
     double lineStep = 1.0;
     double invLineStep = 1.0;
