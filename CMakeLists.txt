@@ -44,12 +44,37 @@ find_package(GDAL CONFIG REQUIRED)
 find_package(TBB REQUIRED)
 find_package(CLI11 REQUIRED)
 
+# Python: Debian's interpreter, whose packages (python3-numpy, pybind11-dev) the module is
+# built and tested with, unless the caller names another; on by default when it is found.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python 3 the module is built for")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+if(Python3_FOUND)
+  find_package(pybind11 2.6 CONFIG)
+endif()
+set(swath_python_default OFF)
+if(Python3_FOUND AND pybind11_FOUND)
+  set(swath_python_default ON)
+endif()
+option(SWATH_BUILD_PYTHON "Build the Python module (import swath; pybind11 and NumPy)"
+       ${swath_python_default})
+set(SWATH_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE PATH
+    "Where cmake --install puts the swath package (relative to the prefix: Debian's layout)")
+
 # The dependency arrow, one layer a folder: engine -> io -> kernels. The workloads of
 # `swath bench` and `swath check` sit on top of the engine, beside the benchmarks.
 add_subdirectory(kernels)
 add_subdirectory(io)
 add_subdirectory(engine)
 add_subdirectory(bench/workloads)
+if(SWATH_BUILD_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "SWATH_BUILD_PYTHON needs pybind11 (Debian: pybind11-dev) and Python 3's "
+                        "headers (python3-dev)")
+  endif()
+  add_subdirectory(engine/python)
+endif()
 
 if(SWATH_BUILD_TESTS)
   enable_testing()

@@ -291,3 +291,8 @@ file(WRITE ${chain_dir}/nothing_left.cmake
 add_test(NAME cli.ortho_grid_failures_leave_nothing COMMAND ${CMAKE_COMMAND} -P ${chain_dir}/nothing_left.cmake)
 list(TRANSFORM chain_failures PREPEND cli.)
 set_tests_properties(cli.ortho_grid_failures_leave_nothing PROPERTIES LABELS cli DEPENDS "${chain_failures}")
+
+# The Python module (engine/python): pytest suites and the stubs' mypy check.
+if(SWATH_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

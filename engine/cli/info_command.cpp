@@ -4,6 +4,7 @@
 #include <swath/error.h>
 #include <swath/isd.h>
 #include <swath/isd_reader.h>
+#include <swath/isd_warnings.h>
 
 #include <cstdio>
 #include <fstream>
@@ -18,20 +19,6 @@ std::vector<std::uint8_t> readBytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(Error::FILE_READ, "cannot open " + path, "swath info");
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-std::vector<std::vector<double>> lineScanRateTable(const nlohmann::json& isd) {
-  std::vector<std::vector<double>> rows;
-  const auto it = isd.is_object() ? isd.find("line_scan_rate") : isd.end();
-  if (!isd.is_object() || it == isd.end() || !it->is_array()) return rows;
-  for (const auto& row : *it) {
-    std::vector<double> values;
-    if (row.is_array()) {
-      for (const auto& v : row) values.push_back(v.is_number() ? v.get<double>() : 0.0);
-    }
-    rows.push_back(values);
-  }
-  return rows;
 }
 
 int runInfo(const std::string& path) {
@@ -53,35 +40,25 @@ int runInfo(const std::string& path) {
   }
 
   // The seed's getters, as the reference would read this ISD: every warning they raise.
-  WarningList warnings;
-  const std::string model = getSensorModelName(isd, &warnings);
+  const WarningList warnings = isdGetterWarnings(isd);
+  const std::string model = getSensorModelName(isd);
   const bool lineScan = model == "USGS_ASTRO_LINE_SCANNER_SENSOR_MODEL";
-  const std::string imageId = getImageId(isd, &warnings);
-  const std::string sensor = getSensorName(isd, &warnings);
-  const std::string platform = getPlatformName(isd, &warnings);
-  const int lines = getTotalLines(isd, &warnings);
-  const int samples = getTotalSamples(isd, &warnings);
-  const double start = getStartingTime(isd, &warnings);
-  const double center = getCenterTime(isd, &warnings);
-  const double a = getSemiMajorRadius(isd, &warnings);
-  const double b = getSemiMinorRadius(isd, &warnings);
-  const double focal = getFocalLength(isd, &warnings);
-  const DistortionType distortion = getDistortionModel(isd, &warnings);
-  const std::vector<double> coeffs = getDistortionCoeffs(isd, &warnings);
-  getFocal2PixelLines(isd, &warnings);
-  getFocal2PixelSamples(isd, &warnings);
-  getDetectorCenterLine(isd, &warnings);
-  getDetectorCenterSample(isd, &warnings);
-  getDetectorStartingLine(isd, &warnings);
-  getDetectorStartingSample(isd, &warnings);
-  getSampleSumming(isd, &warnings);
-  getLineSumming(isd, &warnings);
-  const double minHeight = getMinHeight(isd, &warnings);
-  const double maxHeight = getMaxHeight(isd, &warnings);
-  const std::vector<double> positions = getSensorPositions(isd, &warnings);
-  getSensorVelocities(isd, &warnings);
-  const std::vector<double> quats = getSensorOrientations(isd, &warnings);
-  getSunPositions(isd, &warnings);
+  const std::string imageId = getImageId(isd);
+  const std::string sensor = getSensorName(isd);
+  const std::string platform = getPlatformName(isd);
+  const int lines = getTotalLines(isd);
+  const int samples = getTotalSamples(isd);
+  const double start = getStartingTime(isd);
+  const double center = getCenterTime(isd);
+  const double a = getSemiMajorRadius(isd);
+  const double b = getSemiMinorRadius(isd);
+  const double focal = getFocalLength(isd);
+  const DistortionType distortion = getDistortionModel(isd);
+  const std::vector<double> coeffs = getDistortionCoeffs(isd);
+  const double minHeight = getMinHeight(isd);
+  const double maxHeight = getMaxHeight(isd);
+  const std::vector<double> positions = getSensorPositions(isd);
+  const std::vector<double> quats = getSensorOrientations(isd);
   double end = center;
   double shownStart = start;
   std::string shownId = imageId;
@@ -95,16 +72,7 @@ int runInfo(const std::string& path) {
             last.integrationTimeS * (strict->lines - last.startLine + 0.5);
     }
   }
-  if (lineScan) {
-    const double ending = getEndingTime(isd, &warnings);
-    if (!strict) end = ending;
-    const auto table = lineScanRateTable(isd);
-    getIntegrationStartLines(table, &warnings);
-    getIntegrationStartTimes(table, &warnings);
-    getIntegrationTimes(table, &warnings);
-  } else {
-    getExposureDuration(isd, &warnings);
-  }
+  if (lineScan && !strict) end = getEndingTime(isd);
 
   std::printf("%s\n", path.c_str());
   std::printf("  model          %s\n", model.empty() ? "(none)" : model.c_str());

@@ -154,26 +154,6 @@ void readJitter(const Node& root, Isd& isd) {
   isd.jitter.lineTimesS = jitter->at("lineExposureTimes").numbers(1, kAny, "line times (s)");
 }
 
-std::vector<std::uint8_t> readFileBytes(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw Error(Error::FILE_READ, path.string() + ": is a directory, not an ISD file.",
-                "swath::readIsd");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw Error(Error::FILE_READ, path.string() + ": cannot open the ISD file.",
-                "swath::readIsd");
-  }
-  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
-                                  std::istreambuf_iterator<char>());
-  if (in.bad()) {
-    throw Error(Error::FILE_READ, path.string() + ": cannot read the ISD file.",
-                "swath::readIsd");
-  }
-  return bytes;
-}
-
 }  // namespace
 
 Isd readIsd(const nlohmann::json& document, std::string_view sourceName) {
@@ -196,8 +176,28 @@ Isd readIsdFromBytes(std::span<const std::uint8_t> bytes, std::string_view sourc
   return readIsd(parseIsdBytes(bytes, sourceName), sourceName);
 }
 
+std::vector<std::uint8_t> readIsdFileBytes(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw Error(Error::FILE_READ, path.string() + ": is a directory, not an ISD file.",
+                "swath::readIsd");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw Error(Error::FILE_READ, path.string() + ": cannot open the ISD file.",
+                "swath::readIsd");
+  }
+  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                  std::istreambuf_iterator<char>());
+  if (in.bad()) {
+    throw Error(Error::FILE_READ, path.string() + ": cannot read the ISD file.",
+                "swath::readIsd");
+  }
+  return bytes;
+}
+
 Isd readIsd(const std::filesystem::path& path) {
-  const std::vector<std::uint8_t> bytes = readFileBytes(path);
+  const std::vector<std::uint8_t> bytes = readIsdFileBytes(path);
   return readIsdFromBytes(bytes, path.string());
 }
 

@@ -113,6 +113,10 @@ Isd readIsd(const std::filesystem::path& path);
 /// when the ISD has none.
 Isd readIsd(const nlohmann::json& isd, std::string_view sourceName);
 
+/// The bytes of an ISD file, for parseIsdBytes. Throws swath::Error (FILE_READ) naming the file
+/// when it is a directory or cannot be opened or read.
+std::vector<std::uint8_t> readIsdFileBytes(const std::filesystem::path& path);
+
 /// The same from the bytes of a file (JSON or MessagePack).
 Isd readIsdFromBytes(std::span<const std::uint8_t> bytes, std::string_view sourceName);
 
