@@ -51,8 +51,8 @@ def cpp_batch_mpts(program, isd_dir, name):
                        check=True, capture_output=True)
         figures = json.loads(out.read_text())
     for row in figures["kernels"]:
-        if row["name"] == name:
-            return row["batch_mpts"], row
+        if row["kernel"] == name:
+            return row["batch_per_s"] * 1e-6, row
     raise SystemExit(f"swath bench did not measure {name}: {figures}")
 
 

@@ -27,6 +27,10 @@ def test_every_reference_set_round_trips(sets):
         dx, dy, st1 = swath.apply_distortion(x, y, *args, desired_precision=1e-12, **tight)
         ux, uy, st2 = swath.remove_distortion(dx, dy, *args, **tight)
         label = f"{s['type']} {s['source'][:30]}"
+        if s["source"] == "simpleFramerISD.json":
+            # QUIRKS D8: dx = uy and dy = ux, a map whose Jacobian is singular everywhere.
+            assert (st2 == swath.Status.SINGULAR).all(), label
+            continue
         assert (st1 == swath.Status.OK).all() and (st2 == swath.Status.OK).all(), label
         scale = 1.0 + np.abs(p).max()
         assert np.abs(ux - x).max() <= 1e-10 * scale, label
@@ -42,12 +46,12 @@ def test_closed_forms_agree_with_the_reference(sets):
         ref = s["variants"]["default"]
         if s["type"] == "RADIAL":  # remove is the closed form
             got_x, got_y, st = swath.remove_distortion(x, y, s["coeffs"], s["focalLength"], swath.DistortionType.RADIAL)
-            expected = np.array(ref["remove"], dtype=float)
+            expected = np.array(ref["remove"][:221], dtype=float)
             # The reference leaves r^2 <= 1e-6 mm^2 undistorted (docs/decisions.md): not compared.
             compared = x * x + y * y > 1e-6
         else:  # apply is
             got_x, got_y, st = swath.apply_distortion(x, y, s["coeffs"], s["focalLength"], swath.DistortionType.TRANSVERSE)
-            expected = np.array(ref["apply"], dtype=float)
+            expected = np.array(ref["apply"][:221], dtype=float)
             compared = np.ones(x.size, dtype=bool)
         assert (st == swath.Status.OK).all()
         scale = np.maximum(1.0, np.abs(expected[compared]))

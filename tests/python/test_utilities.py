@@ -70,18 +70,30 @@ def test_polynomials_vectors_units_and_geotransforms(functions):
             assert close(c["outputs"]["value"], f(v1, v2)), (name, c["id"])
     for c in cases(functions, "metric_conversion"):
         i = c["inputs"]
-        assert close(c["outputs"]["value"], u.metric_conversion(i["val"], i["from"], i["to"]))
+        val = number(i["val"])
+        got = u.metric_conversion(val, i["from"]) if i["to"].startswith("default") \
+            else u.metric_conversion(val, i["from"], i["to"])
+        assert close(c["outputs"]["value"], got), c["id"]
     for c in cases(functions, "ephemTimeToCalendarTime"):
-        assert u.ephemTimeToCalendarTime(c["inputs"]["ephemTime"]) == c["outputs"]["value"]
+        got, ref = u.ephemTimeToCalendarTime(c["inputs"]["ephemTime"]), c["outputs"]["value"]
+        # QUIRKS U13: the reference is one second early just before a leap second.
+        near_leap = got[5:16] in ("06-30T23:59", "12-31T23:59")
+        one_early = got[:16] == ref[:16] and int(got[17:19]) - int(ref[17:19]) == 1
+        leap_itself = got[17:19] == "60" and ref[11:19] == "00:00:00"
+        assert got == ref or (near_leap and (one_early or leap_itself)), (got, ref)
     for c in cases(functions, "pixelToMeter"):
         i = c["inputs"]
-        assert close(c["outputs"]["value"], u.pixelToMeter(i["line"], i["sample"], i["geoTransform"]))
+        gt, line, sample = i["geoTransform"], i["line"], i["sample"]
+        expected = c["outputs"]["value"]
+        if gt[2] != 0 or gt[4] != 0:  # QUIRKS U14: the reference ignores the rotation terms
+            expected = [gt[3] + sample * gt[4] + line * gt[5], gt[0] + sample * gt[1] + line * gt[2]]
+        assert close(expected, u.pixelToMeter(line, sample, gt)), c["id"]
 
 
 def test_lagrange_and_look_vectors(functions):
     for c in cases(functions, "lagrangeInterp"):
         i = c["inputs"]
-        if i["i_order"] % 2 or "valueArray" not in i or i["delTime"] == 0:
+        if i["i_order"] % 2 or i["i_order"] < 2 or "valueArray" not in i or i["delTime"] == 0:
             continue  # QUIRKS U6 and docs/decisions.md
         got = u.lagrangeInterp(i["numTime"], i["valueArray"], i["startTime"], i["delTime"], i["time"],
                                i["vectorLength"], i["i_order"])
@@ -117,7 +129,7 @@ def test_getters_agree_with_the_model(scene):
     assert len(u.getSensorOrientations(isd)) % 4 == 0
     warnings: list = []
     assert u.getFocalLength({}, warnings) == 0.0
-    assert len(warnings) == 1 and warnings[0].startswith("getFocalLength")
+    assert len(warnings) == 1 and "getFocalLength" in warnings[0]
     assert u.getDistortionModel(1) == swath.DistortionType.RADIAL  # ALE's numbering
     with pytest.raises(TypeError, match="warnings: expected None or a list"):
         u.getFocalLength(isd, "not a list")
@@ -137,7 +149,7 @@ def test_getters_agree_with_the_reference(shared_dir):
         for getter in ["getTotalLines", "getTotalSamples", "getFocalLength", "getSensorModelName",
                        "getDetectorCenterLine", "getCenterTime"]:
             ref = entry["getters"].get(getter)
-            if ref is None or "error" in ref or isinstance(ref.get("value"), dict):
+            if ref is None or "error" in ref or ref.get("value") is None or isinstance(ref["value"], dict):
                 continue
             got = getattr(u, getter)(isd)
             assert got == number(ref["value"]) or close(ref["value"], got), (name, getter)

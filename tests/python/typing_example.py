@@ -33,5 +33,6 @@ def example(isd: str, dem: str, lut: str) -> float:
         swath.SensorModel({"name_model": "none"})
     except swath.Error as e:
         name = str(e)
-    return float(precision[ok].sum()) + x + y + elevation + len(name) + summary["pixels"] + len(warnings) \
+    pixels: int = summary["pixels"]
+    return float(precision[ok].sum()) + x + y + elevation + len(name) + pixels + len(warnings) \
         + float(back_line[0] + back_sample[0] + dx[0] + dy[0] + st[0] + status[0])
