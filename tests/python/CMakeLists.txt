@@ -34,3 +34,12 @@ if(SWATH_MYPY)
   set_tests_properties(python.mypy_stubs PROPERTIES LABELS python
                        ENVIRONMENT "MYPYPATH=${PROJECT_BINARY_DIR}/python")
 endif()
+
+# cmake --install puts the package where Debian's python3 looks (lib/python3/dist-packages).
+add_test(NAME python.installed_package
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install
+                 -DINSTALL_DIR=${SWATH_PYTHON_INSTALL_DIR} -DPYTHON=${Python3_EXECUTABLE}
+                 -DISD=${python_scene}/frame.json
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_installed_package.cmake)
+set_tests_properties(python.installed_package PROPERTIES LABELS "python;install"
+                     FIXTURES_REQUIRED python_scene TIMEOUT 600)

@@ -43,7 +43,7 @@ nlohmann::json jsonFromPython(const py::handle& document) {
 
 IsdDocument isdDocument(const py::handle& pathOrDict, const char* argument) {
   const py::module_ abc = py::module_::import("collections.abc");
-  if (py::isinstance(pathOrDict, abc.attr("Mapping"))) return {jsonFromPython(pathOrDict), "ISD dict"};
+  if (py::isinstance(pathOrDict, abc.attr("Mapping"))) return {jsonFromPython(pathOrDict), kIsdDictSource};
   const std::string path = existingPathArgument(pathOrDict, argument);
   const std::vector<std::uint8_t> bytes = readIsdFileBytes(path);
   return {parseIsdBytes(bytes, path), path};

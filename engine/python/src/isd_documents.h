@@ -13,9 +13,12 @@ namespace swath::python {
 
 namespace py = pybind11;
 
+/// What names an ISD given as a dict in messages (a file is named by its path).
+inline constexpr const char* kIsdDictSource = "ISD dict";
+
 struct IsdDocument {
   nlohmann::json json;
-  std::string source;  ///< the path, or "ISD dict", for messages
+  std::string source;  ///< the path, or kIsdDictSource, for messages
 };
 
 /// A JSON-able Python object (dicts, lists, numbers, strings, NumPy arrays) as JSON;

@@ -52,9 +52,6 @@ py::dict statusCounts(const BatchSummary& s) {
   return counts;
 }
 
-// The ISD's file name as the CLI records it in the outputs' metadata and messages.
-std::string isdLabel(const PythonSensorModel& model) { return model.source; }
-
 // Runs `pipeline` with the GIL released, then raises KeyboardInterrupt (or the progress
 // callback's exception) if that is what stopped it.
 template <class Pipeline>
@@ -82,7 +79,10 @@ py::dict dem2image(const py::handle& isd, const py::handle& demArgument,
   options.type = type == "Float32" ? BandType::float32 : BandType::float64;
   options.nodata = nodata;
   options.creationOptions = creationOptionsArgument(creationOptions);
-  if (model.source != "ISD dict") options.isdName = std::filesystem::path(model.source).filename().string();
+  // The ISD's file name in the output's metadata, as the CLI writes it.
+  if (model.source != kIsdDictSource) {
+    options.isdName = std::filesystem::path(model.source).filename().string();
+  }
   Executor executor = executorFor(threads);
   PythonProgress progress(std::move(progressCallback));
   const DemToImageSummary s = runReleased(progress, [&] {
@@ -157,7 +157,7 @@ py::dict ortho(const py::handle& isd, const py::handle& imageArgument, const py:
   options.method = *method;
   options.nodata = nodata;
   options.creationOptions = creationOptionsArgument(creationOptions);
-  options.modelLabel = isdLabel(model);
+  options.modelLabel = model.source;  // the CLI names the ISD as given
   Executor executor = executorFor(threads);
   PythonProgress progress(std::move(progressCallback));
   const OrthoSummary r = runReleased(progress, [&] {
