@@ -14,7 +14,9 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 
 option(SWATH_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SWATH_BUILD_BENCH "Build the Google Benchmark programs" ON)
-option(SWATH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+set(SWATH_SANITIZE OFF CACHE STRING
+    "Sanitizers: ON (or address) for AddressSanitizer + UndefinedBehaviorSanitizer, thread for ThreadSanitizer")
+set_property(CACHE SWATH_SANITIZE PROPERTY STRINGS OFF ON address thread)
 option(SWATH_NATIVE "Build for this machine's instruction set (-march=native)" OFF)
 set(SWATH_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH
     "Reference data (isds/, reference/); tests that need it skip when it is absent")
@@ -22,7 +24,12 @@ set(SWATH_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_SOURCE_DIR}/cmake")
 include(SwathTargets)
 
-if(SWATH_SANITIZE)
+if(SWATH_SANITIZE STREQUAL "thread")
+  # The engine's and the pipelines' threads (oneTBB, the writer, the interruption watcher).
+  # oneTBB and GDAL themselves are not instrumented: tests/tsan.supp names what TSan cannot see.
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+elseif(SWATH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()

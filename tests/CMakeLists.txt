@@ -49,6 +49,24 @@ add_test(NAME install.find_package_consumer
 set_tests_properties(install.find_package_consumer PROPERTIES LABELS install TIMEOUT 600)
 add_subdirectory(fuzz)
 
+# Real runs of the swath program signalled at several moments, on full and read-only disks, and
+# a bounded soak of random runs (tests/engine/cli): each script checks what is left behind.
+set(cli_scripts ${CMAKE_CURRENT_SOURCE_DIR}/engine/cli)
+add_test(NAME cli.interrupted_runs_leave_nothing
+         COMMAND bash ${cli_scripts}/interrupt_runs.sh $<TARGET_FILE:swath>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_interrupt)
+set_tests_properties(cli.interrupted_runs_leave_nothing PROPERTIES LABELS "cli;signals" TIMEOUT 300)
+add_test(NAME cli.full_and_read_only_disks
+         COMMAND bash ${cli_scripts}/full_disk.sh $<TARGET_FILE:swath>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_full_disk)
+set_tests_properties(cli.full_and_read_only_disks PROPERTIES LABELS cli SKIP_RETURN_CODE 77
+                     TIMEOUT 120)
+set(SWATH_SOAK_SECONDS 90 CACHE STRING "How long the soak ctest runs random commands (s)")
+add_test(NAME soak.random_runs_and_interruptions
+         COMMAND bash ${cli_scripts}/soak.sh $<TARGET_FILE:swath>
+                 ${CMAKE_CURRENT_BINARY_DIR}/soak ${SWATH_SOAK_SECONDS})
+set_tests_properties(soak.random_runs_and_interruptions PROPERTIES LABELS soak TIMEOUT 240)
+
 # The swath program as a user runs it: exit codes and the lines they read.
 function(swath_cli_test name regex)
   add_test(NAME cli.${name} COMMAND swath ${ARGN})
@@ -285,6 +303,19 @@ foreach(t IN LISTS chain_failures ITEMS chain_dem2image chain_ortho_grid chain_o
     set_tests_properties(cli.${t} PROPERTIES FIXTURES_REQUIRED chain_scene)
   endif()
 endforeach()
+# No output may be one of the inputs (every spelling, link and VRT source of it); the inputs stay
+# byte for byte what they were.
+add_test(NAME cli.outputs_never_overwrite_inputs
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:swath> -DSCENE=${chain_scene}
+                 -DWORK=${chain_dir}/untouched
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_inputs_untouched.cmake)
+set_tests_properties(cli.outputs_never_overwrite_inputs PROPERTIES LABELS cli
+                     FIXTURES_REQUIRED chain_scene)
+swath_cli_failure(info_folder "swath: error: ${chain_dir} is a folder, not an ISD file" info ${chain_dir})
+swath_cli_failure(dem2image_isd_folder "${chain_dir}: is a directory, not an ISD file" dem2image
+                  ${chain_dir} ${chain_scene}/dem.tif ${chain_dir}/never.tif)
+set_tests_properties(cli.dem2image_isd_folder PROPERTIES FIXTURES_REQUIRED chain_scene)
+list(APPEND chain_failures dem2image_isd_folder)
 file(WRITE ${chain_dir}/nothing_left.cmake
      "file(GLOB left \"${chain_dir}/*never*\" \"${chain_dir}/.*never*\")\n"
      "if(left)\n  message(FATAL_ERROR \"left behind: \${left}\")\nendif()\n")

@@ -15,4 +15,7 @@ void addDem2imageCommand(CLI::App& app);
 void addSynthCommand(CLI::App& app);
 void addOrthoCommand(CLI::App& app);
 
+/// Parses the command line and runs its command; the exit status (errors said on stderr).
+int runCommandLine(int argc, char** argv);
+
 }  // namespace swath::cli

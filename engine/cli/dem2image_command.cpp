@@ -28,7 +28,10 @@ struct Dem2imageArgs {
 
 void run(const Dem2imageArgs& a) {
   const auto start = std::chrono::steady_clock::now();
+  refuseOutputsThatAreInputs({{"ISD", a.isd}, {"DEM", a.dem, true}},
+                             {{"OUT", a.out}, a.raster.previewFile()});
   const SensorModel model = SensorModel::fromIsdFile(a.isd);
+  refuseDemOfAnotherBody(a.dem, model);
   DemToImageOptions options;
   options.type = a.type == "Float32" ? BandType::float32 : BandType::float64;
   options.nodata = a.nodata;

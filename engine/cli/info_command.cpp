@@ -6,6 +6,7 @@
 #include <swath/isd_reader.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -15,9 +16,16 @@ namespace swath::cli {
 namespace {
 
 std::vector<std::uint8_t> readBytes(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw Error(Error::FILE_READ, path + " is a folder, not an ISD file", "swath info");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(Error::FILE_READ, "cannot open " + path, "swath info");
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in),
+                                  std::istreambuf_iterator<char>()};
+  if (in.bad()) throw Error(Error::FILE_READ, "cannot read " + path, "swath info");
+  return bytes;
 }
 
 std::vector<std::vector<double>> lineScanRateTable(const nlohmann::json& isd) {

@@ -2,11 +2,36 @@
 #include "raster_options.h"
 
 #include <swath/error.h>
+#include <swath/interruption.h>
 #include <swath/version.h>
 
 #include <iostream>
+#include <string>
+
+namespace {
+
+/// The command a line names (its first word that is not an option), for the interruption line.
+std::string commandName(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (argv[i][0] != '-') return argv[i];
+  }
+  return {};
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
+  // First, before any thread exists: SIGINT, SIGTERM, SIGHUP end the run cleanly.
+  swath::handleInterruptions(commandName(argc, argv));
+  const int status = swath::cli::runCommandLine(argc, argv);
+  // Interrupted, whether the work stopped with an error or finished regardless.
+  if (swath::interruptionSignal() != 0) swath::exitInterrupted();
+  return status;
+}
+
+namespace swath::cli {
+
+int runCommandLine(int argc, char** argv) {
   CLI::App app{"swath: planetary camera geometry at raster scale.\n"
                "Run `swath COMMAND --help` for the options of a command."};
   app.set_version_flag("--version", swath::versionString());
@@ -35,9 +60,12 @@ int main(int argc, char** argv) {
     std::cerr << "swath: " << e.what() << " (see swath --help)\n";
     return 2;
   } catch (const swath::Error& e) {
+    // The error of work stopped by an interruption is said by the interruption's line.
+    if (swath::interruptionSignal() != 0) swath::exitInterrupted();
     std::cerr << "swath: error: " << e.getMessage() << "\n";
     return 1;
   } catch (const std::exception& e) {
+    if (swath::interruptionSignal() != 0) swath::exitInterrupted();
     std::cerr << "swath: error: " << e.what() << "\n";
     return 1;
   }
@@ -47,3 +75,5 @@ int main(int argc, char** argv) {
   }
   return 0;
 }
+
+}  // namespace swath::cli

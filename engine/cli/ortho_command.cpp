@@ -29,6 +29,8 @@ struct OrthoArgs {
 
 void run(const OrthoArgs& a) {
   const auto start = std::chrono::steady_clock::now();
+  refuseOutputsThatAreInputs({{"ISD", a.isd}, {"IMAGE", a.image, true}, {"DEM", a.dem, true}},
+                             {{"OUT", a.out}, a.raster.previewFile()});
   OrthoOptions options;
   if (!a.targetSrs.empty()) {
     try {
@@ -44,6 +46,7 @@ void run(const OrthoArgs& a) {
   options.modelLabel = a.isd;
 
   const SensorModel model = SensorModel::fromIsdFile(a.isd);
+  refuseDemOfAnotherBody(a.dem, model);
   const Progress progress = a.raster.progress();
   const DemSurface dem = DemSurface::fromFile(a.dem, progress.scaled(0.0, 0.1));
   Executor executor = a.raster.executor();

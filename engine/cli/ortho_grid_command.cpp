@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -26,7 +27,15 @@ struct OrthoGridArgs {
 
 void run(const OrthoGridArgs& a) {
   const auto start = std::chrono::steady_clock::now();
+  std::vector<CommandFile> outputs{{"OUT", a.out}, a.raster.previewFile()};
+  if (!a.image.empty()) {
+    outputs.push_back({"VRT", a.vrt.empty() ? std::filesystem::path(a.out).replace_extension(".vrt")
+                                            : std::filesystem::path(a.vrt)});
+  }
+  refuseOutputsThatAreInputs({{"ISD", a.isd}, {"--dem", a.dem, true}, {"--image", a.image, true}},
+                             outputs);
   const SensorModel model = SensorModel::fromIsdFile(a.isd);
+  if (!a.dem.empty()) refuseDemOfAnotherBody(a.dem, model);
   GeolocationGridOptions options;
   options.step = a.step;
   if (!a.dem.empty()) options.dem = a.dem;

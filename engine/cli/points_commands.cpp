@@ -3,6 +3,7 @@
 #include "commands.h"
 
 #include <swath/csv_table.h>
+#include <swath/input_output_check.h>
 #include <swath/error.h>
 #include <swath/sensors/sensor_model.h>
 
@@ -32,6 +33,7 @@ void summarise(const char* command, const BatchSummary& s, const std::string& ou
 }
 
 void runImageToGround(const PointsArgs& a) {
+  refuseOutputsThatAreInputs({{"ISD", a.isd}, {"--in", a.in}}, {{"--out", a.out}});
   const SensorModel model = SensorModel::fromIsdFile(a.isd);
   const CsvColumns in = readCsvColumns(a.in, {"line", "sample"}, {"height"});
   const std::size_t n = in.rows();
@@ -52,6 +54,7 @@ void runImageToGround(const PointsArgs& a) {
 }
 
 void runGroundToImage(const PointsArgs& a) {
+  refuseOutputsThatAreInputs({{"ISD", a.isd}, {"--in", a.in}}, {{"--out", a.out}});
   const SensorModel model = SensorModel::fromIsdFile(a.isd);
   const CsvColumns in = readCsvColumns(a.in, {"x", "y", "z"});
   const std::size_t n = in.rows();

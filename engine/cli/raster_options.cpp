@@ -1,7 +1,11 @@
 #include "raster_options.h"
 
+#include <swath/error.h>
+#include <swath/raster.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 
@@ -31,6 +35,23 @@ void addRasterOptions(CLI::App* cmd, RasterCommandOptions& options) {
   cmd->add_flag("-q,--quiet", options.quiet, "No progress bar and no summary on stderr");
   cmd->add_option("--preview", options.previewPng,
                   "Also write a quick-look PNG of the output to this path");
+}
+
+void refuseDemOfAnotherBody(const std::string& demPath, const SensorModel& model) {
+  constexpr double kOtherBody = 0.02;
+  const RasterReader dem(demPath);
+  if (!dem.hasSrs()) return;
+  const Srs& srs = dem.srs();
+  const double isdRadiusM = model.ellipsoid().semiMajorM;
+  const double relative = std::abs(srs.semiMajorM - isdRadiusM) / isdRadiusM;
+  if (!(relative <= kOtherBody)) {
+    char line[400];
+    std::snprintf(line, sizeof line,
+                  "DEM %s is not of the ISD's body: its SRS '%s' has an equatorial radius of "
+                  "%.0f m, the ISD's body %.0f m (%.0f %% apart)",
+                  demPath.c_str(), srs.name.c_str(), srs.semiMajorM, isdRadiusM, 100.0 * relative);
+    throw Error(Error::INVALID_USE, line, "refuseDemOfAnotherBody");
+  }
 }
 
 CLI::Validator positiveNumber() {

@@ -3,8 +3,10 @@
 // same way everywhere.
 
 #include <swath/execution/executor.h>
+#include <swath/input_output_check.h>
 #include <swath/preview.h>
 #include <swath/progress.h>
+#include <swath/sensors/sensor_model.h>
 
 #include <CLI/CLI.hpp>
 #include <string>
@@ -20,6 +22,8 @@ struct RasterCommandOptions {
 
   Executor executor() const { return Executor({threads}); }
   Progress progress() const { return Progress::commandLine(quiet); }
+  /// The --preview file, for refuseOutputsThatAreInputs (an empty path when not asked).
+  CommandFile previewFile() const { return {"--preview", previewPng}; }
   /// Writes the preview of `raster` when --preview was given, and says where unless quiet.
   void writePreviewIfAsked(const std::string& raster, PreviewStyle style) const;
 };
@@ -27,6 +31,12 @@ struct RasterCommandOptions {
 /// Adds --threads, --co (GDAL's -co: see gdalStyleArguments), --quiet and --preview to `cmd`.
 /// --co values are checked to be KEY=VALUE.
 void addRasterOptions(CLI::App* cmd, RasterCommandOptions& options);
+
+/// Refuses a DEM whose SRS is of another body than the ISD's (an Earth WGS 84 DEM under a Mars
+/// ISD): its equatorial radius more than 2 % from the model's, where the sphere and the
+/// ellipsoid of one body differ by well under 1 %. A DEM without an SRS is left to the
+/// pipeline to report. Throws swath::Error (INVALID_USE) naming the DEM and both radii.
+void refuseDemOfAnotherBody(const std::string& demPath, const SensorModel& model);
 
 /// A validator of a finite number above zero ("'abc' is not a positive number"), clearer than
 /// CLI11's range check.

@@ -52,6 +52,9 @@ void runSynth(const SynthArgs& a) {
   if (fs::exists(a.outdir, ec) && !fs::is_directory(a.outdir, ec)) {
     throw Error(Error::FILE_WRITE, a.outdir + ": exists and is not a folder", "swath synth");
   }
+  std::vector<CommandFile> outputs{a.raster.previewFile()};
+  for (const fs::path& path : syntheticScenePaths(a.outdir).all()) outputs.push_back({"OUTDIR's", path});
+  refuseOutputsThatAreInputs({}, outputs);
   Executor executor = a.raster.executor();
   const Progress progress = a.raster.progress();
   const auto t0 = std::chrono::steady_clock::now();

@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <system_error>
 
 namespace swath {
 namespace {
@@ -105,7 +107,10 @@ CsvWriter::CsvWriter(std::filesystem::path path, const std::vector<std::string>&
     : path_(std::move(path)), tmp_(temporaryPathFor(path_)) {
   file_ = std::fopen(tmp_.c_str(), "wb");
   if (file_ == nullptr) {
-    throw Error(Error::FILE_WRITE, "cannot write " + path_.string(), "CsvWriter");
+    throw Error(Error::FILE_WRITE,
+                "cannot write " + path_.string() + ": " +
+                    describeWriteFailure(path_, std::generic_category().message(errno)),
+                "CsvWriter");
   }
   row(header);
 }
@@ -129,7 +134,11 @@ void CsvWriter::row(const std::vector<std::string>& fields) {
 void CsvWriter::commit() {
   const bool ok = std::ferror(file_) == 0 && std::fclose(file_) == 0;
   file_ = nullptr;
-  if (!ok) throw Error(Error::FILE_WRITE, "cannot write " + path_.string() + " (disk full?)", "CsvWriter");
+  if (!ok) {
+    throw Error(Error::FILE_WRITE,
+                "cannot write " + path_.string() + ": " + describeWriteFailure(path_, "write failed"),
+                "CsvWriter");
+  }
   moveIntoPlace(tmp_, path_);
   committed_ = true;
 }

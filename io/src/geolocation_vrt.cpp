@@ -28,7 +28,8 @@ void writeGeolocationVrt(const std::filesystem::path& image, const GeolocationLa
                                                             FALSE, nullptr, nullptr, nullptr);
   if (out == nullptr) {
     throw Error(Error::FILE_WRITE,
-                "cannot write " + vrt.string() + ": " + errors.message("VRT creation failed"),
+                "cannot write " + vrt.string() + ": " +
+                    describeWriteFailure(vrt, errors.message("VRT creation failed")),
                 kFunction);
   }
   CPLStringList geolocation;

@@ -141,7 +141,8 @@ void writePreview(const std::filesystem::path& raster, const std::filesystem::pa
   if (!ok) {
     std::filesystem::remove(temporary, ignored);
     throw Error(Error::FILE_WRITE,
-                "cannot write " + png.string() + ": " + errors.message("PNG creation failed"),
+                "cannot write " + png.string() + ": " +
+                    describeWriteFailure(png, errors.message("PNG creation failed")),
                 kFunction);
   }
   moveIntoPlace(temporary, png);

@@ -1,5 +1,7 @@
 #include <swath/progress.h>
 
+#include <swath/interruption.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -7,6 +9,8 @@
 namespace swath {
 
 namespace {
+
+std::atomic<bool> barLineOpen{false};
 
 int CPL_STDCALL silent(double, const char*, void*) { return TRUE; }
 
@@ -45,6 +49,7 @@ struct TerminalBar {
       std::fputs(" - done.\n", out);
       finished = true;
     }
+    barLineOpen.store(!finished);
     std::fflush(out);
   }
 
@@ -68,6 +73,8 @@ struct ScaledPart {
 
 }  // namespace
 
+bool terminalBarLineOpen() noexcept { return barLineOpen.load(); }
+
 Progress::Progress() : function_(&silent), data_(nullptr) {}
 
 Progress::Progress(GDALProgressFunc function, void* data, std::shared_ptr<void> owner)
@@ -88,7 +95,12 @@ Progress Progress::fromGdal(GDALProgressFunc function, void* data) {
 
 bool Progress::operator()(double fraction, const char* message) const {
   const double f = std::isnan(fraction) ? 0.0 : std::clamp(fraction, 0.0, 1.0);
-  return function_(f, message != nullptr ? message : "", data_) != FALSE;
+  const bool goOn = function_(f, message != nullptr ? message : "", data_) != FALSE;
+  return goOn && interruptionSignal() == 0;
+}
+
+int CPL_STDCALL Progress::forGdal(double fraction, const char* message, void* data) {
+  return (*static_cast<const Progress*>(data))(fraction, message) ? TRUE : FALSE;
 }
 
 Progress Progress::scaled(double from, double to) const {

@@ -88,7 +88,8 @@ RasterWriter::RasterWriter(std::filesystem::path finalPath, RasterSpec spec)
                             options.List());
   if (dataset_ == nullptr) {
     fail(Error::FILE_WRITE,
-         "cannot write " + target + ": " + errors.message("GDAL could not create the file"),
+         "cannot write " + target + ": " +
+             describeWriteFailure(finalPath_, errors.message("GDAL could not create the file")),
          kFunction);
   }
   try {
@@ -182,7 +183,9 @@ void RasterWriter::writeAs(int band, const RasterWindow& window, const void* val
       window.width, window.height, asDouble ? GDT_Float64 : GDT_Float32, 0, 0, nullptr);
   if (err != CE_None) {
     fail(Error::FILE_WRITE,
-         "cannot write " + target + ": " + errors.message("write failed"), kFunction);
+         "cannot write " + target + ": " +
+             describeWriteFailure(finalPath_, errors.message("write failed")),
+         kFunction);
   }
 }
 
@@ -220,15 +223,17 @@ void RasterWriter::commit() {
   }
   if (!closedOk) {
     abandon();
-    fail(Error::FILE_WRITE, "cannot write " + target + ": " + reason, kFunction);
+    fail(Error::FILE_WRITE, "cannot write " + target + ": " + describeWriteFailure(finalPath_, reason),
+         kFunction);
   }
   // A side-car left by an earlier file of that name would describe the old file, not this one.
   std::filesystem::remove(auxPath(finalPath_), ec);
-  std::filesystem::rename(temporaryPath_, finalPath_, ec);
-  if (ec) {
+  // Through moveIntoPlace: an interrupted run publishes nothing more (swath/interruption.h).
+  try {
+    moveIntoPlace(temporaryPath_, finalPath_);
+  } catch (const Error&) {
     abandon();
-    fail(Error::FILE_WRITE, "cannot write " + target + ": renaming failed: " + ec.message(),
-         kFunction);
+    throw;
   }
   if (std::filesystem::exists(auxPath(temporaryPath_), ec)) {
     std::filesystem::rename(auxPath(temporaryPath_), auxPath(finalPath_), ec);

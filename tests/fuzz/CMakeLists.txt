@@ -66,3 +66,39 @@ add_test(NAME fuzz.isd_reader
     -DSECONDS=${SWATH_FUZZ_SECONDS}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_isd_fuzzer.cmake)
 set_tests_properties(fuzz.isd_reader PROPERTIES LABELS fuzz TIMEOUT 600)
+
+# The raster fuzzer: hostile rasters through RasterReader and DemSurface::fromFile (the readers
+# behind every raster command), compiled with their io, kernels and surface sources and linked
+# to the system's GDAL.
+set(raster_sources ${CMAKE_CURRENT_SOURCE_DIR}/raster_fuzzer.cpp)
+foreach(source io/src/raster_reader.cpp io/src/gdal_support.cpp io/src/srs.cpp
+               io/src/progress.cpp io/src/interruption.cpp io/src/output_file.cpp
+               kernels/src/geo_transform.cpp engine/src/surface/dem_surface.cpp
+               engine/src/surface/dem_grid.cpp)
+  list(APPEND raster_sources ${PROJECT_SOURCE_DIR}/${source})
+endforeach()
+file(GLOB engine_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/engine/include/swath/surface/*.h)
+get_target_property(gdal_includes GDAL::GDAL INTERFACE_INCLUDE_DIRECTORIES)
+set(gdal_system_includes ${gdal_includes})
+list(REMOVE_ITEM gdal_system_includes /usr/include)
+list(TRANSFORM gdal_system_includes PREPEND -isystem)
+set(raster_fuzzer ${CMAKE_CURRENT_BINARY_DIR}/raster_fuzzer)
+add_custom_command(
+  OUTPUT ${raster_fuzzer}
+  COMMAND ${SWATH_FUZZ_CXX} ${flags}
+          -I${PROJECT_SOURCE_DIR}/io/include -I${PROJECT_SOURCE_DIR}/io/src
+          -I${PROJECT_SOURCE_DIR}/kernels/include -I${PROJECT_SOURCE_DIR}/engine/include
+          ${system_includes} ${gdal_system_includes}
+          ${raster_sources} $<TARGET_LINKER_FILE:GDAL::GDAL> -lpthread -o ${raster_fuzzer}
+  DEPENDS ${raster_sources} ${headers} ${engine_headers}
+  COMMAND_EXPAND_LISTS
+  COMMENT "Building the raster fuzzer with ${SWATH_FUZZ_CXX}")
+add_custom_target(swath_raster_fuzzer ALL DEPENDS ${raster_fuzzer})
+
+add_test(NAME fuzz.raster_inputs
+  COMMAND ${CMAKE_COMMAND}
+    -DFUZZER=${raster_fuzzer}
+    -DCORPUS=${CMAKE_CURRENT_BINARY_DIR}/raster_corpus
+    -DSECONDS=${SWATH_FUZZ_SECONDS}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_raster_fuzzer.cmake)
+set_tests_properties(fuzz.raster_inputs PROPERTIES LABELS fuzz TIMEOUT 600)

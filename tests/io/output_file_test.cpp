@@ -8,7 +8,9 @@
 
 #include "scratch.h"
 
+#include <algorithm>
 #include <filesystem>
+#include <vector>
 #include <fstream>
 #include <sstream>
 
@@ -55,6 +57,28 @@ TEST(OutputFile, MissingFolderIsNamedAndNothingAppears) {
     EXPECT_NE(e.getMessage().find("missing/a.json"), std::string::npos) << e.getMessage();
   }
   EXPECT_FALSE(fs::exists(dir / "missing"));
+}
+
+TEST(OutputFile, PendingOutputsAreKnownUntilMovedOrDiscarded) {
+  const fs::path dir = freshDir();
+  const auto pending = [](const fs::path& output) {
+    const std::vector<fs::path> all = outputsInProgress();
+    return std::find(all.begin(), all.end(), output) != all.end();
+  };
+  const fs::path kept = temporaryPathFor(dir / "kept.txt");
+  const fs::path dropped = temporaryPathFor(dir / "dropped.txt");
+  std::ofstream(kept) << "kept";
+  std::ofstream(dropped) << "dropped";
+  std::ofstream(fs::path(dropped.string() + ".aux.xml")) << "<PAMDataset/>";
+  EXPECT_TRUE(pending(dir / "kept.txt"));
+  EXPECT_TRUE(pending(dir / "dropped.txt"));
+  moveIntoPlace(kept, dir / "kept.txt");
+  discardTemporary(dropped);
+  EXPECT_FALSE(pending(dir / "kept.txt"));
+  EXPECT_FALSE(pending(dir / "dropped.txt"));
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename());
+  EXPECT_EQ(names, std::vector<std::string>{"kept.txt"});
 }
 
 }  // namespace

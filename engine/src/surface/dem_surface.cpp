@@ -5,7 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <new>
+#include <string>
+#include <unistd.h>
 
 namespace swath {
 
@@ -24,6 +28,19 @@ double lerp(double a, double b, double f) {
   if (f == 0.0) return a;
   if (f == 1.0) return b;
   return a + f * (b - a);
+}
+
+double physicalMemoryBytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES);
+  const long pageSize = sysconf(_SC_PAGESIZE);
+  if (pages <= 0 || pageSize <= 0) return std::numeric_limits<double>::infinity();
+  return static_cast<double>(pages) * static_cast<double>(pageSize);
+}
+
+std::string gibibytes(double bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f GiB", bytes / (1024.0 * 1024.0 * 1024.0));
+  return text;
 }
 
 }  // namespace
@@ -46,7 +63,24 @@ DemSurface DemSurface::fromFile(const std::filesystem::path& path, const Progres
                 kFunction);
   }
   DemGrid grid{reader.width(), reader.height(), reader.geoTransform(), reader.srs()};
-  std::vector<float> heights(grid.pixelCount());
+  // Held whole: a DEM larger than the machine's memory is refused, not swapped to death or
+  // ended by the kernel's OOM killer.
+  const double bytes = static_cast<double>(grid.pixelCount()) * sizeof(float);
+  const double memory = physicalMemoryBytes();
+  if (bytes > memory) {
+    throw Error(Error::FILE_READ,
+                "DEM " + name + " is " + std::to_string(grid.width) + " x " +
+                    std::to_string(grid.height) + " pixels: holding it takes " +
+                    gibibytes(bytes) + ", more than this machine's " + gibibytes(memory),
+                kFunction);
+  }
+  std::vector<float> heights;
+  try {
+    heights.resize(grid.pixelCount());
+  } catch (const std::bad_alloc&) {
+    throw Error(Error::FILE_READ,
+                "DEM " + name + ": not enough memory to hold its " + gibibytes(bytes), kFunction);
+  }
   const std::optional<double> nodata = reader.nodata(1);
   for (int y0 = 0; y0 < grid.height; y0 += kRowsPerRead) {
     const int rows = std::min(kRowsPerRead, grid.height - y0);

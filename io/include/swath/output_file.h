@@ -2,24 +2,50 @@
 /// Outputs appear whole or not at all: every file swath writes is written under a temporary
 /// name in the target folder and renamed into place once complete. The rename stays within
 /// one folder, so it is atomic on a POSIX file system; a run that fails, is interrupted or is
-/// cancelled leaves nothing under the final name (only, at worst after a crash, a hidden
-/// ".<name>.<random>.tmp" file).
+/// cancelled leaves nothing under the final name (only, at worst after a crash or SIGKILL, a
+/// hidden ".<name>.<random>.tmp" file).
+///
+/// Every temporary name handed out is remembered until it is moved into place or discarded,
+/// so that a process ending on a signal (swath/interruption.h) removes the temporary files
+/// that its threads have not removed themselves. Once the process is interrupted no output is
+/// moved into place any more.
 
 #include <filesystem>
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace swath {
 
-/// ".<file name>.<16 random hex digits>.tmp" in finalPath's folder.
+/// ".<file name>.<16 random hex digits>.tmp" in finalPath's folder, remembered as pending
+/// until moveIntoPlace or discardTemporary.
 std::filesystem::path temporaryPathFor(const std::filesystem::path& finalPath);
 
 /// Renames `temporaryPath` to `finalPath`, replacing a file there. Throws swath::Error
-/// (FILE_WRITE) naming finalPath when the rename fails; the temporary file is then removed.
+/// (FILE_WRITE) naming finalPath when the rename fails or the process has been interrupted;
+/// the temporary file is then removed.
 void moveIntoPlace(const std::filesystem::path& temporaryPath,
                    const std::filesystem::path& finalPath);
 
+/// Removes a temporary file (and the ".aux.xml" GDAL may have put beside it) and forgets it.
+void discardTemporary(const std::filesystem::path& temporaryPath) noexcept;
+
+/// Why writing `finalPath` failed, in the user's terms: "the disk is full (12 kB free in DIR)"
+/// or "DIR is on a read-only file system" when its folder says so, else `detail` (GDAL's or the
+/// system's own words). GDAL reports a full disk in libtiff's terms ("Write error at scanline
+/// 0", "Error fetching directory count"), which name neither the cause nor the folder.
+std::string describeWriteFailure(const std::filesystem::path& finalPath, const std::string& detail);
+
 /// Writes `text` to `finalPath` through a temporary file. Throws swath::Error (FILE_WRITE)
-/// naming finalPath when the folder is missing or not writable, or the disk is full.
+/// naming finalPath and the system's reason when the folder is missing or not writable, or
+/// the disk is full.
 void writeTextFile(const std::filesystem::path& finalPath, std::string_view text);
+
+/// The final names of the outputs being written at this moment (temporary files pending).
+std::vector<std::filesystem::path> outputsInProgress();
+
+/// For a process about to end on a signal: removes every pending temporary file and blocks
+/// every later temporary name and rename (they wait for ever: the process ends first).
+void abandonAllTemporariesForExit() noexcept;
 
 }  // namespace swath

@@ -9,6 +9,10 @@
 /// on stderr (GDALTermProgress itself writes to stdout, where the CLI's output goes), and only
 /// once the work has taken longer than a delay (1 s by default): quick work prints nothing.
 ///
+/// Interruption. Once the process has received SIGINT, SIGTERM or SIGHUP (swath/interruption.h)
+/// every Progress reports a cancellation, whatever its callback says: the work stops through
+/// its ordinary cancellation path.
+///
 /// Threads. A Progress is not thread-safe (the terminal bar has state). Parallel work reports
 /// through a ProgressCounter: workers add what they finished, from any thread; one thread at a
 /// time forwards the fraction, and every worker sees a cancellation.
@@ -43,16 +47,23 @@ class Progress {
   /// this one, as GDALCreateScaledProgress does.
   Progress scaled(double from, double to) const;
 
-  GDALProgressFunc gdalFunction() const { return function_; }
-  void* gdalData() const { return data_; }
+  /// For GDAL calls that take a callback: this Progress (which must outlive the call) with
+  /// its interruption check.
+  GDALProgressFunc gdalFunction() const { return &Progress::forGdal; }
+  void* gdalData() const { return const_cast<Progress*>(this); }
 
  private:
   Progress(GDALProgressFunc function, void* data, std::shared_ptr<void> owner);
+  static int CPL_STDCALL forGdal(double fraction, const char* message, void* data);
 
   GDALProgressFunc function_;
   void* data_;
   std::shared_ptr<void> owner_;  // keeps data_ alive for the callbacks swath makes itself
 };
+
+/// True while a terminal bar has drawn part of its line (so that a message printed now should
+/// begin on a new line).
+bool terminalBarLineOpen() noexcept;
 
 /// A thread-safe count of work done out of `total` units, forwarded to a Progress.
 class ProgressCounter {

@@ -1,0 +1,94 @@
+#!/usr/bin/env bash
+# SIGINT, SIGTERM and SIGHUP sent to real runs of `swath dem2image` at several moments: once the
+# handlers are in place (reading the ISD and the DEM), once the temporary output exists
+# (computing), half-way through (computing and writing blocks), and once the bar says "done"
+# (the last compression, the close and the rename). Each moment is recognised, not guessed
+# with a sleep: the process's blocked-signal mask, the temporary file, the progress bar.
+# After every run: the exit status is 128 + the signal, the last line of stderr says what was
+# interrupted, the process ended within a second of the signal, no temporary file remains,
+# and the output is absent or identical to the reference run's.
+#
+# usage: interrupt_runs.sh SWATH WORKDIR
+set -euo pipefail
+swath=$1
+work=$2
+rm -rf "$work"
+mkdir -p "$work"
+
+# A scene large enough that one thread takes a few seconds over it (the bar shows after 1 s).
+"$swath" synth "$work/scene" --size 1024 --seed 7 --quiet
+isd=$work/scene/linescan.json
+dem=$work/scene/dem.tif
+"$swath" dem2image "$isd" "$dem" "$work/reference.tif" --threads 1 --quiet
+
+failures=0
+fail() {
+  echo "FAIL: $*"
+  failures=$((failures + 1))
+}
+
+now() { date +%s.%N; }
+
+# Waits (up to 60 s) until the command "$@" succeeds; false if it never does or $pid ends.
+wait_for() {
+  local deadline=$(($(date +%s) + 60))
+  until "$@"; do
+    kill -0 "$pid" 2>/dev/null || return 1
+    [ "$(date +%s)" -lt "$deadline" ] || return 1
+    sleep 0.01
+  done
+}
+
+# The three signals blocked in the main thread: swath's handling is in place.
+handlers_installed() {
+  local mask
+  mask=$(awk '/^SigBlk:/ {print $2}' "/proc/$pid/status" 2>/dev/null) || return 1
+  [ -n "$mask" ] && (((0x$mask & 0x4003) == 0x4003))
+}
+temporary_exists() { compgen -G "$out/.lut.tif.*.tmp" >/dev/null; }
+bar_at_half() { grep -q -- '50' "$err" 2>/dev/null; }
+bar_done() { grep -q -- '- done\.' "$err" 2>/dev/null; }
+
+declare -A number=([INT]=2 [TERM]=15 [HUP]=1)
+for moment in handlers_installed temporary_exists bar_at_half bar_done; do
+  for sig in INT TERM HUP; do
+    out=$work/$moment.$sig
+    err=$out/stderr
+    mkdir -p "$out"
+    "$swath" dem2image "$isd" "$dem" "$out/lut.tif" --threads 1 2>"$err" &
+    pid=$!
+    if ! wait_for "$moment"; then
+      wait "$pid" || true
+      fail "$moment $sig: the run ended before the moment came"
+      continue
+    fi
+    sent=$(now)
+    kill -s "$sig" "$pid"
+    status=0
+    wait "$pid" || status=$?
+    seconds=$(awk -v a="$sent" -v b="$(now)" 'BEGIN {printf "%.3f", b - a}')
+    last=$(tail -n 1 "$err")
+    expected=$((128 + number[$sig]))
+    echo "$moment SIG$sig: exit $status after ${seconds} s: $last"
+    if [ "$status" -ne "$expected" ]; then
+      fail "$moment SIG$sig: exit $status, expected $expected"
+    fi
+    if ! [[ "$last" =~ ^swath:\ dem2image\ interrupted\ by\ SIG$sig ]]; then
+      fail "$moment SIG$sig: last line '$last'"
+    fi
+    if awk -v s="$seconds" 'BEGIN {exit !(s >= 1.0)}'; then
+      fail "$moment SIG$sig: took $seconds s to stop"
+    fi
+    if compgen -G "$out/.*.tmp*" >/dev/null; then
+      fail "$moment SIG$sig: left $(ls -A "$out")"
+    fi
+    if [ -e "$out/lut.tif" ] && ! cmp -s "$out/lut.tif" "$work/reference.tif"; then
+      fail "$moment SIG$sig: lut.tif differs from the reference run's"
+    fi
+  done
+done
+if [ "$failures" -ne 0 ]; then
+  echo "$failures failure(s)"
+  exit 1
+fi
+echo "every interrupted run stopped cleanly"
