@@ -103,14 +103,12 @@ std::string describeWriteFailure(const std::filesystem::path& finalPath,
   struct statvfs fs {};
   if (statvfs(folder.c_str(), &fs) != 0) return detail;
   if ((fs.f_flag & ST_RDONLY) != 0) return folder.string() + " is on a read-only file system";
-  // A write that failed with less than a megabyte left failed for want of room: the next
-  // block or strip of a GeoTIFF is larger than that.
+  // A write that failed with less than a megabyte left (the partial file still in place)
+  // failed for want of room: the next block or strip of a GeoTIFF is larger than that.
   constexpr double kNearlyFullBytes = 1024.0 * 1024.0;
   const double freeBytes = static_cast<double>(fs.f_bavail) * static_cast<double>(fs.f_frsize);
-  if (freeBytes < kNearlyFullBytes) {
-    return "the disk is full (No space left on device: " +
-           std::to_string(static_cast<long long>(freeBytes / 1024.0)) + " kB free in " +
-           folder.string() + ")";
+  if (freeBytes < kNearlyFullBytes || detail.find("No space left") != std::string::npos) {
+    return "No space left on device (the disk of " + folder.string() + " is full)";
   }
   return detail;
 }

@@ -125,6 +125,9 @@ RasterWriter::~RasterWriter() {
 void RasterWriter::abandon() noexcept {
   if (dataset_ != nullptr) {
     detail::GdalErrorCapture quiet;
+    // A file about to be deleted need not have its cached blocks compressed and written: an
+    // interrupted run stops at once rather than after flushing (MarkSuppressOnClose).
+    dataset_->MarkSuppressOnClose();
     GDALClose(GDALDataset::ToHandle(dataset_));
     dataset_ = nullptr;
   }
@@ -222,9 +225,10 @@ void RasterWriter::commit() {
     reason = "the temporary file " + temporaryPath_.string() + " disappeared";
   }
   if (!closedOk) {
+    // Described while the partial file still takes its room on the disk.
+    const std::string why = describeWriteFailure(finalPath_, reason);
     abandon();
-    fail(Error::FILE_WRITE, "cannot write " + target + ": " + describeWriteFailure(finalPath_, reason),
-         kFunction);
+    fail(Error::FILE_WRITE, "cannot write " + target + ": " + why, kFunction);
   }
   // A side-car left by an earlier file of that name would describe the old file, not this one.
   std::filesystem::remove(auxPath(finalPath_), ec);

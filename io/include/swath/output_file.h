@@ -30,9 +30,9 @@ void moveIntoPlace(const std::filesystem::path& temporaryPath,
 /// Removes a temporary file (and the ".aux.xml" GDAL may have put beside it) and forgets it.
 void discardTemporary(const std::filesystem::path& temporaryPath) noexcept;
 
-/// Why writing `finalPath` failed, in the user's terms: "the disk is full (12 kB free in DIR)"
-/// or "DIR is on a read-only file system" when its folder says so, else `detail` (GDAL's or the
-/// system's own words). GDAL reports a full disk in libtiff's terms ("Write error at scanline
+/// Why writing `finalPath` failed, in the user's terms: "No space left on device (the disk of
+/// DIR is full)" or "DIR is on a read-only file system" when its folder says so, else `detail`
+/// (GDAL's or the system's own words). Call it before removing the partial file. GDAL reports a full disk in libtiff's terms ("Write error at scanline
 /// 0", "Error fetching directory count"), which name neither the cause nor the folder.
 std::string describeWriteFailure(const std::filesystem::path& finalPath, const std::string& detail);
 

@@ -18,7 +18,7 @@ trap cleanup EXIT
 cleanup
 rm -rf "$work"
 mkdir -p "$full" "$readonly_dir"
-if ! mount -t tmpfs -o size=256k tmpfs "$full" 2>/dev/null ||
+if ! mount -t tmpfs -o size=64k tmpfs "$full" 2>/dev/null ||
    ! mount -t tmpfs -o ro,size=256k tmpfs "$readonly_dir" 2>/dev/null; then
   echo "skipped: mounting a tmpfs is not permitted here (the test needs root)"
   exit 77
@@ -48,7 +48,7 @@ expect() {
   [ -z "$(ls -A "$folder")" ] || fail "$name: left $(ls -A "$folder")"
 }
 
-# 256 kB cannot hold a 256 x 256 Float64 two-band table, compressed or not.
+# 64 kB holds none of these outputs, compressed or not.
 expect dem2image_full "swath: error: .*$full/lut.tif.*(No space left on device|disk space)" "$full" -- \
   "$swath" dem2image "$isd" "$dem" "$full/lut.tif" --quiet
 expect dem2image_full_uncompressed "swath: error: .*$full/lut.tif.*(No space left on device|disk space)" "$full" -- \
@@ -57,9 +57,9 @@ expect ortho_full "swath: error: .*$full/ortho.tif.*(No space left on device|dis
   "$swath" ortho "$isd" "$work/scene/linescan_image.tif" "$dem" "$full/ortho.tif" --quiet
 expect synth_full "swath: error: .*$full/scene.*(No space left on device|disk space)" "$full" -- \
   "$swath" synth "$full/scene" --size 256 --quiet
-expect dem2image_readonly "swath: error: .*$readonly_dir/lut.tif.*Read-only file system" "$readonly_dir" -- \
+expect dem2image_readonly "swath: error: .*$readonly_dir/lut.tif.*read-only file system" "$readonly_dir" -- \
   "$swath" dem2image "$isd" "$dem" "$readonly_dir/lut.tif" --quiet
-expect ortho_grid_readonly "swath: error: .*$readonly_dir/geoloc.tif.*Read-only file system" "$readonly_dir" -- \
+expect ortho_grid_readonly "swath: error: .*$readonly_dir/geoloc.tif.*read-only file system" "$readonly_dir" -- \
   "$swath" ortho-grid "$isd" "$readonly_dir/geoloc.tif" --dem "$dem" --quiet
 
 if [ "$failures" -ne 0 ]; then

@@ -15,10 +15,13 @@ work=$2
 rm -rf "$work"
 mkdir -p "$work"
 
-# A scene large enough that one thread takes a few seconds over it (the bar shows after 1 s).
-"$swath" synth "$work/scene" --size 1024 --seed 7 --quiet
+# A DEM large enough that one thread takes a few seconds over it (the bar shows after 1 s):
+# the synthetic scene's, resampled to four times its size by GDAL.
+"$swath" synth "$work/scene" --size 512 --seed 7 --quiet
 isd=$work/scene/linescan.json
-dem=$work/scene/dem.tif
+dem=$work/dem.tif
+gdal_translate -q -outsize 400% 400% -r bilinear -co TILED=YES -co COMPRESS=DEFLATE \
+  "$work/scene/dem.tif" "$dem"
 "$swath" dem2image "$isd" "$dem" "$work/reference.tif" --threads 1 --quiet
 
 failures=0
