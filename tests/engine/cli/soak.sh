@@ -47,6 +47,15 @@ for ((k = 0; k < commands; k++)); do
   "$swath" "${args[@]}" --threads 1 --quiet
 done
 
+# Byte for byte, but for a VRT's paths to its own folder (ortho-grid's names the arrays' file).
+same() {
+  if [[ "$1" == *.vrt ]]; then
+    cmp -s <(sed "s|$(dirname "$1")|FOLDER|g" "$1") <(sed "s|$(dirname "$2")|FOLDER|g" "$2")
+  else
+    cmp -s "$1" "$2"
+  fi
+}
+
 # The process swath runs in under /usr/bin/time (time passes no signal on).
 child_of() { cat "/proc/$1/task/$1/children" 2>/dev/null | awk '{print $1}'; }
 
@@ -75,7 +84,7 @@ while [ "$(date +%s)" -lt "$end" ]; do
   timer=$!
   if [ -n "$sig" ]; then
     sleep "0.$((RANDOM % 10))$((RANDOM % 10))"
-    pid=$(child_of "$timer")
+    pid=$(child_of "$timer" || true)
     if [ -n "$pid" ]; then
       kill -s "$sig" "$pid" 2>/dev/null || true
     fi
@@ -93,7 +102,7 @@ while [ "$(date +%s)" -lt "$end" ]; do
   fi
   while read -r file; do
     if [ -e "$dir/$file" ]; then
-      cmp -s "$dir/$file" "$work/reference/$k/$file" || fail "$label: $file differs from the reference"
+      same "$dir/$file" "$work/reference/$k/$file" || fail "$label: $file differs from the reference"
     elif [ "$status" -eq 0 ]; then
       fail "$label: $file missing after exit 0"
     fi
