@@ -125,8 +125,20 @@ int runInfo(const std::string& path) {
   }
 
   if (strict) {
-    std::printf("  swath model    ready (%s)\n",
-                strict->kind == SensorModelKind::frame ? "frame camera" : "line scanner");
+    const char* kind = strict->kind == SensorModelKind::frame      ? "frame camera"
+                       : strict->kind == SensorModelKind::lineScan ? "line scanner"
+                                                                   : "push frame";
+    if (strict->kind == SensorModelKind::pushFrame) {
+      const PushFrameTiming& p = strict->pushFrame;
+      std::printf("  framelets      %d lines each, exposure %.6g s every %.6g s%s%s\n",
+                  p.frameletHeight, p.exposureDurationS, p.interframeDelayS,
+                  p.frameletsFlipped ? ", flipped" : "",
+                  p.frameletOrderReversed ? ", in reversed order" : "");
+    }
+    // What swath's own reader let through leniently: usable, but worth knowing.
+    std::printf("  swath warnings %zu\n", strict->warnings.size());
+    for (const Warning& w : strict->warnings) std::printf("    %s\n", w.getMessage().c_str());
+    std::printf("  swath model    ready (%s)\n", kind);
     return 0;
   }
   std::printf("  swath model    not buildable: %s\n", strictError.c_str());

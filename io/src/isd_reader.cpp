@@ -20,11 +20,13 @@ using isd_reader::Node;
 
 constexpr std::string_view kFrameModel = "USGS_ASTRO_FRAME_SENSOR_MODEL";
 constexpr std::string_view kLineScanModel = "USGS_ASTRO_LINE_SCANNER_SENSOR_MODEL";
+constexpr std::string_view kPushFrameModel = "USGS_ASTRO_PUSH_FRAME_SENSOR_MODEL";
+constexpr const char* kReader = "swath::readIsd";
 
-// A line scanner interpolates its ephemerides, which takes two nodes; a frame is exposed at one
-// instant and may carry a single one.
+// A line scanner or push frame interpolates its ephemerides, which takes two nodes; a frame is
+// exposed at one instant and may carry a single one.
 std::size_t minEphemerisPoints(SensorModelKind kind) {
-  return kind == SensorModelKind::lineScan ? 2 : 1;
+  return kind == SensorModelKind::frame ? 1 : 2;
 }
 
 void readModel(const Node& root, Isd& isd) {
@@ -34,9 +36,11 @@ void readModel(const Node& root, Isd& isd) {
     isd.kind = SensorModelKind::frame;
   } else if (isd.modelName == kLineScanModel) {
     isd.kind = SensorModelKind::lineScan;
+  } else if (isd.modelName == kPushFrameModel) {
+    isd.kind = SensorModelKind::pushFrame;
   } else {
-    name.fail("\"" + std::string(kFrameModel) + "\" or \"" + std::string(kLineScanModel) +
-              "\" (the models swath reads)");
+    name.fail("\"" + std::string(kFrameModel) + "\", \"" + std::string(kLineScanModel) +
+              "\" or \"" + std::string(kPushFrameModel) + "\" (the models swath reads)");
   }
 }
 
@@ -56,7 +60,7 @@ void readImage(const Node& root, Isd& isd) {
   isd.samples = root.at("image_samples").positiveInteger();
   isd.centerTimeS = root.at("center_ephemeris_time").number();
   const auto start = root.find("starting_ephemeris_time");
-  if (isd.kind == SensorModelKind::lineScan || start) {
+  if (isd.kind != SensorModelKind::frame || start) {
     isd.startingTimeS = root.at("starting_ephemeris_time").number();
   } else {
     isd.startingTimeS = isd.centerTimeS;
@@ -70,13 +74,47 @@ void readImage(const Node& root, Isd& isd) {
   }
   for (std::size_t i = 0; i < rows.size() / 3; ++i) {
     const LineScanRate rate{rows[3 * i], rows[3 * i + 1], rows[3 * i + 2]};
-    if (!(rate.integrationTimeS > 0.0)) {
-      table.element(i).element(2).fail("a positive integration time (s)");
+    // Lines read at one instant cannot be told apart; a negative time is a scan whose time
+    // runs backwards over its lines, which the model handles as well as a forward one.
+    if (rate.integrationTimeS == 0.0) {
+      table.element(i).element(2).fail("a non-zero integration time (s)");
+    }
+    if (rate.integrationTimeS < 0.0) {
+      isd.warnings.emplace_back(Warning::UNKNOWN_WARNING,
+                                table.element(i).element(2).pointer() +
+                                    ": negative integration time: the scan's time runs "
+                                    "backwards over its lines",
+                                kReader);
     }
     if (i > 0 && !(rate.startLine > isd.lineScanRate.back().startLine)) {
       table.element(i).element(0).fail("a start line after the previous row's");
     }
     isd.lineScanRate.push_back(rate);
+  }
+}
+
+void readPushFrame(const Node& root, Isd& isd) {
+  PushFrameTiming& p = isd.pushFrame;
+  p.exposureDurationS = root.at("exposure_duration").positiveNumber();
+  p.interframeDelayS = root.at("interframe_delay").positiveNumber();
+  p.frameletHeight = root.at("framelet_height").positiveInteger();
+  const auto flag = [](const Node& node) {
+    if (!node.json().is_boolean()) node.fail("true or false");
+    return node.json().get<bool>();
+  };
+  p.frameletsFlipped = flag(root.at("framelets_flipped"));
+  p.frameletOrderReversed = flag(root.at("framelet_order_reversed"));
+  if (const auto overlap = root.find("num_lines_overlap")) {
+    p.numLinesOverlap = overlap->integer();
+    // The reference removes half the overlap at each end of a framelet.
+    if (p.numLinesOverlap < 0 || p.numLinesOverlap % 2 != 0 ||
+        p.numLinesOverlap >= p.frameletHeight) {
+      overlap->fail("an even number of lines, 0 or more and below framelet_height");
+    }
+  }
+  if (isd.lines < p.frameletHeight) {
+    root.at("image_lines").fail("at least one framelet (framelet_height " +
+                                std::to_string(p.frameletHeight) + " lines)");
   }
 }
 
@@ -106,6 +144,13 @@ void readDetector(const Node& root, Isd& isd) {
   isd.startingDetectorSample = root.at("starting_detector_sample").number();
   isd.lineSumming = root.at("detector_line_summing").positiveNumber();
   isd.sampleSumming = root.at("detector_sample_summing").positiveNumber();
+  if (isd.kind == SensorModelKind::pushFrame) {
+    const int reduced = isd.pushFrame.frameletHeight - isd.pushFrame.numLinesOverlap;
+    if (reduced < isd.lineSumming) {
+      root.at("detector_line_summing")
+          .fail("at most the framelet's " + std::to_string(reduced) + " lines");
+    }
+  }
 }
 
 double metresPerUnit(const Node& group) {
@@ -133,9 +178,10 @@ void readEphemerides(const Node& root, Isd& isd) {
   const std::size_t minPoints = minEphemerisPoints(isd.kind);
   isd.instrumentPosition = isd_reader::readStateTable(root.at("instrument_position"), minPoints,
                                                       /*requireVelocities=*/true);
-  isd.instrumentPointing =
-      isd_reader::readOrientationTable(root.at("instrument_pointing"), minPoints);
-  isd.bodyRotation = isd_reader::readOrientationTable(root.at("body_rotation"), 1);
+  isd.instrumentPointing = isd_reader::readOrientationTable(root.at("instrument_pointing"),
+                                                            minPoints, isd.warnings);
+  isd.bodyRotation =
+      isd_reader::readOrientationTable(root.at("body_rotation"), 1, isd.warnings);
   isd.sunPosition = isd_reader::readStateTable(root.at("sun_position"), 1,
                                                /*requireVelocities=*/false);
 }
@@ -184,6 +230,7 @@ Isd readIsd(const nlohmann::json& document, std::string_view sourceName) {
   readModel(root, isd);
   readNames(root, sourceName, isd);
   readImage(root, isd);
+  if (isd.kind == SensorModelKind::pushFrame) readPushFrame(root, isd);
   readDetector(root, isd);
   isd_reader::readDistortion(root, isd);
   readBody(root, isd);

@@ -1,6 +1,8 @@
 // Ephemerides of the strict reader: state and orientation tables, with their sizes, times and
 // units checked.
 
+#include <swath/error.h>
+
 #include <Eigen/Core>
 #include <Eigen/LU>
 #include <cmath>
@@ -64,7 +66,8 @@ StateTable readStateTable(const Node& node, std::size_t minPoints, bool requireV
   return table;
 }
 
-OrientationTable readOrientationTable(const Node& node, std::size_t minPoints) {
+OrientationTable readOrientationTable(const Node& node, std::size_t minPoints,
+                                      WarningList& warnings) {
   OrientationTable table;
   table.timesS = readTimes(node.at("ephemeris_times"), minPoints);
   const std::size_t count = table.timesS.size();
@@ -85,7 +88,21 @@ OrientationTable readOrientationTable(const Node& node, std::size_t minPoints) {
     table.quatsXyzw[4 * i + 3] = q[0];
   }
   if (const auto rates = node.find("angular_velocities")) {
-    table.angularVelocitiesRadPerS = readRowsPerTime(*rates, 3, count, "angular velocities");
+    // ALE writes null where SPICE had no rates (CK segments without them). The pointing's
+    // rates are never used; the body's only add its rotation to the body-fixed velocities
+    // (the Hermite tangents of the trajectory), so an image without them still has geometry.
+    try {
+      table.angularVelocitiesRadPerS = readRowsPerTime(*rates, 3, count, "angular velocities");
+    } catch (const Error&) {
+      const bool body = node.pointer() == "/body_rotation";
+      warnings.emplace_back(
+          Warning::DATA_NOT_AVAILABLE,
+          rates->pointer() + ": ignored (" + describe(rates->json()) + " where " +
+              std::to_string(count) + " rows of 3 rates were expected); " +
+              (body ? "the body-fixed sensor velocities then leave out the body's rotation"
+                    : "no sensor model uses the pointing's rates"),
+          "swath::readIsd");
+    }
   }
   if (const auto frames = node.find("time_dependent_frames")) {
     table.timeDependentFrames = frames->integers();

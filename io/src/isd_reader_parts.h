@@ -14,8 +14,11 @@ namespace swath::isd_reader {
 StateTable readStateTable(const Node& node, std::size_t minPoints, bool requireVelocities);
 
 /// `quaternions` (x, y, z, w, non-zero) against `ephemeris_times`, with the optional angular
-/// velocities, frame chains and constant rotation (a proper rotation matrix).
-OrientationTable readOrientationTable(const Node& node, std::size_t minPoints);
+/// velocities, frame chains and constant rotation (a proper rotation matrix). Angular velocities
+/// that are null or malformed are left out with a warning in `warnings`: they only refine the
+/// body-fixed velocities, and no model needs them to compute its geometry.
+OrientationTable readOrientationTable(const Node& node, std::size_t minPoints,
+                                      WarningList& warnings);
 
 /// `optical_distortion`: exactly one model the catalogue knows, with a coefficient count the
 /// catalogue allows.

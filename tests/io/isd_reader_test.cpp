@@ -138,6 +138,35 @@ TEST(IsdReader, CompleteSyntheticIsdsRead) {
   expectAgreesWithGetters(frame, test::completeFrameIsd());
 }
 
+// What no model needs is read leniently, with a warning naming the key (issue 14): the
+// reference loads and images such ISDs correctly.
+TEST(IsdReader, NullAngularVelocitiesAreIgnoredWithAWarning) {
+  json isd = test::completeLineScanIsd();
+  isd["instrument_pointing"]["angular_velocities"] = nullptr;
+  const Isd read = readIsd(isd, "dir/null_av.json");
+  EXPECT_TRUE(read.instrumentPointing.angularVelocitiesRadPerS.empty());
+  ASSERT_EQ(read.warnings.size(), 1u);
+  const std::string message = read.warnings.front().getMessage();
+  EXPECT_EQ(message.rfind("/instrument_pointing/angular_velocities: ignored (null", 0), 0u)
+      << message;
+
+  json body = test::completeLineScanIsd();
+  body["body_rotation"]["angular_velocities"] = json::array({json::array({1, 2})});
+  const Isd bodyRead = readIsd(body, "dir/short_av.json");
+  EXPECT_TRUE(bodyRead.bodyRotation.angularVelocitiesRadPerS.empty());
+  ASSERT_EQ(bodyRead.warnings.size(), 1u);
+  EXPECT_NE(bodyRead.warnings.front().getMessage().find("body's rotation"), std::string::npos);
+}
+
+TEST(IsdReader, NegativeIntegrationTimeIsAScanBackwardsInTime) {
+  json isd = test::completeLineScanIsd();
+  isd["line_scan_rate"][0][2] = -std::abs(isd["line_scan_rate"][0][2].get<double>());
+  const Isd read = readIsd(isd, "dir/backwards.json");
+  EXPECT_LT(read.lineScanRate[0].integrationTimeS, 0.0);
+  ASSERT_EQ(read.warnings.size(), 1u);
+  EXPECT_NE(read.warnings.front().getMessage().find("/line_scan_rate/0/2"), std::string::npos);
+}
+
 TEST(IsdReader, ImageIdIsTheFileStemWhenAbsent) {
   json isd = test::completeLineScanIsd();
   isd.erase("image_identifier");
@@ -219,9 +248,32 @@ TEST(IsdReader, DamagedIsdsGiveErrorsNamingTheSourcePointerAndExpectation) {
       {"empty line scan rate", [](json& j) { j["line_scan_rate"] = json::array(); },
        "/line_scan_rate", "at least one row"},
       {"zero integration time", [](json& j) { j["line_scan_rate"][0][2] = 0.0; },
-       "/line_scan_rate/0/2", "positive integration time"},
-      {"push frame model", [](json& j) { j["name_model"] = "USGS_ASTRO_PUSH_FRAME_SENSOR_MODEL"; },
-       "/name_model", "USGS_ASTRO_FRAME_SENSOR_MODEL"},
+       "/line_scan_rate/0/2", "non-zero integration time"},
+      {"SAR model", [](json& j) { j["name_model"] = "USGS_ASTRO_SAR_SENSOR_MODEL"; },
+       "/name_model", "USGS_ASTRO_PUSH_FRAME_SENSOR_MODEL"},
+      {"push frame without its framelet timing",
+       [](json& j) { j["name_model"] = "USGS_ASTRO_PUSH_FRAME_SENSOR_MODEL"; },
+       "/exposure_duration", "positive number"},
+      {"push-frame overlap odd",
+       [](json& j) {
+         j["name_model"] = "USGS_ASTRO_PUSH_FRAME_SENSOR_MODEL";
+         j["exposure_duration"] = 0.01;
+         j["interframe_delay"] = 0.1;
+         j["framelet_height"] = 10;
+         j["framelets_flipped"] = false;
+         j["framelet_order_reversed"] = false;
+         j["num_lines_overlap"] = 3;
+       },
+       "/num_lines_overlap", "even number"},
+      {"push-frame flag not a boolean",
+       [](json& j) {
+         j["name_model"] = "USGS_ASTRO_PUSH_FRAME_SENSOR_MODEL";
+         j["exposure_duration"] = 0.01;
+         j["interframe_delay"] = 0.1;
+         j["framelet_height"] = 10;
+         j["framelets_flipped"] = "no";
+       },
+       "/framelets_flipped", "true or false"},
       {"height range inverted", [](json& j) { j["reference_height"]["maxheight"] = -5; },
        "/reference_height/maxheight", "not below the minimum"},
       {"missing body rotation", [](json& j) { j.erase("body_rotation"); }, "/body_rotation",
@@ -380,27 +432,33 @@ TEST(IsdReader, MessagePackRoundTrip) {
 
 const std::set<std::string>& sensorModelIsds() {
   static const std::set<std::string> names{"USGS_ASTRO_FRAME_SENSOR_MODEL",
-                                           "USGS_ASTRO_LINE_SCANNER_SENSOR_MODEL"};
+                                           "USGS_ASTRO_LINE_SCANNER_SENSOR_MODEL",
+                                           "USGS_ASTRO_PUSH_FRAME_SENSOR_MODEL"};
   return names;
 }
 
-TEST(IsdReader, EveryRealFrameAndLineScanIsdReads) {
+TEST(IsdReader, EveryRealFrameLineScanAndPushFrameIsdReads) {
   SWATH_REQUIRE_SHARED();
   int frames = 0;
   int lineScans = 0;
+  int pushFrames = 0;
   int refused = 0;
   for (const auto& entry : std::filesystem::directory_iterator(test::sharedDir() / "isds")) {
     const std::string file = entry.path().filename().string();
     SCOPED_TRACE(file);
     const json doc = test::loadJsonFile(entry.path());
     if (!doc.is_object() || !sensorModelIsds().count(doc.value("name_model", ""))) {
-      // Push frame, SAR and the two non-ISDs: a clear error, not a crash.
+      // SAR and the two non-ISDs: a clear error, not a crash.
       EXPECT_THROW(readIsd(entry.path()), Error);
       ++refused;
       continue;
     }
     const Isd isd = readIsd(entry.path());
-    (isd.kind == SensorModelKind::frame ? frames : lineScans)++;
+    (isd.kind == SensorModelKind::frame      ? frames
+     : isd.kind == SensorModelKind::lineScan ? lineScans
+                                             : pushFrames)++;
+    // Nothing in a real ISD is read leniently but the cases the warnings name.
+    EXPECT_TRUE(isd.warnings.empty()) << isd.warnings.front().getMessage();
     EXPECT_EQ(isd.imageId, doc.value("image_identifier", entry.path().stem().string()));
     expectAgreesWithGetters(isd, doc);
     // MessagePack of the same ISD reads the same.
@@ -408,7 +466,8 @@ TEST(IsdReader, EveryRealFrameAndLineScanIsdReads) {
   }
   EXPECT_EQ(frames, 12);
   EXPECT_EQ(lineScans, 11);
-  EXPECT_EQ(refused, 8);
+  EXPECT_EQ(pushFrames, 4);
+  EXPECT_EQ(refused, 4);
 }
 
 }  // namespace

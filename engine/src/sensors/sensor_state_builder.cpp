@@ -10,6 +10,7 @@ namespace {
 
 constexpr const char* kFrameFunction = "swath::buildFrameState";
 constexpr const char* kLineScanFunction = "swath::buildLineScanState";
+constexpr const char* kPushFrameFunction = "swath::buildPushFrameState";
 
 /// The reference's line scanner resamples its ephemeris at no fewer nodes than this.
 constexpr std::size_t kMinLineScanNodes = 25;
@@ -109,22 +110,23 @@ FrameState buildFrameState(const Isd& isd) {
   return s;
 }
 
-LineScanState buildLineScanState(const Isd& isd) {
-  if (isd.kind != SensorModelKind::lineScan) {
-    refuse(isd, "not a line scanner ISD (name_model " + isd.modelName + ")", kLineScanFunction);
-  }
+namespace {
+
+/// The trajectory and attitude of a line scanner or push frame, as the reference's line
+/// scanner keeps them: positions at no fewer than 25 equally spaced nodes over the ISD's
+/// ephemeris, quaternions at the orientation times, all relative to the centre time.
+LineScanState trajectoryState(const Isd& isd, const char* function) {
   const ale::States position = ale::States::fromTable(isd.instrumentPosition);
   const ale::States sun = ale::States::fromTable(isd.sunPosition);
   const ale::Orientations body = ale::Orientations::fromTable(isd.bodyRotation);
   const ale::Orientations toBody = sensorToBody(isd);
   const std::vector<double>& times = position.times();
   if (times.size() < 2 || !position.hasVelocity()) {
-    refuse(isd,
-           "a line scanner needs at least two instrument_position nodes with velocities",
-           kLineScanFunction);
+    refuse(isd, "this sensor needs at least two instrument_position nodes with velocities",
+           function);
   }
   if (toBody.times().size() < 2) {
-    refuse(isd, "a line scanner needs at least two orientation times", kLineScanFunction);
+    refuse(isd, "this sensor needs at least two orientation times", function);
   }
 
   LineScanState s;
@@ -136,7 +138,6 @@ LineScanState buildLineScanState(const Isd& isd) {
   s.minHeightM = isd.minHeightM;
   s.maxHeightM = isd.maxHeightM;
   s.centerTimeS = isd.centerTimeS;
-  s.lineScanRate = isd.lineScanRate;
   s.zDirection = 1.0;
 
   const std::size_t nodes = std::max(kMinLineScanNodes, times.size());
@@ -164,6 +165,40 @@ LineScanState buildLineScanState(const Isd& isd) {
     const std::array<double, 4> q =
         xyzw(toBody.at(quatTimes.front() + static_cast<double>(k) * s.dtQuatS));
     s.quatsXyzw.insert(s.quatsXyzw.end(), q.begin(), q.end());
+  }
+  return s;
+}
+
+}  // namespace
+
+LineScanState buildLineScanState(const Isd& isd) {
+  if (isd.kind != SensorModelKind::lineScan) {
+    refuse(isd, "not a line scanner ISD (name_model " + isd.modelName + ")", kLineScanFunction);
+  }
+  LineScanState s = trajectoryState(isd, kLineScanFunction);
+  s.lineScanRate = isd.lineScanRate;
+  return s;
+}
+
+PushFrameState buildPushFrameState(const Isd& isd) {
+  if (isd.kind != SensorModelKind::pushFrame) {
+    refuse(isd, "not a push-frame ISD (name_model " + isd.modelName + ")", kPushFrameFunction);
+  }
+  PushFrameState s;
+  s.camera = trajectoryState(isd, kPushFrameFunction);
+  s.timing = isd.pushFrame;
+  s.startingTimeS = isd.startingTimeS;
+  // The camera's rate table: the framelets' mid-exposure times spread evenly over their lines,
+  // which is what the line scanner's look-up tables need to follow the trajectory; the
+  // push-frame geometry itself uses the framelet times.
+  const PushFrameLayout layout = pushFrameLayout(s);
+  const double first = (isd.startingTimeS + 0.5 * s.timing.exposureDurationS) - isd.centerTimeS;
+  const double perLine = s.timing.interframeDelayS / layout.summedFrameletHeight;
+  if (s.timing.frameletOrderReversed) {
+    s.camera.lineScanRate = {
+        {0.0, first + (layout.framelets - 1) * s.timing.interframeDelayS + perLine, -perLine}};
+  } else {
+    s.camera.lineScanRate = {{0.0, first, perLine}};
   }
   return s;
 }

@@ -12,6 +12,7 @@
 /// sensor states is the sensor models' work.
 
 #include <swath/distortion.h>
+#include <swath/warning.h>
 
 #include <array>
 #include <cstdint>
@@ -25,7 +26,7 @@
 namespace swath {
 
 /// The sensor models readIsd() serves.
-enum class SensorModelKind { frame, lineScan };
+enum class SensorModelKind { frame, lineScan, pushFrame };
 
 /// Positions (and velocities, when given) sampled at times: a spacecraft or the sun.
 struct StateTable {
@@ -48,7 +49,8 @@ struct OrientationTable {
 };
 
 /// One row of a line scanner's rate table: from `startLine` on, lines start every
-/// `integrationTimeS`, the first at `startTimeS` relative to the centre time.
+/// `integrationTimeS`, the first at `startTimeS` relative to the centre time. A negative
+/// integration time is a scan whose time runs backwards over its lines; zero is refused.
 struct LineScanRate {
   double startLine = 0.0;
   double startTimeS = 0.0;
@@ -63,7 +65,19 @@ struct FrameJitter {
   std::vector<double> lineTimesS;
 };
 
-/// Everything a frame or line-scan sensor model takes from one ISD, validated.
+/// A push-frame camera's framelets (USGSCSM's push-frame ISD keys): each framelet of
+/// `frameletHeight` detector lines is a frame exposure of `exposureDurationS`, one every
+/// `interframeDelayS` from `starting_ephemeris_time`.
+struct PushFrameTiming {
+  double exposureDurationS = 0.0;  ///< `exposure_duration`
+  double interframeDelayS = 0.0;   ///< `interframe_delay`
+  int frameletHeight = 0;          ///< `framelet_height`, detector lines before summing
+  bool frameletsFlipped = false;   ///< `framelets_flipped`: each framelet stored upside down
+  bool frameletOrderReversed = false;  ///< `framelet_order_reversed`: last exposure first
+  int numLinesOverlap = 0;  ///< `num_lines_overlap` (even; 0 when absent): lines shared by neighbours
+};
+
+/// Everything a frame, line-scan or push-frame sensor model takes from one ISD, validated.
 struct Isd {
   std::string source;  ///< the file (or name) it was read from, for messages
   SensorModelKind kind = SensorModelKind::frame;
@@ -102,6 +116,12 @@ struct Isd {
   OrientationTable instrumentPointing;
   OrientationTable bodyRotation;
   FrameJitter jitter;  ///< frame only; empty when the ISD has none
+  PushFrameTiming pushFrame;  ///< push frame only
+
+  /// What the reader read leniently because no model needs it (a null `angular_velocities`,
+  /// say), or found unusual but usable (a scan whose time runs backwards): one warning each,
+  /// naming the key. `swath info` prints them.
+  WarningList warnings;
 };
 
 /// Reads and validates the ISD in `path` (JSON, or MessagePack when the first byte starts a

@@ -33,8 +33,8 @@ TEST(Workloads, EveryBatchKernelIsThreadCountIndependentAndAgreesWithItsScalarFa
   WorkloadConfig config;
   if (test::haveShared()) config.isdDir = test::sharedDir() / "isds";
   auto workloads = makeWorkloads(config);
-  // 11 utilities, 18 distortion directions, and with the reference ISDs 8 sensor-model ones.
-  ASSERT_GE(workloads.size(), test::haveShared() ? 37u : 29u);
+  // 11 utilities, 18 distortion directions, and with the reference ISDs 12 sensor-model ones.
+  ASSERT_GE(workloads.size(), test::haveShared() ? 41u : 29u);
   const std::size_t n = 20011;
   for (auto& w : workloads) {
     SCOPED_TRACE(w->name());

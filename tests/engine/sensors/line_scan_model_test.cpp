@@ -431,6 +431,7 @@ struct OrbitSpec {
   double lineTimeS = 0.02;        // one GSD (20 m) of ground track per line
   double forwardTiltRad = 0.0;    // boresight tilted forward along the track
   bool flipped = false;           // the image's lines run against the flight direction
+  bool backwards = false;         // a negative integration time: line 0 read last
 };
 
 /// A nadir (or forward-tilted) pushbroom on a circular orbit in the x-z plane: detector across
@@ -452,7 +453,8 @@ LineScanState syntheticOrbit(const OrbitSpec& o) {
   s.ellipsoid = {o.radiusM, o.radiusM};
   const double imageSpan = o.lines * o.lineTimeS;
   const double start = -0.5 * imageSpan;
-  s.lineScanRate = {{0.5, start, o.lineTimeS}};
+  s.lineScanRate = o.backwards ? std::vector<LineScanRate>{{0.5, start + imageSpan, -o.lineTimeS}}
+                               : std::vector<LineScanRate>{{0.5, start, o.lineTimeS}};
   const double t0 = start - 10.0, t1 = start + imageSpan + 10.0;
   const double rho = o.radiusM + o.altitudeM;
   auto frame = [&](double t) {
@@ -536,6 +538,23 @@ TEST(LineScanSynthetic, RoundTripIncludingAFlippedScanAndAForwardTilt) {
         EXPECT_LE(rt.maxIterations, 6);
       }
     }
+  }
+}
+
+// A scan whose time runs backwards over its lines (a negative integration time, as some real
+// ISDs have, issue 14): the same geometry, read in the other order.
+TEST(LineScanSynthetic, RoundTripOfAScanBackwardsInTime) {
+  OrbitSpec spec;
+  spec.backwards = true;
+  const LineScanModel model(syntheticOrbit(spec));
+  EXPECT_GT(model.lineTime(0.0), model.lineTime(2000.0));
+  const GroundResult a = model.imageToGround(100.0, 300.0, 0.0);
+  const GroundResult b = model.imageToGround(101.0, 300.0, 0.0);
+  EXPECT_NEAR(b.xyzM[2] - a.xyzM[2], -20.0, 0.5);
+  for (double h : {0.0, 3000.0}) {
+    const RoundTrip rt = roundTrip(model, 20, h);
+    EXPECT_LT(rt.worst, 1e-8) << h;
+    EXPECT_LE(rt.maxIterations, 6);
   }
 }
 

@@ -8,6 +8,7 @@
 #include <swath/isd_reader.h>
 #include <swath/sensors/frame_model.h>
 #include <swath/sensors/line_scan_model.h>
+#include <swath/sensors/push_frame_model.h>
 #include <swath/soa_views.h>
 
 #include <array>
@@ -25,13 +26,13 @@ class SensorModel {
   static SensorModel fromIsdFile(const std::filesystem::path& isdPath);
   static SensorModel fromIsd(const Isd& isd);
 
-  /// "frame camera" or "line scanner".
+  /// "frame camera", "line scanner" or "push frame".
   std::string kindName() const;
   int lines() const;
   int samples() const;
   EllipsoidRadii ellipsoid() const;
 
-  /// The line scanner behind the facade, or nullptr for a frame camera: for pipelines that use
+  /// The line scanner behind the facade, or nullptr for any other model: for pipelines that use
   /// what only the line scanner offers (its exact detector-line residual, a warm start).
   const LineScanModel* lineScanModel() const { return std::get_if<LineScanModel>(&model_); }
 
@@ -64,8 +65,9 @@ class SensorModel {
                              std::span<double> precisionPx, std::span<PointStatus> status) const;
 
  private:
-  explicit SensorModel(std::variant<FrameModel, LineScanModel> model) : model_(std::move(model)) {}
-  std::variant<FrameModel, LineScanModel> model_;
+  using Model = std::variant<FrameModel, LineScanModel, PushFrameModel>;
+  explicit SensorModel(Model model) : model_(std::move(model)) {}
+  Model model_;
 };
 
 }  // namespace swath

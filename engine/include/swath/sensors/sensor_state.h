@@ -72,4 +72,34 @@ struct LineScanState {
   double zDirection = 1.0;            ///< boresight sign, as the reference (always 1 from ISDs)
 };
 
+/// A push-frame camera (USGS_ASTRO_PUSH_FRAME_SENSOR_MODEL): the line scanner's trajectory and
+/// attitude, with framelets for lines. Each framelet is a frame exposure at its own time.
+struct PushFrameState {
+  /// Image, interior, ellipsoid, positions and attitudes, as a line scanner keeps them. Its
+  /// rate table spreads the framelet times evenly over the lines (for the look-up tables
+  /// only; the geometry uses the framelet times).
+  LineScanState camera;
+  PushFrameTiming timing;
+  double startingTimeS = 0.0;  ///< ET of the first exposure's start
+};
+
+/// The reference's framelet arithmetic (UsgsAstroPushFrameSensorModel, integer divisions
+/// included): framelets of `summedFrameletHeight` image lines once the overlap is removed.
+struct PushFrameLayout {
+  int reducedFrameletHeight = 0;  ///< framelet_height - num_lines_overlap
+  int summedFrameletHeight = 0;   ///< reducedFrameletHeight / line summing, truncated
+  int reducedLines = 0;           ///< (image_lines / framelet_height) * reducedFrameletHeight
+  int framelets = 0;              ///< reducedLines / summedFrameletHeight
+};
+
+inline PushFrameLayout pushFrameLayout(const PushFrameState& s) {
+  PushFrameLayout l;
+  l.reducedFrameletHeight = s.timing.frameletHeight - s.timing.numLinesOverlap;
+  l.summedFrameletHeight =
+      static_cast<int>(l.reducedFrameletHeight / s.camera.interior.detector.lineSumming);
+  l.reducedLines = (s.camera.lines / s.timing.frameletHeight) * l.reducedFrameletHeight;
+  l.framelets = l.summedFrameletHeight > 0 ? l.reducedLines / l.summedFrameletHeight : 0;
+  return l;
+}
+
 }  // namespace swath

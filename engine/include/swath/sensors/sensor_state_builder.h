@@ -9,7 +9,8 @@
 /// body_rotation * instrument_pointing^-1 at that node, normalised; the sun likewise.
 /// Line scanner: max(25, n) equally spaced nodes over the instrument-position span, each the
 /// ISD ephemeris's cubic Hermite (ALE's SPLINE) rotated at its time; quaternions at equally
-/// spaced times over the union of the body and pointing node times.
+/// spaced times over the union of the body and pointing node times. Push frame: as the line
+/// scanner.
 
 #include <swath/sensors/sensor_state.h>
 
@@ -26,5 +27,10 @@ FrameState buildFrameState(const Isd& isd);
 /// The state of a line scanner. Throws swath::Error (SENSOR_MODEL_NOT_CONSTRUCTIBLE) naming the
 /// ISD's source when it is not a line-scan ISD or its ephemeris cannot be resampled.
 LineScanState buildLineScanState(const Isd& isd);
+
+/// The state of a push-frame camera: the line scanner's trajectory and attitude, as the
+/// reference's push-frame model builds them (the same nodes), and the ISD's framelet timing.
+/// Throws as buildLineScanState.
+PushFrameState buildPushFrameState(const Isd& isd);
 
 }  // namespace swath

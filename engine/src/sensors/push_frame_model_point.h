@@ -1,0 +1,178 @@
+#pragma once
+// The push-frame camera's per-point geometry, shared by its scalar and batch faces: templates on
+// the distortion model, chosen once per call or batch. Built on the line scanner's pose,
+// distortion and intersection (line_scan_model_point.h). Internal to the engine; the API is
+// push_frame_model.h.
+
+#include <swath/sensors/push_frame_model.h>
+
+#include <cmath>
+#include <cstdlib>
+
+#include "sensors/line_scan_model_point.h"
+
+namespace swath::push_frame {
+
+using line_scan::kNaN;
+
+/// Lines further out than this are not an image's: the framelet number would overflow an int.
+inline constexpr double kMaxAbsLine = 1.0e9;
+
+/// The focal-plane line within its framelet of image line `line` (the reference's losToEcf).
+inline double frameletLine(const PushFrameModel& m, double line) {
+  const double h = m.layout().summedFrameletHeight;
+  double inFramelet = std::fmod(line, h);
+  if (m.state().timing.frameletsFlipped) inFramelet = h - inFramelet;
+  return inFramelet + m.state().timing.numLinesOverlap / 2;
+}
+
+template <class M>
+inline GroundResult imageToGroundPoint(const PushFrameModel& m, const typename M::Params& params,
+                                       double line, double sample, double h,
+                                       const ImageToGroundOptions& o) {
+  GroundResult out;
+  if (!(std::isfinite(line) && std::isfinite(sample) && std::isfinite(h))) return out;
+  if (!(std::abs(line) < kMaxAbsLine)) {
+    out.status = PointStatus::outOfDomain;
+    return out;
+  }
+  const LineScanModel& camera = m.camera();
+  const LineScanState& st = camera.state();
+  line_scan::Pose pose;
+  line_scan::poseAt(camera, m.exposureTime(m.exposureOfLine(line)), pose);
+  double fx = 0.0, fy = 0.0;
+  focalFromPixel(camera.focalPlane(), frameletLine(m, line), sample, fx, fy);
+  double ux = 0.0, uy = 0.0;
+  if (!line_scan::removeOne<M>(params, fx, fy, ux, uy)) {
+    out.status = PointStatus::outOfDomain;
+    return out;
+  }
+  // createCameraLookVector (QUIRKS U3), rotated to the body frame.
+  const double zd = st.zDirection;
+  const double lx = -ux * zd, ly = -uy * zd, lz = -st.interior.focalLengthMm;
+  const double inv = 1.0 / std::sqrt(lx * lx + ly * ly + lz * lz);
+  const double look[3] = {lx * inv, ly * inv, lz * inv};
+  const double* r = pose.r;
+  const double dir[3] = {r[0] * look[0] + r[1] * look[1] + r[2] * look[2],
+                         r[3] * look[0] + r[4] * look[1] + r[5] * look[2],
+                         r[6] * look[0] + r[7] * look[1] + r[8] * look[2]};
+  return line_scan::intersectAtHeight(pose.c, dir, camera.tables(), st.ellipsoid.semiMajorM,
+                                      st.ellipsoid.semiMinorM, h, o);
+}
+
+/// A ground point seen in one exposure, as a frame camera sees it: its line within the
+/// framelet (overlap removed, before any flip) and its sample.
+struct ExposureView {
+  double line = kNaN;
+  double sample = kNaN;
+  bool valid = false;  ///< in front of the camera, distortion applied, finite
+};
+
+template <class M>
+inline ExposureView viewIn(const PushFrameModel& m, const typename M::Params& params,
+                           const double x[3], int exposure) {
+  ExposureView out;
+  const LineScanModel& camera = m.camera();
+  const LineScanState& st = camera.state();
+  line_scan::Pose pose;
+  line_scan::poseAt(camera, m.exposureTime(exposure), pose);
+  const double w[3] = {x[0] - pose.c[0], x[1] - pose.c[1], x[2] - pose.c[2]};
+  const double* r = pose.r;
+  // v = R^T w: the point in sensor coordinates; only the side the camera sees counts.
+  const double vx = r[0] * w[0] + r[3] * w[1] + r[6] * w[2];
+  const double vy = r[1] * w[0] + r[4] * w[1] + r[7] * w[2];
+  const double vz = r[2] * w[0] + r[5] * w[1] + r[8] * w[2];
+  if (!(vz * camera.tables().viewSide > 0.0)) return out;
+  const double scale = st.interior.focalLengthMm * st.zDirection / vz;
+  double dx = 0.0, dy = 0.0;
+  if (!line_scan::applyOne<M>(params, vx * scale, vy * scale, dx, dy)) return out;
+  double line = 0.0;
+  pixelFromFocal(camera.focalPlane(), dx, dy, line, out.sample);
+  out.line = line - m.state().timing.numLinesOverlap / 2;
+  out.valid = std::isfinite(out.line) && std::isfinite(out.sample);
+  return out;
+}
+
+/// groundToImage: the exposure whose framelet centre is closest to the point's line in it. A
+/// secant over exposure numbers (the reference's search) finds the neighbourhood, then steps to
+/// the neighbour while that is closer, so that the answer is the closest exposure even where the
+/// secant stops early.
+template <class M>
+inline ImageResult groundToImagePoint(const PushFrameModel& m, const typename M::Params& params,
+                                      double x, double y, double z) {
+  ImageResult out;
+  if (!(std::isfinite(x) && std::isfinite(y) && std::isfinite(z))) return out;
+  const double p[3] = {x, y, z};
+  const PushFrameLayout& layout = m.layout();
+  const int last = layout.framelets - 1;
+  const double centre = 0.5 * layout.summedFrameletHeight;
+  int evaluations = 0;
+  const auto distance = [&](int k, ExposureView& view) {
+    ++evaluations;
+    view = viewIn<M>(m, params, p, k);
+    return view.valid ? view.line - centre : kNaN;
+  };
+
+  ExposureView va, vb;
+  int a = 0, b = last;
+  double da = distance(a, va);
+  double db = distance(b, vb);
+  constexpr int kMaxSecantSteps = 30;
+  for (int step = 0; step < kMaxSecantSteps && a != b; ++step) {
+    if (!std::isfinite(da) || !std::isfinite(db) || da == db) break;
+    const double next = std::round(b - db * (b - a) / (db - da));
+    const int k = static_cast<int>(std::max(0.0, std::min(static_cast<double>(last), next)));
+    if (k == b) break;
+    a = b;
+    da = db;
+    va = vb;
+    b = k;
+    db = distance(b, vb);
+  }
+  int best = b;
+  double dBest = db;
+  ExposureView vBest = vb;
+  if (!std::isfinite(dBest) || (std::isfinite(da) && std::abs(da) < std::abs(dBest))) {
+    best = a;
+    dBest = da;
+    vBest = va;
+  }
+  if (!std::isfinite(dBest)) {
+    out.status = PointStatus::noIntersection;
+    out.iterations = evaluations;
+    return out;
+  }
+  // Down the slope of |distance| to the closest exposure.
+  for (bool moved = true; moved;) {
+    moved = false;
+    for (const int k : {best - 1, best + 1}) {
+      if (k < 0 || k > last) continue;
+      ExposureView v;
+      const double d = distance(k, v);
+      if (std::isfinite(d) && std::abs(d) < std::abs(dBest)) {
+        best = k;
+        dBest = d;
+        vBest = v;
+        moved = true;
+        break;
+      }
+    }
+  }
+
+  const double h = layout.summedFrameletHeight;
+  const bool flipped = m.state().timing.frameletsFlipped;
+  const int framelet = m.state().timing.frameletOrderReversed ? last - best : best;
+  out.line = framelet * h + (flipped ? h - vBest.line : vBest.line);
+  out.sample = vBest.sample;
+  // Closed form but for the distortion, applied to the solver's precision (mm) in pixels.
+  const DetectorParams& d = m.camera().state().interior.detector;
+  const double pxPerMm = std::max({std::abs(d.iTransL[1]), std::abs(d.iTransL[2]),
+                                   std::abs(d.iTransS[1]), std::abs(d.iTransS[2])}) /
+                         std::min(d.lineSumming, d.sampleSumming);
+  out.achievedPrecisionPx = line_scan::distortionSolveOptions().precision * pxPerMm;
+  out.iterations = evaluations;
+  out.status = PointStatus::ok;
+  return out;
+}
+
+}  // namespace swath::push_frame

@@ -1,0 +1,287 @@
+// The push-frame camera built from its ISD (readIsd, buildPushFrameState) against the
+// reference's sensors/*.json for the four push-frame ISDs: its state, imageToGround at the three
+// heights, groundToImage of the reference's points (QUIRKS S8), and its faces.
+#include <gtest/gtest.h>
+#include <swath/ellipsoid.h>
+#include <swath/error.h>
+#include <swath/execution/executor.h>
+#include <swath/isd_reader.h>
+#include <swath/sensors/push_frame_model.h>
+#include <swath/sensors/sensor_model.h>
+#include <swath/sensors/sensor_state_builder.h>
+#include <swath/utilities.h>
+
+#include "reference.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace swath {
+namespace {
+
+using test::num;
+using test::nums;
+
+constexpr const char* kPushFrame = "USGS_ASTRO_PUSH_FRAME_SENSOR_MODEL";
+const std::vector<std::string> kIsds{"themisvis_isd.json", "lrolrocwac_isd.json",
+                                     "lroWacPushFrame.json", "orbitalPushFrame.json"};
+
+const nlohmann::json& resultsOf(const std::string& isd) {
+  return test::reference("sensors/" + isd)["results"][kPushFrame];
+}
+
+const nlohmann::json& heightBlock(const nlohmann::json& r, double h) {
+  for (const auto& b : r["heights"]) {
+    if (num(b["height"]) == h) return b;
+  }
+  throw std::runtime_error("no height block");
+}
+
+PushFrameModel modelOf(const std::string& isd) {
+  return PushFrameModel(buildPushFrameState(readIsd(test::sharedDir() / "isds" / isd)));
+}
+
+double maxAbsDiff(const std::vector<double>& a, const std::vector<double>& b) {
+  double m = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, std::abs(a[i] - b[i]));
+  return m;
+}
+
+double dist(const std::array<double, 3>& a, const std::vector<double>& b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                   (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+bool allFinite(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+}
+
+TEST(PushFrameReference, StateFromTheIsdIsTheReferenceState) {
+  SWATH_REQUIRE_SHARED();
+  for (const std::string& isd : kIsds) {
+    SCOPED_TRACE(isd);
+    const nlohmann::json& ms = resultsOf(isd)["model_state"];
+    const PushFrameState s = buildPushFrameState(readIsd(test::sharedDir() / "isds" / isd));
+    EXPECT_EQ(s.camera.t0EphemS, num(ms["m_t0Ephem"]));
+    EXPECT_EQ(s.camera.dtEphemS, num(ms["m_dtEphem"]));
+    EXPECT_EQ(s.camera.t0QuatS, num(ms["m_t0Quat"]));
+    EXPECT_EQ(s.camera.dtQuatS, num(ms["m_dtQuat"]));
+    EXPECT_EQ(s.startingTimeS, num(ms["m_startingEphemerisTime"]));
+    const std::vector<double> positions = nums(ms["m_positions"]);
+    const std::vector<double> quats = nums(ms["m_quaternions"]);
+    ASSERT_EQ(s.camera.positionsM.size(), positions.size());
+    ASSERT_EQ(s.camera.quatsXyzw.size(), quats.size());
+    EXPECT_LE(maxAbsDiff(s.camera.positionsM, positions), 1e-6);
+    EXPECT_LE(maxAbsDiff(s.camera.velocitiesMPerS, nums(ms["m_velocities"])), 1e-8);
+    EXPECT_LE(maxAbsDiff(s.camera.quatsXyzw, quats), 1e-12);
+    EXPECT_EQ(s.timing.frameletHeight, num(ms["m_frameletHeight"]));
+    EXPECT_EQ(s.timing.frameletsFlipped, ms["m_frameletsFlipped"].get<bool>());
+    EXPECT_EQ(s.timing.frameletOrderReversed, ms["m_frameletsOrderReversed"].get<bool>());
+    EXPECT_EQ(s.timing.exposureDurationS, num(ms["m_exposureDuration"]));
+    EXPECT_EQ(s.timing.interframeDelayS, num(ms["m_interframeDelay"]));
+    const PushFrameLayout l = pushFrameLayout(s);
+    EXPECT_EQ(l.reducedFrameletHeight, num(ms["m_reducedframeletHeight"]));
+    EXPECT_EQ(l.reducedLines, num(ms["m_nReducedLines"]));
+  }
+}
+
+// imageToGround is the reference's own formula (framelet time, framelet line, flip): every grid
+// point at h = 0 within 1 mm, flipped framelets and the last image line included.
+TEST(PushFrameReference, ImageToGroundAtZeroWithinOneMillimetre) {
+  SWATH_REQUIRE_SHARED();
+  for (const std::string& isd : kIsds) {
+    SCOPED_TRACE(isd);
+    const nlohmann::json& r = resultsOf(isd);
+    const PushFrameModel model = modelOf(isd);
+    const nlohmann::json& h0 = heightBlock(r, 0.0);
+    double worst = 0.0;
+    int compared = 0;
+    for (std::size_t i = 0; i < r["image_points"].size(); ++i) {
+      const auto ref = nums(h0["imageToGround_xyz"][i]);
+      if (!allFinite(ref)) continue;
+      const auto& px = r["image_points"][i];
+      const GroundResult g = model.imageToGround(num(px[0]), num(px[1]), 0.0);
+      ASSERT_EQ(g.status, PointStatus::ok) << "point " << i;
+      worst = std::max(worst, dist(g.xyzM, ref));
+      EXPECT_GE(g.achievedPrecisionM, 0.0);
+      ++compared;
+    }
+    EXPECT_EQ(compared, 210);
+    EXPECT_LE(worst, 1e-3) << "worst " << worst << " m";
+    RecordProperty(isd + "_imageToGround_worst_m", std::to_string(worst));
+  }
+}
+
+// At -1000 and 2000 m: on the reference's ray (through its two points at those heights, which
+// share a pixel and therefore a ray), at true geodetic height (QUIRKS S1).
+TEST(PushFrameReference, ImageToGroundAtOtherHeightsIsOnTheReferenceRay) {
+  SWATH_REQUIRE_SHARED();
+  for (const std::string& isd : kIsds) {
+    SCOPED_TRACE(isd);
+    const nlohmann::json& r = resultsOf(isd);
+    const PushFrameModel model = modelOf(isd);
+    const EllipsoidRadii e = model.state().camera.ellipsoid;
+    const nlohmann::json& low = heightBlock(r, -1000.0);
+    const nlohmann::json& high = heightBlock(r, 2000.0);
+    double worstOffRay = 0.0;
+    for (std::size_t i = 0; i < r["image_points"].size(); ++i) {
+      const auto a = nums(low["imageToGround_xyz"][i]);
+      const auto b = nums(high["imageToGround_xyz"][i]);
+      if (!allFinite(a) || !allFinite(b)) continue;
+      const auto& px = r["image_points"][i];
+      for (const double h : {-1000.0, 2000.0}) {
+        const GroundResult g = model.imageToGround(num(px[0]), num(px[1]), h);
+        ASSERT_EQ(g.status, PointStatus::ok) << "point " << i << " h " << h;
+        EXPECT_NEAR(computeEllipsoidElevation(g.xyzM[0], g.xyzM[1], g.xyzM[2], e.semiMajorM,
+                                              e.semiMinorM, 1e-9),
+                    h, 1e-6);
+        // Distance from the line through a and b.
+        double u[3], w[3];
+        for (int k = 0; k < 3; ++k) {
+          u[k] = b[k] - a[k];
+          w[k] = g.xyzM[k] - a[k];
+        }
+        const double uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+        const double t = (w[0] * u[0] + w[1] * u[1] + w[2] * u[2]) / uu;
+        double off = 0.0;
+        for (int k = 0; k < 3; ++k) off += (w[k] - t * u[k]) * (w[k] - t * u[k]);
+        worstOffRay = std::max(worstOffRay, std::sqrt(off));
+      }
+    }
+    EXPECT_LE(worstOffRay, 1e-3) << "worst " << worstOffRay << " m";
+  }
+}
+
+// groundToImage of the reference's h = 0 points returns the grid pixel within 1e-6 px. A grid
+// line on a framelet edge is seen by both framelets (either answer is right, if it sees the
+// same point); the last image line belongs to no framelet (QUIRKS S8) and is left out.
+TEST(PushFrameReference, GroundToImageReturnsTheGridPixel) {
+  SWATH_REQUIRE_SHARED();
+  for (const std::string& isd : kIsds) {
+    SCOPED_TRACE(isd);
+    const nlohmann::json& r = resultsOf(isd);
+    const PushFrameModel model = modelOf(isd);
+    const double h = model.layout().summedFrameletHeight;
+    const nlohmann::json& h0 = heightBlock(r, 0.0);
+    double worst = 0.0;
+    int compared = 0, edges = 0;
+    for (std::size_t i = 0; i < r["image_points"].size(); ++i) {
+      const auto ref = nums(h0["imageToGround_xyz"][i]);
+      const double line = num(r["image_points"][i][0]);
+      const double sample = num(r["image_points"][i][1]);
+      if (!allFinite(ref) || line >= model.state().camera.lines) continue;
+      const ImageResult p = model.groundToImage(ref[0], ref[1], ref[2]);
+      ASSERT_EQ(p.status, PointStatus::ok) << "point " << i;
+      EXPECT_GE(p.achievedPrecisionPx, 0.0);
+      EXPECT_LE(p.achievedPrecisionPx, 1e-6);
+      const double err = std::max(std::abs(p.line - line), std::abs(p.sample - sample));
+      if (std::fmod(line, h) == 0.0 && err > 1e-6) {
+        // The other framelet: it must see the same point.
+        const GroundResult back = model.imageToGround(p.line, p.sample, 0.0);
+        EXPECT_LE(dist(back.xyzM, ref), 1e-3) << "edge point " << i;
+        ++edges;
+        continue;
+      }
+      worst = std::max(worst, err);
+      ++compared;
+    }
+    EXPECT_GE(compared, 180);
+    EXPECT_LE(worst, 1e-6) << "worst " << worst << " px";
+    RecordProperty(isd + "_groundToImage_worst_px", std::to_string(worst));
+  }
+}
+
+// Where flipping plays no part the reference's own groundToImage (at its 1e-3 px precision,
+// QUIRKS S5) agrees with swath's.
+TEST(PushFrameReference, GroundToImageAgreesWithTheReferenceWithoutFlipping) {
+  SWATH_REQUIRE_SHARED();
+  int compared = 0;
+  for (const std::string& isd : kIsds) {
+    SCOPED_TRACE(isd);
+    const PushFrameModel model = modelOf(isd);
+    if (model.state().timing.frameletsFlipped) continue;
+    const nlohmann::json& r = resultsOf(isd);
+    const double h = model.layout().summedFrameletHeight;
+    for (const double height : {-1000.0, 0.0, 2000.0}) {
+      const nlohmann::json& b = heightBlock(r, height);
+      for (std::size_t i = 0; i < r["image_points"].size(); ++i) {
+        const auto ref = nums(b["imageToGround_xyz"][i]);
+        const auto refPixel = nums(b["groundToImage_line_sample"][i]);
+        const double line = num(r["image_points"][i][0]);
+        if (!allFinite(ref) || !allFinite(refPixel) || std::fmod(line, h) == 0.0 ||
+            line >= model.state().camera.lines) {
+          continue;
+        }
+        const ImageResult p = model.groundToImage(ref[0], ref[1], ref[2]);
+        ASSERT_EQ(p.status, PointStatus::ok);
+        EXPECT_NEAR(p.line, refPixel[0], 2e-3) << "point " << i << " h " << height;
+        EXPECT_NEAR(p.sample, refPixel[1], 2e-3) << "point " << i << " h " << height;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 1000);
+}
+
+TEST(PushFrameReference, BatchFacesEqualTheScalarOnesForAnyThreadCount) {
+  SWATH_REQUIRE_SHARED();
+  const PushFrameModel model = modelOf("themisvis_isd.json");
+  const int lines = model.state().camera.lines, samples = model.state().camera.samples;
+  std::vector<double> line, sample;
+  for (int i = 0; i < 997; ++i) {
+    line.push_back(std::fmod(i * 37.13, lines));
+    sample.push_back(std::fmod(i * 11.7, samples));
+  }
+  line.push_back(std::nan(""));
+  sample.push_back(1.0);
+  const std::size_t n = line.size();
+  std::vector<double> x(n), y(n), z(n), precision(n);
+  std::vector<PointStatus> status(n);
+  const double h0 = 150.0;
+  model.imageToGroundBatch({line, sample}, std::span<const double>(&h0, 1), {x, y, z},
+                           precision, status);
+  std::vector<double> l(n), s(n), lp(n);
+  std::vector<PointStatus> ls(n);
+  model.groundToImageBatch({x, y, z}, {l, s}, lp, ls);
+  for (std::size_t i = 0; i < n; ++i) {
+    const GroundResult g = model.imageToGround(line[i], sample[i], h0);
+    EXPECT_EQ(status[i], g.status);
+    EXPECT_EQ(std::memcmp(&x[i], &g.xyzM[0], sizeof(double)), 0) << i;
+    EXPECT_EQ(std::memcmp(&z[i], &g.xyzM[2], sizeof(double)), 0) << i;
+    if (g.status != PointStatus::ok) continue;
+    const ImageResult p = model.groundToImage(x[i], y[i], z[i]);
+    EXPECT_EQ(std::memcmp(&l[i], &p.line, sizeof(double)), 0) << i;
+    EXPECT_EQ(std::memcmp(&s[i], &p.sample, sizeof(double)), 0) << i;
+  }
+  EXPECT_EQ(status.back(), PointStatus::invalidInput);
+  for (const int threads : {1, 2, 3}) {
+    Executor executor({threads, 16, Partitioner::automatic});
+    std::vector<double> x2(n), y2(n), z2(n), l2(n), s2(n);
+    std::vector<PointStatus> st2(n), ls2(n);
+    model.imageToGroundBatch(executor, {line, sample}, std::span<const double>(&h0, 1),
+                             {x2, y2, z2}, {}, st2);
+    model.groundToImageBatch(executor, {x2, y2, z2}, {l2, s2}, {}, ls2);
+    EXPECT_EQ(std::memcmp(x2.data(), x.data(), n * sizeof(double)), 0) << threads;
+    EXPECT_EQ(std::memcmp(l2.data(), l.data(), n * sizeof(double)), 0) << threads;
+    EXPECT_EQ(st2, status);
+  }
+}
+
+TEST(PushFrameReference, TheFacadeBuildsItFromTheIsd) {
+  SWATH_REQUIRE_SHARED();
+  const SensorModel m = SensorModel::fromIsdFile(test::sharedDir() / "isds" / "lrolrocwac_isd.json");
+  EXPECT_EQ(m.kindName(), "push frame");
+  EXPECT_EQ(m.lines(), 1040);
+  EXPECT_EQ(m.samples(), 128);
+  const SensorModel::Ground g = m.imageToGroundPoint(500.5, 60.5, 0.0);
+  ASSERT_EQ(g.status, PointStatus::ok);
+  const SensorModel::Pixel p = m.groundToImagePoint(g.xyzM[0], g.xyzM[1], g.xyzM[2]);
+  EXPECT_NEAR(p.line, 500.5, 1e-8);
+  EXPECT_NEAR(p.sample, 60.5, 1e-8);
+}
+
+}  // namespace
+}  // namespace swath
