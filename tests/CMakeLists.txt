@@ -93,6 +93,30 @@ if(EXISTS "${SWATH_SHARED_DIR}/isds/ctx_isd.json")
                     --in ${cli_dir}/pixels.csv --out ${cli_dir}/no/such/dir/out.csv)
   swath_cli_failure(camtest_sar "USGS_ASTRO_SAR_SENSOR_MODEL" camtest
                     ${SWATH_SHARED_DIR}/isds/orbitalSar.json)
+  # Push frame (issue 14): THEMIS VIS (flipped framelets), LRO WAC (summing 4).
+  set(themis ${SWATH_SHARED_DIR}/isds/themisvis_isd.json)
+  set(wac ${SWATH_SHARED_DIR}/isds/lrolrocwac_isd.json)
+  swath_cli_test(info_themis "framelets +192 lines each.*flipped.*swath model +ready \\(push frame\\)"
+                 info ${themis})
+  swath_cli_test(camtest_themis "push frame, 3648 lines x 1024 samples.*ok \\(tolerance" camtest
+                 ${themis} --step 128)
+  file(WRITE ${cli_dir}/wac_pixels.csv "line,sample\n0.5,0.5\n500.25,64\n1039.5,127.5\n")
+  swath_cli_test(image2ground_wac "3 points, 3 ok" image2ground ${wac}
+                 --in ${cli_dir}/wac_pixels.csv --out ${cli_dir}/wac_ground.csv --height 100)
+  set_tests_properties(cli.image2ground_wac PROPERTIES FIXTURES_SETUP wac_ground)
+  swath_cli_test(ground2image_wac "3 points, 3 ok" ground2image ${wac}
+                 --in ${cli_dir}/wac_ground.csv --out ${cli_dir}/wac_pixels_back.csv)
+  set_tests_properties(cli.ground2image_wac PROPERTIES FIXTURES_REQUIRED wac_ground)
+  # What no model needs is read leniently, with a warning (issue 14): CTX with null pointing
+  # rates and its scan run backwards in time.
+  file(READ ${ctx} ctx_text)
+  string(JSON ctx_text SET "${ctx_text}" instrument_pointing angular_velocities "null")
+  string(JSON rate GET "${ctx_text}" line_scan_rate 0 2)
+  string(JSON ctx_text SET "${ctx_text}" line_scan_rate 0 2 "-${rate}")
+  file(WRITE ${cli_dir}/ctx_lenient.json "${ctx_text}")
+  swath_cli_test(info_lenient
+                 "swath warnings 2.*line_scan_rate/0/2: negative.*angular_velocities: ignored \\(null.*ready \\(line scanner\\)"
+                 info ${cli_dir}/ctx_lenient.json)
 endif()
 
 # swath dem2image on CTX: a flat 64 x 64 DEM 100 m above the ISD's ellipsoid around the image

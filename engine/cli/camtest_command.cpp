@@ -20,6 +20,18 @@ struct CamtestArgs {
   double tolerance = 1e-6;
 };
 
+/// Whether the pixel (l2, s2) another than (line, sample) gives sees the same ground point
+/// (x, y, z), to the tolerance in pixels measured by the ground size of one sample there.
+bool seenAtBoth(const SensorModel& model, double line, double sample, double l2, double s2,
+                const CamtestArgs& a, double x, double y, double z) {
+  const SensorModel::Ground back = model.imageToGroundPoint(l2, s2, a.height);
+  const SensorModel::Ground next = model.imageToGroundPoint(line, sample + 1.0, a.height);
+  if (back.status != PointStatus::ok || next.status != PointStatus::ok) return false;
+  const double pixelM = std::hypot(next.xyzM[0] - x, next.xyzM[1] - y, next.xyzM[2] - z);
+  const double offM = std::hypot(back.xyzM[0] - x, back.xyzM[1] - y, back.xyzM[2] - z);
+  return offM <= a.tolerance * pixelM;
+}
+
 int runCamtest(const CamtestArgs& a) {
   const SensorModel model = SensorModel::fromIsdFile(a.isd);
   const int step = a.step > 0 ? a.step : std::max(1, std::max(model.lines(), model.samples()) / 100);
@@ -43,7 +55,7 @@ int runCamtest(const CamtestArgs& a) {
   const auto t2 = std::chrono::steady_clock::now();
 
   double maxError = 0.0, sumError = 0.0;
-  std::size_t counted = 0, lost = 0;
+  std::size_t counted = 0, lost = 0, elsewhere = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (st1[i] != PointStatus::ok) continue;
     if (st2[i] != PointStatus::ok) {
@@ -51,6 +63,12 @@ int runCamtest(const CamtestArgs& a) {
       continue;
     }
     const double e = std::hypot(l2[i] - line[i], s2[i] - sample[i]);
+    if (e > a.tolerance && seenAtBoth(model, line[i], sample[i], l2[i], s2[i], a, x[i], y[i], z[i])) {
+      // Overlapping push-frame framelets see the point twice; groundToImage returns the
+      // framelet whose centre is closer (QUIRKS S8), which is a right answer too.
+      ++elsewhere;
+      continue;
+    }
     maxError = std::max(maxError, e);
     sumError += e;
     ++counted;
@@ -65,6 +83,11 @@ int runCamtest(const CamtestArgs& a) {
               down.count(PointStatus::ok), down.failures(), i2gNs);
   std::printf("  groundToImage   %zu ok, %zu of the ground points not found again; %.1f ns/point\n",
               up.count(PointStatus::ok), lost, g2iNs);
+  if (elsewhere > 0) {
+    std::printf("  elsewhere       %zu points came back in an overlapping framelet that sees "
+                "them within the tolerance\n",
+                elsewhere);
+  }
   std::printf("  round trip      max %.3e px, mean %.3e px over %zu points\n", maxError,
               counted ? sumError / counted : 0.0, counted);
   const bool pass = counted > 0 && lost == 0 && maxError <= a.tolerance;

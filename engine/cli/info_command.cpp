@@ -88,7 +88,12 @@ int runInfo(const std::string& path) {
   if (strict) {
     shownStart = strict->startingTimeS;
     shownId = strict->imageId;
-    if (!strict->lineScanRate.empty()) {
+    if (strict->kind == SensorModelKind::pushFrame) {
+      // The end of the last exposure (the reference's framelet count, whole framelets only).
+      const PushFrameTiming& p = strict->pushFrame;
+      const int framelets = strict->lines / p.frameletHeight;
+      end = strict->startingTimeS + (framelets - 1) * p.interframeDelayS + p.exposureDurationS;
+    } else if (!strict->lineScanRate.empty()) {
       // The end of the last line from the rate table (times relative to the centre).
       const LineScanRate& last = strict->lineScanRate.back();
       end = strict->centerTimeS + last.startTimeS +

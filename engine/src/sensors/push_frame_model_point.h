@@ -93,10 +93,13 @@ inline ExposureView viewIn(const PushFrameModel& m, const typename M::Params& pa
   return out;
 }
 
-/// groundToImage: the exposure whose framelet centre is closest to the point's line in it. A
-/// secant over exposure numbers (the reference's search) finds the neighbourhood, then steps to
-/// the neighbour while that is closer, so that the answer is the closest exposure even where the
-/// secant stops early.
+/// groundToImage: the exposure whose framelet centre is closest to the point's line in it.
+/// The point's line in exposure k moves by about the same number of lines from one exposure to
+/// the next, so Newton steps over exposure numbers (the slope from neighbouring exposures) find
+/// the neighbourhood from a first guess: the line scanner's groundToImage on the camera's
+/// trajectory, or the image's middle exposure. A step onto an exposure that cannot see the
+/// point (behind the camera, outside the distortion's domain) is halved. Then steps to the
+/// neighbour while that is closer, so that the answer is the closest exposure.
 template <class M>
 inline ImageResult groundToImagePoint(const PushFrameModel& m, const typename M::Params& params,
                                       double x, double y, double z) {
@@ -112,35 +115,57 @@ inline ImageResult groundToImagePoint(const PushFrameModel& m, const typename M:
     view = viewIn<M>(m, params, p, k);
     return view.valid ? view.line - centre : kNaN;
   };
+  const auto clampExposure = [&](double k) {
+    return static_cast<int>(std::max(0.0, std::min(static_cast<double>(last), std::round(k))));
+  };
 
-  ExposureView va, vb;
-  int a = 0, b = last;
-  double da = distance(a, va);
-  double db = distance(b, vb);
-  constexpr int kMaxSecantSteps = 30;
-  for (int step = 0; step < kMaxSecantSteps && a != b; ++step) {
-    if (!std::isfinite(da) || !std::isfinite(db) || da == db) break;
-    const double next = std::round(b - db * (b - a) / (db - da));
-    const int k = static_cast<int>(std::max(0.0, std::min(static_cast<double>(last), next)));
-    if (k == b) break;
-    a = b;
-    da = db;
-    va = vb;
-    b = k;
-    db = distance(b, vb);
+  // First guess: when the camera's detector line sees the point.
+  int best = last / 2;
+  GroundToImageOptions rough;
+  rough.tolerancePx = 1e-2;  // a guess of the exposure needs no more
+  const ImageResult onTrack = m.camera().groundToImage(x, y, z, rough);
+  if (onTrack.status == PointStatus::ok) {
+    const double t = m.camera().lineTime(onTrack.line);
+    best = clampExposure((t - m.exposureTime(0)) / m.state().timing.interframeDelayS);
   }
-  int best = b;
-  double dBest = db;
-  ExposureView vBest = vb;
-  if (!std::isfinite(dBest) || (std::isfinite(da) && std::abs(da) < std::abs(dBest))) {
-    best = a;
-    dBest = da;
-    vBest = va;
+  ExposureView vBest;
+  double dBest = distance(best, vBest);
+  // No view there: look along the image for one.
+  constexpr int kScan = 16;
+  for (int j = 0; !std::isfinite(dBest) && j <= kScan; ++j) {
+    best = clampExposure(static_cast<double>(last) * j / kScan);
+    dBest = distance(best, vBest);
   }
   if (!std::isfinite(dBest)) {
     out.status = PointStatus::noIntersection;
     out.iterations = evaluations;
     return out;
+  }
+
+  // Newton over exposure numbers, the slope from a neighbour.
+  constexpr int kMaxSteps = 12;
+  for (int step = 0; step < kMaxSteps && last > 0; ++step) {
+    const int other = best < last ? best + 1 : best - 1;
+    ExposureView vOther;
+    const double dOther = distance(other, vOther);
+    if (!std::isfinite(dOther) || dOther == dBest) break;
+    const double slope = (dOther - dBest) / (other - best);
+    double target = best - dBest / slope;
+    int next = clampExposure(target);
+    if (next == best || next == other) break;
+    ExposureView vNext;
+    double dNext = distance(next, vNext);
+    for (int halve = 0; halve < 8 && !(std::isfinite(dNext) && std::abs(dNext) < std::abs(dBest));
+         ++halve) {
+      target = 0.5 * (target + best);
+      next = clampExposure(target);
+      if (next == best) break;
+      dNext = distance(next, vNext);
+    }
+    if (next == best || !(std::isfinite(dNext) && std::abs(dNext) < std::abs(dBest))) break;
+    best = next;
+    dBest = dNext;
+    vBest = vNext;
   }
   // Down the slope of |distance| to the closest exposure.
   for (bool moved = true; moved;) {

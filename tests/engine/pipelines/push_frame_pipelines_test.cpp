@@ -1,7 +1,7 @@
 // dem2image, ortho-grid and ortho on a push-frame camera (THEMIS VIS: flipped framelets) over a
 // synthetic DEM made for the middle of its footprint. Each output is checked by an independent
-// path: the LUT's pixels through imageToGround land on their DEM points; the geolocation
-// elements project back to their pixels; the orthoimage of an image holding a plane of its own
+// path: the LUT's pixels through imageToGround land on their DEM points; each geolocation
+// element is where its pixel sees it; the orthoimage of an image holding a plane of its own
 // coordinates reproduces the plane at each ground point's pixel.
 #include <swath/ellipsoid.h>
 #include <swath/execution/executor.h>
@@ -158,14 +158,17 @@ TEST(PushFramePipelines, OrthoGridElementsProjectBackToTheirPixels) {
       ++valid;
       const EcefVector b = bodyFromGeodetic(lat[k] / kDeg, lon[k] / kDeg, h[k],
                                             radii.semiMajorM, radii.semiMinorM);
-      const auto back = m.groundToImagePoint(b.x, b.y, b.z);
-      ASSERT_EQ(back.status, PointStatus::ok);
-      worst = std::max({worst, std::abs(back.line - (j + 0.5) * 16),
-                        std::abs(back.sample - (i + 0.5) * 16)});
+      // The element's pixel sees it at its height (where framelets overlap, groundToImage
+      // may answer with the other framelet, which sees it too).
+      const auto seen = m.imageToGroundPoint((j + 0.5) * 16, (i + 0.5) * 16, h[k]);
+      ASSERT_EQ(seen.status, PointStatus::ok);
+      worst = std::max(worst, std::hypot(seen.xyzM[0] - b.x, seen.xyzM[1] - b.y,
+                                         seen.xyzM[2] - b.z));
     }
   }
   EXPECT_GT(valid, 100);
-  EXPECT_LE(worst, 1e-5);
+  // Metres: the elements are Float64 degrees and metres.
+  EXPECT_LE(worst, 1e-4) << "worst " << worst << " m";
 }
 
 TEST(PushFramePipelines, OrthoReproducesAPlaneOfImageCoordinates) {

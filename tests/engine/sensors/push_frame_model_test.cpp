@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -61,8 +62,12 @@ bool allFinite(const std::vector<double>& v) {
 
 TEST(PushFrameReference, StateFromTheIsdIsTheReferenceState) {
   SWATH_REQUIRE_SHARED();
+  int compared = 0;
   for (const std::string& isd : kIsds) {
     SCOPED_TRACE(isd);
+    // The reference kept no state for lrolrocwac_isd.json.
+    if (!resultsOf(isd).contains("model_state")) continue;
+    ++compared;
     const nlohmann::json& ms = resultsOf(isd)["model_state"];
     const PushFrameState s = buildPushFrameState(readIsd(test::sharedDir() / "isds" / isd));
     EXPECT_EQ(s.camera.t0EphemS, num(ms["m_t0Ephem"]));
@@ -86,6 +91,7 @@ TEST(PushFrameReference, StateFromTheIsdIsTheReferenceState) {
     EXPECT_EQ(l.reducedFrameletHeight, num(ms["m_reducedframeletHeight"]));
     EXPECT_EQ(l.reducedLines, num(ms["m_nReducedLines"]));
   }
+  EXPECT_EQ(compared, 3);
 }
 
 // imageToGround is the reference's own formula (framelet time, framelet line, flip): every grid
@@ -155,19 +161,26 @@ TEST(PushFrameReference, ImageToGroundAtOtherHeightsIsOnTheReferenceRay) {
   }
 }
 
-// groundToImage of the reference's h = 0 points returns the grid pixel within 1e-6 px. A grid
-// line on a framelet edge is seen by both framelets (either answer is right, if it sees the
-// same point); the last image line belongs to no framelet (QUIRKS S8) and is left out.
-TEST(PushFrameReference, GroundToImageReturnsTheGridPixel) {
+// groundToImage of the reference's h = 0 points returns the grid pixel within 1e-6 px, or, where
+// framelets overlap on the ground (THEMIS VIS: by about 40 lines), the pixel of the framelet
+// whose centre line is closer (QUIRKS S8's rule), which must see the same point. The last image
+// line belongs to no framelet (S8) and is left out.
+TEST(PushFrameReference, GroundToImageReturnsTheGridPixelOrACloserFramelet) {
   SWATH_REQUIRE_SHARED();
   for (const std::string& isd : kIsds) {
     SCOPED_TRACE(isd);
     const nlohmann::json& r = resultsOf(isd);
     const PushFrameModel model = modelOf(isd);
     const double h = model.layout().summedFrameletHeight;
+    const bool flipped = model.state().timing.frameletsFlipped;
+    // Distance of an image line from its framelet's centre line.
+    const auto offCentre = [&](double line) {
+      const double in = std::fmod(line, h);
+      return std::abs((flipped ? h - in : in) - 0.5 * h);
+    };
     const nlohmann::json& h0 = heightBlock(r, 0.0);
-    double worst = 0.0;
-    int compared = 0, edges = 0;
+    double worst = 0.0, worstOther = 0.0;
+    int same = 0, other = 0;
     for (std::size_t i = 0; i < r["image_points"].size(); ++i) {
       const auto ref = nums(h0["imageToGround_xyz"][i]);
       const double line = num(r["image_points"][i][0]);
@@ -178,27 +191,33 @@ TEST(PushFrameReference, GroundToImageReturnsTheGridPixel) {
       EXPECT_GE(p.achievedPrecisionPx, 0.0);
       EXPECT_LE(p.achievedPrecisionPx, 1e-6);
       const double err = std::max(std::abs(p.line - line), std::abs(p.sample - sample));
-      if (std::fmod(line, h) == 0.0 && err > 1e-6) {
-        // The other framelet: it must see the same point.
-        const GroundResult back = model.imageToGround(p.line, p.sample, 0.0);
-        EXPECT_LE(dist(back.xyzM, ref), 1e-3) << "edge point " << i;
-        ++edges;
+      if (err <= 1e-6) {
+        worst = std::max(worst, err);
+        ++same;
         continue;
       }
-      worst = std::max(worst, err);
-      ++compared;
+      // Another framelet: no further from its centre, and it sees the same point.
+      EXPECT_LE(offCentre(p.line), offCentre(line) + 1e-6) << "point " << i;
+      const GroundResult back = model.imageToGround(p.line, p.sample, 0.0);
+      worstOther = std::max(worstOther, dist(back.xyzM, ref));
+      ++other;
     }
-    EXPECT_GE(compared, 180);
+    // LRO WAC's framelets overlap on most of their height: most points come back elsewhere.
+    EXPECT_EQ(same + other, 196);
+    EXPECT_GE(same, 25);
     EXPECT_LE(worst, 1e-6) << "worst " << worst << " px";
-    RecordProperty(isd + "_groundToImage_worst_px", std::to_string(worst));
+    EXPECT_LE(worstOther, 1e-3) << "worst " << worstOther << " m";
+    std::printf("%s: %d grid pixels (worst %.2e px), %d in a closer framelet (worst %.2e m)\n",
+                isd.c_str(), same, worst, other, worstOther);
   }
 }
 
-// Where flipping plays no part the reference's own groundToImage (at its 1e-3 px precision,
-// QUIRKS S5) agrees with swath's.
+// Where flipping plays no part, both pick the same framelet and the reference's own round trip
+// holds to 1e-3 px (its RADIAL apply returns its input where its fixed point fails, QUIRKS D3,
+// as on LRO WAC), its groundToImage (at its 1e-3 px precision, QUIRKS S5) agrees with swath's.
 TEST(PushFrameReference, GroundToImageAgreesWithTheReferenceWithoutFlipping) {
   SWATH_REQUIRE_SHARED();
-  int compared = 0;
+  int compared = 0, otherFramelet = 0, referenceOff = 0;
   for (const std::string& isd : kIsds) {
     SCOPED_TRACE(isd);
     const PushFrameModel model = modelOf(isd);
@@ -210,20 +229,32 @@ TEST(PushFrameReference, GroundToImageAgreesWithTheReferenceWithoutFlipping) {
       for (std::size_t i = 0; i < r["image_points"].size(); ++i) {
         const auto ref = nums(b["imageToGround_xyz"][i]);
         const auto refPixel = nums(b["groundToImage_line_sample"][i]);
+        if (!allFinite(ref) || !allFinite(refPixel)) continue;
         const double line = num(r["image_points"][i][0]);
-        if (!allFinite(ref) || !allFinite(refPixel) || std::fmod(line, h) == 0.0 ||
-            line >= model.state().camera.lines) {
+        const double sample = num(r["image_points"][i][1]);
+        if (std::abs(refPixel[0] - line) > 1e-3 || std::abs(refPixel[1] - sample) > 1e-3) {
+          ++referenceOff;
           continue;
         }
+        // On a framelet edge either framelet is right, and a hair's breadth above the edge is
+        // the other framelet's line.
+        if (std::fmod(line, h) == 0.0) continue;
         const ImageResult p = model.groundToImage(ref[0], ref[1], ref[2]);
         ASSERT_EQ(p.status, PointStatus::ok);
+        if (std::floor(p.line / h) != std::floor(refPixel[0] / h)) {
+          ++otherFramelet;
+          continue;
+        }
         EXPECT_NEAR(p.line, refPixel[0], 2e-3) << "point " << i << " h " << height;
         EXPECT_NEAR(p.sample, refPixel[1], 2e-3) << "point " << i << " h " << height;
         ++compared;
       }
     }
   }
-  EXPECT_GT(compared, 1000);
+  EXPECT_GT(compared, 600);
+  std::printf("%d compared, %d in another framelet than the reference's, %d where the "
+              "reference misses its own pixel\n",
+              compared, otherFramelet, referenceOff);
 }
 
 TEST(PushFrameReference, BatchFacesEqualTheScalarOnesForAnyThreadCount) {
@@ -278,9 +309,13 @@ TEST(PushFrameReference, TheFacadeBuildsItFromTheIsd) {
   EXPECT_EQ(m.samples(), 128);
   const SensorModel::Ground g = m.imageToGroundPoint(500.5, 60.5, 0.0);
   ASSERT_EQ(g.status, PointStatus::ok);
+  // The pixel, or one of an overlapping framelet that sees the same point.
   const SensorModel::Pixel p = m.groundToImagePoint(g.xyzM[0], g.xyzM[1], g.xyzM[2]);
-  EXPECT_NEAR(p.line, 500.5, 1e-8);
-  EXPECT_NEAR(p.sample, 60.5, 1e-8);
+  ASSERT_EQ(p.status, PointStatus::ok);
+  const SensorModel::Ground back = m.imageToGroundPoint(p.line, p.sample, 0.0);
+  EXPECT_LE(std::hypot(back.xyzM[0] - g.xyzM[0], back.xyzM[1] - g.xyzM[1],
+                       back.xyzM[2] - g.xyzM[2]),
+            1e-3);
 }
 
 }  // namespace
