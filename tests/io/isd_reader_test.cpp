@@ -253,7 +253,7 @@ TEST(IsdReader, DamagedIsdsGiveErrorsNamingTheSourcePointerAndExpectation) {
        "/name_model", "USGS_ASTRO_PUSH_FRAME_SENSOR_MODEL"},
       {"push frame without its framelet timing",
        [](json& j) { j["name_model"] = "USGS_ASTRO_PUSH_FRAME_SENSOR_MODEL"; },
-       "/exposure_duration", "positive number"},
+       "/exposure_duration", "the key is missing"},
       {"push-frame overlap odd",
        [](json& j) {
          j["name_model"] = "USGS_ASTRO_PUSH_FRAME_SENSOR_MODEL";
