@@ -2,6 +2,7 @@
 // or per batch) and runs the per-point templates of line_scan_model_point.h, so a batch equals
 // the scalar calls bit for bit.
 #include "line_scan_model_point.h"
+#include "sensors/batch_slices.h"
 
 #include <swath/error.h>
 #include <swath/execution/executor.h>
@@ -26,15 +27,6 @@ void count(BatchSummary& s, std::size_t i, PointStatus st) {
   if (st != PointStatus::ok && s.firstFailureIndex == BatchSummary::kNoFailure) {
     s.firstFailureIndex = i;
     s.firstFailureStatus = st;
-  }
-}
-
-void checkOptional(const char* function, std::size_t n, std::size_t size, const char* what) {
-  if (size != 0 && size != n) {
-    throw Error(Error::INVALID_USE,
-                std::string(function) + ": " + what + " must be empty or hold " +
-                    std::to_string(n) + " values, got " + std::to_string(size),
-                function);
   }
 }
 
@@ -101,30 +93,14 @@ template <class M>
   return line_scan::groundToImagePoint<M>(m, params, x, y, z, o);
 }
 
-void checkImageToGround(std::size_t n, LineSampleIn pixels, std::span<const double> heights,
-                        XyzOut ground, std::span<double> precision) {
-  constexpr const char* kFunction = "LineScanModel::imageToGroundBatch";
-  checkBatchSizes(kFunction, n, pixels, ground);
-  if (heights.size() != 1 && heights.size() != n) {
-    throw Error(Error::INVALID_USE,
-                std::string(kFunction) + ": heights must hold one value or " +
-                    std::to_string(n) + ", got " + std::to_string(heights.size()),
-                kFunction);
-  }
-  checkOptional(kFunction, n, precision.size(), "precision");
-}
+constexpr const char* kImageToGround = "LineScanModel::imageToGroundBatch";
+constexpr const char* kGroundToImage = "LineScanModel::groundToImageBatch";
 
 void checkGroundToImage(std::size_t n, XyzIn ground, LineSampleOut pixels,
                         std::span<double> precision, std::span<int> iterations) {
-  constexpr const char* kFunction = "LineScanModel::groundToImageBatch";
-  checkBatchSizes(kFunction, n, ground, pixels);
-  checkOptional(kFunction, n, precision.size(), "precision");
-  checkOptional(kFunction, n, iterations.size(), "iterations");
-}
-
-template <class T>
-std::span<T> sliceOf(std::span<T> s, std::size_t begin, std::size_t count) {
-  return s.empty() ? s : s.subspan(begin, count);
+  checkBatchSizes(kGroundToImage, n, ground, pixels);
+  batch_slices::checkOptional(kGroundToImage, n, precision.size(), "precision");
+  batch_slices::checkOptional(kGroundToImage, n, iterations.size(), "iterations");
 }
 
 }  // namespace
@@ -177,7 +153,8 @@ BatchSummary LineScanModel::imageToGroundBatch(LineSampleIn pixels,
                                                std::span<double> precisionM,
                                                std::span<PointStatus> status,
                                                const ImageToGroundOptions& options) const {
-  checkImageToGround(status.size(), pixels, heightsM, ground, precisionM);
+  batch_slices::checkImageToGround(kImageToGround, status.size(), pixels, heightsM, ground,
+                                   precisionM);
   return withModel(*this, [&](auto model, const auto& params) {
     using M = typename decltype(model)::type;
     return imageToGroundLoop<M>(*this, params, pixels, heightsM, ground, precisionM, status,
@@ -203,16 +180,12 @@ BatchSummary LineScanModel::imageToGroundBatch(Executor& executor, LineSampleIn 
                                                std::span<double> precisionM,
                                                std::span<PointStatus> status,
                                                const ImageToGroundOptions& options) const {
-  const std::size_t n = status.size();
-  checkImageToGround(n, pixels, heightsM, ground, precisionM);
-  return executor.summarise(n, [&](std::size_t begin, std::size_t end) {
-    const std::size_t c = end - begin;
-    return imageToGroundBatch(pixels.subview(begin, c),
-                              heightsM.size() == 1 ? heightsM : heightsM.subspan(begin, c),
-                              ground.subview(begin, c), sliceOf(precisionM, begin, c),
-                              status.subspan(begin, c), options)
-        .offsetBy(begin);
-  });
+  batch_slices::checkImageToGround(kImageToGround, status.size(), pixels, heightsM, ground,
+                                   precisionM);
+  return batch_slices::sliceImageToGround(
+      executor, pixels, heightsM, ground, precisionM, status,
+      [&](LineSampleIn p, std::span<const double> h, XyzOut g, std::span<double> pr,
+          std::span<PointStatus> st) { return imageToGroundBatch(p, h, g, pr, st, options); });
 }
 
 BatchSummary LineScanModel::groundToImageBatch(Executor& executor, XyzIn ground,
@@ -221,15 +194,14 @@ BatchSummary LineScanModel::groundToImageBatch(Executor& executor, XyzIn ground,
                                                std::span<PointStatus> status,
                                                std::span<int> iterations,
                                                const GroundToImageOptions& options) const {
-  const std::size_t n = status.size();
-  checkGroundToImage(n, ground, pixels, precisionPx, iterations);
-  return executor.summarise(n, [&](std::size_t begin, std::size_t end) {
-    const std::size_t c = end - begin;
-    return groundToImageBatch(ground.subview(begin, c), pixels.subview(begin, c),
-                              sliceOf(precisionPx, begin, c), status.subspan(begin, c),
-                              sliceOf(iterations, begin, c), options)
-        .offsetBy(begin);
-  });
+  checkGroundToImage(status.size(), ground, pixels, precisionPx, iterations);
+  return batch_slices::sliceGroundToImage(
+      executor, ground, pixels, precisionPx, status,
+      [&](XyzIn g, LineSampleOut p, std::span<double> pr, std::span<PointStatus> st,
+          std::size_t begin, std::size_t count) {
+        return groundToImageBatch(g, p, pr, st, batch_slices::sliceOf(iterations, begin, count),
+                                  options);
+      });
 }
 
 }  // namespace swath

@@ -349,6 +349,21 @@ inline GroundResult intersectAtHeight(const double c[3], const double lineDir[3]
   return out;
 }
 
+/// The body-fixed unit direction of the undistorted focal-plane point (ux, uy) (mm): the camera
+/// look vector (createCameraLookVector, QUIRKS U3, one division for the three components)
+/// rotated by the pose's matrix. Shared with the push frame.
+inline void bodyLookOf(const LineScanState& st, const Pose& pose, double ux, double uy,
+                       double dir[3]) {
+  const double zd = st.zDirection;
+  const double lx = -ux * zd, ly = -uy * zd, lz = -st.interior.focalLengthMm;
+  const double inv = 1.0 / std::sqrt(lx * lx + ly * ly + lz * lz);
+  const double look[3] = {lx * inv, ly * inv, lz * inv};
+  const double* r = pose.r;
+  dir[0] = r[0] * look[0] + r[1] * look[1] + r[2] * look[2];
+  dir[1] = r[3] * look[0] + r[4] * look[1] + r[5] * look[2];
+  dir[2] = r[6] * look[0] + r[7] * look[1] + r[8] * look[2];
+}
+
 /// The ray of pixel (line, sample): origin in pose.c, unit direction in dir. False where the
 /// distortion cannot be removed.
 template <class M>
@@ -360,15 +375,7 @@ inline bool rayOf(const LineScanModel& m, const typename M::Params& params, doub
   focalFromPixel(m.focalPlane(), 0.0, sample, fx, fy);
   double ux = 0.0, uy = 0.0;
   if (!removeOne<M>(params, fx, fy, ux, uy)) return false;
-  // createCameraLookVector (QUIRKS U3), with one division for the three components.
-  const double zd = st.zDirection;
-  const double lx = -ux * zd, ly = -uy * zd, lz = -st.interior.focalLengthMm;
-  const double inv = 1.0 / std::sqrt(lx * lx + ly * ly + lz * lz);
-  const double look[3] = {lx * inv, ly * inv, lz * inv};
-  const double* r = pose.r;
-  dir[0] = r[0] * look[0] + r[1] * look[1] + r[2] * look[2];
-  dir[1] = r[3] * look[0] + r[4] * look[1] + r[5] * look[2];
-  dir[2] = r[6] * look[0] + r[7] * look[1] + r[8] * look[2];
+  bodyLookOf(st, pose, ux, uy, dir);
   return true;
 }
 

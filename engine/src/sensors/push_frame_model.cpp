@@ -1,5 +1,6 @@
 // The push-frame camera: construction, timing, and its scalar and batch faces (the per-point
 // templates of push_frame_model_point.h, the distortion model resolved once per call or batch).
+#include "sensors/batch_slices.h"
 #include "sensors/push_frame_model_point.h"
 
 #include <swath/error.h>
@@ -40,37 +41,13 @@ decltype(auto) withModel(const PushFrameModel& m, F&& f) {
   });
 }
 
-void checkImageToGround(std::size_t n, LineSampleIn pixels, std::span<const double> heights,
-                        XyzOut ground, std::span<double> precision) {
-  constexpr const char* kFunction = "PushFrameModel::imageToGroundBatch";
-  checkBatchSizes(kFunction, n, pixels, ground);
-  if (heights.size() != 1 && heights.size() != n) {
-    throw Error(Error::INVALID_USE,
-                std::string(kFunction) + ": heights must hold one value or " +
-                    std::to_string(n) + ", got " + std::to_string(heights.size()),
-                kFunction);
-  }
-  if (!precision.empty() && precision.size() != n) {
-    throw Error(Error::INVALID_USE, std::string(kFunction) + ": precision must be empty or hold " +
-                                        std::to_string(n) + " values",
-                kFunction);
-  }
-}
+constexpr const char* kImageToGround = "PushFrameModel::imageToGroundBatch";
+constexpr const char* kGroundToImage = "PushFrameModel::groundToImageBatch";
 
 void checkGroundToImage(std::size_t n, XyzIn ground, LineSampleOut pixels,
                         std::span<double> precision) {
-  constexpr const char* kFunction = "PushFrameModel::groundToImageBatch";
-  checkBatchSizes(kFunction, n, ground, pixels);
-  if (!precision.empty() && precision.size() != n) {
-    throw Error(Error::INVALID_USE, std::string(kFunction) + ": precision must be empty or hold " +
-                                        std::to_string(n) + " values",
-                kFunction);
-  }
-}
-
-template <class T>
-std::span<T> sliceOf(std::span<T> s, std::size_t begin, std::size_t count) {
-  return s.empty() ? s : s.subspan(begin, count);
+  checkBatchSizes(kGroundToImage, n, ground, pixels);
+  batch_slices::checkOptional(kGroundToImage, n, precision.size(), "precision");
 }
 
 }  // namespace
@@ -114,7 +91,7 @@ BatchSummary PushFrameModel::imageToGroundBatch(LineSampleIn pixels,
                                                 std::span<PointStatus> status,
                                                 const ImageToGroundOptions& options) const {
   const std::size_t n = status.size();
-  checkImageToGround(n, pixels, heightsM, ground, precisionM);
+  batch_slices::checkImageToGround(kImageToGround, n, pixels, heightsM, ground, precisionM);
   withModel(*this, [&](auto model, const auto& params) {
     using M = typename decltype(model)::type;
     const bool oneHeight = heightsM.size() == 1;
@@ -155,30 +132,23 @@ BatchSummary PushFrameModel::imageToGroundBatch(Executor& executor, LineSampleIn
                                                 std::span<double> precisionM,
                                                 std::span<PointStatus> status,
                                                 const ImageToGroundOptions& options) const {
-  const std::size_t n = status.size();
-  checkImageToGround(n, pixels, heightsM, ground, precisionM);
-  return executor.summarise(n, [&](std::size_t begin, std::size_t end) {
-    const std::size_t c = end - begin;
-    return imageToGroundBatch(pixels.subview(begin, c),
-                              heightsM.size() == 1 ? heightsM : heightsM.subspan(begin, c),
-                              ground.subview(begin, c), sliceOf(precisionM, begin, c),
-                              status.subspan(begin, c), options)
-        .offsetBy(begin);
-  });
+  batch_slices::checkImageToGround(kImageToGround, status.size(), pixels, heightsM, ground,
+                                   precisionM);
+  return batch_slices::sliceImageToGround(
+      executor, pixels, heightsM, ground, precisionM, status,
+      [&](LineSampleIn p, std::span<const double> h, XyzOut g, std::span<double> pr,
+          std::span<PointStatus> st) { return imageToGroundBatch(p, h, g, pr, st, options); });
 }
 
 BatchSummary PushFrameModel::groundToImageBatch(Executor& executor, XyzIn ground,
                                                 LineSampleOut pixels,
                                                 std::span<double> precisionPx,
                                                 std::span<PointStatus> status) const {
-  const std::size_t n = status.size();
-  checkGroundToImage(n, ground, pixels, precisionPx);
-  return executor.summarise(n, [&](std::size_t begin, std::size_t end) {
-    const std::size_t c = end - begin;
-    return groundToImageBatch(ground.subview(begin, c), pixels.subview(begin, c),
-                              sliceOf(precisionPx, begin, c), status.subspan(begin, c))
-        .offsetBy(begin);
-  });
+  checkGroundToImage(status.size(), ground, pixels, precisionPx);
+  return batch_slices::sliceGroundToImage(
+      executor, ground, pixels, precisionPx, status,
+      [&](XyzIn g, LineSampleOut p, std::span<double> pr, std::span<PointStatus> st,
+          std::size_t, std::size_t) { return groundToImageBatch(g, p, pr, st); });
 }
 
 }  // namespace swath

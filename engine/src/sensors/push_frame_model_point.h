@@ -47,15 +47,8 @@ inline GroundResult imageToGroundPoint(const PushFrameModel& m, const typename M
     out.status = PointStatus::outOfDomain;
     return out;
   }
-  // createCameraLookVector (QUIRKS U3), rotated to the body frame.
-  const double zd = st.zDirection;
-  const double lx = -ux * zd, ly = -uy * zd, lz = -st.interior.focalLengthMm;
-  const double inv = 1.0 / std::sqrt(lx * lx + ly * ly + lz * lz);
-  const double look[3] = {lx * inv, ly * inv, lz * inv};
-  const double* r = pose.r;
-  const double dir[3] = {r[0] * look[0] + r[1] * look[1] + r[2] * look[2],
-                         r[3] * look[0] + r[4] * look[1] + r[5] * look[2],
-                         r[6] * look[0] + r[7] * look[1] + r[8] * look[2]};
+  double dir[3];
+  line_scan::bodyLookOf(st, pose, ux, uy, dir);
   return line_scan::intersectAtHeight(pose.c, dir, camera.tables(), st.ellipsoid.semiMajorM,
                                       st.ellipsoid.semiMinorM, h, o);
 }
