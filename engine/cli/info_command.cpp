@@ -73,7 +73,12 @@ int runInfo(const std::string& path) {
   if (strict) {
     shownStart = strict->startingTimeS;
     shownId = strict->imageId;
-    if (!strict->lineScanRate.empty()) {
+    if (strict->kind == SensorModelKind::pushFrame) {
+      // The end of the last exposure (the reference's framelet count, whole framelets only).
+      const PushFrameTiming& p = strict->pushFrame;
+      const int framelets = strict->lines / p.frameletHeight;
+      end = strict->startingTimeS + (framelets - 1) * p.interframeDelayS + p.exposureDurationS;
+    } else if (!strict->lineScanRate.empty()) {
       // The end of the last line from the rate table (times relative to the centre).
       const LineScanRate& last = strict->lineScanRate.back();
       end = strict->centerTimeS + last.startTimeS +
@@ -101,8 +106,20 @@ int runInfo(const std::string& path) {
   }
 
   if (strict) {
-    std::printf("  swath model    ready (%s)\n",
-                strict->kind == SensorModelKind::frame ? "frame camera" : "line scanner");
+    const char* kind = strict->kind == SensorModelKind::frame      ? "frame camera"
+                       : strict->kind == SensorModelKind::lineScan ? "line scanner"
+                                                                   : "push frame";
+    if (strict->kind == SensorModelKind::pushFrame) {
+      const PushFrameTiming& p = strict->pushFrame;
+      std::printf("  framelets      %d lines each, exposure %.6g s every %.6g s%s%s\n",
+                  p.frameletHeight, p.exposureDurationS, p.interframeDelayS,
+                  p.frameletsFlipped ? ", flipped" : "",
+                  p.frameletOrderReversed ? ", in reversed order" : "");
+    }
+    // What swath's own reader let through leniently: usable, but worth knowing.
+    std::printf("  swath warnings %zu\n", strict->warnings.size());
+    for (const Warning& w : strict->warnings) std::printf("    %s\n", w.getMessage().c_str());
+    std::printf("  swath model    ready (%s)\n", kind);
     return 0;
   }
   std::printf("  swath model    not buildable: %s\n", strictError.c_str());
