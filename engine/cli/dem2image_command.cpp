@@ -23,6 +23,7 @@ struct Dem2imageArgs {
   std::string out;
   std::string type = "Float64";
   double nodata = std::nan("");
+  double errorThreshold = 0.0;
   RasterCommandOptions raster;
 };
 
@@ -34,6 +35,7 @@ void run(const Dem2imageArgs& a) {
   options.nodata = a.nodata;
   options.creationOptions = a.raster.creationOptions;
   options.isdName = std::filesystem::path(a.isd).filename().string();
+  options.errorThresholdPx = a.errorThreshold;
   Executor executor = a.raster.executor();
   const Progress progress = a.raster.progress();
   const DemToImageSummary s = demToImage(model, a.dem, a.out, options, executor, progress);
@@ -46,11 +48,20 @@ void run(const Dem2imageArgs& a) {
               << "'s pixels: does the DEM cover the image's footprint?\n";
   }
   if (!a.raster.quiet) {
+    char mode[160];
+    if (s.errorThresholdPx > 0.0) {
+      std::snprintf(mode, sizeof mode,
+                    "approximate (--error-threshold %g px: %zu pixels interpolated, largest "
+                    "error checked %.2g px)",
+                    s.errorThresholdPx, s.interpolated, s.largestCheckedErrorPx);
+    } else {
+      std::snprintf(mode, sizeof mode, "exact");
+    }
     std::fprintf(stderr,
                  "dem2image: %zu pixels, %zu valid; nodata: %zu DEM nodata, %zu outside the "
-                 "image, %zu without a pixel from the model; %.2f s, %.1f Mpx/s on %d thread%s; "
-                 "wrote %s\n",
-                 s.pixels, s.valid, s.demNodata, s.outsideImage, s.modelFailed, seconds,
+                 "image, %zu without a pixel from the model; %s; %.2f s, %.1f Mpx/s on %d "
+                 "thread%s; wrote %s\n",
+                 s.pixels, s.valid, s.demNodata, s.outsideImage, s.modelFailed, mode, seconds,
                  seconds > 0.0 ? 1e-6 * static_cast<double>(s.pixels) / seconds : 0.0,
                  executor.threads(), executor.threads() == 1 ? "" : "s", a.out.c_str());
   }
@@ -80,6 +91,11 @@ void addDem2imageCommand(CLI::App& app) {
   cmd->add_option("--type", a->type, "Band type of the output (default Float64)")
       ->check(CLI::IsMember({"Float64", "Float32"}));
   cmd->add_option("--nodata", a->nodata, "Value where no pixel sees the point (default NaN)");
+  cmd->add_option("--error-threshold", a->errorThreshold,
+                  "Bounded-error mode, as gdalwarp's -et: image pixels the output may be off by "
+                  "(checked by exact solutions inside every interpolated cell); default 0: "
+                  "every pixel exact")
+      ->check(CLI::NonNegativeNumber);
   addRasterOptions(cmd, a->raster);
   cmd->callback([a] { run(*a); });
 }

@@ -45,8 +45,8 @@ void run(const OrthoArgs& a) {
 
   const SensorModel model = SensorModel::fromIsdFile(a.isd);
   const Progress progress = a.raster.progress();
+  Executor executor = a.raster.executor();  // sets the block cache before any raster is read
   const DemSurface dem = DemSurface::fromFile(a.dem, progress.scaled(0.0, 0.1));
-  Executor executor = a.raster.executor();
   OrthoSummary r;
   try {
     r = writeOrthoimage(model, a.image, dem, a.out, options, executor, progress.scaled(0.1, 1.0));

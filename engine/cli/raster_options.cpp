@@ -31,6 +31,11 @@ void addRasterOptions(CLI::App* cmd, RasterCommandOptions& options) {
   cmd->add_flag("-q,--quiet", options.quiet, "No progress bar and no summary on stderr");
   cmd->add_option("--preview", options.previewPng,
                   "Also write a quick-look PNG of the output to this path");
+  cmd->add_option("--cache", options.cacheMegabytes,
+                  "GDAL's block cache in MB (default " +
+                      std::to_string(kDefaultBlockCacheMegabytes) +
+                      "): bounds the memory a run takes, whatever the raster's size")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 30));
 }
 
 CLI::Validator positiveNumber() {

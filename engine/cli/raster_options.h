@@ -2,6 +2,7 @@
 // The options every raster command shares (--threads, -co, --quiet, --preview), parsed the
 // same way everywhere.
 
+#include <swath/block_cache.h>
 #include <swath/execution/executor.h>
 #include <swath/preview.h>
 #include <swath/progress.h>
@@ -17,14 +18,21 @@ struct RasterCommandOptions {
   std::vector<std::string> creationOptions;
   bool quiet = false;
   std::string previewPng;
+  std::size_t cacheMegabytes = kDefaultBlockCacheMegabytes;
 
-  Executor executor() const { return Executor({threads}); }
+  /// The executor of --threads, with GDAL's block cache set to --cache first (the commands
+  /// make it before they open any raster).
+  Executor executor() const {
+    setBlockCacheMegabytes(cacheMegabytes);
+    return Executor({threads});
+  }
   Progress progress() const { return Progress::commandLine(quiet); }
   /// Writes the preview of `raster` when --preview was given, and says where unless quiet.
   void writePreviewIfAsked(const std::string& raster, PreviewStyle style) const;
 };
 
-/// Adds --threads, --co (GDAL's -co: see gdalStyleArguments), --quiet and --preview to `cmd`.
+/// Adds --threads, --co (GDAL's -co: see gdalStyleArguments), --quiet, --preview and --cache to
+/// `cmd`.
 /// --co values are checked to be KEY=VALUE.
 void addRasterOptions(CLI::App* cmd, RasterCommandOptions& options);
 

@@ -1,7 +1,9 @@
 // The DEM-to-image lookup table pipeline (dem_to_image.h): read a DEM tile, body-fixed points,
 // groundToImage, classify, write the tile.
+#include "dem_to_image_approx.h"
 #include "dem_to_image_body.h"
 #include "dem_to_image_line_scan.h"
+#include "pipelines/tile_writer.h"
 
 #include <swath/error.h>
 #include <swath/execution/tiling.h>
@@ -11,7 +13,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <mutex>
 #include <optional>
 #include <string>
 
@@ -25,10 +26,13 @@ constexpr std::size_t kMinTilePixels = 65536;
 
 struct Scratch {
   std::vector<double> heights, x, y, z, line, sample;
-  std::vector<float> narrow;
   std::vector<PointStatus> status;
   std::vector<unsigned char> noHeight;
   dem_to_image::MapToBody::OgrScratch ogr;
+  // This worker's own handle on the DEM: reads need no lock (a GDAL dataset is not
+  // thread-safe, but separate datasets of one file are).
+  std::optional<RasterReader> dem;
+  dem_to_image::ApproxScratch approx;
 
   void resize(std::size_t n) {
     for (auto* v : {&heights, &x, &y, &z, &line, &sample}) v->resize(n);
@@ -39,19 +43,57 @@ struct Scratch {
 
 struct Counts {
   std::atomic<std::size_t> valid{0}, demNodata{0}, outsideImage{0}, modelFailed{0};
-  std::atomic<std::size_t> evaluations{0}, coldStarts{0};
+  std::atomic<std::size_t> evaluations{0}, coldStarts{0}, interpolated{0};
+  std::atomic<double> largestCheckedErrorPx{0.0};
+
+  void checked(double errorPx) {
+    double seen = largestCheckedErrorPx.load();
+    while (errorPx > seen && !largestCheckedErrorPx.compare_exchange_weak(seen, errorPx)) {
+    }
+  }
 };
 
-void writeBand(RasterWriter& writer, std::mutex& mutex, int band, const RasterWindow& window,
-               std::span<const double> values, BandType type, std::vector<float>& narrow) {
-  if (type == BandType::float32) {
-    narrow.assign(values.begin(), values.end());
-    const std::lock_guard<std::mutex> lock(mutex);
-    writer.write(band, window, std::span<const float>(narrow));
-  } else {
-    const std::lock_guard<std::mutex> lock(mutex);
-    writer.write(band, window, values);
+/// The pipeline's exact groundToImage of a block of points: the line scanner's warm-started
+/// fast projector, the frame camera's batch.
+class PipelineSolver final : public dem_to_image::ExactSolver {
+ public:
+  PipelineSolver(const SensorModel& model, const line_scan::LineScanProjector* projector,
+                 Counts& counts)
+      : model_(model), projector_(projector), counts_(counts) {}
+
+  void solve(XyzIn ground, std::span<const unsigned char> noHeight, int width, int height,
+             LineSampleOut pixels, std::span<PointStatus> status) const override {
+    if (projector_ != nullptr) {
+      dem_to_image::WarmCounters wc;
+      dem_to_image::lineScanTile(*projector_, ground, noHeight, width, height, pixels, status, wc);
+      counts_.evaluations += wc.evaluations;
+      counts_.coldStarts += wc.coldStarts;
+    } else {
+      model_.groundToImage(ground, pixels, {}, status);
+    }
   }
+
+ private:
+  const SensorModel& model_;
+  const line_scan::LineScanProjector* projector_;
+  Counts& counts_;
+};
+
+/// Hands `values` to the writer thread in the output's type; a Float64 band's buffer is swapped
+/// with one of the pool's, not copied (`values` comes back stale).
+void queueBand(pipelines::TileWriter& writer, int band, const RasterWindow& window,
+               std::vector<double>& values, BandType type) {
+  pipelines::TileWriter::Band b = writer.take();
+  b.band = band;
+  b.window = window;
+  if (type == BandType::float32) {
+    b.doubles.clear();
+    b.floats.assign(values.begin(), values.end());
+  } else {
+    b.floats.clear();
+    b.doubles.swap(values);
+  }
+  writer.push(std::move(b));
 }
 
 }  // namespace
@@ -60,6 +102,13 @@ DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::pa
                              const std::filesystem::path& outPath,
                              const DemToImageOptions& options, Executor& executor,
                              const Progress& progress) {
+  const double threshold = options.errorThresholdPx;
+  if (!(std::isfinite(threshold) && threshold >= 0.0)) {
+    throw Error(Error::INVALID_USE,
+                "the error threshold must be a finite number of pixels, 0 or more, not " +
+                    std::to_string(threshold),
+                kFunction);
+  }
   const RasterReader dem(demPath, SrsRequirement::required);
   const Srs& srs = dem.srs();
   if (srs.kind != SrsKind::geographic && srs.kind != SrsKind::projected) {
@@ -126,8 +175,11 @@ DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::pa
   const double lines = model.lines();
   const double samples = model.samples();
   const double nodataValue = options.nodata;
-  std::mutex readMutex, writeMutex;
+  // Two bands a tile, a few tiles a worker in flight: enough to keep the writer busy, and
+  // memory a few tiles a thread whatever the raster's size.
+  pipelines::TileWriter tileWriter(writer, 4 * static_cast<std::size_t>(executor.threads()));
   Counts counts;
+  const PipelineSolver solver(model, projector ? &*projector : nullptr, counts);
   ProgressCounter counter(progress, summary.pixels, "dem2image");
 
   summary.modelStatus = forEachTile<Scratch>(executor, grid, [&](const Tile& tile, Scratch& s) {
@@ -136,10 +188,8 @@ DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::pa
     const std::size_t n = tile.pixelCount();
     s.resize(n);
     const RasterWindow window{tile.x0, tile.y0, tile.width, tile.height};
-    {
-      const std::lock_guard<std::mutex> lock(readMutex);
-      dem.read(1, window, s.heights);
-    }
+    if (!s.dem) s.dem.emplace(demPath);
+    s.dem->read(1, window, s.heights);
     std::size_t noHeight = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const double h = s.heights[i];
@@ -150,18 +200,18 @@ DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::pa
         ++noHeight;
       }
     }
-    const XyzOut ground{s.x, s.y, s.z};
-    mapToBody.tile(tile.x0, tile.y0, tile.width, tile.height, s.heights, ground, s.ogr);
-
     const LineSampleOut pixels{s.line, s.sample};
-    if (projector) {
-      dem_to_image::WarmCounters wc;
-      dem_to_image::lineScanTile(*projector, XyzIn(ground), s.noHeight, tile.width, tile.height,
-                                 pixels, s.status, wc);
-      counts.evaluations += wc.evaluations;
-      counts.coldStarts += wc.coldStarts;
+    if (threshold > 0.0) {
+      dem_to_image::ApproxCounters ac;
+      dem_to_image::approximateTile(mapToBody, solver, tile.x0, tile.y0, tile.width, tile.height,
+                                    s.heights, s.noHeight, lines, samples, threshold, pixels,
+                                    s.status, s.approx, s.ogr, ac);
+      counts.interpolated += ac.interpolated;
+      counts.checked(ac.largestCheckedErrorPx);
     } else {
-      model.groundToImage(XyzIn(ground), pixels, {}, s.status);
+      const XyzOut ground{s.x, s.y, s.z};
+      mapToBody.tile(tile.x0, tile.y0, tile.width, tile.height, s.heights, ground, s.ogr);
+      solver.solve(XyzIn(ground), s.noHeight, tile.width, tile.height, pixels, s.status);
     }
 
     std::size_t valid = 0, outside = 0, failed = 0;
@@ -198,12 +248,13 @@ DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::pa
     counts.outsideImage += outside;
     counts.modelFailed += failed;
 
-    writeBand(writer, writeMutex, 1, window, s.line, options.type, s.narrow);
-    writeBand(writer, writeMutex, 2, window, s.sample, options.type, s.narrow);
+    queueBand(tileWriter, 1, window, s.line, options.type);
+    queueBand(tileWriter, 2, window, s.sample, options.type);
     counter.add(n);
     return tileStatus;
   });
 
+  tileWriter.finish();
   if (counter.cancelled()) {
     throw Error(Error::FILE_WRITE, "writing " + outPath.string() + " was cancelled", kFunction);
   }
@@ -215,6 +266,9 @@ DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::pa
   summary.modelFailed = counts.modelFailed;
   summary.residualEvaluations = counts.evaluations;
   summary.coldStarts = counts.coldStarts;
+  summary.errorThresholdPx = threshold;
+  summary.interpolated = counts.interpolated;
+  summary.largestCheckedErrorPx = counts.largestCheckedErrorPx;
   return summary;
 }
 

@@ -66,11 +66,7 @@ void MapToBody::tile(int x0, int y0, int width, int height, std::span<const doub
     }
     return;
   }
-  if (!scratch.transform) {
-    // OGR's Clone reads the prototype's PROJ objects: one thread at a time.
-    const std::lock_guard<std::mutex> lock(cloneMutex_);
-    scratch.transform = prototype_->clone();
-  }
+  cloneInto(scratch);
   std::size_t i = 0;
   for (int r = 0; r < height; ++r) {
     for (int c = 0; c < width; ++c, ++i) {
@@ -80,6 +76,31 @@ void MapToBody::tile(int x0, int y0, int width, int height, std::span<const doub
   }
   scratch.status.resize(out.size());
   // One OGR call for the whole tile, in place.
+  scratch.transform->transform(out, out, scratch.status);
+}
+
+void MapToBody::cloneInto(OgrScratch& scratch) const {
+  if (scratch.transform) return;
+  // OGR's Clone reads the prototype's PROJ objects: one thread at a time.
+  const std::lock_guard<std::mutex> lock(cloneMutex_);
+  scratch.transform = prototype_->clone();
+}
+
+void MapToBody::pixels(std::span<const int> rows, std::span<const int> columns,
+                       std::span<const double> heightsM, XyzOut out, OgrScratch& scratch) const {
+  const std::size_t n = rows.size();
+  if (tables_) {
+    for (std::size_t i = 0; i < n; ++i) {
+      bodyFromTables(*tables_, rows[i], columns[i], heightsM[i], out.x[i], out.y[i], out.z[i]);
+    }
+    return;
+  }
+  cloneInto(scratch);
+  for (std::size_t i = 0; i < n; ++i) {
+    mapFromPixel(gt_, rows[i] + 0.5, columns[i] + 0.5, out.x[i], out.y[i]);
+    out.z[i] = heightsM[i];
+  }
+  scratch.status.resize(n);
   scratch.transform->transform(out, out, scratch.status);
 }
 

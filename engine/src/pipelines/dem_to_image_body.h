@@ -56,8 +56,14 @@ class MapToBody {
   /// heights (NaN where the DEM has none: those points come out NaN).
   void tile(int x0, int y0, int width, int height, std::span<const double> heightsM, XyzOut out,
             OgrScratch& scratch) const;
+  /// Body-fixed points of arbitrary DEM pixels (rows[i], columns[i]) at heightsM[i]: the same
+  /// arithmetic as tile(), for the approximate mode's lattice nodes and checks.
+  void pixels(std::span<const int> rows, std::span<const int> columns,
+              std::span<const double> heightsM, XyzOut out, OgrScratch& scratch) const;
 
  private:
+  void cloneInto(OgrScratch& scratch) const;
+
   GeoTransform gt_;
   std::optional<SeparableTables> tables_;
   std::optional<SrsTransform> prototype_;

@@ -1,5 +1,7 @@
 #include <swath/pipelines/geolocation_grid.h>
 
+#include "pipelines/tile_writer.h"
+
 #include <swath/ellipsoid.h>
 #include <swath/error.h>
 #include <swath/geolocation_vrt.h>
@@ -137,6 +139,8 @@ GeolocationGridResult writeGeolocationGrid(const SensorModel& model, const std::
 
   const bool overAntimeridian = straddlesAntimeridian(model, options.heightM, executor);
   const int rowsPerBand = std::max(1, writer.blockSize().height);
+  // Row bands are written by a thread of their own while the next band computes.
+  pipelines::TileWriter tileWriter(writer, 6);
   RowBand band;
   const Progress computing = progress.scaled(options.dem ? 0.05 : 0.0, 0.95);
   for (int row0 = 0; row0 < result.rows; row0 += rowsPerBand) {
@@ -185,15 +189,22 @@ GeolocationGridResult writeGeolocationGrid(const SensorModel& model, const std::
       }
     }
     const RasterWindow window{0, row0, result.columns, rows};
-    writer.write(1, window, std::span<const double>(band.mapX));
-    writer.write(2, window, std::span<const double>(band.mapY));
-    writer.write(3, window, std::span<const double>(band.height));
+    int index = 1;
+    for (std::vector<double>* values : {&band.mapX, &band.mapY, &band.height}) {
+      pipelines::TileWriter::Band out = tileWriter.take();
+      out.band = index++;
+      out.window = window;
+      out.floats.clear();
+      out.doubles.swap(*values);  // the pool's buffer comes back, resized for the next band
+      tileWriter.push(std::move(out));
+    }
     if (!computing(static_cast<double>(row0 + rows) / result.rows, "ortho-grid")) {
       throw Error(Error::FILE_WRITE, "ortho-grid was cancelled; nothing written to " + out.string(),
                   kFunction);
     }
   }
 
+  tileWriter.finish();
   // The VRT first, the arrays it names second: a failure of either leaves neither.
   if (options.image) {
     result.vrt = options.vrtPath.empty() ? std::filesystem::path(out).replace_extension(".vrt")

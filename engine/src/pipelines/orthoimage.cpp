@@ -3,6 +3,7 @@
 // Executor, each tile written as it is done (orthoimage.h states the rules).
 #include "dem_to_image_body.h"
 #include "dem_to_image_line_scan.h"
+#include "pipelines/tile_writer.h"
 
 #include <swath/pipelines/orthoimage.h>
 
@@ -17,7 +18,6 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <mutex>
 #include <numbers>
 
 namespace swath {
@@ -263,19 +263,23 @@ OrthoSummary writeOrthoimage(const SensorModel& model, const std::filesystem::pa
   const TileGrid tiles = tilesFor(plan.grid, writer.blockSize());
   ProgressCounter counter(progress, plan.grid.pixelCount());
   TileCounts counts;
-  std::mutex writing;
+  // A few tiles a worker in flight: memory stays a few tiles a thread, whatever the grid.
+  pipelines::TileWriter tileWriter(writer, 4 * static_cast<std::size_t>(executor.threads()));
   const BatchSummary summary =
       forEachTile<Scratch>(executor, tiles, [&](const Tile& t, Scratch& s) {
         if (counter.cancelled()) return BatchSummary{};
         const BatchSummary tileSummary = orthoTile(plan, t, s, counts);
-        {
-          const std::lock_guard<std::mutex> lock(writing);
-          writer.write(1, RasterWindow{t.x0, t.y0, t.width, t.height},
-                       std::span<const float>(s.values.data(), t.pixelCount()));
-        }
+        pipelines::TileWriter::Band band = tileWriter.take();
+        band.band = 1;
+        band.window = RasterWindow{t.x0, t.y0, t.width, t.height};
+        band.doubles.clear();
+        s.values.resize(t.pixelCount());
+        band.floats.swap(s.values);  // the pool's buffer comes back for the next tile
+        tileWriter.push(std::move(band));
         counter.add(t.pixelCount());
         return tileSummary;
       });
+  tileWriter.finish();
   if (counter.cancelled()) {
     throw Error(Error::FILE_WRITE, "writing " + out.string() + " was cancelled", kFunction);
   }

@@ -442,6 +442,88 @@ TEST(DemToImage, FrameCameraLutProjectsBackWithinAMicropixel) {
   std::printf("mdis: %zu valid, max error %.2e px\n", s.valid, c.maxErrorPx);
 }
 
+/// The bounded-error mode against the exact LUT of the same DEM, whole raster: the same
+/// nodata mask, every valid pixel within the threshold; returns the largest difference.
+double expectWithinThreshold(const Lut& exact, const Lut& approx, double thresholdPx) {
+  EXPECT_EQ(exact.line.size(), approx.line.size());
+  double worst = 0.0;
+  std::size_t maskDiffers = 0, beyond = 0;
+  for (std::size_t i = 0; i < exact.line.size(); ++i) {
+    if (std::isnan(exact.line[i]) != std::isnan(approx.line[i]) ||
+        std::isnan(exact.sample[i]) != std::isnan(approx.sample[i])) {
+      ++maskDiffers;
+      continue;
+    }
+    if (std::isnan(exact.line[i])) continue;
+    const double e = std::max(std::abs(exact.line[i] - approx.line[i]),
+                              std::abs(exact.sample[i] - approx.sample[i]));
+    worst = std::max(worst, e);
+    beyond += e > thresholdPx ? 1 : 0;
+  }
+  EXPECT_EQ(maskDiffers, 0u);
+  EXPECT_EQ(beyond, 0u) << "largest difference " << worst << " px";
+  return worst;
+}
+
+TEST(DemToImage, BoundedErrorModeStaysWithinItsThresholdOnRealIsds) {
+  SWATH_REQUIRE_SHARED();
+  const fs::path dir = freshDir();
+  const std::string mdisSrs = "+proj=eqc +R=" + std::to_string(mdis().ellipsoid().semiMajorM) +
+                              " +units=m +no_defs";
+  struct Case {
+    const SensorModel* model;
+    std::string srs;
+    const char* name;
+  };
+  for (const Case& c : {Case{&ctx(), ctxEllipsoidEqc(), "ctx"}, Case{&mdis(), mdisSrs, "mdis"}}) {
+    SCOPED_TRACE(c.name);
+    const SyntheticDem dem = demFor(*c.model, c.srs, 300, 280);
+    const fs::path demPath = dir / (std::string(c.name) + "_dem.tif");
+    writeDem(demPath, dem.grid, withHoles(dem), kDemNodata);
+    run(*c.model, demPath, dir / "exact.tif", 2);
+    const Lut exact = readLut(dir / "exact.tif");
+    for (const double threshold : {0.01, 0.25}) {
+      DemToImageOptions options;
+      options.errorThresholdPx = threshold;
+      const DemToImageSummary s = run(*c.model, demPath, dir / "approx.tif", 2, options);
+      EXPECT_EQ(s.errorThresholdPx, threshold);
+      // Most pixels interpolated, or the test would not test the interpolation.
+      EXPECT_GT(s.interpolated, s.valid / 2) << threshold;
+      EXPECT_LE(s.largestCheckedErrorPx, 0.5 * threshold);
+      const double worst = expectWithinThreshold(exact, readLut(dir / "approx.tif"), threshold);
+      std::printf("%s at %.2f px: %zu of %zu valid pixels interpolated, largest checked %.2e, "
+                  "largest over the raster %.2e px\n",
+                  c.name, threshold, s.interpolated, s.valid, s.largestCheckedErrorPx, worst);
+    }
+  }
+}
+
+TEST(DemToImage, BoundedErrorModeIsThreadCountIndependent) {
+  SWATH_REQUIRE_SHARED();
+  const fs::path dir = freshDir();
+  const SyntheticDem dem = demFor(ctx(), ctxEllipsoidEqc(), 300, 280);
+  writeDem(dir / "dem.tif", dem.grid, withHoles(dem), kDemNodata);
+  DemToImageOptions options;
+  options.errorThresholdPx = 0.05;
+  run(ctx(), dir / "dem.tif", dir / "one.tif", 1, options);
+  run(ctx(), dir / "dem.tif", dir / "three.tif", 3, options);
+  const Lut one = readLut(dir / "one.tif"), three = readLut(dir / "three.tif");
+  EXPECT_EQ(std::memcmp(one.line.data(), three.line.data(), one.line.size() * sizeof(double)), 0);
+  EXPECT_EQ(
+      std::memcmp(one.sample.data(), three.sample.data(), one.sample.size() * sizeof(double)), 0);
+}
+
+TEST(DemToImage, BoundedErrorModeRefusesANegativeThreshold) {
+  SWATH_REQUIRE_SHARED();
+  const fs::path dir = freshDir();
+  const SyntheticDem dem = demFor(ctx(), ctxEllipsoidEqc(), 64, 64);
+  writeDem(dir / "dem.tif", dem.grid, dem.heightsM);
+  DemToImageOptions options;
+  options.errorThresholdPx = -1.0;
+  EXPECT_THROW(run(ctx(), dir / "dem.tif", dir / "lut.tif", 1, options), Error);
+  EXPECT_FALSE(fs::exists(dir / "lut.tif"));
+}
+
 TEST(DemToImage, WarnsWhenTheDemsRadiiAreNotTheIsds) {
   SWATH_REQUIRE_SHARED();
   const fs::path dir = freshDir();

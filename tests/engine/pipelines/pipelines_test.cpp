@@ -10,6 +10,7 @@
 #include <swath/raster.h>
 #include <swath/srs_transform.h>
 #include <swath/surface/dem_surface.h>
+#include <swath/synthetic/synthetic_dem.h>
 #include <swath/synthetic/synthetic_scene.h>
 
 #include <gtest/gtest.h>
@@ -207,6 +208,52 @@ TEST_F(Pipelines, ThreadCountsGiveIdenticalFiles) {
     for (const char* t : {"2", "3"}) {
       expectIdenticalRasters(dir() / (std::string(kind) + "1.tif"),
                              dir() / (std::string(kind) + t + ".tif"));
+    }
+  }
+}
+
+TEST_F(Pipelines, BoundedErrorLookupTablesMatchTheExactOnesWithinTheThreshold) {
+  // On a DEM four times as fine as the scene's (more relief between lattice nodes), with the
+  // scene's own DEM pixels' holes: a NaN square and a NaN column.
+  Executor executor({2});
+  SyntheticDem dem = sceneDemAtSize(scene(), 512, executor);
+  for (int r = 200; r < 240; ++r) {
+    for (int c = 260; c < 300; ++c) dem.heightsM[static_cast<std::size_t>(r) * 512 + c] = NAN;
+  }
+  for (int r = 0; r < 512; ++r) dem.heightsM[static_cast<std::size_t>(r) * 512 + 101] = NAN;
+  const fs::path demPath = dir() / "dem_512_holes.tif";
+  writeGridBand(demPath, dem.grid, dem.heightsM, "height");
+  for (const fs::path& isd : {paths().lineScanIsd, paths().frameIsd}) {
+    SCOPED_TRACE(isd.filename().string());
+    const SensorModel model = SensorModel::fromIsdFile(isd);
+    demToImage(model, demPath, dir() / "exact.tif", DemToImageOptions{}, executor);
+    const RasterReader exact(dir() / "exact.tif");
+    const std::vector<double> el = band(exact, 1), es = band(exact, 2);
+    for (const double threshold : {0.01, 0.1}) {
+      DemToImageOptions options;
+      options.errorThresholdPx = threshold;
+      const DemToImageSummary s = demToImage(model, demPath, dir() / "approx.tif", options, executor);
+      EXPECT_GT(s.interpolated, s.valid / 2);
+      const RasterReader approx(dir() / "approx.tif");
+      const std::vector<double> al = band(approx, 1), as = band(approx, 2);
+      std::size_t maskDiffers = 0, beyond = 0;
+      double worst = 0.0;
+      for (std::size_t i = 0; i < el.size(); ++i) {
+        if (std::isnan(el[i]) != std::isnan(al[i]) || std::isnan(es[i]) != std::isnan(as[i])) {
+          ++maskDiffers;
+          continue;
+        }
+        if (std::isnan(el[i])) continue;
+        const double e = std::max(std::abs(el[i] - al[i]), std::abs(es[i] - as[i]));
+        worst = std::max(worst, e);
+        beyond += e > threshold ? 1 : 0;
+      }
+      EXPECT_EQ(maskDiffers, 0u);
+      EXPECT_EQ(beyond, 0u) << "largest " << worst;
+      std::printf("%s at %.2f px: %zu of %zu valid interpolated, largest checked %.2e, over the "
+                  "raster %.2e px\n",
+                  isd.filename().c_str(), threshold, s.interpolated, s.valid,
+                  s.largestCheckedErrorPx, worst);
     }
   }
 }

@@ -21,8 +21,12 @@
 /// not the ISD's the summary carries compareRadii's warning.
 ///
 /// Work is cut into tiles aligned with the output's GeoTIFF blocks and run under the
-/// Executor; DEM windows are read and output blocks written under a mutex each (a GDAL dataset
-/// is not thread-safe), and GDAL compresses with as many threads. The line scanner's
+/// Executor. No lock is on the workers' path: each worker reads its DEM windows through a
+/// dataset of its own (a GDAL dataset is not thread-safe, separate ones are), and hands its
+/// finished bands to a writer thread through a bounded queue (a few tiles a worker), which
+/// alone touches the output's dataset; GDAL compresses with as many threads. Memory is then
+/// GDAL's block cache (which the CLI bounds, --cache) plus a few tiles a thread, whatever the
+/// DEM's size. The line scanner's
 /// groundToImage goes through a fast projector (engine/src/sensors/line_scan_projector.h: the
 /// model's pose as exact per-piece polynomials, Newton in the closed-form distortion plane), each
 /// point warm-started from its neighbours in the same tile (neighbouring DEM pixels are seen
@@ -62,6 +66,12 @@ struct DemToImageOptions {
   /// The ISD's file name, for the output's metadata (SWATH_ISD); empty: not written.
   std::string isdName;
   MapToBodyPath mapToBody = MapToBodyPath::automatic;
+  /// 0: every pixel solved exactly (the default). Above 0, the bounded-error mode (gdalwarp's
+  /// -et, in image pixels): exact solutions on a lattice of cells, interpolated between, each
+  /// cell accepted only when exact checks inside it are within half this of the
+  /// interpolation, else subdivided; cells with DEM nodata or no solution, and pixels within
+  /// this of the image's edge, solved exactly (engine/src/pipelines/dem_to_image_approx.h).
+  double errorThresholdPx = 0.0;
 };
 
 struct DemToImageSummary {
@@ -77,6 +87,11 @@ struct DemToImageSummary {
   std::size_t residualEvaluations = 0;
   std::size_t coldStarts = 0;
   bool separableGrid = false;       ///< the closed-form map -> body-fixed path was taken
+  /// The bounded-error mode's threshold (0: the exact mode ran), how many pixels it
+  /// interpolated, and the largest error its checks measured in the cells it accepted.
+  double errorThresholdPx = 0.0;
+  std::size_t interpolated = 0;
+  double largestCheckedErrorPx = 0.0;
   std::vector<std::string> warnings;
 };
 

@@ -45,8 +45,8 @@
 ///
 /// Output: one Float32 band (description "orthoimage"), GeoTIFF through RasterWriter
 /// (temporary name, renamed on success; nothing under the final name on failure or
-/// cancellation), written by tiles of the writer's block size under a mutex while other tiles
-/// compute. Every pixel is computed on its own, so the file is the same bit for bit whatever
+/// cancellation), written by tiles of the writer's block size by a writer thread fed through
+/// a bounded queue while the workers compute (no lock on their path). Every pixel is computed on its own, so the file is the same bit for bit whatever
 /// the thread count.
 
 #include <swath/batch_summary.h>
