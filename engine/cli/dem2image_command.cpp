@@ -1,6 +1,7 @@
 // swath dem2image: the DEM-to-image lookup table, for every DEM pixel the image line and sample
 // that see it.
 #include "commands.h"
+#include "error_threshold.h"
 #include "raster_options.h"
 
 #include <swath/error.h>
@@ -48,20 +49,13 @@ void run(const Dem2imageArgs& a) {
               << "'s pixels: does the DEM cover the image's footprint?\n";
   }
   if (!a.raster.quiet) {
-    char mode[160];
-    if (s.errorThresholdPx > 0.0) {
-      std::snprintf(mode, sizeof mode,
-                    "approximate (--error-threshold %g px: %zu pixels interpolated, largest "
-                    "error checked %.2g px)",
-                    s.errorThresholdPx, s.interpolated, s.largestCheckedErrorPx);
-    } else {
-      std::snprintf(mode, sizeof mode, "exact");
-    }
+    const std::string mode =
+        errorModeText(s.errorThresholdPx, s.interpolated, s.largestCheckedErrorPx);
     std::fprintf(stderr,
                  "dem2image: %zu pixels, %zu valid; nodata: %zu DEM nodata, %zu outside the "
                  "image, %zu without a pixel from the model; %s; %.2f s, %.1f Mpx/s on %d "
                  "thread%s; wrote %s\n",
-                 s.pixels, s.valid, s.demNodata, s.outsideImage, s.modelFailed, mode, seconds,
+                 s.pixels, s.valid, s.demNodata, s.outsideImage, s.modelFailed, mode.c_str(), seconds,
                  seconds > 0.0 ? 1e-6 * static_cast<double>(s.pixels) / seconds : 0.0,
                  executor.threads(), executor.threads() == 1 ? "" : "s", a.out.c_str());
   }
@@ -91,11 +85,7 @@ void addDem2imageCommand(CLI::App& app) {
   cmd->add_option("--type", a->type, "Band type of the output (default Float64)")
       ->check(CLI::IsMember({"Float64", "Float32"}));
   cmd->add_option("--nodata", a->nodata, "Value where no pixel sees the point (default NaN)");
-  cmd->add_option("--error-threshold", a->errorThreshold,
-                  "Bounded-error mode, as gdalwarp's -et: image pixels the output may be off by "
-                  "(checked by exact solutions inside every interpolated cell); default 0: "
-                  "every pixel exact")
-      ->check(CLI::NonNegativeNumber);
+  addErrorThresholdOption(cmd, a->errorThreshold);
   addRasterOptions(cmd, a->raster);
   cmd->callback([a] { run(*a); });
 }

@@ -1,6 +1,7 @@
 // swath ortho: the orthoimage, every output map pixel's ground point through the DEM to the
 // image, resampled (engine/include/swath/pipelines/orthoimage.h has the rules).
 #include "commands.h"
+#include "error_threshold.h"
 #include "raster_options.h"
 
 #include <swath/error.h>
@@ -24,6 +25,7 @@ struct OrthoArgs {
   std::string targetSrs;
   std::string method = "bilinear";
   std::optional<double> nodata;
+  double errorThreshold = 0.0;
   RasterCommandOptions raster;
 };
 
@@ -42,6 +44,7 @@ void run(const OrthoArgs& a) {
   options.nodata = a.nodata;
   options.creationOptions = a.raster.creationOptions;
   options.modelLabel = a.isd;
+  options.errorThresholdPx = a.errorThreshold;
 
   const SensorModel model = SensorModel::fromIsdFile(a.isd);
   const Progress progress = a.raster.progress();
@@ -61,11 +64,13 @@ void run(const OrthoArgs& a) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!a.raster.quiet) {
     std::fprintf(stderr,
-                 "ortho: %d x %d pixels, %zu valid (%.1f %%), %s, %d thread%s, %.2f s, "
+                 "ortho: %d x %d pixels, %zu valid (%.1f %%), %s, %s, %d thread%s, %.2f s, "
                  "%.2f Mpx/s; wrote %s\n",
                  r.grid.width, r.grid.height, r.valid,
                  r.pixels ? 100.0 * static_cast<double>(r.valid) / static_cast<double>(r.pixels) : 0.0,
-                 resampleMethodName(options.method), executor.threads(),
+                 resampleMethodName(options.method),
+                 errorModeText(r.errorThresholdPx, r.interpolated, r.largestCheckedErrorPx).c_str(),
+                 executor.threads(),
                  executor.threads() == 1 ? "" : "s", seconds,
                  static_cast<double>(r.pixels) / seconds * 1e-6, a.out.c_str());
   }
@@ -111,6 +116,7 @@ void addOrthoCommand(CLI::App& app) {
                   "(Keys, as GDAL's)")
       ->check(CLI::IsMember({"near", "nearest", "bilinear", "cubic"}));
   cmd->add_option("--nodata", a->nodata, "Output nodata value (default NaN)");
+  addErrorThresholdOption(cmd, a->errorThreshold);
   addRasterOptions(cmd, a->raster);
   cmd->callback([a] { run(*a); });
 }

@@ -6,6 +6,7 @@
 #include "pipelines/tile_writer.h"
 
 #include <swath/error.h>
+#include <swath/pipelines/output_defaults.h>
 #include <swath/execution/tiling.h>
 #include <swath/pipelines/dem_to_image.h>
 #include <swath/srs_transform.h>
@@ -51,32 +52,6 @@ struct Counts {
     while (errorPx > seen && !largestCheckedErrorPx.compare_exchange_weak(seen, errorPx)) {
     }
   }
-};
-
-/// The pipeline's exact groundToImage of a block of points: the line scanner's warm-started
-/// fast projector, the frame camera's batch.
-class PipelineSolver final : public dem_to_image::ExactSolver {
- public:
-  PipelineSolver(const SensorModel& model, const line_scan::LineScanProjector* projector,
-                 Counts& counts)
-      : model_(model), projector_(projector), counts_(counts) {}
-
-  void solve(XyzIn ground, std::span<const unsigned char> noHeight, int width, int height,
-             LineSampleOut pixels, std::span<PointStatus> status) const override {
-    if (projector_ != nullptr) {
-      dem_to_image::WarmCounters wc;
-      dem_to_image::lineScanTile(*projector_, ground, noHeight, width, height, pixels, status, wc);
-      counts_.evaluations += wc.evaluations;
-      counts_.coldStarts += wc.coldStarts;
-    } else {
-      model_.groundToImage(ground, pixels, {}, status);
-    }
-  }
-
- private:
-  const SensorModel& model_;
-  const line_scan::LineScanProjector* projector_;
-  Counts& counts_;
 };
 
 /// Hands `values` to the writer thread in the output's type; a Float64 band's buffer is swapped
@@ -144,7 +119,7 @@ DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::pa
   spec.bandDescriptions = {"line", "sample"};
   spec.type = options.type;
   spec.nodata = options.nodata;
-  spec.creationOptions = options.creationOptions;
+  spec.creationOptions = withUserOptions(kLutCreationOptions, options.creationOptions);
   spec.compressionThreads = executor.threads();
   RasterWriter writer(outPath, spec);
   writer.setMetadataItem(kImageCoordinatesKey, kImageCoordinatesValue);
@@ -179,7 +154,8 @@ DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::pa
   // memory a few tiles a thread whatever the raster's size.
   pipelines::TileWriter tileWriter(writer, 4 * static_cast<std::size_t>(executor.threads()));
   Counts counts;
-  const PipelineSolver solver(model, projector ? &*projector : nullptr, counts);
+  const dem_to_image::ModelSolver solver(model, projector ? &*projector : nullptr,
+                                         &counts.evaluations, &counts.coldStarts);
   ProgressCounter counter(progress, summary.pixels, "dem2image");
 
   summary.modelStatus = forEachTile<Scratch>(executor, grid, [&](const Tile& tile, Scratch& s) {

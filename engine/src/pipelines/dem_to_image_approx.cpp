@@ -1,5 +1,6 @@
 // dem2image's bounded-error mode (dem_to_image_approx.h).
 #include "dem_to_image_approx.h"
+#include "dem_to_image_line_scan.h"
 
 #include <algorithm>
 #include <array>
@@ -73,6 +74,18 @@ bool nearEdge(double v, double extent, double margin) {
 }
 
 }  // namespace
+
+void ModelSolver::solve(XyzIn ground, std::span<const unsigned char> noHeight, int width,
+                        int height, LineSampleOut pixels, std::span<PointStatus> status) const {
+  if (projector_ != nullptr) {
+    WarmCounters wc;
+    lineScanTile(*projector_, ground, noHeight, width, height, pixels, status, wc);
+    if (evaluations_ != nullptr) *evaluations_ += wc.evaluations;
+    if (coldStarts_ != nullptr) *coldStarts_ += wc.coldStarts;
+  } else {
+    model_.groundToImage(ground, pixels, {}, status);
+  }
+}
 
 void approximateTile(const MapToBody& mapToBody, const ExactSolver& solver, int x0, int y0,
                      int width, int height, std::span<const double> heightsM,

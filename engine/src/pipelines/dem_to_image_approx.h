@@ -19,10 +19,14 @@
 // Deterministic per tile, so the output is the same for any thread count.
 
 #include "dem_to_image_body.h"
+#include "sensors/line_scan_projector.h"
+
+#include <swath/sensors/sensor_model.h>
 
 #include <swath/point_status.h>
 #include <swath/soa_views.h>
 
+#include <atomic>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -36,6 +40,26 @@ class ExactSolver {
   virtual ~ExactSolver() = default;
   virtual void solve(XyzIn ground, std::span<const unsigned char> noHeight, int width,
                      int height, LineSampleOut pixels, std::span<PointStatus> status) const = 0;
+};
+
+/// The pipelines' exact groundToImage: the line scanner's warm-started fast projector
+/// (dem_to_image_line_scan.h) when there is one, the model's batch otherwise. Counts the
+/// projector's evaluations and cold starts into `evaluations` and `coldStarts` when given.
+class ModelSolver final : public ExactSolver {
+ public:
+  ModelSolver(const SensorModel& model, const line_scan::LineScanProjector* projector,
+              std::atomic<std::size_t>* evaluations = nullptr,
+              std::atomic<std::size_t>* coldStarts = nullptr)
+      : model_(model), projector_(projector), evaluations_(evaluations), coldStarts_(coldStarts) {}
+
+  void solve(XyzIn ground, std::span<const unsigned char> noHeight, int width, int height,
+             LineSampleOut pixels, std::span<PointStatus> status) const override;
+
+ private:
+  const SensorModel& model_;
+  const line_scan::LineScanProjector* projector_;
+  std::atomic<std::size_t>* evaluations_;
+  std::atomic<std::size_t>* coldStarts_;
 };
 
 struct ApproxCounters {

@@ -4,6 +4,7 @@
 
 #include <swath/ellipsoid.h>
 #include <swath/error.h>
+#include <swath/pipelines/output_defaults.h>
 #include <swath/geolocation_vrt.h>
 #include <swath/raster.h>
 #include <swath/srs_transform.h>
@@ -129,7 +130,7 @@ GeolocationGridResult writeGeolocationGrid(const SensorModel& model, const std::
   spec.bandDescriptions = {"longitude", "latitude", "height"};
   spec.type = BandType::float64;
   spec.nodata = kGeolocationNodata;
-  spec.creationOptions = options.creationOptions;
+  spec.creationOptions = withUserOptions(kGeolocationCreationOptions, options.creationOptions);
   spec.compressionThreads = executor.threads();
   RasterWriter writer(out, spec);
   writer.setMetadataItem("SWATH_GEOLOCATION_SRS", result.srs.wkt);

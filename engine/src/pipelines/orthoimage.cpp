@@ -1,6 +1,7 @@
 // swath ortho's pipeline: output pixel centres -> DEM heights -> body-fixed points -> the
 // sensor model's image coordinates -> the image resampled there, tile by tile under the
 // Executor, each tile written as it is done (orthoimage.h states the rules).
+#include "dem_to_image_approx.h"
 #include "dem_to_image_body.h"
 #include "dem_to_image_line_scan.h"
 #include "pipelines/tile_writer.h"
@@ -9,6 +10,7 @@
 
 #include <swath/ellipsoid.h>
 #include <swath/error.h>
+#include <swath/pipelines/output_defaults.h>
 #include <swath/execution/tiling.h>
 #include <swath/raster.h>
 #include <swath/srs_transform.h>
@@ -46,6 +48,11 @@ struct Plan {
   std::optional<float> imageNodata;
   ResampleMethod method = ResampleMethod::bilinear;
   float nodata = std::numeric_limits<float>::quiet_NaN();
+  // The bounded-error mode, on the DEM's own grid only: its map -> body path and the exact
+  // solver it checks against.
+  double errorThresholdPx = 0.0;
+  std::optional<dem_to_image::MapToBody> approxBody;
+  std::optional<dem_to_image::ModelSolver> solver;
 };
 
 /// One worker's buffers and handles, reused from tile to tile.
@@ -56,6 +63,8 @@ struct Scratch {
   std::vector<float> values, window;
   std::optional<SrsTransform> toDem, toBody;
   std::optional<RasterReader> image;
+  dem_to_image::ApproxScratch approx;
+  dem_to_image::MapToBody::OgrScratch ogr;
 
   void resize(std::size_t n) {
     for (auto* v : {&x, &y, &h, &gx, &gy, &gz, &line, &sample}) v->resize(n);
@@ -68,7 +77,47 @@ struct Scratch {
 struct TileCounts {
   std::atomic<std::size_t> valid{0};
   std::atomic<std::size_t> demNodata{0};
+  std::atomic<std::size_t> interpolated{0};
+  std::atomic<double> largestCheckedErrorPx{0.0};
+
+  void checked(double errorPx) {
+    double seen = largestCheckedErrorPx.load();
+    while (errorPx > seen && !largestCheckedErrorPx.compare_exchange_weak(seen, errorPx)) {
+    }
+  }
 };
+
+/// Steps 3 and 4 of orthoTile, every pixel solved exactly: body-fixed points, then image
+/// coordinates.
+void exactImagePoints(const Plan& p, const Tile& t, Scratch& s) {
+  const std::size_t n = t.pixelCount();
+  // 3. Body-fixed points.
+  if (p.separable) {
+    for (int r = 0; r < t.height; ++r) {
+      for (int c = 0; c < t.width; ++c) {
+        const std::size_t i = static_cast<std::size_t>(r) * t.width + c;
+        dem_to_image::bodyFromTables(*p.separable, t.y0 + r, t.x0 + c, s.h[i], s.gx[i], s.gy[i],
+                                     s.gz[i]);
+      }
+    }
+  } else {
+    if (!s.toBody) s.toBody.emplace(p.toBody->clone());
+    s.toBody->transform(XyzIn{s.x, s.y, s.h}, XyzOut{s.gx, s.gy, s.gz}, s.status);
+  }
+
+  // 4. Image coordinates. A line scanner's through dem2image's fast projector, warm-started
+  // along the tile's rows (dem_to_image_line_scan.h): neighbouring ground points are seen by
+  // neighbouring lines. The chains stay within the tile, so tiles, not threads, decide them.
+  if (p.lineScan) {
+    for (std::size_t i = 0; i < n; ++i) s.noHeight[i] = std::isnan(s.h[i]) ? 1 : 0;
+    dem_to_image::WarmCounters warmCounts;
+    dem_to_image::lineScanTile(*p.lineScan, XyzIn{s.gx, s.gy, s.gz}, s.noHeight, t.width,
+                               t.height, LineSampleOut{s.line, s.sample}, s.status, warmCounts);
+  } else {
+    p.model->groundToImage(XyzIn{s.gx, s.gy, s.gz}, LineSampleOut{s.line, s.sample}, {},
+                           s.status);
+  }
+}
 
 /// The orthoimage values of tile `t` into s.values; returns the groundToImage summary of its
 /// pixels with a DEM height (indices of the whole output raster).
@@ -102,31 +151,19 @@ BatchSummary orthoTile(const Plan& p, const Tile& t, Scratch& s, TileCounts& cou
     for (std::size_t i = 0; i < n; ++i) s.h[i] = p.dem->heightAt(s.x[i], s.y[i]);
   }
 
-  // 3. Body-fixed points.
-  if (p.separable) {
-    for (int r = 0; r < t.height; ++r) {
-      for (int c = 0; c < t.width; ++c) {
-        const std::size_t i = static_cast<std::size_t>(r) * t.width + c;
-        dem_to_image::bodyFromTables(*p.separable, t.y0 + r, t.x0 + c, s.h[i], s.gx[i], s.gy[i],
-                                     s.gz[i]);
-      }
-    }
-  } else {
-    if (!s.toBody) s.toBody.emplace(p.toBody->clone());
-    s.toBody->transform(XyzIn{s.x, s.y, s.h}, XyzOut{s.gx, s.gy, s.gz}, s.status);
-  }
-
-  // 4. Image coordinates. A line scanner's through dem2image's fast projector, warm-started
-  // along the tile's rows (dem_to_image_line_scan.h): neighbouring ground points are seen by
-  // neighbouring lines. The chains stay within the tile, so tiles, not threads, decide them.
-  if (p.lineScan) {
+  // 3-4. The bounded-error mode on the DEM's grid: body-fixed points and image coordinates
+  // together, interpolated on a checked lattice (dem_to_image_approx.h).
+  if (p.approxBody) {
     for (std::size_t i = 0; i < n; ++i) s.noHeight[i] = std::isnan(s.h[i]) ? 1 : 0;
-    dem_to_image::WarmCounters warmCounts;
-    dem_to_image::lineScanTile(*p.lineScan, XyzIn{s.gx, s.gy, s.gz}, s.noHeight, t.width,
-                               t.height, LineSampleOut{s.line, s.sample}, s.status, warmCounts);
+    dem_to_image::ApproxCounters ac;
+    dem_to_image::approximateTile(*p.approxBody, *p.solver, t.x0, t.y0, t.width, t.height, s.h,
+                                  s.noHeight, p.lines, p.samples, p.errorThresholdPx,
+                                  LineSampleOut{s.line, s.sample}, s.status, s.approx, s.ogr,
+                                  ac);
+    counts.interpolated += ac.interpolated;
+    counts.checked(ac.largestCheckedErrorPx);
   } else {
-    p.model->groundToImage(XyzIn{s.gx, s.gy, s.gz}, LineSampleOut{s.line, s.sample}, {},
-                           s.status);
+    exactImagePoints(p, t, s);
   }
 
   // The points that are resampled, and the box of image coordinates they need.
@@ -247,6 +284,17 @@ OrthoSummary writeOrthoimage(const SensorModel& model, const std::filesystem::pa
     }
   }
   if (!plan.separable) plan.toBody.emplace(SrsTransform::bodyFromMap(demGrid.srs));
+  if (!(std::isfinite(options.errorThresholdPx) && options.errorThresholdPx >= 0.0)) {
+    throw Error(Error::INVALID_USE,
+                "the error threshold must be a finite number of pixels, 0 or more, not " +
+                    std::to_string(options.errorThresholdPx),
+                kFunction);
+  }
+  plan.errorThresholdPx = options.errorThresholdPx;
+  if (plan.errorThresholdPx > 0.0 && plan.onDemGrid) {
+    plan.approxBody.emplace(demGrid.srs, b, demGrid.width, demGrid.height, false);
+    plan.solver.emplace(model, plan.lineScan ? &*plan.lineScan : nullptr);
+  }
 
   RasterSpec spec;
   spec.width = plan.grid.width;
@@ -256,7 +304,7 @@ OrthoSummary writeOrthoimage(const SensorModel& model, const std::filesystem::pa
   spec.bandDescriptions = {"orthoimage"};
   spec.type = BandType::float32;
   spec.nodata = options.nodata ? *options.nodata : kNaN;
-  spec.creationOptions = options.creationOptions;
+  spec.creationOptions = withUserOptions(kOrthoimageCreationOptions, options.creationOptions);
   spec.compressionThreads = executor.threads();
   RasterWriter writer(out, spec);
 
@@ -295,6 +343,9 @@ OrthoSummary writeOrthoimage(const SensorModel& model, const std::filesystem::pa
   result.valid = counts.valid;
   result.demNodata = counts.demNodata;
   result.groundToImage = summary;
+  result.errorThresholdPx = options.errorThresholdPx;
+  result.interpolated = counts.interpolated;
+  result.largestCheckedErrorPx = counts.largestCheckedErrorPx;
   result.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

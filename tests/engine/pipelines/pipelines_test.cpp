@@ -258,6 +258,68 @@ TEST_F(Pipelines, BoundedErrorLookupTablesMatchTheExactOnesWithinTheThreshold) {
   }
 }
 
+/// The largest difference between neighbouring values of a size x size image (NaN skipped):
+/// bilinear resampling moves by at most that per pixel of shift along each axis.
+double largestStep(const std::vector<float>& image, int size) {
+  double worst = 0.0;
+  for (int r = 0; r < size; ++r) {
+    for (int c = 0; c < size; ++c) {
+      const double v = image[static_cast<std::size_t>(r) * size + c];
+      if (c + 1 < size) {
+        const double d = std::abs(image[static_cast<std::size_t>(r) * size + c + 1] - v);
+        if (!std::isnan(d)) worst = std::max(worst, d);
+      }
+      if (r + 1 < size) {
+        const double d = std::abs(image[static_cast<std::size_t>(r + 1) * size + c] - v);
+        if (!std::isnan(d)) worst = std::max(worst, d);
+      }
+    }
+  }
+  return worst;
+}
+
+TEST_F(Pipelines, BoundedErrorOrthoimagesMatchTheExactOnes) {
+  const DemSurface dem = DemSurface::fromFile(paths().dem);
+  Executor executor({2});
+  const int size = scene().options.size;
+  for (const bool lineScan : {true, false}) {
+    const fs::path isd = lineScan ? paths().lineScanIsd : paths().frameIsd;
+    const fs::path image = lineScan ? paths().lineScanImage : paths().frameImage;
+    SCOPED_TRACE(isd.filename().string());
+    const SensorModel model = SensorModel::fromIsdFile(isd);
+    writeOrthoimage(model, image, dem, dir() / "ortho_exact.tif", OrthoOptions{}, executor);
+    const double threshold = 0.02;
+    OrthoOptions options;
+    options.errorThresholdPx = threshold;
+    const OrthoSummary s =
+        writeOrthoimage(model, image, dem, dir() / "ortho_approx.tif", options, executor);
+    EXPECT_GT(s.interpolated, s.valid / 2);
+    EXPECT_LE(s.largestCheckedErrorPx, 0.5 * threshold);
+    const std::vector<double> exact = band(RasterReader(dir() / "ortho_exact.tif"), 1);
+    const std::vector<double> approx = band(RasterReader(dir() / "ortho_approx.tif"), 1);
+    // Image points within the threshold in line and in sample move a bilinear value by at most
+    // twice the threshold times the image's largest step between neighbours.
+    const double bound =
+        2.0 * threshold * largestStep(lineScan ? scene().lineScanImage : scene().frameImage, size);
+    std::size_t maskDiffers = 0, beyond = 0;
+    double worst = 0.0;
+    for (std::size_t i = 0; i < exact.size(); ++i) {
+      if (std::isnan(exact[i]) != std::isnan(approx[i])) {
+        ++maskDiffers;
+        continue;
+      }
+      if (std::isnan(exact[i])) continue;
+      worst = std::max(worst, std::abs(exact[i] - approx[i]));
+      beyond += std::abs(exact[i] - approx[i]) > bound ? 1 : 0;
+    }
+    EXPECT_EQ(maskDiffers, 0u);
+    EXPECT_EQ(beyond, 0u) << "largest " << worst << ", bound " << bound;
+    std::printf("%s ortho at %.2f px: %zu of %zu valid pixels interpolated, largest value "
+                "difference %.2e (bound %.2e)\n",
+                isd.filename().c_str(), threshold, s.interpolated, s.valid, worst, bound);
+  }
+}
+
 TEST_F(Pipelines, GeolocationAgreesWithTheLookupTable) {
   // ortho-grid goes image -> ground (through the DEM), dem2image ground -> image: at the
   // geolocation of a pixel, the LUT (interpolated) gives that pixel back.

@@ -90,6 +90,11 @@ struct OrthoOptions {
   std::vector<std::string> creationOptions;
   /// What the message calls the model when the image's size is not its (the CLI: the ISD).
   std::string modelLabel = "the sensor model";
+  /// 0: every pixel's image point solved exactly (the default). Above 0, on the DEM's own
+  /// grid, dem2image's bounded-error mode (DemToImageOptions::errorThresholdPx) gives the image
+  /// points, within this many image pixels of the exact ones; on any other grid every pixel is
+  /// still solved exactly (the summary's interpolated count says 0).
+  double errorThresholdPx = 0.0;
 };
 
 struct OrthoSummary {
@@ -100,6 +105,11 @@ struct OrthoSummary {
   /// The model's groundToImage statuses over the pixels that had a ground point.
   BatchSummary groundToImage;
   double seconds = 0.0;  ///< wall time of the whole run, I/O included
+  /// The bounded-error mode's threshold (0: exact), the pixels whose image point it
+  /// interpolated, and the largest error its checks measured in the cells it accepted.
+  double errorThresholdPx = 0.0;
+  std::size_t interpolated = 0;
+  double largestCheckedErrorPx = 0.0;
   /// For the user: the DEM's radii not being the model's (compareRadii).
   std::vector<std::string> warnings;
 };
