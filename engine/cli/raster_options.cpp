@@ -19,8 +19,8 @@ void addRasterOptions(CLI::App* cmd, RasterCommandOptions& options) {
   cmd->add_option("--co", options.creationOptions,
                   "GDAL GeoTIFF creation option KEY=VALUE (also spelt -co, as in GDAL), repeatable; over "
                   "the defaults "
-                  "TILED=YES BIGTIFF=IF_SAFER and, for dem2image, ortho and ortho-grid, the "
-                  "lossless COMPRESS=ZSTD ZSTD_LEVEL=1 PREDICTOR=3 (others: COMPRESS=DEFLATE)")
+                  "TILED=YES BIGTIFF=IF_SAFER and the lossless COMPRESS=ZSTD ZSTD_LEVEL=1 (with "
+                  "PREDICTOR=3 for dem2image and ortho-grid; COMPRESS=DEFLATE for swath synth)")
       ->check([](const std::string& value) -> std::string {
         const auto equals = value.find('=');
         if (equals == std::string::npos || equals == 0) {
