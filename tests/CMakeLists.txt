@@ -253,6 +253,17 @@ swath_cli_test(chain_ortho "ortho: [0-9]+ x [0-9]+ pixels, [1-9][0-9]* valid.*pr
 swath_cli_test(chain_ortho_near "ortho: [0-9]+ x [0-9]+ pixels, [1-9][0-9]* valid .*near"
                ortho ${chain_scene}/linescan.json ${chain_scene}/linescan_image.tif
                ${chain_scene}/dem.tif ${chain_dir}/ortho_near.tif -r near --threads 1)
+# The bounded-error mode: the summary names it and the largest error its checks measured.
+swath_cli_test(chain_dem2image_approx
+               "dem2image: [0-9]+ pixels, [1-9][0-9]* valid.*approximate \\(--error-threshold 0.05 px: [1-9][0-9]* pixels interpolated, largest error checked [0-9.e-]+ px\\)"
+               dem2image ${chain_scene}/linescan.json ${chain_scene}/dem.tif
+               ${chain_dir}/lut_approx.tif --error-threshold 0.05 --cache 64)
+swath_cli_test(chain_ortho_approx "ortho: .*approximate \\(--error-threshold 0.05 px"
+               ortho ${chain_scene}/frame.json ${chain_scene}/frame_image.tif
+               ${chain_scene}/dem.tif ${chain_dir}/ortho_approx.tif --error-threshold 0.05)
+swath_cli_failure(dem2image_negative_threshold "--error-threshold"
+                  dem2image ${chain_scene}/linescan.json ${chain_scene}/dem.tif
+                  ${chain_dir}/never.tif --error-threshold -1)
 find_program(SWATH_GDALWARP gdalwarp)
 if(SWATH_GDALWARP)
   add_test(NAME cli.chain_gdalwarp_geoloc
@@ -272,7 +283,7 @@ swath_cli_failure(ortho_grid_bad_output "cannot write ${chain_dir}/no/such/dir/n
 swath_cli_failure(ortho_grid_bad_creation_option "COMPRESS=NOPE|NOPE" ortho-grid
                   ${chain_scene}/linescan.json ${chain_dir}/never.tif -co COMPRESS=NOPE)
 set(chain_failures ortho_grid_missing_dem ortho_grid_dem_and_height ortho_grid_bad_step
-    ortho_grid_bad_output ortho_grid_bad_creation_option)
+    ortho_grid_bad_output ortho_grid_bad_creation_option dem2image_negative_threshold)
 if(EXISTS "${SWATH_SHARED_DIR}/isds/ctx_isd.json")
   swath_cli_failure(ortho_grid_image_size
                     "frame_image.tif: it is 96 lines x 96 samples, but the ISD describes 400 lines"
@@ -280,7 +291,8 @@ if(EXISTS "${SWATH_SHARED_DIR}/isds/ctx_isd.json")
                     --image ${chain_scene}/frame_image.tif)
   list(APPEND chain_failures ortho_grid_image_size)
 endif()
-foreach(t IN LISTS chain_failures ITEMS chain_dem2image chain_ortho_grid chain_ortho chain_ortho_near)
+foreach(t IN LISTS chain_failures ITEMS chain_dem2image chain_ortho_grid chain_ortho chain_ortho_near
+        chain_dem2image_approx chain_ortho_approx)
   if(TEST cli.${t})
     set_tests_properties(cli.${t} PROPERTIES FIXTURES_REQUIRED chain_scene)
   endif()
