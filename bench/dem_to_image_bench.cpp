@@ -1,20 +1,19 @@
-// The DEM-to-image lookup table (swath dem2image) in DEM pixels per second, I/O included: an
-// N x N DEM GeoTIFF is read, and the two-band LUT GeoTIFF written, in a temporary folder, on
-// one thread and on every core, with the default DEFLATE output and uncompressed
-// (-co COMPRESS=NONE, to show what DEFLATE costs). DEMs: the synthetic scene's at size N under
-// its line scanner and frame camera (dem_to_image/linescan, dem_to_image/frame,
-// synthetic_bench_scene.h; scalar_loop on its central 256 rows); one over the footprint of
-// ctx_isd.json (dem_to_image/ctx_isd), 1.1 times its across-track width, most of which the
-// 400-line image does not see; and one the CTX image sees whole (ctx_isd/inside_*). Compute
+// The DEM-to-image lookup table (swath dem2image) in DEM pixels per second, I/O included: an N x N
+// DEM GeoTIFF is read, and the two-band LUT GeoTIFF written, in a temporary folder, on one thread
+// and on every core, with the default output (ZSTD level 1, PREDICTOR=3:
+// pipelines/output_defaults.h) and uncompressed (-co COMPRESS=NONE, to show what it costs). DEMs:
+// the synthetic scene's at size N under its line scanner and frame camera (dem_to_image/linescan,
+// dem_to_image/frame, synthetic_bench_scene.h; scalar_loop on its central 256 rows); one over the
+// footprint of ctx_isd.json (dem_to_image/ctx_isd), 1.1 times its across-track width, most of which
+// the 400-line image does not see; and one the CTX image sees whole (ctx_isd/inside_*). Compute
 // only, on the central 256 rows of the inside DEM: the fast projector as the pipeline runs it
-// (projector_loop) and a scalar
-// per-pixel loop over SensorModel::groundToImagePoint (cold-started, the seed-compatible face;
-// scalar_loop, on the other DEM). N is the benchmark's argument (4096 for the figure,
-// 512 for a quick run); SWATH_BENCH_CO adds one creation option (codec experiments). The
-// ctx_isd cases are skipped when ../shared is absent. Counters: Mpx_per_s (items/s / 1e6),
-// valid (fraction of the DEM's pixels the image sees), residuals (residual evaluations a
-// point: the fast projector's pose evaluations, or the secant's exact ones), exact (points
-// handed to the model's exact groundToImage).
+// (projector_loop) and a scalar per-pixel loop over SensorModel::groundToImagePoint (cold-started,
+// the seed-compatible face; scalar_loop, on the other DEM). N is the benchmark's argument (4096 for
+// the figure, 512 for a quick run); SWATH_BENCH_CO adds one creation option (codec
+// experiments). The ctx_isd cases are skipped when ../shared is absent. Counters: Mpx_per_s
+// (items/s / 1e6), valid (fraction of the DEM's pixels the image sees), residuals (residual
+// evaluations a point: the fast projector's pose evaluations, or the secant's exact ones), exact
+// (points handed to the model's exact groundToImage).
 #include "pipelines/dem_to_image_line_scan.h"
 #include "synthetic_bench_scene.h"
 

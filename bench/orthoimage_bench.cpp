@@ -1,13 +1,14 @@
 // swath ortho's pipeline, I/O included: read the DEM GeoTIFF, orthorectify ctx_isd.json's image
-// (400 x 5056 Float32 GeoTIFF) onto the DEM's N x N grid (bilinear), write the tiled DEFLATE
-// GeoTIFF, all in a temporary folder; one thread and every core. The DEM (synthetic, built
-// once per size outside the timed loop) lies wholly inside the image's footprint, so that
-// every output pixel goes through groundToImage and the resampling. N is the benchmark's
-// argument: orthoimage/ctx_isd/512 for a quick run, 4096 for the 16.8 Mpx grid of the issue.
-// Counters: Mpx_per_s (output pixels, wall time), valid (fraction of pixels with a value).
-// Registration is skipped when ../shared is absent. orthoimage/{linescan,frame}/...: the same
-// on the synthetic scene's cameras (synthetic_bench_scene.h), whose footprints cover 78 % of
-// the DEM; these need nothing from ../shared.
+// (400 x 5056 Float32 GeoTIFF) onto the DEM's N x N grid (bilinear), write the tiled GeoTIFF
+// (default options: ZSTD level 1, pipelines/output_defaults.h), all in a temporary folder; one
+// thread and every core. The DEM (synthetic, built once per size outside the timed loop) lies
+// wholly inside the image's footprint, so that every output pixel goes through groundToImage and
+// the resampling. N is the benchmark's argument: orthoimage/ctx_isd/512 for a quick run, 4096 for
+// the 16.8 Mpx grid of the issue. Counters: Mpx_per_s (output pixels, wall time), valid (fraction
+// of pixels with a value). Registration is skipped when ../shared is absent.
+// orthoimage/{linescan,frame}/...: the same on the synthetic scene's cameras
+// (synthetic_bench_scene.h), whose footprints cover 78 % of the DEM; these need nothing from
+// ../shared.
 #include <swath/pipelines/orthoimage.h>
 #include <swath/raster.h>
 
