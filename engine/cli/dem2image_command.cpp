@@ -1,6 +1,7 @@
 // swath dem2image: the DEM-to-image lookup table, for every DEM pixel the image line and sample
 // that see it.
 #include "commands.h"
+#include "error_threshold.h"
 #include "raster_options.h"
 
 #include <swath/error.h>
@@ -23,6 +24,7 @@ struct Dem2imageArgs {
   std::string out;
   std::string type = "Float64";
   double nodata = std::nan("");
+  double errorThreshold = 0.0;
   RasterCommandOptions raster;
 };
 
@@ -37,6 +39,7 @@ void run(const Dem2imageArgs& a) {
   options.nodata = a.nodata;
   options.creationOptions = a.raster.creationOptions;
   options.isdName = std::filesystem::path(a.isd).filename().string();
+  options.errorThresholdPx = a.errorThreshold;
   Executor executor = a.raster.executor();
   const Progress progress = a.raster.progress();
   const DemToImageSummary s = demToImage(model, a.dem, a.out, options, executor, progress);
@@ -49,11 +52,13 @@ void run(const Dem2imageArgs& a) {
               << "'s pixels: does the DEM cover the image's footprint?\n";
   }
   if (!a.raster.quiet) {
+    const std::string mode =
+        errorModeText(s.errorThresholdPx, s.interpolated, s.largestCheckedErrorPx);
     std::fprintf(stderr,
                  "dem2image: %zu pixels, %zu valid; nodata: %zu DEM nodata, %zu outside the "
-                 "image, %zu without a pixel from the model; %.2f s, %.1f Mpx/s on %d thread%s; "
-                 "wrote %s\n",
-                 s.pixels, s.valid, s.demNodata, s.outsideImage, s.modelFailed, seconds,
+                 "image, %zu without a pixel from the model; %s; %.2f s, %.1f Mpx/s on %d "
+                 "thread%s; wrote %s\n",
+                 s.pixels, s.valid, s.demNodata, s.outsideImage, s.modelFailed, mode.c_str(), seconds,
                  seconds > 0.0 ? 1e-6 * static_cast<double>(s.pixels) / seconds : 0.0,
                  executor.threads(), executor.threads() == 1 ? "" : "s", a.out.c_str());
   }
@@ -83,6 +88,7 @@ void addDem2imageCommand(CLI::App& app) {
   cmd->add_option("--type", a->type, "Band type of the output (default Float64)")
       ->check(CLI::IsMember({"Float64", "Float32"}));
   cmd->add_option("--nodata", a->nodata, "Value where no pixel sees the point (default NaN)");
+  addErrorThresholdOption(cmd, a->errorThreshold);
   addRasterOptions(cmd, a->raster);
   cmd->callback([a] { run(*a); });
 }

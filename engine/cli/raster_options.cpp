@@ -23,7 +23,8 @@ void addRasterOptions(CLI::App* cmd, RasterCommandOptions& options) {
   cmd->add_option("--co", options.creationOptions,
                   "GDAL GeoTIFF creation option KEY=VALUE (also spelt -co, as in GDAL), repeatable; over "
                   "the defaults "
-                  "TILED=YES COMPRESS=DEFLATE BIGTIFF=IF_SAFER")
+                  "TILED=YES BIGTIFF=IF_SAFER and the lossless COMPRESS=ZSTD ZSTD_LEVEL=1 (with "
+                  "PREDICTOR=3 for dem2image and ortho-grid; COMPRESS=DEFLATE for swath synth)")
       ->check([](const std::string& value) -> std::string {
         const auto equals = value.find('=');
         if (equals == std::string::npos || equals == 0) {
@@ -35,6 +36,11 @@ void addRasterOptions(CLI::App* cmd, RasterCommandOptions& options) {
   cmd->add_flag("-q,--quiet", options.quiet, "No progress bar and no summary on stderr");
   cmd->add_option("--preview", options.previewPng,
                   "Also write a quick-look PNG of the output to this path");
+  cmd->add_option("--cache", options.cacheMegabytes,
+                  "GDAL's block cache in MB (default " +
+                      std::to_string(kDefaultBlockCacheMegabytes) +
+                      "): bounds the memory a run takes, whatever the raster's size")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 30));
 }
 
 void refuseDemOfAnotherBody(const std::string& demPath, const SensorModel& model) {
