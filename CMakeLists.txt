@@ -39,6 +39,8 @@ if(SWATH_NATIVE)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# Highway's dynamic dispatch: the batch kernels run at the SIMD width of the CPU they run on.
+find_package(hwy 1.0 CONFIG REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(GDAL CONFIG REQUIRED)
 find_package(TBB REQUIRED)

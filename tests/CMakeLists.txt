@@ -29,14 +29,20 @@ endforeach()
 # The engine's tests reach its private headers (the line-scan projector) by their part's name.
 target_include_directories(swath_engine_tests PRIVATE ${CMAKE_SOURCE_DIR}/engine/src)
 
-# kernels/ may see only the standard library and Eigen.
-add_test(NAME layering.kernels_only_std_and_eigen
+# kernels/ may see only the standard library, Eigen and Highway.
+get_target_property(hwy_include_dirs hwy::hwy INTERFACE_INCLUDE_DIRECTORIES)
+if(NOT hwy_include_dirs)
+  set(hwy_include_dirs /usr/include)
+endif()
+list(GET hwy_include_dirs 0 hwy_include_dir)
+add_test(NAME layering.kernels_only_std_eigen_highway
   COMMAND ${CMAKE_COMMAND}
     -DCXX=${CMAKE_CXX_COMPILER}
     -DKERNELS_DIR=${CMAKE_SOURCE_DIR}/kernels
     -DEIGEN_DIR=${EIGEN3_INCLUDE_DIR}
+    -DHWY_DIR=${hwy_include_dir}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_kernels_layering.cmake)
-set_tests_properties(layering.kernels_only_std_and_eigen PROPERTIES LABELS layering)
+set_tests_properties(layering.kernels_only_std_eigen_highway PROPERTIES LABELS layering)
 
 # cmake --install, then a separate project builds and runs against the installed package.
 add_test(NAME install.find_package_consumer
@@ -67,6 +73,14 @@ swath_cli_test(bench_json "focal_from_pixel" bench --points 2000 --repetitions 1
                --json ${CMAKE_CURRENT_BINARY_DIR}/bench_cli.json)
 swath_cli_test(bench_dem2image "dem2image/linescan .*dem2image/frame" bench --points 10000
                --repetitions 1 --filter dem2image)
+# The SIMD target: printed by --version and bench, forced by SWATH_SIMD, refused when unknown.
+swath_cli_test(version_simd "swath 0.1.0.*SIMD: (avx512|avx2|sse4|baseline)" --version)
+swath_cli_test(simd_forced_baseline "SIMD: baseline" --version)
+set_tests_properties(cli.simd_forced_baseline PROPERTIES ENVIRONMENT SWATH_SIMD=baseline)
+swath_cli_test(bench_simd "SIMD baseline" bench --points 2000 --repetitions 1 --filter jitter)
+set_tests_properties(cli.bench_simd PROPERTIES ENVIRONMENT SWATH_SIMD=baseline)
+swath_cli_failure(simd_unknown "SWATH_SIMD=avx9: unknown SIMD target 'avx9'" --version)
+set_tests_properties(cli.simd_unknown PROPERTIES ENVIRONMENT SWATH_SIMD=avx9)
 swath_cli_failure(info_missing_file "cannot open /no/such/isd.json" info /no/such/isd.json)
 swath_cli_failure(check_bad_grid "--grid: Value 1 not in range" check --grid 1)
 swath_cli_failure(unknown_command "bogus" bogus)

@@ -1,6 +1,7 @@
 #include "commands.h"
 
 #include <swath/error.h>
+#include <swath/workloads/side_by_side.h>
 #include <swath/workloads/throughput.h>
 #include <swath/workloads/workload.h>
 
@@ -19,7 +20,22 @@ struct BenchArgs {
   std::string jsonPath;
   std::string markdownPath;
   std::string filter;
+  std::string referencePath;
 };
+
+/// The reference's report (../shared/reference/bench/run OUT.json), read before any timing.
+nlohmann::json readReference(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(Error::FILE_READ, "--reference: cannot open " + path, "swath bench");
+  nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.contains("results") || !j["results"].is_array()) {
+    throw Error(Error::FILE_READ,
+                "--reference " + path + " is not a report of ../shared/reference/bench/run "
+                "(no results[] array)",
+                "swath bench");
+  }
+  return j;
+}
 
 std::filesystem::path defaultIsdDir() {
   for (const char* candidate : {"../shared/isds", "../../shared/isds"}) {
@@ -47,6 +63,8 @@ void runBench(const BenchArgs& args) {
   if (!(args.points >= 1 && args.points <= 1e10)) {
     throw Error(Error::INVALID_USE, "--points must be between 1 and 1e10", "swath bench");
   }
+  const nlohmann::json reference =
+      args.referencePath.empty() ? nlohmann::json() : readReference(args.referencePath);
   WorkloadConfig config;
   config.isdDir = args.isdDir.empty() ? defaultIsdDir() : std::filesystem::path(args.isdDir);
   if (!args.isdDir.empty() && !std::filesystem::is_directory(config.isdDir)) {
@@ -70,7 +88,8 @@ void runBench(const BenchArgs& args) {
       measureThroughput(workloads, options, [](std::size_t i, std::size_t n, const std::string& name) {
         std::cerr << "[" << (i + 1) << "/" << n << "] " << name << "\n";
       });
-  const std::string table = toMarkdown(report);
+  const std::string table =
+      args.referencePath.empty() ? toMarkdown(report) : sideBySideMarkdown(report, reference);
   std::cout << table;
   if (!args.jsonPath.empty()) writeFileAtomically(args.jsonPath, toJson(report).dump(2) + "\n");
   if (!args.markdownPath.empty()) writeFileAtomically(args.markdownPath, table);
@@ -96,6 +115,9 @@ void addBenchCommand(CLI::App& app) {
   cmd->add_option("--json", args->jsonPath, "Also write the figures as JSON to this file");
   cmd->add_option("--markdown", args->markdownPath, "Also write the table to this file");
   cmd->add_option("--filter", args->filter, "Only kernels whose name contains this text");
+  cmd->add_option("--reference", args->referencePath,
+                  "JSON of ../shared/reference/bench/run, just run on this machine: the table "
+                  "puts the reference beside swath (scripts/bench does both)");
   cmd->callback([args] { runBench(*args); });
 }
 

@@ -2,14 +2,25 @@
 #include "raster_options.h"
 
 #include <swath/error.h>
+#include <swath/simd_target.h>
 #include <swath/version.h>
 
 #include <iostream>
 
 int main(int argc, char** argv) {
+  // SWATH_SIMD is read first, so that a value this CPU cannot run stops swath before any work.
+  std::string simd;
+  try {
+    simd = swath::simdTargetName();
+  } catch (const swath::Error& e) {
+    std::cerr << "swath: error: " << e.getMessage() << "\n";
+    return 1;
+  }
   CLI::App app{"swath: planetary camera geometry at raster scale.\n"
-               "Run `swath COMMAND --help` for the options of a command."};
-  app.set_version_flag("--version", swath::versionString());
+               "Run `swath COMMAND --help` for the options of a command.\n"
+               "SWATH_SIMD=baseline|sse4|avx2|avx512 forces the batch kernels' instruction set "
+               "(default: the widest this CPU has)."};
+  app.set_version_flag("--version", swath::versionString() + "\nSIMD: " + simd);
   app.require_subcommand(0, 1);
   // The raster pipelines first: they are the main job.
   swath::cli::addDem2imageCommand(app);

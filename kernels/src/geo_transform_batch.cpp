@@ -1,22 +1,26 @@
-#include <swath/batch_loop.h>
+#include <swath/batch_status.h>
 #include <swath/geo_transform_batch.h>
+
+#include "simd/lanes.h"
 
 namespace swath {
 
+// Both directions run as SIMD lanes (simd/affine_lanes.cpp), the scalar formula term for term.
+
 BatchSummary mapFromPixelBatch(const GeoTransform& gt, LineSampleIn pixels, XyOut map,
                                std::span<PointStatus> status) {
-  return closedFormBatch("mapFromPixelBatch", pixels, map, status,
-                         [&gt](double line, double sample, double& x, double& y) {
-                           mapFromPixel(gt, line, sample, x, y);
-                         });
+  checkBatchSizes("mapFromPixelBatch", status.size(), pixels, map);
+  simd::mapFromPixel(gt, pixels.line.data(), pixels.sample.data(), map.x.data(), map.y.data(),
+                     status.data(), status.size());
+  return BatchSummary::of(status);
 }
 
 BatchSummary pixelFromMapBatch(const GeoTransformInverse& inverse, XyIn map, LineSampleOut pixels,
                                std::span<PointStatus> status) {
-  return closedFormBatch("pixelFromMapBatch", map, pixels, status,
-                         [&inverse](double x, double y, double& line, double& sample) {
-                           pixelFromMap(inverse, x, y, line, sample);
-                         });
+  checkBatchSizes("pixelFromMapBatch", status.size(), map, pixels);
+  simd::pixelFromMap(inverse, map.x.data(), map.y.data(), pixels.line.data(),
+                     pixels.sample.data(), status.data(), status.size());
+  return BatchSummary::of(status);
 }
 
 }  // namespace swath

@@ -1,12 +1,19 @@
 #include <swath/batch_status.h>
 #include <swath/jitter_batch.h>
 
+#include "simd/lanes.h"
+
 namespace swath {
 
 BatchSummary removeJitterBatch(const JitterParams& params, LineSampleIn jittered,
                                LineSampleOut dejittered, std::span<PointStatus> status) {
   const std::size_t n = status.size();
   checkBatchSizes("removeJitterBatch", n, jittered, dejittered);
+  if (!params.lineTimes.empty()) {  // SIMD lanes (simd/jitter_lanes.cpp)
+    simd::removeJitter(params, jittered.line.data(), jittered.sample.data(),
+                       dejittered.line.data(), dejittered.sample.data(), status.data(), n);
+    return BatchSummary::of(status);
+  }
   for (std::size_t i = 0; i < n; ++i) {
     const double l = jittered.line[i], s = jittered.sample[i];
     double dl, ds;
@@ -22,6 +29,11 @@ BatchSummary addJitterBatch(const JitterParams& params, LineSampleIn image, doub
                             int maxIts, LineSampleOut jittered, std::span<PointStatus> status) {
   const std::size_t n = status.size();
   checkBatchSizes("addJitterBatch", n, image, jittered);
+  if (!params.lineTimes.empty()) {  // SIMD lanes, a convergence mask per vector
+    simd::addJitter(params, image.line.data(), image.sample.data(), tolerance, maxIts,
+                    jittered.line.data(), jittered.sample.data(), status.data(), n);
+    return BatchSummary::of(status);
+  }
   for (std::size_t i = 0; i < n; ++i) {
     const double l = image.line[i], s = image.sample[i];
     double jl, js;

@@ -3,6 +3,8 @@
 #include <swath/lagrange_batch.h>
 #include <swath/rotation_matrix.h>
 
+#include "simd/lanes.h"
+
 #include <cmath>
 #include <string>
 
@@ -43,16 +45,10 @@ BatchSummary lagrangeInterpBatch(const EquallySpacedSamples& samples, std::span<
   const int limit = checkSamples(samples, 3, order, "lagrangeInterpBatch");
   const std::size_t n = status.size();
   checkBatchSizes("lagrangeInterpBatch", n, out, XyViewT<const double>{times, times});
-  const double* values = samples.values.data();
-  for (std::size_t i = 0; i < n; ++i) {
-    double v[3];
-    lagrangeInterpPoint(samples.count, values, samples.startTime, samples.delTime, times[i], 3,
-                        limit, v);
-    out.x[i] = v[0];
-    out.y[i] = v[1];
-    out.z[i] = v[2];
-    status[i] = closedFormStatus(std::isfinite(times[i]), finite3(v[0], v[1], v[2]));
-  }
+  // SIMD lanes (simd/lagrange_lanes.cpp), the scalar face's bits.
+  simd::lagrangeInterp3({samples.count, samples.values.data(), samples.startTime,
+                         samples.delTime, limit},
+                        times.data(), out.x.data(), out.y.data(), out.z.data(), status.data(), n);
   return BatchSummary::of(status);
 }
 

@@ -1,7 +1,9 @@
-# Proves that kernels/ compiles with nothing but the C++ standard library and Eigen: every source
-# and header of kernels/ is preprocessed with only kernels/include and Eigen on the include path,
-# and every header it pulls in must come from kernels/, Eigen, or the compiler's and C library's
-# own headers. A stray #include <nlohmann/json.hpp>, <gdal.h> or <tbb/...> fails here.
+# Proves that kernels/ compiles with nothing but the C++ standard library, Eigen and Highway
+# (the batch kernels' SIMD dispatch): every source and header of kernels/ is preprocessed with
+# only kernels/include, kernels/src (the lane files' own headers), Eigen and Highway on the
+# include path, and every header it pulls in must come from kernels/, Eigen, Highway, or the
+# compiler's and C library's own headers. A stray #include <nlohmann/json.hpp>, <gdal.h> or
+# <tbb/...> fails here, and so does Highway in a public header of kernels/include.
 file(GLOB_RECURSE files "${KERNELS_DIR}/src/*.cpp" "${KERNELS_DIR}/include/swath/*.h")
 if(NOT files)
   message(FATAL_ERROR "no kernels sources found under ${KERNELS_DIR}")
@@ -10,6 +12,7 @@ endif()
 set(allowed_prefixes
   "${KERNELS_DIR}/"
   "${EIGEN_DIR}/"
+  "${HWY_DIR}/hwy/"
   "/usr/include/c++/"
   "/usr/include/x86_64-linux-gnu/"
   "/usr/include/aarch64-linux-gnu/"
@@ -19,7 +22,8 @@ set(allowed_prefixes
 
 foreach(file IN LISTS files)
   execute_process(
-    COMMAND ${CXX} -std=c++20 -x c++ -M -I${KERNELS_DIR}/include -I${EIGEN_DIR} ${file}
+    COMMAND ${CXX} -std=c++20 -x c++ -M -I${KERNELS_DIR}/include -I${KERNELS_DIR}/src
+            -I${EIGEN_DIR} -I${HWY_DIR} ${file}
     RESULT_VARIABLE rc OUTPUT_VARIABLE deps ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "${file} does not compile with only the standard library and Eigen:\n${err}")
@@ -29,6 +33,9 @@ foreach(file IN LISTS files)
   separate_arguments(deps UNIX_COMMAND "${deps}")
   foreach(dep IN LISTS deps)
     file(REAL_PATH "${dep}" real)
+    if(file MATCHES "/include/swath/" AND real MATCHES "/hwy/")
+      message(FATAL_ERROR "${file} is a public header and includes Highway (${real}): keep it in kernels/src")
+    endif()
     set(ok FALSE)
     foreach(prefix IN LISTS allowed_prefixes)
       file(REAL_PATH "${prefix}" real_prefix)
@@ -48,4 +55,4 @@ foreach(file IN LISTS files)
   endforeach()
 endforeach()
 list(LENGTH files count)
-message(STATUS "kernels layering: ${count} files use only the standard library and Eigen")
+message(STATUS "kernels layering: ${count} files use only the standard library, Eigen and Highway")

@@ -1,4 +1,5 @@
 #include <swath/execution/executor.h>
+#include <swath/simd_target.h>
 #include <swath/workloads/throughput.h>
 
 #include <unistd.h>
@@ -51,6 +52,7 @@ ThroughputReport measureThroughput(
   ThroughputReport report;
   report.host = hostName();
   report.threads = many.threads();
+  report.simd = simdTargetName();
   const std::size_t n = options.points;
   std::size_t largestInput = 0;
   for (std::size_t i = 0; i < workloads.size(); ++i) {
@@ -58,6 +60,12 @@ ThroughputReport measureThroughput(
     if (progress) progress(i, workloads.size(), w.name());
     w.prepare(n);
     w.runBatch(0, std::min<std::size_t>(n, 1024));  // warm caches and lazy set-up
+    // The threaded run's start-up (waking the pool's threads, their first slices of each
+    // buffer) is paid here, untimed, as the one-thread run's is by the line above.
+    if (!w.hasWholeRun()) {
+      const std::size_t warm = std::min<std::size_t>(n, 1u << 18);
+      many.forEachSlice(warm, [&](std::size_t b, std::size_t e) { w.runBatch(b, e); });
+    }
     ThroughputResult r;
     r.kernel = w.name();
     r.detail = w.detail();
@@ -87,8 +95,10 @@ ThroughputReport measureThroughput(
 
 std::string toMarkdown(const ThroughputReport& report) {
   std::ostringstream out;
-  out << "Host `" << report.host << "`, " << report.threads << " threads; single-thread memcpy "
-      << fixed(report.memcpyBytesPerS / 1e9, 2) << " GB/s.\n\n"
+  out << "Host `" << report.host << "`, SIMD " << report.simd << ", " << report.threads
+      << " threads; single-thread memcpy " << fixed(report.memcpyBytesPerS / 1e9, 2)
+      << " GB/s. Fraction of copy bandwidth: the batch face's input bytes per second over a "
+         "memcpy of the same bytes (as bench/'s Google Benchmark).\n\n"
       << "| kernel | points | scalar Mpts/s | batch Mpts/s | threads Mpts/s | batch/scalar | "
          "threads/batch | fraction of copy bandwidth |\n"
       << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
@@ -114,6 +124,7 @@ nlohmann::json toJson(const ThroughputReport& report) {
                        {"input_bytes_per_point", r.inputBytesPerPoint}});
   }
   return {{"host", report.host},
+          {"simd", report.simd},
           {"threads", report.threads},
           {"memcpy_bytes_per_s", report.memcpyBytesPerS},
           {"kernels", kernels}};

@@ -24,6 +24,17 @@ namespace swath {
 /// The highest order the reference (and swath) interpolates with.
 inline constexpr int kLagrangeMaxOrder = 8;
 
+/// 1 / prod_{i != j} (j - i) = 1 / ((-1)^(n-1-j) j! (n-1-j)!) for n = 2, 4, 6, 8 (row n/2 - 1):
+/// the weights multiply by these rather than divide per point (each is the correctly rounded
+/// reciprocal of an exact integer, so a weight moves by at most an ulp from the quotient).
+inline constexpr double kLagrangeInverseDenominators[4][kLagrangeMaxOrder] = {
+    {-1.0, 1.0},
+    {-1.0 / 6, 1.0 / 2, -1.0 / 2, 1.0 / 6},
+    {-1.0 / 120, 1.0 / 24, -1.0 / 12, 1.0 / 12, -1.0 / 24, 1.0 / 120},
+    {-1.0 / 5040, 1.0 / 720, -1.0 / 240, 1.0 / 144, -1.0 / 144, 1.0 / 240, -1.0 / 720,
+     1.0 / 5040},
+};
+
 /// Which samples to combine, and with which weights, for one time.
 struct LagrangeStencil {
   int first = 0;  ///< index of the first sample used
@@ -73,15 +84,8 @@ inline LagrangeStencil lagrangeStencil(int numTime, double startTime, double del
   for (int j = 1; j < order; ++j) before[j] = before[j - 1] * (tau - (firstNode + j - 1));
   after[order - 1] = 1.0;
   for (int j = order - 2; j >= 0; --j) after[j] = after[j + 1] * (tau - (firstNode + j + 1));
-  // denominator_j = prod_{i != j} (j - i) = (-1)^(order-1-j) * j! * (order-1-j)!
-  double factorial[kLagrangeMaxOrder];
-  factorial[0] = 1.0;
-  for (int j = 1; j < order; ++j) factorial[j] = factorial[j - 1] * j;
-  for (int j = 0; j < order; ++j) {
-    const double magnitude = factorial[j] * factorial[order - 1 - j];
-    const double denominator = ((order - 1 - j) % 2 == 0) ? magnitude : -magnitude;
-    s.weight[j] = before[j] * after[j] / denominator;
-  }
+  const double* inverse = kLagrangeInverseDenominators[order / 2 - 1];
+  for (int j = 0; j < order; ++j) s.weight[j] = before[j] * after[j] * inverse[j];
   return s;
 }
 

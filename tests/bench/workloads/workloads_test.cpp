@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "reference.h"
+#include "simd_targets.h"
 
 namespace swath {
 namespace {
@@ -64,6 +65,45 @@ TEST(Workloads, EveryBatchKernelIsThreadCountIndependentAndAgreesWithItsScalarFa
       for (std::size_t c = 0; c < scalar.values.size(); ++c) {
         const double a = reference.values[c][i], b = scalar.values[c][i];
         ASSERT_NEAR(a, b, 1e-9 * std::max(1.0, std::abs(a))) << "point " << i << " output " << c;
+      }
+      ++compared;
+    }
+    EXPECT_GT(compared, n / 2);
+  }
+}
+
+TEST(Workloads, EveryBatchKernelGivesTheSameBitsUnderEverySimdTarget) {
+  WorkloadConfig config;
+  if (test::haveShared()) config.isdDir = test::sharedDir() / "isds";
+  auto workloads = makeWorkloads(config);
+  const std::size_t n = 4099;  // whole vectors of every width, then a tail
+  for (auto& w : workloads) {
+    if (w->hasWholeRun()) continue;  // a pipeline over files, made of the kernels checked here
+    SCOPED_TRACE(w->name());
+    std::vector<Snapshot> runs;
+    test::forEachSimdTarget([&](const std::string&) {
+      w->prepare(n);
+      w->runBatch(0, n);
+      runs.push_back(snapshot(*w));
+    });
+    ASSERT_FALSE(runs.empty());
+    w->prepare(n);
+    w->runScalar(0, n);
+    const Snapshot scalar = snapshot(*w);
+    for (std::size_t t = 1; t < runs.size(); ++t) {
+      for (std::size_t c = 0; c < runs[0].values.size(); ++c) {
+        ASSERT_TRUE(sameBits(runs[0].values[c], runs[t].values[c])) << "target " << t;
+      }
+      ASSERT_EQ(runs[0].status, runs[t].status);
+    }
+    // And every target's ok points against the seed-compatible scalar face, to 1e-12 relative
+    // (1e-12 absolute below magnitude 1).
+    std::size_t compared = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (runs[0].status[i] != PointStatus::ok) continue;
+      for (std::size_t c = 0; c < scalar.values.size(); ++c) {
+        const double a = runs[0].values[c][i], b = scalar.values[c][i];
+        ASSERT_NEAR(a, b, 1e-12 * std::max(1.0, std::abs(a))) << "point " << i << " output " << c;
       }
       ++compared;
     }

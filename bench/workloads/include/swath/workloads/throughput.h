@@ -38,6 +38,7 @@ struct ThroughputResult {
 
 struct ThroughputReport {
   std::string host;
+  std::string simd;  ///< the SIMD target the batch kernels ran at (simd_target.h)
   int threads = 0;
   double memcpyBytesPerS = 0;  ///< memcpy of the largest input, for the report's header
   std::vector<ThroughputResult> kernels;

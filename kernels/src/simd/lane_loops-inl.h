@@ -1,0 +1,91 @@
+// The loop shared by the two-in, two-out closed-form lane kernels: whole vectors, then the last
+// partial vector through a padded copy, with the points' statuses from the finiteness of
+// inputs and outputs (batch_status.h), written in blocks so that a block with only finite
+// results costs one memset. Included once per Highway target (the toggle below is Highway's
+// per-target include guard).
+#if defined(SWATH_SIMD_LANE_LOOPS_INL_H_) == defined(HWY_TARGET_TOGGLE)
+#ifdef SWATH_SIMD_LANE_LOOPS_INL_H_
+#undef SWATH_SIMD_LANE_LOOPS_INL_H_
+#else
+#define SWATH_SIMD_LANE_LOOPS_INL_H_
+#endif
+
+#include <swath/batch_status.h>
+#include <swath/point_status.h>
+
+#include <hwy/highway.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstring>
+
+HWY_BEFORE_NAMESPACE();
+namespace swath::simd::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+using Dd = hn::ScalableTag<double>;
+using Vd = hn::Vec<Dd>;
+
+/// Points per status block.
+inline constexpr std::size_t kBlock = 512;
+/// Room for one vector of doubles on any target.
+inline constexpr std::size_t kMaxLanes = 16;
+
+/// Loads `count` (< one vector) points into a full vector, the rest copies of the last point so
+/// that padding lanes compute what a real lane does.
+template <class D>
+HWY_INLINE hn::Vec<D> LoadPadded(D d, const double* from, std::size_t count) {
+  HWY_ALIGN double buffer[kMaxLanes];
+  const std::size_t lanes = hn::Lanes(d);
+  for (std::size_t j = 0; j < lanes; ++j) buffer[j] = from[std::min(j, count - 1)];
+  return hn::Load(d, buffer);
+}
+
+template <class D>
+HWY_INLINE void StorePartial(D d, hn::Vec<D> v, double* to, std::size_t count) {
+  HWY_ALIGN double buffer[kMaxLanes];
+  hn::Store(v, d, buffer);
+  std::memcpy(to, buffer, count * sizeof(double));
+}
+
+/// out0, out1 = f(in0, in1) per point; `f(a, b, r0, r1)` takes and gives vectors.
+template <class F>
+HWY_INLINE void MapTwoToTwo(const double* HWY_RESTRICT in0, const double* HWY_RESTRICT in1,
+                            double* HWY_RESTRICT out0, double* HWY_RESTRICT out1,
+                            PointStatus* HWY_RESTRICT status, std::size_t n, const F& f) {
+  const Dd d;
+  const std::size_t lanes = hn::Lanes(d);
+  for (std::size_t begin = 0; begin < n; begin += kBlock) {
+    const std::size_t end = std::min(n, begin + kBlock);
+    auto bad = hn::FirstN(d, 0);
+    std::size_t i = begin;
+    for (; i + lanes <= end; i += lanes) {
+      Vd r0, r1;
+      f(hn::LoadU(d, in0 + i), hn::LoadU(d, in1 + i), r0, r1);
+      hn::StoreU(r0, d, out0 + i);
+      hn::StoreU(r1, d, out1 + i);
+      bad = hn::Or(bad, hn::Not(hn::And(hn::IsFinite(r0), hn::IsFinite(r1))));
+    }
+    if (i < end) {
+      const std::size_t count = end - i;
+      Vd r0, r1;
+      f(LoadPadded(d, in0 + i, count), LoadPadded(d, in1 + i, count), r0, r1);
+      StorePartial(d, r0, out0 + i, count);
+      StorePartial(d, r1, out1 + i, count);
+      bad = hn::Or(bad, hn::Not(hn::And(hn::IsFinite(r0), hn::IsFinite(r1))));
+    }
+    if (hn::AllFalse(d, bad)) {
+      std::memset(static_cast<void*>(status + begin), 0, (end - begin) * sizeof(PointStatus));
+      static_assert(static_cast<int>(PointStatus::ok) == 0);
+    } else {
+      for (std::size_t j = begin; j < end; ++j) {
+        status[j] = closedFormStatus(finite2(in0[j], in1[j]), finite2(out0[j], out1[j]));
+      }
+    }
+  }
+}
+
+}  // namespace swath::simd::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#endif  // per-target include guard

@@ -1,0 +1,49 @@
+#pragma once
+/// The entry points of the SIMD lane loops (kernels/src/simd/*_lanes.cpp): each is compiled
+/// once per instruction set by Highway and dispatched at run time to the widest the CPU has
+/// (or the one SWATH_SIMD forces, simd_target.h). Private to kernels/: the batch faces check
+/// sizes and parameters, then call these on raw arrays of n points.
+///
+/// Every lane loop computes the same operations in the same order as the per-point function
+/// of the scalar face, without FMA (-ffp-contract=off, and no MulAdd), so every target gives
+/// the scalar face's bits.
+
+#include <swath/focal_plane.h>
+#include <swath/geo_transform.h>
+#include <swath/jitter.h>
+#include <swath/point_status.h>
+
+#include <cstddef>
+
+namespace swath::simd {
+
+void focalFromPixel(const FocalPlaneAffine& a, const double* line, const double* sample,
+                    double* x, double* y, PointStatus* status, std::size_t n);
+void pixelFromFocal(const FocalPlaneAffine& a, const double* x, const double* y, double* line,
+                    double* sample, PointStatus* status, std::size_t n);
+void mapFromPixel(const GeoTransform& gt, const double* line, const double* sample, double* x,
+                  double* y, PointStatus* status, std::size_t n);
+void pixelFromMap(const GeoTransformInverse& inv, const double* x, const double* y,
+                  double* line, double* sample, PointStatus* status, std::size_t n);
+
+/// removeJitterPoint per point; p.lineTimes must not be empty.
+void removeJitter(const JitterParams& p, const double* line, const double* sample,
+                  double* outLine, double* outSample, PointStatus* status, std::size_t n);
+/// addJitterPoint per point, each lane stopping when it converges; p.lineTimes not empty.
+void addJitter(const JitterParams& p, const double* line, const double* sample, double tolerance,
+               int maxIts, double* outLine, double* outSample, PointStatus* status,
+               std::size_t n);
+
+/// Equally spaced samples of 3 values each (time-major), as lagrangeInterpPoint reads them.
+struct EphemerisSamples {
+  int count;             ///< number of samples, >= 2
+  const double* values;  ///< count * 3 values
+  double startTime, delTime;
+  int orderLimit;        ///< lagrangeOrderLimit of the requested order: 2, 4, 6 or 8
+};
+
+/// lagrangeInterpPoint (vectorLength 3) per time, with its closed-form status.
+void lagrangeInterp3(const EphemerisSamples& e, const double* times, double* x, double* y,
+                     double* z, PointStatus* status, std::size_t n);
+
+}  // namespace swath::simd

@@ -1,0 +1,167 @@
+// The SIMD target switch (simd_target.h) and the lane kernels under every target this machine
+// has: each gives the scalar face's bits, statuses included, for every length (whole vectors,
+// partial tails, status blocks) and for NaN and infinite inputs.
+#include <gtest/gtest.h>
+#include <swath/focal_plane_batch.h>
+#include <swath/geo_transform_batch.h>
+#include <swath/jitter_batch.h>
+#include <swath/simd_target.h>
+
+#include <limits>
+
+#include "bitwise.h"
+#include "simd_targets.h"
+
+namespace swath {
+namespace {
+
+using test::sameBits;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+TEST(SimdTarget, BaselineIsAlwaysThereAndEachTargetCanBeForced) {
+  const auto targets = availableSimdTargets();
+  ASSERT_FALSE(targets.empty());
+  EXPECT_EQ(targets.back(), "baseline");
+  test::forEachSimdTarget([](const std::string&) {});
+}
+
+TEST(SimdTarget, UnknownOrMissingTargetsAreRefusedByName) {
+  try {
+    setSimdTarget("avx1024");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.getMessage()).find("unknown SIMD target 'avx1024'"), std::string::npos)
+        << e.getMessage();
+  }
+  const auto targets = availableSimdTargets();
+  for (const char* name : {"sse4", "avx2", "avx512"}) {
+    if (std::find(targets.begin(), targets.end(), name) != targets.end()) continue;
+    EXPECT_THROW(setSimdTarget(name), Error) << name << " is not on this CPU";
+  }
+}
+
+/// Inputs with every kind of point: ordinary, NaN, infinite, huge, exact halves of lines.
+std::vector<double> mixedInputs(std::size_t n, double lo, double hi, std::uint64_t seed) {
+  auto v = test::uniform(n, lo, hi, seed);
+  const double specials[] = {kNaN, kInf, -kInf, 1e300, -0.0, 2.5, -2.5, 0.49999999999999994};
+  for (std::size_t i = 0; i < n; i += 7) v[i] = specials[(i / 7) % std::size(specials)];
+  return v;
+}
+
+template <class Batch, class PerPoint>
+void expectScalarBits(Batch&& batch, PerPoint&& perPoint, double lo, double hi) {
+  for (std::size_t n : {0, 1, 2, 3, 5, 7, 8, 9, 15, 17, 31, 513, 1500}) {
+    SCOPED_TRACE(n);
+    const auto a = mixedInputs(n, lo, hi, n + 1), b = mixedInputs(n, lo, hi, n + 1000);
+    std::vector<double> r0(n, 7.0), r1(n, 7.0);
+    std::vector<PointStatus> st(n, PointStatus::singular);
+    batch(a, b, r0, r1, st);
+    for (std::size_t i = 0; i < n; ++i) {
+      double e0, e1;
+      PointStatus es;
+      perPoint(a[i], b[i], e0, e1, es);
+      ASSERT_TRUE(sameBits(e0, r0[i])) << "point " << i;
+      ASSERT_TRUE(sameBits(e1, r1[i])) << "point " << i;
+      ASSERT_EQ(es, st[i]) << "point " << i;
+    }
+  }
+}
+
+TEST(SimdTarget, AffineKernelsGiveTheScalarBitsUnderEveryTarget) {
+  DetectorParams d;
+  d.sampleOrigin = 2500.5;
+  d.lineOrigin = 0.430442527;
+  d.sampleSumming = 2.0;
+  d.lineSumming = 1.0;
+  d.startingSample = 38.0;
+  d.startingLine = 1.5;
+  d.iTransS = {0.0, 142.857142857, 0.0013};
+  d.iTransL = {0.02, -0.0011, 142.857142857};
+  const FocalPlaneAffine affine = makeFocalPlaneAffine(d);
+  const GeoTransform gt{-1.2e6, 6.0, 0.25, 3.4e6, -0.125, -6.0};
+  const GeoTransformInverse inv = invertGeoTransform(gt);
+  auto status = [](double a, double b, double r0, double r1) {
+    return closedFormStatus(finite2(a, b), finite2(r0, r1));
+  };
+  test::forEachSimdTarget([&](const std::string&) {
+    expectScalarBits(
+        [&](auto& a, auto& b, auto& r0, auto& r1, auto& st) {
+          focalFromPixelBatch(affine, {a, b}, {r0, r1}, st);
+        },
+        [&](double l, double s, double& x, double& y, PointStatus& st) {
+          focalFromPixel(affine, l, s, x, y);
+          st = status(l, s, x, y);
+        },
+        -100.0, 5000.0);
+    expectScalarBits(
+        [&](auto& a, auto& b, auto& r0, auto& r1, auto& st) {
+          pixelFromFocalBatch(affine, {a, b}, {r0, r1}, st);
+        },
+        [&](double x, double y, double& l, double& s, PointStatus& st) {
+          pixelFromFocal(affine, x, y, l, s);
+          st = status(x, y, l, s);
+        },
+        -20.0, 20.0);
+    expectScalarBits(
+        [&](auto& a, auto& b, auto& r0, auto& r1, auto& st) {
+          mapFromPixelBatch(gt, {a, b}, {r0, r1}, st);
+        },
+        [&](double l, double s, double& x, double& y, PointStatus& st) {
+          mapFromPixel(gt, l, s, x, y);
+          st = status(l, s, x, y);
+        },
+        0.0, 4096.0);
+    expectScalarBits(
+        [&](auto& a, auto& b, auto& r0, auto& r1, auto& st) {
+          pixelFromMapBatch(inv, {a, b}, {r0, r1}, st);
+        },
+        [&](double x, double y, double& l, double& s, PointStatus& st) {
+          pixelFromMap(inv, x, y, l, s);
+          st = status(x, y, l, s);
+        },
+        -1.2e6, 3.4e6);
+  });
+}
+
+TEST(SimdTarget, JitterBothWaysGivesTheScalarBitsUnderEveryTarget) {
+  const std::vector<double> lineCoeffs = {1e-9, -2e-6, 4e-3}, sampleCoeffs = {-3e-9, 1e-6, 2e-3};
+  std::vector<double> lineTimes(1024);
+  for (std::size_t i = 0; i < lineTimes.size(); ++i) lineTimes[i] = 0.01 * static_cast<double>(i);
+  const JitterParams p{lineCoeffs, sampleCoeffs, lineTimes};
+  // One that cannot converge (the fixed point cycles) beside ordinary ones.
+  const std::vector<double> cycling = {1.0}, none = {0.0};
+  const std::vector<double> cyclingTimes = {0.0, 1.0, 0.0, 1.0, 0.0, 1.0};
+  const JitterParams q{cycling, none, cyclingTimes};
+  test::forEachSimdTarget([&](const std::string&) {
+    expectScalarBits(
+        [&](auto& a, auto& b, auto& r0, auto& r1, auto& st) {
+          removeJitterBatch(p, {a, b}, {r0, r1}, st);
+        },
+        [&](double l, double s, double& rl, double& rs, PointStatus& st) {
+          removeJitterPoint(p, l, s, rl, rs);
+          st = closedFormStatus(finite2(l, s), finite2(rl, rs));
+        },
+        -5.0, 1030.0);
+    for (const JitterParams* params : {&p, &q}) {
+      for (int maxIts : {0, 1, 3, 30}) {
+        SCOPED_TRACE(maxIts);
+        expectScalarBits(
+            [&](auto& a, auto& b, auto& r0, auto& r1, auto& st) {
+              addJitterBatch(*params, {a, b}, 1e-9, maxIts, {r0, r1}, st);
+            },
+            [&](double l, double s, double& rl, double& rs, PointStatus& st) {
+              const bool converged = addJitterPoint(*params, l, s, 1e-9, maxIts, rl, rs);
+              st = !finite2(l, s) ? PointStatus::invalidInput
+                   : converged    ? PointStatus::ok
+                                  : PointStatus::notConverged;
+            },
+            -5.0, 8.0);
+      }
+    }
+  });
+}
+
+}  // namespace
+}  // namespace swath
