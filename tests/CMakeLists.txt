@@ -178,11 +178,12 @@ add_test(NAME cli.synth_failure_left_nothing
 set_tests_properties(cli.synth_failure_left_nothing PROPERTIES LABELS cli WILL_FAIL TRUE
                      FIXTURES_REQUIRED synth_failed)
 
-# The affine batch kernels are vectorised by g++ (its -fopt-info-vec report).
+# The rotation batch kernel is vectorised by g++ (its -fopt-info-vec report); the affine ones are
+# explicit SIMD lanes now (kernels/src/simd, tested under every target by SimdTarget.*).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_test(NAME vectorise.affine_kernels
     COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DKERNELS_DIR=${CMAKE_SOURCE_DIR}/kernels
-      -DEIGEN_DIR=${EIGEN3_INCLUDE_DIR} "-DSOURCES=focal_plane_batch.cpp;geo_transform_batch.cpp;rotate_batch.cpp"
+      -DEIGEN_DIR=${EIGEN3_INCLUDE_DIR} "-DSOURCES=rotate_batch.cpp"
       -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_vectorised.cmake)
   set_tests_properties(vectorise.affine_kernels PROPERTIES LABELS vectorise)
 endif()

@@ -1,6 +1,6 @@
 # Compiles each of SOURCES as the kernels library does (-O3) with g++'s vectoriser report and
-# fails unless at least EXPECT loops of each file were vectorised: the affine batch
-# kernels must stay plain loops that g++ turns into SIMD.
+# fails unless at least EXPECT loops of each file were vectorised: the batch kernels that are
+# not explicit SIMD lanes (kernels/src/simd) must stay plain loops that g++ turns into SIMD.
 foreach(source IN LISTS SOURCES)
   execute_process(
     COMMAND ${CXX} -std=c++20 -O3 -fno-math-errno -ffp-contract=off -I${KERNELS_DIR}/include

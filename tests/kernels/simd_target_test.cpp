@@ -2,11 +2,13 @@
 // has: each gives the scalar face's bits, statuses included, for every length (whole vectors,
 // partial tails, status blocks) and for NaN and infinite inputs.
 #include <gtest/gtest.h>
+#include <swath/batch_status.h>
 #include <swath/focal_plane_batch.h>
 #include <swath/geo_transform_batch.h>
 #include <swath/jitter_batch.h>
 #include <swath/simd_target.h>
 
+#include <algorithm>
 #include <limits>
 
 #include "bitwise.h"
