@@ -79,6 +79,8 @@ swath_cli_test(simd_forced_baseline "SIMD: baseline" --version)
 set_tests_properties(cli.simd_forced_baseline PROPERTIES ENVIRONMENT SWATH_SIMD=baseline)
 swath_cli_test(bench_simd "SIMD baseline" bench --points 2000 --repetitions 1 --filter jitter)
 set_tests_properties(cli.bench_simd PROPERTIES ENVIRONMENT SWATH_SIMD=baseline)
+swath_cli_failure(bench_reference_missing "--reference: cannot open /no/such/ref.json" bench
+                  --points 10 --reference /no/such/ref.json)
 swath_cli_failure(simd_unknown "SWATH_SIMD=avx9: unknown SIMD target 'avx9'" --version)
 set_tests_properties(cli.simd_unknown PROPERTIES ENVIRONMENT SWATH_SIMD=avx9)
 swath_cli_failure(info_missing_file "cannot open /no/such/isd.json" info /no/such/isd.json)

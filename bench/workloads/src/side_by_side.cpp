@@ -62,7 +62,10 @@ std::string utcNow() {
   return buf;
 }
 
-std::string jsonText(const nlohmann::json& j, const char* key) {
+/// reference.meta[key] (or reference[key]) as text.
+std::string jsonText(const nlohmann::json& reference, const char* key) {
+  const nlohmann::json& j =
+      reference.contains("meta") && reference["meta"].is_object() ? reference["meta"] : reference;
   if (!j.contains(key)) return "not recorded";
   return j[key].is_string() ? j[key].get<std::string>() : j[key].dump();
 }
@@ -105,7 +108,8 @@ std::string sideBySideMarkdown(const ThroughputReport& report, const nlohmann::j
       << "- date: " << utcNow() << "; host `" << report.host << "`, " << cpuModel() << "\n"
       << "- load average after swath bench: " << loadAverage()
       << "; during the reference run: start " << jsonText(reference, "loadavg_start") << ", end "
-      << jsonText(reference, "loadavg_end") << "\n"
+      << jsonText(reference, "loadavg_end") << "; reference memcpy "
+      << jsonText(reference, "memcpy_256MiB_GBps_median") << " GB/s\n"
       << "- swath SIMD target " << report.simd << ", " << report.threads
       << " threads for the threaded column; " << (report.kernels.empty() ? 0 : report.kernels[0].points)
       << " points per kernel; single-thread memcpy " << fixed(report.memcpyBytesPerS / 1e9, 2)
