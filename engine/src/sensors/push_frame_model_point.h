@@ -49,7 +49,7 @@ inline GroundResult imageToGroundPoint(const PushFrameModel& m, const typename M
   }
   double dir[3];
   line_scan::bodyLookOf(st, pose, ux, uy, dir);
-  return line_scan::intersectAtHeight(pose.c, dir, camera.tables(), st.ellipsoid.semiMajorM,
+  return line_scan::intersectAtHeight(pose.c, dir, st.ellipsoid.semiMajorM,
                                       st.ellipsoid.semiMinorM, h, o);
 }
 

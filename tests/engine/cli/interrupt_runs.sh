@@ -16,11 +16,12 @@ rm -rf "$work"
 mkdir -p "$work"
 
 # A DEM large enough that one thread takes a few seconds over it (the bar shows after 1 s):
-# the synthetic scene's, resampled to four times its size by GDAL.
+# the synthetic scene's, resampled to sixteen times its size by GDAL (8192^2: 2048^2 took under
+# a second once dem2image had its writer thread, too short to see the bar at half).
 "$swath" synth "$work/scene" --size 512 --seed 7 --quiet
 isd=$work/scene/linescan.json
 dem=$work/dem.tif
-gdal_translate -q -outsize 400% 400% -r bilinear -co TILED=YES -co COMPRESS=DEFLATE \
+gdal_translate -q -outsize 1600% 1600% -r bilinear -co TILED=YES -co COMPRESS=DEFLATE \
   "$work/scene/dem.tif" "$dem"
 "$swath" dem2image "$isd" "$dem" "$work/reference.tif" --threads 1 --quiet
 
