@@ -117,7 +117,8 @@ TEST(PushFrameReference, ImageToGroundAtZeroWithinOneMillimetre) {
     }
     EXPECT_EQ(compared, 210);
     EXPECT_LE(worst, 1e-3) << "worst " << worst << " m";
-    RecordProperty(isd + "_imageToGround_worst_m", std::to_string(worst));
+    std::printf("%s: imageToGround at h = 0, worst %.2e m from the reference\n", isd.c_str(),
+                worst);
   }
 }
 
@@ -158,6 +159,8 @@ TEST(PushFrameReference, ImageToGroundAtOtherHeightsIsOnTheReferenceRay) {
       }
     }
     EXPECT_LE(worstOffRay, 1e-3) << "worst " << worstOffRay << " m";
+    std::printf("%s: at -1000 and 2000 m, worst %.2e m off the reference ray\n", isd.c_str(),
+                worstOffRay);
   }
 }
 
