@@ -1,6 +1,6 @@
 #pragma once
 /// swath's own strict ISD reader: an ISD (JSON or MessagePack) in, validated typed parameters for
-/// the frame and line-scan sensor models out, or a swath::Error whose message names the source,
+/// the frame, line-scan and push-frame sensor models out, or a swath::Error whose message names the source,
 /// the JSON pointer of the offending value (/instrument_pointing/quaternions/17) and what was
 /// expected there. Unlike the seed's getters (swath/isd.h) nothing is defaulted silently.
 ///
