@@ -25,8 +25,8 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_SOURCE_DIR}/cmake")
 include(SwathTargets)
 
 if(SWATH_SANITIZE STREQUAL "thread")
-  # The engine's and the pipelines' threads (oneTBB, the writer, the interruption watcher).
-  # oneTBB and GDAL themselves are not instrumented: tests/tsan.supp names what TSan cannot see.
+  # The engine's and the pipelines' threads (oneTBB workers, the interruption watcher). oneTBB
+  # and GDAL themselves are not instrumented, so TSan sees their synchronisation only in part.
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
 elseif(SWATH_SANITIZE)

@@ -316,6 +316,41 @@ swath_cli_failure(dem2image_isd_folder "${chain_dir}: is a directory, not an ISD
                   ${chain_dir} ${chain_scene}/dem.tif ${chain_dir}/never.tif)
 set_tests_properties(cli.dem2image_isd_folder PROPERTIES FIXTURES_REQUIRED chain_scene)
 list(APPEND chain_failures dem2image_isd_folder)
+# Hostile DEMs made from the scene's by gdal_translate: of another body (Earth's WGS 84), in a
+# geocentric SRS, cut to half its bytes, and far from the image.
+find_program(SWATH_GDAL_TRANSLATE gdal_translate)
+if(SWATH_GDAL_TRANSLATE)
+  set(hostile ${chain_dir}/hostile)
+  add_test(NAME cli.hostile_dems_setup COMMAND sh -c
+    "mkdir -p ${hostile} && cd ${hostile} && dem=${chain_scene}/dem.tif &&
+     ${SWATH_GDAL_TRANSLATE} -q -a_srs EPSG:4326 -a_ullr 137 -4 138 -5 $dem earth_dem.tif &&
+     ${SWATH_GDAL_TRANSLATE} -q -a_srs '+proj=geocent +a=3396190 +b=3376200 +units=m' $dem geocentric_dem.tif &&
+     ${SWATH_GDAL_TRANSLATE} -q -a_ullr 0 10 1 9 $dem far_dem.tif &&
+     head -c $(( $(wc -c < $dem) / 2 )) $dem > truncated_dem.tif")
+  set_tests_properties(cli.hostile_dems_setup PROPERTIES LABELS cli FIXTURES_REQUIRED chain_scene
+                       FIXTURES_SETUP hostile_dems)
+  set(linescan ${chain_scene}/linescan.json)
+  swath_cli_failure(dem2image_earth_dem
+                    "earth_dem.tif is not of the ISD's body: its SRS 'WGS 84' has an equatorial radius of 6378137 m"
+                    dem2image ${linescan} ${hostile}/earth_dem.tif ${chain_dir}/never.tif)
+  swath_cli_failure(ortho_earth_dem "earth_dem.tif is not of the ISD's body" ortho ${linescan}
+                    ${chain_scene}/linescan_image.tif ${hostile}/earth_dem.tif ${chain_dir}/never.tif)
+  swath_cli_failure(dem2image_geocentric_dem "geocentric_dem.tif as a DEM: .*neither geographic nor projected"
+                    dem2image ${linescan} ${hostile}/geocentric_dem.tif ${chain_dir}/never.tif)
+  swath_cli_failure(dem2image_truncated_dem "cannot read .*truncated_dem.tif|truncated_dem.tif is not a raster"
+                    dem2image ${linescan} ${hostile}/truncated_dem.tif ${chain_dir}/never.tif)
+  swath_cli_test(ortho_far_dem "swath: warning: no pixel of .*far_ortho.tif sees the image: does .*far_dem.tif cover"
+                 ortho ${linescan} ${chain_scene}/linescan_image.tif ${hostile}/far_dem.tif
+                 ${hostile}/far_ortho.tif --quiet)
+  swath_cli_test(dem2image_far_dem "the image sees none of .*far_dem.tif's pixels"
+                 dem2image ${linescan} ${hostile}/far_dem.tif ${hostile}/far_lut.tif --quiet)
+  set(hostile_failures dem2image_earth_dem ortho_earth_dem dem2image_geocentric_dem
+      dem2image_truncated_dem)
+  foreach(t IN LISTS hostile_failures ITEMS ortho_far_dem dem2image_far_dem)
+    set_tests_properties(cli.${t} PROPERTIES FIXTURES_REQUIRED "chain_scene;hostile_dems")
+  endforeach()
+  list(APPEND chain_failures ${hostile_failures})
+endif()
 file(WRITE ${chain_dir}/nothing_left.cmake
      "file(GLOB left \"${chain_dir}/*never*\" \"${chain_dir}/.*never*\")\n"
      "if(left)\n  message(FATAL_ERROR \"left behind: \${left}\")\nendif()\n")

@@ -60,6 +60,10 @@ void run(const OrthoArgs& a) {
                 "ortho");
   }
   for (const std::string& w : r.warnings) std::cerr << "swath: warning: " << w << "\n";
+  if (r.pixels > 0 && r.valid == 0) {
+    std::cerr << "swath: warning: no pixel of " << a.out << " sees the image: does " << a.dem
+              << " cover the image's footprint?\n";
+  }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!a.raster.quiet) {

@@ -47,6 +47,10 @@ void run(const OrthoGridArgs& a) {
   const Progress progress = a.raster.progress();
   const GeolocationGridResult r = writeGeolocationGrid(model, a.out, options, executor, progress);
   for (const std::string& w : r.warnings) std::cerr << "swath: warning: " << w << "\n";
+  if (!a.dem.empty() && r.points.count(PointStatus::ok) == 0) {
+    std::cerr << "swath: warning: no ray of the image meets " << a.dem
+              << ": does the DEM cover the image's footprint?\n";
+  }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!a.raster.quiet) {
