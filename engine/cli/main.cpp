@@ -44,7 +44,8 @@ int runCommandLine(int argc, char** argv) {
   CLI::App app{"swath: planetary camera geometry at raster scale.\n"
                "Run `swath COMMAND --help` for the options of a command.\n"
                "SWATH_SIMD=baseline|sse4|avx2|avx512 forces the batch kernels' instruction set "
-               "(default: the widest this CPU has)."};
+               "(default: the widest this CPU has).",
+               "swath"};
   app.set_version_flag("--version", swath::versionString() + "\nSIMD: " + simd);
   app.require_subcommand(0, 1);
   // The raster pipelines first: they are the main job.
