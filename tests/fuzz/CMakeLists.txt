@@ -69,7 +69,7 @@ set_tests_properties(fuzz.isd_reader PROPERTIES LABELS fuzz TIMEOUT 600)
 
 # The raster fuzzer: hostile rasters through RasterReader and DemSurface::fromFile (the readers
 # behind every raster command), compiled with their io, kernels and surface sources and linked
-# to the system's GDAL.
+# to the system's GDAL and oneTBB (DemSurface keeps its tiles per thread).
 set(raster_sources ${CMAKE_CURRENT_SOURCE_DIR}/raster_fuzzer.cpp)
 foreach(source io/src/raster_reader.cpp io/src/raster_writer.cpp io/src/gdal_support.cpp io/src/srs.cpp
                io/src/progress.cpp io/src/interruption.cpp io/src/output_file.cpp
@@ -89,7 +89,8 @@ add_custom_command(
           -I${PROJECT_SOURCE_DIR}/io/include -I${PROJECT_SOURCE_DIR}/io/src
           -I${PROJECT_SOURCE_DIR}/kernels/include -I${PROJECT_SOURCE_DIR}/engine/include
           ${system_includes} ${gdal_system_includes}
-          ${raster_sources} $<TARGET_LINKER_FILE:GDAL::GDAL> -lpthread -o ${raster_fuzzer}
+          ${raster_sources} $<TARGET_LINKER_FILE:GDAL::GDAL> $<TARGET_LINKER_FILE:TBB::tbb> -lpthread
+          -o ${raster_fuzzer}
   DEPENDS ${raster_sources} ${headers} ${engine_headers}
   COMMAND_EXPAND_LISTS
   COMMENT "Building the raster fuzzer with ${SWATH_FUZZ_CXX}")

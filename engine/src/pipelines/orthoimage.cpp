@@ -60,7 +60,7 @@ struct Scratch {
   std::vector<double> x, y, h, gx, gy, gz, line, sample;
   std::vector<PointStatus> status;
   std::vector<unsigned char> noHeight;
-  std::vector<float> values, window;
+  std::vector<float> values, window, demHeights;
   std::optional<SrsTransform> toDem, toBody;
   std::optional<RasterReader> image;
   dem_to_image::ApproxScratch approx;
@@ -135,20 +135,17 @@ BatchSummary orthoTile(const Plan& p, const Tile& t, Scratch& s, TileCounts& cou
     }
   }
   if (p.onDemGrid) {
-    const std::span<const float> heights = p.dem->heights();
-    for (int r = 0; r < t.height; ++r) {
-      const std::size_t row = static_cast<std::size_t>(t.y0 + r) * outputWidth + t.x0;
-      for (int c = 0; c < t.width; ++c) {
-        s.h[static_cast<std::size_t>(r) * t.width + c] = heights[row + c];
-      }
-    }
+    s.demHeights.resize(n);
+    p.dem->readHeights(RasterWindow{t.x0, t.y0, t.width, t.height}, s.demHeights);
+    std::copy(s.demHeights.begin(), s.demHeights.end(), s.h.begin());
   } else {
     if (p.toDem) {
       if (!s.toDem) s.toDem.emplace(p.toDem->clone());
       // In place; a point OGR cannot transform becomes NaN, and so its height.
       s.toDem->transform(XyIn{s.x, s.y}, XyOut{s.x, s.y}, s.status);
     }
-    for (std::size_t i = 0; i < n; ++i) s.h[i] = p.dem->heightAt(s.x[i], s.y[i]);
+    DemSurface::Sampler heights = p.dem->sampler();
+    for (std::size_t i = 0; i < n; ++i) s.h[i] = heights.heightAt(s.x[i], s.y[i]);
   }
 
   // 3-4. The bounded-error mode on the DEM's grid: body-fixed points and image coordinates

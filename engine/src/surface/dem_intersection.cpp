@@ -1,5 +1,6 @@
 #include <swath/surface/dem_intersection.h>
 
+#include <swath/ellipsoid.h>
 #include <swath/error.h>
 #include <swath/srs_transform.h>
 
@@ -7,6 +8,8 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <numbers>
+#include <optional>
 #include <oneapi/tbb/enumerable_thread_specific.h>
 #include <vector>
 
@@ -16,6 +19,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr const char* kFunction = "DemIntersector::intersect";
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 // Points handled together by one serial call: one batch transformation per step over them.
 constexpr std::size_t kChunk = 4096;
 // No ray is searched in more steps than this (a ray grazing a vast DEM).
@@ -55,6 +59,76 @@ double smallestGroundPixelM(const DemGrid& grid) {
   return smallest;
 }
 
+/// A DEM whose pixel centres are affine in geodetic longitude and latitude (geographic and
+/// equirectangular grids, north-up): body-fixed points reach its pixels in closed form, with
+/// no OGR transformation per point.
+struct AffineGeodeticGrid {
+  double semiMajorM = 0.0;
+  double semiMinorM = 0.0;
+  double lon0Deg = 0.0;   // column 0's centre
+  double lonStepDeg = 0.0;
+  double lat0Deg = 0.0;   // row 0's centre
+  double latStepDeg = 0.0;
+  double centreLonDeg = 0.0;
+  GeoTransform geoTransform;
+
+  /// Map x, y (the DEM SRS's) and height above its ellipsoid of body-fixed (x, y, z), in
+  /// place, and the DEM's height there from `heights`.
+  double heightAboveDem(double& x, double& y, double& z, DemSurface::Sampler& heights,
+                        double precisionM) const {
+    GeodeticPoint g;
+    if (semiMajorM == semiMinorM) {
+      // A sphere: the normal is the radius; no iteration, no three-argument hypot.
+      const double horizontal = std::sqrt(x * x + y * y);
+      g.latitudeRad = std::atan2(z, horizontal);
+      g.longitudeRad = std::atan2(y, x);
+      g.heightM = std::sqrt(horizontal * horizontal + z * z) - semiMajorM;
+      g.status = std::isfinite(g.heightM) ? PointStatus::ok : PointStatus::invalidInput;
+    } else {
+      g = geodeticFromBody(x, y, z, semiMajorM, semiMinorM, precisionM);
+    }
+    if (g.status == PointStatus::invalidInput) {
+      x = y = z = kNaN;
+      return kNaN;
+    }
+    double lonDeg = g.longitudeRad * kDegPerRad;
+    // The turn of longitudes the DEM's columns use (-180..180, 0..360, ...).
+    lonDeg += 360.0 * std::round((centreLonDeg - lonDeg) / 360.0);
+    const double sample = (lonDeg - lon0Deg) / lonStepDeg + 0.5;
+    const double line = (g.latitudeRad * kDegPerRad - lat0Deg) / latStepDeg + 0.5;
+    mapFromPixel(geoTransform, line, sample, x, y);
+    z = g.heightM;
+    return g.heightM - heights.heightAtPixel(line, sample);
+  }
+};
+
+/// The grid's affine longitudes and latitudes, when every column's and row's centre holds to
+/// 1e-9 degrees (separableGeodeticGrid's own test of separability).
+std::optional<AffineGeodeticGrid> affineGeodeticGrid(const DemGrid& grid) {
+  if (grid.width < 2 || grid.height < 2) return std::nullopt;
+  const std::optional<SeparableGeodeticGrid> g =
+      separableGeodeticGrid(grid.srs, grid.geoTransform, grid.width, grid.height);
+  if (!g) return std::nullopt;
+  AffineGeodeticGrid a;
+  a.semiMajorM = grid.srs.semiMajorM;
+  a.semiMinorM = grid.srs.semiMinorM;
+  a.geoTransform = grid.geoTransform;
+  const auto fit = [](const std::vector<double>& v, double& first, double& step) {
+    first = v.front();
+    step = (v.back() - v.front()) / static_cast<double>(v.size() - 1);
+    if (!(std::abs(step) > 0.0)) return false;
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      if (!(std::abs(first + static_cast<double>(k) * step - v[k]) <= 1e-9)) return false;
+    }
+    return true;
+  };
+  if (!fit(g->longitudeDeg, a.lon0Deg, a.lonStepDeg) || !fit(g->latitudeDeg, a.lat0Deg, a.latStepDeg)) {
+    return std::nullopt;
+  }
+  a.centreLonDeg = a.lon0Deg + 0.5 * a.lonStepDeg * (grid.width - 1);
+  return a;
+}
+
 /// Per-chunk arrays, reused by a thread from chunk to chunk.
 struct Scratch {
   // The segment of each ray from above the DEM's highest point (a) to below its lowest (b).
@@ -62,7 +136,10 @@ struct Scratch {
   std::vector<PointStatus> statusA, statusB;
   // The search: the last step's parameter and value, the step count, the bracket.
   std::vector<double> sPrev, fPrev, sLo, fLo, sHi, fHi, segmentM;
-  std::vector<long> steps, step;
+  // The march: the parameter of the next sample, the fixed step (half a DEM pixel of
+  // horizontal travel), and the fastest the ray can close on the terrain (metres a unit of
+  // parameter).
+  std::vector<double> sNext, fixedStep, closingRate;
   std::vector<int> side;
   // Points still searching, and their trial points (body-fixed in, map out).
   std::vector<std::size_t> active;
@@ -70,13 +147,12 @@ struct Scratch {
   std::vector<PointStatus> tstatus;
 
   void resize(std::size_t n) {
-    for (auto* v : {&ax, &ay, &az, &bx, &by, &bz, &sPrev, &fPrev, &sLo, &fLo, &sHi, &fHi, &segmentM}) {
+    for (auto* v : {&ax, &ay, &az, &bx, &by, &bz, &sPrev, &fPrev, &sLo, &fLo, &sHi, &fHi,
+                    &segmentM, &sNext, &fixedStep, &closingRate}) {
       v->resize(n);
     }
     statusA.resize(n);
     statusB.resize(n);
-    steps.resize(n);
-    step.resize(n);
     side.resize(n);
     active.reserve(n);
     for (auto* v : {&tx, &ty, &tz, &ts}) v->resize(n);
@@ -90,9 +166,12 @@ struct DemIntersector::Impl {
   const SensorModel& model;
   const DemSurface& dem;
   DemIntersectionOptions options;
+  std::optional<AffineGeodeticGrid> affine;  // the closed form, where the DEM's grid allows it
   double topHeightM = kNaN;
   double bottomHeightM = kNaN;
   double stepM = kNaN;
+  double radiiGapM = 0.0;
+  double slopeBound = kNaN;  // of the bilinear DEM surface, metres a metre
   SrsTransform prototype;
   std::mutex cloning;  // clone() reads the prototype's OGR object, which is not thread-safe
   tbb::enumerable_thread_specific<SrsTransform> transforms;
@@ -102,6 +181,7 @@ struct DemIntersector::Impl {
       : model(m),
         dem(d),
         options(o),
+        affine(o.closedForm ? affineGeodeticGrid(d.grid()) : std::nullopt),
         prototype(SrsTransform::mapFromBody(d.grid().srs)),
         transforms([this] {
           const std::lock_guard lock(cloning);
@@ -115,21 +195,43 @@ struct DemIntersector::Impl {
     if (std::isnan(dem.minHeightM())) return;  // no finite height: every ray misses
     // Heights of the ISD's ellipsoid bracketing the DEM's, whatever the two ellipsoids' radii.
     const EllipsoidRadii isd = model.ellipsoid();
-    const double radiiGap = std::max(std::abs(isd.semiMajorM - dem.grid().srs.semiMajorM),
-                                     std::abs(isd.semiMinorM - dem.grid().srs.semiMinorM));
-    const double margin = 1.0 + 1.01 * radiiGap + 1e-3 * (dem.maxHeightM() - dem.minHeightM());
+    radiiGapM = std::max(std::abs(isd.semiMajorM - dem.grid().srs.semiMajorM),
+                         std::abs(isd.semiMinorM - dem.grid().srs.semiMinorM));
+    const double margin = 1.0 + 1.01 * radiiGapM + 1e-3 * (dem.maxHeightM() - dem.minHeightM());
     topHeightM = dem.maxHeightM() + margin;
     bottomHeightM = dem.minHeightM() - margin;
-    stepM = options.stepPixels * smallestGroundPixelM(dem.grid());
+    const double groundPixelM = smallestGroundPixelM(dem.grid());
+    stepM = options.stepPixels * groundPixelM;
+    // Bilinear between pixel centres, each partial derivative is a blend of neighbour
+    // differences: the gradient is at most sqrt(2) times the steepest step over the pixel.
+    slopeBound = std::sqrt(2.0) * dem.largestNeighbourStepM() / groundPixelM;
+  }
+
+  /// How fast, per unit of the segment's parameter, ray i can at most close on the terrain:
+  /// its own descent (the segment's drop, bent by the body's curvature over its length) plus
+  /// the steepest DEM slope times its horizontal travel, with a quarter to spare. Where the
+  /// ray is f metres above the terrain, no crossing lies within f / rate of the parameter.
+  double closingRate(double lengthM, double acrossM, double radiusM) const {
+    const double bend = lengthM * lengthM / radiusM;
+    const double descent = (topHeightM - bottomHeightM) + bend + radiiGapM * lengthM / radiusM;
+    return 1.25 * (descent + slopeBound * (acrossM + bend));
   }
 
   /// Ray height above the DEM minus the DEM's height, at the trial points tx, ty, tz of the
   /// first `count` active points (turned into map x, y, height in place); NaN off the DEM.
-  void evaluate(Scratch& s, std::size_t count, SrsTransform& toMap) const {
+  void evaluate(Scratch& s, std::size_t count, SrsTransform& toMap,
+                DemSurface::Sampler& heights) const {
+    if (affine) {
+      const double precisionM = 1e-3 * options.toleranceM;
+      for (std::size_t k = 0; k < count; ++k) {
+        s.ts[k] = affine->heightAboveDem(s.tx[k], s.ty[k], s.tz[k], heights, precisionM);
+      }
+      return;
+    }
     const std::span<double> x(s.tx.data(), count), y(s.ty.data(), count), z(s.tz.data(), count);
     toMap.transform(XyzIn{x, y, z}, XyzOut{x, y, z}, std::span(s.tstatus.data(), count));
     for (std::size_t k = 0; k < count; ++k) {
-      s.ts[k] = z[k] - dem.heightAt(x[k], y[k]);
+      s.ts[k] = z[k] - heights.heightAt(x[k], y[k]);
     }
   }
 
@@ -158,6 +260,7 @@ BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels
   }
   Scratch& s = scratch.local();
   SrsTransform& toMap = transforms.local();
+  DemSurface::Sampler heights = dem.sampler();
   s.resize(n);
   const double top[1] = {topHeightM};
   const double bottom[1] = {bottomHeightM};
@@ -188,29 +291,33 @@ BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels
     const double lengthSquared = dx * dx + dy * dy + dz * dz;
     const double across = std::sqrt(std::max(0.0, lengthSquared - radial * radial));
     s.segmentM[i] = std::sqrt(lengthSquared);
-    s.steps[i] = std::clamp(static_cast<long>(std::ceil(across / stepM)), 1L, kMaxSteps);
-    s.step[i] = 0;
-    s.sPrev[i] = 0.0;
+    const long steps = std::clamp(static_cast<long>(std::ceil(across / stepM)), 1L, kMaxSteps);
+    s.fixedStep[i] = 1.0 / static_cast<double>(steps);
+    s.closingRate[i] = options.adaptiveSteps ? closingRate(s.segmentM[i], across, r) : 0.0;
+    s.sNext[i] = 0.0;
+    s.fPrev[i] = kNaN;
     s.active.push_back(i);
   }
 
-  // March: step k evaluates s = k / steps; a sign change from above (f > 0) to on or below the
-  // DEM brackets the first crossing. A value off the DEM breaks the chain of comparisons.
+  // March from the top: a sign change from above (f > 0) to on or below the DEM brackets the
+  // first crossing; a value off the DEM breaks the chain of comparisons. Steps are the fixed
+  // half pixel of travel, or longer where the ray is so far above the terrain that it cannot
+  // reach it sooner (closingRate): the same crossings, in a few samples instead of dozens.
   std::vector<std::size_t>& active = s.active;
   std::vector<std::size_t> bracketed;
   bracketed.reserve(n);
   while (!active.empty()) {
     for (std::size_t k = 0; k < active.size(); ++k) {
       const std::size_t i = active[k];
-      pointOnRay(s, i, static_cast<double>(s.step[i]) / static_cast<double>(s.steps[i]), k);
+      pointOnRay(s, i, s.sNext[i], k);
     }
-    evaluate(s, active.size(), toMap);
+    evaluate(s, active.size(), toMap, heights);
     std::size_t kept = 0;
     for (std::size_t k = 0; k < active.size(); ++k) {
       const std::size_t i = active[k];
-      const double t = static_cast<double>(s.step[i]) / static_cast<double>(s.steps[i]);
+      const double t = s.sNext[i];
       const double f = s.ts[k];
-      if (s.step[i] > 0 && s.fPrev[i] > 0.0 && f <= 0.0) {
+      if (s.fPrev[i] > 0.0 && f <= 0.0) {
         s.sLo[i] = s.sPrev[i];
         s.fLo[i] = s.fPrev[i];
         s.sHi[i] = t;
@@ -225,11 +332,12 @@ BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels
       }
       s.sPrev[i] = t;
       s.fPrev[i] = f;
-      if (s.step[i] == s.steps[i]) {
+      if (t >= 1.0) {
         fill(i, PointStatus::noIntersection);
         continue;
       }
-      ++s.step[i];
+      const double safe = f > 0.0 && s.closingRate[i] > 0.0 ? f / s.closingRate[i] : 0.0;
+      s.sNext[i] = std::min(1.0, t + std::max(s.fixedStep[i], safe));
       active[kept++] = i;
     }
     active.resize(kept);
@@ -251,7 +359,7 @@ BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels
       s.sPrev[i] = t;
       pointOnRay(s, i, t, k);
     }
-    evaluate(s, active.size(), toMap);
+    evaluate(s, active.size(), toMap, heights);
     std::size_t kept = 0;
     for (std::size_t k = 0; k < active.size(); ++k) {
       const std::size_t i = active[k];

@@ -1,15 +1,16 @@
 #include <swath/surface/dem_surface.h>
 
 #include <swath/error.h>
-#include <swath/raster.h>
+
+#include <oneapi/tbb/enumerable_thread_specific.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <cstdio>
+#include <cstdint>
 #include <limits>
-#include <new>
+#include <optional>
 #include <string>
-#include <unistd.h>
 
 namespace swath {
 
@@ -19,8 +20,18 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 bool rotated(const GeoTransform& gt) { return gt.rowRotation != 0.0 || gt.columnRotation != 0.0; }
 
-// Rows are read a band of rows at a time so that a progress bar can move on a large DEM.
+// The first read goes a band of rows at a time, so that a progress bar can move on a large DEM;
+// a band holds at most this many pixels, so that a very wide DEM does not need a wide buffer.
 constexpr int kRowsPerRead = 256;
+constexpr std::size_t kPixelsPerRead = std::size_t{1} << 22;
+
+/// Nodata and every non-finite height become NaN. GDAL compares a Float32 band's nodata after
+/// conversion to the band's type; so does this.
+void nodataToNaN(std::span<float> heights, std::optional<float> nodata) {
+  for (float& h : heights) {
+    if (!std::isfinite(h) || (nodata && h == *nodata)) h = std::numeric_limits<float>::quiet_NaN();
+  }
+}
 
 // a + f (b - a), leaving out a term whose weight is zero: at a pixel centre the height is the
 // pixel's own, even when its neighbour is nodata.
@@ -30,20 +41,153 @@ double lerp(double a, double b, double f) {
   return a + f * (b - a);
 }
 
-double physicalMemoryBytes() {
-  const long pages = sysconf(_SC_PHYS_PAGES);
-  const long pageSize = sysconf(_SC_PAGESIZE);
-  if (pages <= 0 || pageSize <= 0) return std::numeric_limits<double>::infinity();
-  return static_cast<double>(pages) * static_cast<double>(pageSize);
+/// The four pixel centres around a raster position and its weights between them.
+struct Cell {
+  int i0, j0, i1, j1;
+  double fu, fv;
+};
+
+/// False outside the raster (and for NaN input, which fails both comparisons).
+bool cellAt(int width, int height, double line, double sample, Cell& c) {
+  if (!(line >= 0.0 && line <= height && sample >= 0.0 && sample <= width)) return false;
+  // Position among pixel centres, clamped to the outermost centres within the border half pixel.
+  const double u = std::clamp(sample - 0.5, 0.0, static_cast<double>(width - 1));
+  const double v = std::clamp(line - 0.5, 0.0, static_cast<double>(height - 1));
+  c.i0 = std::min(static_cast<int>(u), std::max(width - 2, 0));
+  c.j0 = std::min(static_cast<int>(v), std::max(height - 2, 0));
+  c.i1 = std::min(c.i0 + 1, width - 1);
+  c.j1 = std::min(c.j0 + 1, height - 1);
+  c.fu = u - c.i0;
+  c.fv = v - c.j0;
+  return true;
 }
 
-std::string gibibytes(double bytes) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1f GiB", bytes / (1024.0 * 1024.0 * 1024.0));
-  return text;
+template <class HeightOf>
+double interpolate(const Cell& c, HeightOf at) {
+  const double top = lerp(at(c.i0, c.j0), at(c.i1, c.j0), c.fu);
+  if (c.fv == 0.0) return top;
+  return lerp(top, lerp(at(c.i0, c.j1), at(c.i1, c.j1), c.fu), c.fv);
 }
+
+void checkWindow(const DemGrid& grid, const RasterWindow& w, std::size_t outSize) {
+  if (w.x0 < 0 || w.y0 < 0 || w.width < 1 || w.height < 1 || w.x0 > grid.width - w.width ||
+      w.y0 > grid.height - w.height || outSize != w.pixelCount()) {
+    throw Error(Error::INVALID_USE,
+                "a window of " + std::to_string(w.width) + " x " + std::to_string(w.height) +
+                    " pixels at (" + std::to_string(w.x0) + ", " + std::to_string(w.y0) +
+                    ") into " + std::to_string(outSize) + " values does not fit a DEM of " +
+                    std::to_string(grid.width) + " x " + std::to_string(grid.height) + " pixels",
+                "DemSurface::readHeights");
+  }
+}
+
+/// The range of heights and the largest height difference between neighbouring pixels (across
+/// or down, both finite), gathered a band of rows at a time.
+struct HeightStatistics {
+  double lowest = std::numeric_limits<double>::infinity();
+  double highest = -std::numeric_limits<double>::infinity();
+  double largestStep = 0.0;
+  std::vector<float> previousRow;
+
+  void add(std::span<const float> rows, int width) {
+    const auto w = static_cast<std::size_t>(width);
+    for (std::size_t start = 0; start < rows.size(); start += w) {
+      const std::span<const float> row = rows.subspan(start, w);
+      for (std::size_t i = 0; i < w; ++i) {
+        const float h = row[i];
+        if (std::isnan(h)) continue;
+        lowest = std::min(lowest, static_cast<double>(h));
+        highest = std::max(highest, static_cast<double>(h));
+        // A NaN neighbour fails the comparison and counts for nothing.
+        if (i > 0) largestStep = std::max(largestStep, std::abs(static_cast<double>(h) - row[i - 1]));
+        if (!previousRow.empty()) {
+          largestStep = std::max(largestStep, std::abs(static_cast<double>(h) - previousRow[i]));
+        }
+      }
+      previousRow.assign(row.begin(), row.end());
+    }
+  }
+  bool any() const { return lowest <= highest; }
+};
 
 }  // namespace
+
+/// One thread's tiles of a file-backed DEM, and its own handle on the file.
+struct DemSurface::TileCache {
+  struct Slot {
+    long key = -1;
+    int x0 = 0;
+    int y0 = 0;
+    int width = 0;
+    std::vector<float> values;
+    std::uint64_t lastUse = 0;
+  };
+  std::optional<RasterReader> reader;
+  std::array<Slot, kTilesPerThread> slots;
+  int current = -1;  // the slot used last: consecutive points mostly fall in one tile
+  std::uint64_t clock = 0;
+};
+
+/// What a file-backed DEM keeps instead of its heights.
+struct DemSurface::Tiles {
+  std::filesystem::path path;
+  std::optional<float> nodata;
+  int width = 0;
+  int height = 0;
+  long tilesAcross = 0;
+  tbb::enumerable_thread_specific<TileCache> caches;
+
+  RasterReader& readerOf(TileCache& cache) const {
+    if (!cache.reader) {
+      RasterReader reader(path);
+      if (reader.width() != width || reader.height() != height) {
+        throw Error(Error::FILE_READ,
+                    "DEM " + path.string() + " changed while it was being read: it is now " +
+                        std::to_string(reader.width()) + " x " + std::to_string(reader.height()) +
+                        " pixels, not " + std::to_string(width) + " x " + std::to_string(height),
+                    "DemSurface");
+      }
+      cache.reader.emplace(std::move(reader));
+    }
+    return *cache.reader;
+  }
+
+  void read(TileCache& cache, const RasterWindow& window, std::span<float> out) const {
+    readerOf(cache).read(1, window, out);
+    nodataToNaN(out, nodata);
+  }
+
+  const TileCache::Slot& tile(TileCache& cache, int tileX, int tileY) const {
+    const long key = static_cast<long>(tileY) * tilesAcross + tileX;
+    ++cache.clock;
+    if (cache.current >= 0 && cache.slots[cache.current].key == key) {
+      cache.slots[cache.current].lastUse = cache.clock;
+      return cache.slots[cache.current];
+    }
+    int oldest = 0;
+    for (int k = 0; k < kTilesPerThread; ++k) {
+      TileCache::Slot& slot = cache.slots[k];
+      if (slot.key == key) {
+        slot.lastUse = cache.clock;
+        cache.current = k;
+        return slot;
+      }
+      if (slot.lastUse < cache.slots[oldest].lastUse) oldest = k;
+    }
+    TileCache::Slot& slot = cache.slots[oldest];
+    slot.key = -1;  // until the read succeeds
+    slot.x0 = tileX * kTileSize;
+    slot.y0 = tileY * kTileSize;
+    slot.width = std::min(kTileSize + 1, width - slot.x0);
+    const int rows = std::min(kTileSize + 1, height - slot.y0);
+    slot.values.resize(static_cast<std::size_t>(slot.width) * static_cast<std::size_t>(rows));
+    read(cache, RasterWindow{slot.x0, slot.y0, slot.width, rows}, slot.values);
+    slot.key = key;
+    slot.lastUse = cache.clock;
+    cache.current = oldest;
+    return slot;
+  }
+};
 
 DemSurface DemSurface::fromFile(const std::filesystem::path& path, const Progress& progress) {
   constexpr const char* kFunction = "DemSurface::fromFile";
@@ -63,50 +207,53 @@ DemSurface DemSurface::fromFile(const std::filesystem::path& path, const Progres
                 kFunction);
   }
   DemGrid grid{reader.width(), reader.height(), reader.geoTransform(), reader.srs()};
-  // Held whole: a DEM larger than the machine's memory is refused, not swapped to death or
-  // ended by the kernel's OOM killer.
-  const double bytes = static_cast<double>(grid.pixelCount()) * sizeof(float);
-  const double memory = physicalMemoryBytes();
-  if (bytes > memory) {
-    throw Error(Error::FILE_READ,
-                "DEM " + name + " is " + std::to_string(grid.width) + " x " +
-                    std::to_string(grid.height) + " pixels: holding it takes " +
-                    gibibytes(bytes) + ", more than this machine's " + gibibytes(memory),
-                kFunction);
+  auto tiles = std::make_unique<Tiles>();
+  tiles->path = path;
+  if (const std::optional<double> nodata = reader.nodata(1)) {
+    tiles->nodata = static_cast<float>(*nodata);
   }
-  std::vector<float> heights;
-  try {
-    heights.resize(grid.pixelCount());
-  } catch (const std::bad_alloc&) {
-    throw Error(Error::FILE_READ,
-                "DEM " + name + ": not enough memory to hold its " + gibibytes(bytes), kFunction);
-  }
-  const std::optional<double> nodata = reader.nodata(1);
-  for (int y0 = 0; y0 < grid.height; y0 += kRowsPerRead) {
-    const int rows = std::min(kRowsPerRead, grid.height - y0);
-    const RasterWindow window{0, y0, grid.width, rows};
-    const auto offset = static_cast<std::size_t>(y0) * static_cast<std::size_t>(grid.width);
-    reader.read(1, window, std::span<float>(heights).subspan(offset, window.pixelCount()));
-    if (!progress(static_cast<double>(y0 + rows) / grid.height, "reading DEM")) {
+  tiles->width = grid.width;
+  tiles->height = grid.height;
+  tiles->tilesAcross = (grid.width + kTileSize - 1) / kTileSize;
+
+  // The range of heights and the steepest step, which the ray-DEM intersection brackets and
+  // paces its rays with.
+  const int rowsPerRead = static_cast<int>(std::clamp<std::size_t>(
+      kPixelsPerRead / static_cast<std::size_t>(grid.width), 1, kRowsPerRead));
+  std::vector<float> rows;
+  HeightStatistics statistics;
+  for (int y0 = 0; y0 < grid.height; y0 += rowsPerRead) {
+    const RasterWindow window{0, y0, grid.width, std::min(rowsPerRead, grid.height - y0)};
+    rows.resize(window.pixelCount());
+    reader.read(1, window, std::span<float>(rows));
+    nodataToNaN(rows, tiles->nodata);
+    statistics.add(rows, grid.width);
+    if (!progress(static_cast<double>(window.y0 + window.height) / grid.height, "reading DEM")) {
       throw Error(Error::FILE_READ, "reading DEM " + name + " was cancelled", kFunction);
     }
   }
-  if (nodata) {
-    // GDAL compares a Float32 band's nodata after conversion to the band's type; so does this.
-    const auto nodataValue = static_cast<float>(*nodata);
-    for (float& h : heights) {
-      if (h == nodataValue) h = std::numeric_limits<float>::quiet_NaN();
-    }
-  }
-  return DemSurface(std::move(grid), std::move(heights), path);
+  DemSurface dem(std::move(grid), path, std::move(tiles));
+  dem.takeStatistics(statistics.any(), statistics.lowest, statistics.highest,
+                     statistics.largestStep);
+  return dem;
+}
+
+DemSurface::DemSurface(DemGrid grid, std::filesystem::path source, std::unique_ptr<Tiles> tiles)
+    : grid_(std::move(grid)),
+      source_(std::move(source)),
+      tiles_(std::move(tiles)),
+      inverse_(invertGeoTransform(grid_.geoTransform)) {}
+
+void DemSurface::takeStatistics(bool any, double lowest, double highest, double largestStep) {
+  minHeightM_ = any ? lowest : kNaN;
+  maxHeightM_ = any ? highest : kNaN;
+  largestNeighbourStepM_ = largestStep;
 }
 
 DemSurface::DemSurface(DemGrid grid, std::vector<float> heightsM, std::filesystem::path source)
     : grid_(std::move(grid)),
       heights_(std::move(heightsM)),
-      source_(std::move(source)),
-      minHeightM_(kNaN),
-      maxHeightM_(kNaN) {
+      source_(std::move(source)) {
   constexpr const char* kFunction = "DemSurface::DemSurface";
   if (grid_.width < 1 || grid_.height < 1 || heights_.size() != grid_.pixelCount()) {
     throw Error(Error::INVALID_USE,
@@ -118,51 +265,77 @@ DemSurface::DemSurface(DemGrid grid, std::vector<float> heightsM, std::filesyste
     throw Error(Error::INVALID_USE, "a DEM with a rotated geotransform is not supported", kFunction);
   }
   inverse_ = invertGeoTransform(grid_.geoTransform);
-  double lowest = std::numeric_limits<double>::infinity();
-  double highest = -lowest;
-  for (float& h : heights_) {
-    if (!std::isfinite(h)) {
-      h = std::numeric_limits<float>::quiet_NaN();
-      continue;
-    }
-    lowest = std::min(lowest, static_cast<double>(h));
-    highest = std::max(highest, static_cast<double>(h));
+  nodataToNaN(heights_, std::nullopt);
+  HeightStatistics statistics;
+  statistics.add(heights_, grid_.width);
+  takeStatistics(statistics.any(), statistics.lowest, statistics.highest,
+                 statistics.largestStep);
+}
+
+DemSurface::~DemSurface() = default;
+DemSurface::DemSurface(DemSurface&&) noexcept = default;
+DemSurface& DemSurface::operator=(DemSurface&&) noexcept = default;
+
+std::span<const float> DemSurface::heights() const {
+  if (tiles_) {
+    throw Error(Error::INVALID_USE,
+                "DEM " + source_.string() +
+                    " is read by tiles, not held whole: read its heights with readHeights",
+                "DemSurface::heights");
   }
-  if (lowest <= highest) {
-    minHeightM_ = lowest;
-    maxHeightM_ = highest;
+  return heights_;
+}
+
+void DemSurface::readHeights(const RasterWindow& window, std::span<float> out) const {
+  checkWindow(grid_, window, out.size());
+  if (tiles_) {
+    tiles_->read(tiles_->caches.local(), window, out);
+    return;
+  }
+  const auto width = static_cast<std::size_t>(grid_.width);
+  for (int r = 0; r < window.height; ++r) {
+    const auto from = heights_.begin() + static_cast<std::ptrdiff_t>(
+                                             (window.y0 + r) * width + window.x0);
+    std::copy(from, from + window.width,
+              out.begin() + static_cast<std::ptrdiff_t>(r) * window.width);
   }
 }
 
-double DemSurface::heightAt(double x, double y) const {
+DemSurface::Sampler DemSurface::sampler() const {
+  return Sampler(*this, tiles_ ? &tiles_->caches.local() : nullptr);
+}
+
+double DemSurface::heightAt(double x, double y) const { return sampler().heightAt(x, y); }
+
+double DemSurface::heightAtPixel(double line, double sample) const {
+  return sampler().heightAtPixel(line, sample);
+}
+
+double DemSurface::Sampler::heightAt(double x, double y) {
   double line = 0.0;
   double sample = 0.0;
-  pixelFromMap(inverse_, x, y, line, sample);
+  pixelFromMap(dem_->inverse_, x, y, line, sample);
   return heightAtPixel(line, sample);
 }
 
-double DemSurface::heightAtPixel(double line, double sample) const {
-  // NaN input fails both comparisons and lands here too.
-  if (!(line >= 0.0 && line <= grid_.height && sample >= 0.0 && sample <= grid_.width)) {
-    return kNaN;
+double DemSurface::Sampler::heightAtPixel(double line, double sample) {
+  Cell c;
+  if (!cellAt(dem_->grid_.width, dem_->grid_.height, line, sample, c)) return kNaN;
+  if (!cache_) {
+    const float* h = dem_->heights_.data();
+    const auto width = static_cast<std::size_t>(dem_->grid_.width);
+    return interpolate(c, [&](int i, int j) {
+      return static_cast<double>(h[static_cast<std::size_t>(j) * width + static_cast<std::size_t>(i)]);
+    });
   }
-  // Position among pixel centres, clamped to the outermost centres within the border half pixel.
-  const double u = std::clamp(sample - 0.5, 0.0, static_cast<double>(grid_.width - 1));
-  const double v = std::clamp(line - 0.5, 0.0, static_cast<double>(grid_.height - 1));
-  const int i0 = std::min(static_cast<int>(u), std::max(grid_.width - 2, 0));
-  const int j0 = std::min(static_cast<int>(v), std::max(grid_.height - 2, 0));
-  const int i1 = std::min(i0 + 1, grid_.width - 1);
-  const int j1 = std::min(j0 + 1, grid_.height - 1);
-  const double fu = u - i0;
-  const double fv = v - j0;
-  const auto at = [&](int i, int j) {
+  // i1 <= i0 + 1 and j1 <= j0 + 1: the tile of (i0, j0), with its extra row and column, holds
+  // all four.
+  const TileCache::Slot& t = dem_->tiles_->tile(*cache_, c.i0 / kTileSize, c.j0 / kTileSize);
+  return interpolate(c, [&](int i, int j) {
     return static_cast<double>(
-        heights_[static_cast<std::size_t>(j) * static_cast<std::size_t>(grid_.width) +
-                 static_cast<std::size_t>(i)]);
-  };
-  const double top = lerp(at(i0, j0), at(i1, j0), fu);
-  if (fv == 0.0) return top;
-  return lerp(top, lerp(at(i0, j1), at(i1, j1), fu), fv);
+        t.values[static_cast<std::size_t>(j - t.y0) * static_cast<std::size_t>(t.width) +
+                 static_cast<std::size_t>(i - t.x0)]);
+  });
 }
 
 }  // namespace swath

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "reference.h"
@@ -150,6 +151,86 @@ TEST(DemIntersector, DemOnAnotherEllipsoidStillMeetsItsOwnHeights) {
   Hits hits(p.line.size());
   DemIntersector(sphere.model, sphere.dem).intersect({p.line, p.sample}, hits.out(), hits.status);
   EXPECT_GT(checkHits(sphere, p, hits), 30);
+}
+
+TEST(DemIntersector, ClosedFormOnAnEquirectangularDemMeetsTheSamePointsAsOgr) {
+  SWATH_REQUIRE_SHARED();
+  const Scene s = sceneFor("ctx_isd.json", 384, 20.0);
+  const Pixels p = gridOfPixels(s.model, 32);
+  Hits closed(p.line.size()), ogr(p.line.size());
+  DemIntersectionOptions viaOgr;
+  viaOgr.closedForm = false;
+  DemIntersector(s.model, s.dem).intersect({p.line, p.sample}, closed.out(), closed.status);
+  DemIntersector(s.model, s.dem, viaOgr).intersect({p.line, p.sample}, ogr.out(), ogr.status);
+  EXPECT_EQ(closed.status, ogr.status);
+  int ok = 0;
+  for (std::size_t k = 0; k < p.line.size(); ++k) {
+    if (closed.status[k] != PointStatus::ok) continue;
+    ++ok;
+    // Both stop within the 1e-6 m tolerance of the DEM, from brackets that may differ in the
+    // last bits: the points agree to a few tolerances along the ray.
+    EXPECT_NEAR(closed.x[k], ogr.x[k], 1e-5) << k;
+    EXPECT_NEAR(closed.y[k], ogr.y[k], 1e-5) << k;
+    EXPECT_NEAR(closed.z[k], ogr.z[k], 1e-5) << k;
+    EXPECT_NEAR(closed.mx[k], ogr.mx[k], 1e-5) << k;
+    EXPECT_NEAR(closed.my[k], ogr.my[k], 1e-5) << k;
+    EXPECT_NEAR(closed.h[k], ogr.h[k], 1e-5) << k;
+  }
+  EXPECT_GT(ok, 200);
+}
+
+TEST(DemIntersector, AdaptiveStepsMeetTheSameCrossingsAsTheFixedMarch) {
+  SWATH_REQUIRE_SHARED();
+  // Rough relief, twice the synthetic DEM's usual, under a line scanner and a frame camera.
+  for (const auto& [isd, pixelM] : {std::pair{"ctx_isd.json", 20.0}, {"messmdis_isd.json", 400.0}}) {
+    const Scene s = sceneFor(isd, 256, pixelM, 2.0);
+    const Pixels p = gridOfPixels(s.model, 40);
+    Hits adaptive(p.line.size()), fixed(p.line.size());
+    DemIntersectionOptions everyHalfPixel;
+    everyHalfPixel.adaptiveSteps = false;
+    DemIntersector(s.model, s.dem).intersect({p.line, p.sample}, adaptive.out(), adaptive.status);
+    DemIntersector(s.model, s.dem, everyHalfPixel)
+        .intersect({p.line, p.sample}, fixed.out(), fixed.status);
+    EXPECT_EQ(adaptive.status, fixed.status) << isd;
+    int ok = 0;
+    for (std::size_t k = 0; k < p.line.size(); ++k) {
+      if (adaptive.status[k] != PointStatus::ok || fixed.status[k] != PointStatus::ok) continue;
+      ++ok;
+      EXPECT_NEAR(adaptive.x[k], fixed.x[k], 1e-5) << isd << " " << k;
+      EXPECT_NEAR(adaptive.y[k], fixed.y[k], 1e-5) << isd << " " << k;
+      EXPECT_NEAR(adaptive.z[k], fixed.z[k], 1e-5) << isd << " " << k;
+    }
+    EXPECT_GT(ok, 300) << isd;
+    EXPECT_GT(checkHits(s, p, adaptive), 300) << isd;
+  }
+}
+
+TEST(DemIntersector, PolarStereographicDemTakesOgrAndStillMeetsItsHeights) {
+  SWATH_REQUIRE_SHARED();
+  // The same heights on a polar stereographic grid over the same ground: not affine in
+  // longitude and latitude, so every step goes through OGR.
+  const Scene eqc = sceneFor("ctx_isd.json", 256, 20.0);
+  const EllipsoidRadii r = eqc.model.ellipsoid();
+  const Srs polar = Srs::fromUserInput("+proj=stere +lat_0=-90 +lon_0=0 +k=1 +a=" +
+                                       std::to_string(r.semiMajorM) + " +b=" +
+                                       std::to_string(r.semiMinorM) + " +units=m +no_defs");
+  const DemGrid& g = eqc.dem.grid();
+  double cx = 0.0, cy = 0.0;
+  mapFromPixel(g.geoTransform, g.height / 2.0, g.width / 2.0, cx, cy);
+  std::vector<double> x{cx}, y{cy}, z{0.0};
+  std::vector<PointStatus> st(1);
+  SrsTransform(g.srs, polar).transform(XyzIn{x, y, z}, XyzOut{x, y, z}, st);
+  ASSERT_EQ(st[0], PointStatus::ok);
+  DemGrid polarGrid{g.width, g.height,
+                    GeoTransform{x[0] - 10.0 * g.width, 20.0, 0.0, y[0] + 10.0 * g.height, 0.0, -20.0},
+                    polar};
+  std::vector<float> heights(eqc.dem.heights().begin(), eqc.dem.heights().end());
+  const Scene s{SensorModel::fromIsdFile(test::sharedDir() / "isds" / "ctx_isd.json"),
+                DemSurface(polarGrid, std::move(heights))};
+  const Pixels p = gridOfPixels(s.model, 24);
+  Hits hits(p.line.size());
+  DemIntersector(s.model, s.dem).intersect({p.line, p.sample}, hits.out(), hits.status);
+  EXPECT_GT(checkHits(s, p, hits), 50);
 }
 
 TEST(DemIntersector, FlatDemGivesImageToGroundAtItsHeight) {

@@ -1,6 +1,7 @@
 // DemSurface: bilinear heights between pixel centres (exact on planes), the pixel's own height
 // at its centre even beside nodata, NaN outside and across nodata, and a GeoTIFF read back with
-// its nodata as NaN; unreadable and unreferenced DEMs are refused by name.
+// its nodata as NaN, read by tiles to the same values as the DEM whole in memory, from any
+// number of threads; unreadable and unreferenced DEMs, and a file that goes away, are named.
 
 #include <swath/error.h>
 #include <swath/raster.h>
@@ -11,6 +12,9 @@
 #include "scratch.h"
 
 #include <cmath>
+#include <random>
+#include <thread>
+#include <utility>
 #include <filesystem>
 #include <vector>
 
@@ -55,6 +59,8 @@ TEST(DemSurface, BilinearIsExactOnAPlaneAndClampsInTheBorderHalfPixel) {
   EXPECT_NEAR(dem.heightAtPixel(4.0, 6.0), 3.0 + 11.0 - 17.5, 1e-12);
   EXPECT_EQ(dem.minHeightM(), 3.0 + 1.0 - 17.5);
   EXPECT_EQ(dem.maxHeightM(), 3.0 + 11.0 - 2.5);
+  // Neighbours differ by 2 across and 5 down.
+  EXPECT_EQ(dem.largestNeighbourStepM(), 5.0);
 }
 
 TEST(DemSurface, OutsideTheRasterAndAcrossNodataIsNaN) {
@@ -90,9 +96,160 @@ TEST(DemSurface, ReadsAGeoTiffWithItsNodataAsNaN) {
   EXPECT_EQ(dem.source(), path);
   EXPECT_EQ(dem.grid().width, 6);
   EXPECT_EQ(dem.grid().geoTransform.originY, 2000.0);
-  EXPECT_TRUE(std::isnan(dem.heights()[7]));
-  EXPECT_EQ(dem.heights()[8], static_cast<float>(h[8]));
+  EXPECT_FALSE(dem.inMemory());
+  std::vector<float> back(grid.pixelCount());
+  dem.readHeights(RasterWindow{0, 0, grid.width, grid.height}, back);
+  EXPECT_TRUE(std::isnan(back[7]));
+  EXPECT_EQ(back[8], static_cast<float>(h[8]));
   EXPECT_NEAR(dem.heightAtPixel(3.0, 4.0), 3.0 + 8.0 - 15.0, 1e-5);
+}
+
+/// A DEM several tiles across and down, of heights that change at every pixel, with a few
+/// nodata pixels and one at a tile's corner: written as a GeoTIFF, and the same in memory.
+struct TiledDem {
+  DemGrid grid;
+  std::vector<float> heights;
+  fs::path path;
+};
+
+TiledDem writeTiledDem(const std::string& name, int width, int height) {
+  TiledDem d{DemGrid{width, height, GeoTransform{-5000.0, 20.0, 0.0, 8000.0, 0.0, -20.0},
+                     Srs::fromUserInput("IAU_2015:49910")},
+             {}, scratchDir() / name};
+  std::mt19937 random(7);
+  std::uniform_real_distribution<float> noise(-3.0f, 3.0f);
+  for (int j = 0; j < height; ++j) {
+    for (int i = 0; i < width; ++i) {
+      d.heights.push_back(100.0f * std::sin(0.05f * static_cast<float>(i)) + 0.7f * j + noise(random));
+    }
+  }
+  const int t = DemSurface::kTileSize;
+  for (const auto& [j, i] : {std::pair{3, 5}, {t, t}, {t - 1, 2 * t}, {height - 1, width - 1}}) {
+    d.heights[static_cast<std::size_t>(j) * width + i] = -32768.0f;
+  }
+  RasterSpec spec{width, height, d.grid.geoTransform, d.grid.srs, {"height"}, BandType::float32,
+                  -32768.0, {"TILED=YES", "BLOCKXSIZE=128", "BLOCKYSIZE=64"}};
+  RasterWriter w(d.path, spec);
+  w.write(1, RasterWindow{0, 0, width, height}, std::span<const float>(d.heights));
+  w.commit();
+  for (float& h : d.heights) {
+    if (h == -32768.0f) h = NAN;
+  }
+  return d;
+}
+
+/// Positions on tile edges (where a cell's pixels belong to two tiles) and at random.
+std::vector<std::pair<double, double>> probePositions(const DemGrid& g) {
+  std::vector<std::pair<double, double>> at;
+  const double t = DemSurface::kTileSize;
+  for (double edge : {t - 0.5, t, t + 0.25, t + 0.5, t + 0.75, 2 * t + 0.5}) {
+    for (double other : {0.0, 0.3, 17.5, 300.2, g.width - 0.2}) {
+      if (edge <= g.height) at.emplace_back(edge, std::min(other, 1.0 * g.width));
+      if (edge <= g.width) at.emplace_back(std::min(other, 1.0 * g.height), edge);
+    }
+  }
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> line(0.0, g.height), sample(0.0, g.width);
+  for (int k = 0; k < 20000; ++k) at.emplace_back(line(random), sample(random));
+  at.emplace_back(g.height, g.width);
+  return at;
+}
+
+void expectSameHeight(double fromFile, double inMemory, double line, double sample) {
+  if (std::isnan(inMemory)) {
+    EXPECT_TRUE(std::isnan(fromFile)) << line << " " << sample;
+  } else {
+    EXPECT_EQ(fromFile, inMemory) << line << " " << sample;
+  }
+}
+
+TEST(DemSurface, AFileReadByTilesGivesTheHeightsOfTheWholeDemInMemory) {
+  const TiledDem d = writeTiledDem("tiled.tif", 3 * DemSurface::kTileSize + 37, 2 * DemSurface::kTileSize + 5);
+  const DemSurface file = DemSurface::fromFile(d.path);
+  const DemSurface memory(d.grid, d.heights);
+  EXPECT_FALSE(file.inMemory());
+  EXPECT_TRUE(memory.inMemory());
+  EXPECT_EQ(file.minHeightM(), memory.minHeightM());
+  EXPECT_EQ(file.maxHeightM(), memory.maxHeightM());
+  EXPECT_EQ(file.largestNeighbourStepM(), memory.largestNeighbourStepM());
+  EXPECT_GT(memory.largestNeighbourStepM(), 5.0);
+  DemSurface::Sampler heights = file.sampler();
+  for (const auto& [line, sample] : probePositions(d.grid)) {
+    const double expected = memory.heightAtPixel(line, sample);
+    expectSameHeight(heights.heightAtPixel(line, sample), expected, line, sample);
+    expectSameHeight(file.heightAtPixel(line, sample), expected, line, sample);
+  }
+  double x = 0.0, y = 0.0;
+  mapFromPixel(d.grid.geoTransform, 300.25, 511.5, x, y);
+  EXPECT_EQ(file.heightAt(x, y), memory.heightAt(x, y));
+
+  // A window across tiles, read both ways.
+  const RasterWindow window{250, 200, 300, 120};
+  std::vector<float> a(window.pixelCount()), b(window.pixelCount());
+  file.readHeights(window, a);
+  memory.readHeights(window, b);
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (std::isnan(b[k])) {
+      EXPECT_TRUE(std::isnan(a[k])) << k;
+    } else {
+      EXPECT_EQ(a[k], b[k]) << k;
+    }
+  }
+  EXPECT_THROW(file.readHeights(RasterWindow{d.grid.width - 10, 0, 11, 1}, std::span(a).first(11)), Error);
+  EXPECT_THROW(file.readHeights(window, std::span(a).first(10)), Error);
+  try {
+    (void)file.heights();
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(e.getMessage().find("tiled.tif"), std::string::npos) << e.getMessage();
+  }
+}
+
+TEST(DemSurface, ThreadsReadingAFileAtOnceSeeTheSameHeights) {
+  const TiledDem d = writeTiledDem("threads.tif", 2 * DemSurface::kTileSize + 9, 5 * DemSurface::kTileSize);
+  const DemSurface file = DemSurface::fromFile(d.path);
+  const DemSurface memory(d.grid, d.heights);
+  const std::vector<std::pair<double, double>> at = probePositions(d.grid);
+  std::vector<double> expected(at.size()), got(at.size());
+  for (std::size_t k = 0; k < at.size(); ++k) expected[k] = memory.heightAtPixel(at[k].first, at[k].second);
+  // Every thread visits the positions in its own order, so that tiles come and go.
+  std::vector<std::thread> threads;
+  std::vector<int> mismatches(4, 0);
+  for (int t = 0; t < 4; ++t) {
+    threads.emplace_back([&, t] {
+      DemSurface::Sampler heights = file.sampler();
+      for (std::size_t n = 0; n < at.size(); ++n) {
+        const std::size_t k = (n * (2 * t + 1) + 97 * t) % at.size();
+        const double h = heights.heightAtPixel(at[k].first, at[k].second);
+        const bool same = std::isnan(expected[k]) ? std::isnan(h) : h == expected[k];
+        mismatches[t] += same ? 0 : 1;
+      }
+    });
+  }
+  for (std::thread& t : threads) t.join();
+  for (int t = 0; t < 4; ++t) EXPECT_EQ(mismatches[t], 0) << "thread " << t;
+}
+
+TEST(DemSurface, AFileThatGoesAwayOrChangesIsNamedWhenItsHeightsAreNeeded) {
+  TiledDem d = writeTiledDem("vanishing.tif", 300, 300);
+  const DemSurface gone = DemSurface::fromFile(d.path);
+  fs::remove(d.path);
+  try {
+    (void)gone.heightAtPixel(10.0, 10.0);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(e.getMessage().find("vanishing.tif"), std::string::npos) << e.getMessage();
+  }
+  d = writeTiledDem("changing.tif", 300, 300);
+  const DemSurface changed = DemSurface::fromFile(d.path);
+  writeTiledDem("changing.tif", 200, 300);
+  try {
+    (void)changed.heightAtPixel(10.0, 10.0);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(e.getMessage().find("changing.tif"), std::string::npos) << e.getMessage();
+    EXPECT_NE(e.getMessage().find("changed"), std::string::npos) << e.getMessage();
+  }
 }
 
 TEST(DemSurface, RefusesMissingAndUnreferencedDemsByName) {

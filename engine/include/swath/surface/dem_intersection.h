@@ -6,9 +6,13 @@
 /// the ISD's ellipsoid, one above the DEM's highest point and one below its lowest (the sensor
 /// model's imageToGround). Along that segment, from the camera's end, the height of the ray
 /// above the DEM's ellipsoid minus the DEM's height there is sampled every half DEM pixel of
-/// horizontal travel until it changes sign; the crossing is then refined by the Illinois
-/// variant of regula falsi. Every step runs on whole batches (one OGR transformation of the
-/// batch's points from the body-fixed frame to the DEM's map coordinates per step).
+/// horizontal travel until it changes sign, or further where the ray is so far above the
+/// terrain that the DEM's steepest slope cannot bring it down within the step (such a step
+/// skips no crossing, and a few of them bring a ray from the top to the terrain); the crossing
+/// is then refined by the Illinois variant of regula falsi. Every step runs on whole batches.
+/// From the body-fixed frame to the DEM's pixels: in closed form on a grid affine in geodetic
+/// longitude and latitude (geographic and equirectangular DEMs: geodeticFromBody, then the
+/// grid's steps); on any other, one OGR transformation of the batch's points per step.
 ///
 /// Statuses: ok; noIntersection (the ray misses the body, or crosses no DEM height inside the
 /// DEM, e.g. it leaves the raster or meets nodata first); the sensor model's own status where
@@ -32,6 +36,13 @@ struct DemIntersectionOptions {
   int maxIterations = 60;
   /// Horizontal travel between samples of the search, DEM pixels.
   double stepPixels = 0.5;
+  /// Body-fixed points to DEM pixels in closed form (geodetic latitude and longitude, then
+  /// the grid's affine steps) on geographic and equirectangular grids; false: OGR for every
+  /// point, as on other grids.
+  bool closedForm = true;
+  /// Longer steps where the ray is too far above the terrain to meet it within them (by the
+  /// DEM's steepest slope and the ray's own descent); false: every step is stepPixels.
+  bool adaptiveSteps = true;
 };
 
 /// Where the rays met the DEM: body-fixed point, its map coordinates in the DEM's SRS, and its
