@@ -14,6 +14,8 @@ void addOrthoGridCommand(CLI::App& app);
 void addDem2imageCommand(CLI::App& app);
 void addSynthCommand(CLI::App& app);
 void addOrthoCommand(CLI::App& app);
+void addMosaicCommand(CLI::App& app);
+void addPlanCommand(CLI::App& app);
 
 /// Parses the command line and runs its command; the exit status (errors said on stderr).
 int runCommandLine(int argc, char** argv);

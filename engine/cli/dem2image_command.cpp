@@ -26,10 +26,12 @@ struct Dem2imageArgs {
   double nodata = std::nan("");
   double errorThreshold = 0.0;
   RasterCommandOptions raster;
+  PartOptions parts;
 };
 
 void run(const Dem2imageArgs& a) {
   const auto start = std::chrono::steady_clock::now();
+  const OutputPart part = a.parts.part();
   refuseOutputsThatAreInputs({{"ISD", a.isd}, {"DEM", a.dem, true}},
                              {{"OUT", a.out}, a.raster.previewFile()});
   const SensorModel model = SensorModel::fromIsdFile(a.isd);
@@ -40,6 +42,8 @@ void run(const Dem2imageArgs& a) {
   options.creationOptions = a.raster.creationOptions;
   options.isdName = std::filesystem::path(a.isd).filename().string();
   options.errorThresholdPx = a.errorThreshold;
+  options.part = part;
+  options.skipExisting = a.parts.skipExisting;
   Executor executor = a.raster.executor();
   const Progress progress = a.raster.progress();
   const DemToImageSummary s = demToImage(model, a.dem, a.out, options, executor, progress);
@@ -47,6 +51,10 @@ void run(const Dem2imageArgs& a) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // Warnings are printed even under --quiet: they change what the numbers mean.
   for (const std::string& w : s.warnings) std::cerr << "swath: warning: " << w << "\n";
+  if (s.skipped) {
+    saySkipped("dem2image", a.out, part, s.existing);
+    return;
+  }
   if (s.valid == 0) {
     std::cerr << "swath: warning: the image sees none of " << a.dem
               << "'s pixels: does the DEM cover the image's footprint?\n";
@@ -90,6 +98,7 @@ void addDem2imageCommand(CLI::App& app) {
   cmd->add_option("--nodata", a->nodata, "Value where no pixel sees the point (default NaN)");
   addErrorThresholdOption(cmd, a->errorThreshold);
   addRasterOptions(cmd, a->raster);
+  addPartOptions(cmd, a->parts);
   cmd->callback([a] { run(*a); });
 }
 

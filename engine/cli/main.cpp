@@ -52,6 +52,9 @@ int runCommandLine(int argc, char** argv) {
   swath::cli::addDem2imageCommand(app);
   swath::cli::addOrthoGridCommand(app);
   swath::cli::addOrthoCommand(app);
+  // Scale-out: parts of one job joined, and a table of jobs planned for a cluster.
+  swath::cli::addMosaicCommand(app);
+  swath::cli::addPlanCommand(app);
   swath::cli::addSynthCommand(app);
   swath::cli::addInfoCommand(app);
   swath::cli::addPointsCommands(app);

@@ -27,10 +27,12 @@ struct OrthoArgs {
   std::optional<double> nodata;
   double errorThreshold = 0.0;
   RasterCommandOptions raster;
+  PartOptions parts;
 };
 
 void run(const OrthoArgs& a) {
   const auto start = std::chrono::steady_clock::now();
+  const OutputPart part = a.parts.part();
   refuseOutputsThatAreInputs({{"ISD", a.isd}, {"IMAGE", a.image, true}, {"DEM", a.dem, true}},
                              {{"OUT", a.out}, a.raster.previewFile()});
   OrthoOptions options;
@@ -47,6 +49,8 @@ void run(const OrthoArgs& a) {
   options.creationOptions = a.raster.creationOptions;
   options.modelLabel = a.isd;
   options.errorThresholdPx = a.errorThreshold;
+  options.part = part;
+  options.skipExisting = a.parts.skipExisting;
 
   const SensorModel model = SensorModel::fromIsdFile(a.isd);
   refuseDemOfAnotherBody(a.dem, model);
@@ -63,6 +67,10 @@ void run(const OrthoArgs& a) {
                 "ortho");
   }
   for (const std::string& w : r.warnings) std::cerr << "swath: warning: " << w << "\n";
+  if (r.skipped) {
+    saySkipped("ortho", a.out, part, r.existing);
+    return;
+  }
   if (r.pixels > 0 && r.valid == 0) {
     std::cerr << "swath: warning: no pixel of " << a.out << " sees the image: does " << a.dem
               << " cover the image's footprint?\n";
@@ -73,7 +81,7 @@ void run(const OrthoArgs& a) {
     std::fprintf(stderr,
                  "ortho: %d x %d pixels, %zu valid (%.1f %%), %s, %s, %d thread%s, %.2f s, "
                  "%.2f Mpx/s; wrote %s\n",
-                 r.grid.width, r.grid.height, r.valid,
+                 r.grid.width, r.rows.rows, r.valid,
                  r.pixels ? 100.0 * static_cast<double>(r.valid) / static_cast<double>(r.pixels) : 0.0,
                  resampleMethodName(options.method),
                  errorModeText(r.errorThresholdPx, r.interpolated, r.largestCheckedErrorPx).c_str(),
@@ -125,6 +133,7 @@ void addOrthoCommand(CLI::App& app) {
   cmd->add_option("--nodata", a->nodata, "Output nodata value (default NaN)");
   addErrorThresholdOption(cmd, a->errorThreshold);
   addRasterOptions(cmd, a->raster);
+  addPartOptions(cmd, a->parts);
   cmd->callback([a] { run(*a); });
 }
 

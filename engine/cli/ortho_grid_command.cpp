@@ -23,10 +23,12 @@ struct OrthoGridArgs {
   std::string image;
   std::string vrt;
   RasterCommandOptions raster;
+  PartOptions parts;
 };
 
 void run(const OrthoGridArgs& a) {
   const auto start = std::chrono::steady_clock::now();
+  const OutputPart part = a.parts.part();
   std::vector<CommandFile> outputs{{"OUT", a.out}, a.raster.previewFile()};
   if (!a.image.empty()) {
     outputs.push_back({"VRT", a.vrt.empty() ? std::filesystem::path(a.out).replace_extension(".vrt")
@@ -43,10 +45,16 @@ void run(const OrthoGridArgs& a) {
   if (!a.image.empty()) options.image = a.image;
   options.vrtPath = a.vrt;
   options.creationOptions = a.raster.creationOptions;
+  options.part = part;
+  options.skipExisting = a.parts.skipExisting;
   Executor executor = a.raster.executor();
   const Progress progress = a.raster.progress();
   const GeolocationGridResult r = writeGeolocationGrid(model, a.out, options, executor, progress);
   for (const std::string& w : r.warnings) std::cerr << "swath: warning: " << w << "\n";
+  if (r.skipped) {
+    saySkipped("ortho-grid", a.out, part, r.existing);
+    return;
+  }
   if (!a.dem.empty() && r.points.count(PointStatus::ok) == 0) {
     std::cerr << "swath: warning: no ray of the image meets " << a.dem
               << ": does the DEM cover the image's footprint?\n";
@@ -57,7 +65,7 @@ void run(const OrthoGridArgs& a) {
     std::fprintf(stderr,
                  "ortho-grid: %d x %d points (every %d pixels), %zu on the %s, %zu without; "
                  "%.2f s; wrote %s%s%s\n",
-                 r.columns, r.rows, a.step, r.points.count(PointStatus::ok),
+                 r.columns, r.partRows.rows, a.step, r.points.count(PointStatus::ok),
                  a.dem.empty() ? "ellipsoid" : "DEM", r.points.failures(), seconds, a.out.c_str(),
                  r.vrt.empty() ? "" : " and ", r.vrt.c_str());
   }
@@ -88,6 +96,7 @@ void addOrthoGridCommand(CLI::App& app) {
                   "The image (same size as the ISD's): also write a VRT of it with the arrays");
   cmd->add_option("--vrt", a->vrt, "Where the VRT goes (default: OUT with extension .vrt)");
   addRasterOptions(cmd, a->raster);
+  addPartOptions(cmd, a->parts);
   cmd->callback([a] { run(*a); });
 }
 

@@ -43,6 +43,28 @@ void addRasterOptions(CLI::App* cmd, RasterCommandOptions& options) {
       ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 30));
 }
 
+OutputPart PartOptions::part() const {
+  return tile.empty() ? OutputPart{} : parseOutputPart(tile, "--tile");
+}
+
+void addPartOptions(CLI::App* cmd, PartOptions& options) {
+  cmd->add_option("--tile", options.tile,
+                  "Compute and write only part I of N of the output grid (0 <= I < N): whole "
+                  "rows of output blocks, as even as they divide, georeferenced as that part of "
+                  "the whole; `swath mosaic` (or gdalbuildvrt) joins the parts")
+      ->type_name("I/N");
+  cmd->add_flag("--skip-existing", options.skipExisting,
+                "Do nothing when OUT already exists and is this output, complete (a resubmitted "
+                "array redoes only what is missing); a different raster under OUT is an error");
+}
+
+void saySkipped(const std::string& command, const std::string& out, const OutputPart& part,
+                const std::string& found) {
+  std::cerr << "swath: " << command << ": skipped " << out
+            << (part.whole() ? "" : " (part " + part.text() + ")")
+            << ": it exists and is complete (" << found << ")\n";
+}
+
 void refuseDemOfAnotherBody(const std::string& demPath, const SensorModel& model) {
   constexpr double kOtherBody = 0.02;
   const RasterReader dem(demPath);

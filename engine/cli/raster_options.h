@@ -4,6 +4,7 @@
 
 #include <swath/block_cache.h>
 #include <swath/execution/executor.h>
+#include <swath/execution/output_part.h>
 #include <swath/input_output_check.h>
 #include <swath/preview.h>
 #include <swath/progress.h>
@@ -39,6 +40,23 @@ struct RasterCommandOptions {
 /// `cmd`.
 /// --co values are checked to be KEY=VALUE.
 void addRasterOptions(CLI::App* cmd, RasterCommandOptions& options);
+
+/// --tile I/N and --skip-existing, of the commands whose output grid splits into parts
+/// (dem2image, ortho-grid, ortho).
+struct PartOptions {
+  std::string tile;  ///< "I/N" as given; empty: the whole grid
+  bool skipExisting = false;
+
+  /// The part --tile names (the whole grid without it). Throws swath::Error naming --tile.
+  OutputPart part() const;
+};
+
+void addPartOptions(CLI::App* cmd, PartOptions& options);
+
+/// The line --skip-existing prints for an output it leaves alone (even under --quiet: it says
+/// what the run did).
+void saySkipped(const std::string& command, const std::string& out, const OutputPart& part,
+                const std::string& found);
 
 /// Refuses a DEM whose SRS is of another body than the ISD's (an Earth WGS 84 DEM under a Mars
 /// ISD): its equatorial radius more than 2 % from the model's, where the sphere and the

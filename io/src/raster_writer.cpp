@@ -7,6 +7,7 @@
 #include <gdal_priv.h>
 
 #include <array>
+#include <atomic>
 #include <cstdio>
 #include <random>
 #include <system_error>
@@ -243,6 +244,36 @@ void RasterWriter::commit() {
     std::filesystem::rename(auxPath(temporaryPath_), auxPath(finalPath_), ec);
   }
   committed_ = true;
+}
+
+BlockSize blockSizeFor(const RasterSpec& spec) {
+  constexpr const char* kFunction = "blockSizeFor";
+  detail::ensureGdalRegistered();
+  if (spec.width < 1 || spec.height < 1 || spec.bandDescriptions.empty()) {
+    fail(Error::INVALID_USE, "a raster needs a positive size and at least one band", kFunction);
+  }
+  GDALDriver* driver = GetGDALDriverManager()->GetDriverByName(kDriverName);
+  if (driver == nullptr) fail(Error::FILE_WRITE, "GDAL has no GTiff driver", kFunction);
+  CPLStringList options = creationOptions(spec.creationOptions, 1, "(block size probe)");
+  // Sparse: closing writes no block, so the probe costs nothing whatever the raster's size.
+  options.SetNameValue("SPARSE_OK", "TRUE");
+  options.SetNameValue("NUM_THREADS", nullptr);
+  static std::atomic<unsigned> serial{0};
+  const std::string name = "/vsimem/swath_block_probe_" + std::to_string(serial++) + ".tif";
+  detail::GdalErrorCapture errors;
+  GDALDataset* probe = driver->Create(name.c_str(), spec.width, spec.height,
+                                      static_cast<int>(spec.bandDescriptions.size()),
+                                      spec.type == BandType::float64 ? GDT_Float64 : GDT_Float32,
+                                      options.List());
+  if (probe == nullptr) {
+    fail(Error::FILE_WRITE, errors.message("GDAL refused the creation options"), kFunction);
+  }
+  BlockSize block;
+  probe->GetRasterBand(1)->GetBlockSize(&block.width, &block.height);
+  probe->MarkSuppressOnClose();
+  GDALClose(GDALDataset::ToHandle(probe));
+  VSIUnlink(name.c_str());
+  return block;
 }
 
 }  // namespace swath

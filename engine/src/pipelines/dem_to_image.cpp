@@ -3,6 +3,7 @@
 #include "dem_to_image_approx.h"
 #include "dem_to_image_body.h"
 #include "dem_to_image_line_scan.h"
+#include "pipelines/part_output.h"
 #include "pipelines/tile_writer.h"
 
 #include <swath/error.h>
@@ -101,7 +102,6 @@ DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::pa
   const int height = dem.height();
 
   DemToImageSummary summary;
-  summary.pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
   const EllipsoidRadii radii = model.ellipsoid();
   const RadiiComparison radiiCheck = compareRadii(srs, radii.semiMajorM, radii.semiMinorM);
   if (!radiiCheck.agree) summary.warnings.push_back(radiiCheck.warning);
@@ -121,16 +121,10 @@ DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::pa
   spec.nodata = options.nodata;
   spec.creationOptions = withUserOptions(kLutCreationOptions, options.creationOptions);
   spec.compressionThreads = executor.threads();
-  RasterWriter writer(outPath, spec);
-  writer.setMetadataItem(kImageCoordinatesKey, kImageCoordinatesValue);
-  if (!options.isdName.empty()) writer.setMetadataItem("SWATH_ISD", options.isdName);
-  writer.setMetadataItem("SWATH_SENSOR_MODEL", model.kindName());
-  writer.setMetadataItem("SWATH_IMAGE_LINES", std::to_string(model.lines()));
-  writer.setMetadataItem("SWATH_IMAGE_SAMPLES", std::to_string(model.samples()));
-  writer.setMetadataItem("SWATH_DEM", demPath.filename().string());
 
-  // Tiles are the output's blocks; blocks of a strip layout are grouped into taller tiles.
-  const BlockSize block = writer.blockSize();
+  // Tiles are the whole output's blocks, whatever part is written, so that a part computes
+  // the whole run's tiles; blocks of a strip layout are grouped into taller tiles.
+  const BlockSize block = blockSizeFor(spec);
   int tileWidth = std::max(1, std::min(block.width, width));
   int tileHeight = std::max(1, block.height);
   if (static_cast<std::size_t>(tileWidth) * static_cast<std::size_t>(tileHeight) <
@@ -142,7 +136,29 @@ DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::pa
     tileHeight = static_cast<int>(std::min<std::size_t>(blocks * static_cast<std::size_t>(tileHeight),
                                                         static_cast<std::size_t>(height)));
   }
-  const TileGrid grid(width, height, tileWidth, std::max(1, tileHeight));
+  tileHeight = std::max(1, std::min(tileHeight, height));
+  summary.rows = partRows(options.part, height, tileHeight);
+  const int firstRow = summary.rows.firstRow;
+  summary.pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(summary.rows.rows);
+  const RasterSpec partSpec = options.part.whole() ? spec : pipelines::partSpec(spec, summary.rows);
+  pipelines::SkipDecision skip = pipelines::decideSkip(outPath, partSpec, options.skipExisting);
+  summary.warnings.insert(summary.warnings.end(), skip.warnings.begin(), skip.warnings.end());
+  if (skip.skip) {
+    summary.skipped = true;
+    summary.existing = skip.description;
+    return summary;
+  }
+
+  RasterWriter writer(outPath, partSpec);
+  writer.setMetadataItem(kImageCoordinatesKey, kImageCoordinatesValue);
+  if (!options.isdName.empty()) writer.setMetadataItem("SWATH_ISD", options.isdName);
+  writer.setMetadataItem("SWATH_SENSOR_MODEL", model.kindName());
+  writer.setMetadataItem("SWATH_IMAGE_LINES", std::to_string(model.lines()));
+  writer.setMetadataItem("SWATH_IMAGE_SAMPLES", std::to_string(model.samples()));
+  writer.setMetadataItem("SWATH_DEM", demPath.filename().string());
+  pipelines::markPart(writer, options.part, summary.rows);
+  // The part's tiles, in the part's rows; moved down by firstRow they are the whole's.
+  const TileGrid grid(width, summary.rows.rows, tileWidth, tileHeight);
 
   const LineScanModel* lineScan = model.lineScanModel();
   std::optional<line_scan::LineScanProjector> projector;
@@ -158,12 +174,15 @@ DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::pa
                                          &counts.evaluations, &counts.coldStarts);
   ProgressCounter counter(progress, summary.pixels, "dem2image");
 
-  summary.modelStatus = forEachTile<Scratch>(executor, grid, [&](const Tile& tile, Scratch& s) {
+  summary.modelStatus = forEachTile<Scratch>(executor, grid, [&](const Tile& partTile, Scratch& s) {
     BatchSummary tileStatus;
     if (counter.cancelled()) return tileStatus;
+    Tile tile = partTile;  // in the whole DEM's rows
+    tile.y0 += firstRow;
     const std::size_t n = tile.pixelCount();
     s.resize(n);
     const RasterWindow window{tile.x0, tile.y0, tile.width, tile.height};
+    const RasterWindow outWindow{tile.x0, partTile.y0, tile.width, tile.height};
     if (!s.dem) s.dem.emplace(demPath);
     s.dem->read(1, window, s.heights);
     std::size_t noHeight = 0;
@@ -224,8 +243,8 @@ DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::pa
     counts.outsideImage += outside;
     counts.modelFailed += failed;
 
-    queueBand(tileWriter, 1, window, s.line, options.type);
-    queueBand(tileWriter, 2, window, s.sample, options.type);
+    queueBand(tileWriter, 1, outWindow, s.line, options.type);
+    queueBand(tileWriter, 2, outWindow, s.sample, options.type);
     counter.add(n);
     return tileStatus;
   });

@@ -1,5 +1,6 @@
 #include <swath/pipelines/geolocation_grid.h>
 
+#include "pipelines/part_output.h"
 #include "pipelines/tile_writer.h"
 
 #include <swath/ellipsoid.h>
@@ -83,6 +84,13 @@ GeolocationGridResult writeGeolocationGrid(const SensorModel& model, const std::
   if (!std::isfinite(options.heightM)) {
     throw Error(Error::INVALID_USE, "--height must be a finite number of metres", kFunction);
   }
+  if (options.image && !options.part.whole()) {
+    throw Error(Error::INVALID_USE,
+                "--image cannot go with --tile " + options.part.text() +
+                    ": the image's VRT for gdalwarp describes the whole arrays; run the parts "
+                    "without --image, mosaic them, and write the VRT from the mosaic",
+                kFunction);
+  }
   if (options.image) {
     if (!options.vrtPath.empty() ? options.vrtPath == out
                                  : std::filesystem::path(out).replace_extension(".vrt") == out) {
@@ -106,6 +114,29 @@ GeolocationGridResult writeGeolocationGrid(const SensorModel& model, const std::
   result.columns = (model.samples() + options.step - 1) / options.step;
   result.rows = (model.lines() + options.step - 1) / options.step;
 
+  RasterSpec spec;
+  spec.width = result.columns;
+  spec.height = result.rows;
+  spec.bandDescriptions = {"longitude", "latitude", "height"};
+  spec.type = BandType::float64;
+  spec.nodata = kGeolocationNodata;
+  spec.creationOptions = withUserOptions(kGeolocationCreationOptions, options.creationOptions);
+  spec.compressionThreads = executor.threads();
+  // Row bands are the whole arrays' blocks, whatever part is written.
+  const int rowsPerBand = std::max(1, std::min(blockSizeFor(spec).height, result.rows));
+  result.partRows = partRows(options.part, result.rows, rowsPerBand);
+  const int firstRow = result.partRows.firstRow;
+  const int endRow = firstRow + result.partRows.rows;
+  if (!options.part.whole()) spec = pipelines::partSpec(spec, result.partRows);
+  // Before the DEM is read: a skipped part costs nothing.
+  pipelines::SkipDecision skip = pipelines::decideSkip(out, spec, options.skipExisting);
+  if (skip.skip) {
+    result.skipped = true;
+    result.existing = skip.description;
+    return result;
+  }
+  result.warnings = skip.warnings;
+
   std::optional<DemSurface> dem;
   std::unique_ptr<DemIntersector> intersector;
   std::optional<SrsTransform> toGeographic;
@@ -124,28 +155,20 @@ GeolocationGridResult writeGeolocationGrid(const SensorModel& model, const std::
     result.srs = srsOfEllipsoid(radii);
   }
 
-  RasterSpec spec;
-  spec.width = result.columns;
-  spec.height = result.rows;
-  spec.bandDescriptions = {"longitude", "latitude", "height"};
-  spec.type = BandType::float64;
-  spec.nodata = kGeolocationNodata;
-  spec.creationOptions = withUserOptions(kGeolocationCreationOptions, options.creationOptions);
-  spec.compressionThreads = executor.threads();
   RasterWriter writer(out, spec);
+  pipelines::markPart(writer, options.part, result.partRows);
   writer.setMetadataItem("SWATH_GEOLOCATION_SRS", result.srs.wkt);
   writer.setMetadataItem("SWATH_STEP", std::to_string(options.step));
   writer.setMetadataItem("SWATH_SURFACE", options.dem ? "DEM " + options.dem->filename().string()
                                                       : "ellipsoid height " + std::to_string(options.heightM));
 
   const bool overAntimeridian = straddlesAntimeridian(model, options.heightM, executor);
-  const int rowsPerBand = std::max(1, writer.blockSize().height);
   // Row bands are written by a thread of their own while the next band computes.
   pipelines::TileWriter tileWriter(writer, 6);
   RowBand band;
   const Progress computing = progress.scaled(options.dem ? 0.05 : 0.0, 0.95);
-  for (int row0 = 0; row0 < result.rows; row0 += rowsPerBand) {
-    const int rows = std::min(rowsPerBand, result.rows - row0);
+  for (int row0 = firstRow; row0 < endRow; row0 += rowsPerBand) {
+    const int rows = std::min(rowsPerBand, endRow - row0);
     const std::size_t n = static_cast<std::size_t>(rows) * result.columns;
     band.resize(n);
     for (int j = 0; j < rows; ++j) {
@@ -189,7 +212,7 @@ GeolocationGridResult writeGeolocationGrid(const SensorModel& model, const std::
         band.mapX[k] += 360.0;
       }
     }
-    const RasterWindow window{0, row0, result.columns, rows};
+    const RasterWindow window{0, row0 - firstRow, result.columns, rows};
     int index = 1;
     for (std::vector<double>* values : {&band.mapX, &band.mapY, &band.height}) {
       pipelines::TileWriter::Band out = tileWriter.take();
@@ -199,7 +222,8 @@ GeolocationGridResult writeGeolocationGrid(const SensorModel& model, const std::
       out.doubles.swap(*values);  // the pool's buffer comes back, resized for the next band
       tileWriter.push(std::move(out));
     }
-    if (!computing(static_cast<double>(row0 + rows) / result.rows, "ortho-grid")) {
+    if (!computing(static_cast<double>(row0 + rows - firstRow) / result.partRows.rows,
+                   "ortho-grid")) {
       throw Error(Error::FILE_WRITE, "ortho-grid was cancelled; nothing written to " + out.string(),
                   kFunction);
     }

@@ -4,6 +4,7 @@
 #include "dem_to_image_approx.h"
 #include "dem_to_image_body.h"
 #include "dem_to_image_line_scan.h"
+#include "pipelines/part_output.h"
 #include "pipelines/tile_writer.h"
 
 #include <swath/pipelines/orthoimage.h>
@@ -306,20 +307,39 @@ OrthoSummary writeOrthoimage(const SensorModel& model, const std::filesystem::pa
   spec.nodata = options.nodata ? *options.nodata : kNaN;
   spec.creationOptions = withUserOptions(kOrthoimageCreationOptions, options.creationOptions);
   spec.compressionThreads = executor.threads();
+  // Tiles are the whole grid's, whatever part is written: a part computes the whole run's
+  // tiles there.
+  const TileGrid wholeTiles = tilesFor(plan.grid, blockSizeFor(spec));
+  OrthoSummary result;
+  result.grid = plan.grid;
+  result.rows = partRows(options.part, plan.grid.height, wholeTiles.tileHeight());
+  const int firstRow = result.rows.firstRow;
+  if (!options.part.whole()) spec = pipelines::partSpec(spec, result.rows);
+  pipelines::SkipDecision skip = pipelines::decideSkip(out, spec, options.skipExisting);
+  result.warnings = skip.warnings;
+  if (skip.skip) {
+    result.skipped = true;
+    result.existing = skip.description;
+    return result;
+  }
   RasterWriter writer(out, spec);
-
-  const TileGrid tiles = tilesFor(plan.grid, writer.blockSize());
-  ProgressCounter counter(progress, plan.grid.pixelCount());
+  pipelines::markPart(writer, options.part, result.rows);
+  const TileGrid tiles(plan.grid.width, result.rows.rows, wholeTiles.tileWidth(),
+                       wholeTiles.tileHeight());
+  result.pixels = static_cast<std::size_t>(plan.grid.width) * static_cast<std::size_t>(result.rows.rows);
+  ProgressCounter counter(progress, result.pixels);
   TileCounts counts;
   // A few tiles a worker in flight: memory stays a few tiles a thread, whatever the grid.
   pipelines::TileWriter tileWriter(writer, 4 * static_cast<std::size_t>(executor.threads()));
   const BatchSummary summary =
-      forEachTile<Scratch>(executor, tiles, [&](const Tile& t, Scratch& s) {
+      forEachTile<Scratch>(executor, tiles, [&](const Tile& partTile, Scratch& s) {
         if (counter.cancelled()) return BatchSummary{};
+        Tile t = partTile;  // in the whole grid's rows
+        t.y0 += firstRow;
         const BatchSummary tileSummary = orthoTile(plan, t, s, counts);
         pipelines::TileWriter::Band band = tileWriter.take();
         band.band = 1;
-        band.window = RasterWindow{t.x0, t.y0, t.width, t.height};
+        band.window = RasterWindow{t.x0, partTile.y0, t.width, t.height};
         band.doubles.clear();
         s.values.resize(t.pixelCount());
         band.floats.swap(s.values);  // the pool's buffer comes back for the next tile
@@ -334,12 +354,9 @@ OrthoSummary writeOrthoimage(const SensorModel& model, const std::filesystem::pa
   writer.commit();
   counter.finish();
 
-  OrthoSummary result;
   const EllipsoidRadii radii = model.ellipsoid();
   const RadiiComparison radiiCheck = compareRadii(demGrid.srs, radii.semiMajorM, radii.semiMinorM);
   if (!radiiCheck.agree) result.warnings.push_back(radiiCheck.warning);
-  result.grid = plan.grid;
-  result.pixels = plan.grid.pixelCount();
   result.valid = counts.valid;
   result.demNodata = counts.demNodata;
   result.groundToImage = summary;

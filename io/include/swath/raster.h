@@ -142,6 +142,12 @@ struct RasterSpec {
 inline const std::vector<std::string> kDefaultCreationOptions = {"TILED=YES", "COMPRESS=DEFLATE",
                                                                  "BIGTIFF=IF_SAFER"};
 
+/// The block size a RasterWriter of `spec` gets, found without a file on disk (an empty,
+/// sparse GeoTIFF in GDAL's memory file system): what a part of a grid (--tile) needs to cut the
+/// whole grid's blocks before it creates its own, shorter file. Throws as RasterWriter does for
+/// a creation option GDAL refuses.
+BlockSize blockSizeFor(const RasterSpec& spec);
+
 class RasterWriter {
  public:
   /// Creates the GeoTIFF described by `spec` under a temporary name in finalPath's folder

@@ -39,6 +39,7 @@
 /// or cancelled run throws swath::Error and leaves nothing under the output's name.
 
 #include <swath/execution/executor.h>
+#include <swath/execution/output_part.h>
 #include <swath/progress.h>
 #include <swath/raster.h>
 #include <swath/sensors/sensor_model.h>
@@ -72,10 +73,18 @@ struct DemToImageOptions {
   /// interpolation, else subdivided; cells with DEM nodata or no solution, and pixels within
   /// this of the image's edge, solved exactly (engine/src/pipelines/dem_to_image_approx.h).
   double errorThresholdPx = 0.0;
+  /// The part of the DEM's grid to compute and write (--tile I/N; output_part.h): whole rows
+  /// of the output's tiles, georeferenced as that part of the whole.
+  OutputPart part;
+  /// When `outPath` is already this output, complete: skip it (summary.skipped).
+  bool skipExisting = false;
 };
 
 struct DemToImageSummary {
-  std::size_t pixels = 0;           ///< DEM pixels (width x height)
+  std::size_t pixels = 0;           ///< DEM pixels computed (the part's, with --tile)
+  PartRows rows;                    ///< the DEM rows written
+  bool skipped = false;             ///< skipExisting found the output complete: nothing done
+  std::string existing;             ///< what it found there
   std::size_t valid = 0;            ///< with a line and sample
   std::size_t demNodata = 0;        ///< DEM's nodata value or NaN height
   std::size_t outsideImage = 0;     ///< a pixel was found, outside [0, lines] x [0, samples]

@@ -15,6 +15,7 @@
 
 #include <swath/batch_summary.h>
 #include <swath/execution/executor.h>
+#include <swath/execution/output_part.h>
 #include <swath/progress.h>
 #include <swath/sensors/sensor_model.h>
 #include <swath/srs.h>
@@ -39,11 +40,21 @@ struct GeolocationGridOptions {
   std::optional<std::filesystem::path> image;
   std::filesystem::path vrtPath;  ///< default: the arrays' path with extension .vrt
   std::vector<std::string> creationOptions;
+  /// The part of the arrays' rows to compute and write (--tile I/N; output_part.h). A part
+  /// carries a geotransform in the arrays' own pixels (x = column, y = -row; no SRS) so that
+  /// `swath mosaic` and gdalbuildvrt can place it; it cannot take `image` (the VRT for
+  /// gdalwarp describes the whole arrays: write it from the mosaic).
+  OutputPart part;
+  /// When `out` is already this output, complete: skip it (result.skipped).
+  bool skipExisting = false;
 };
 
 struct GeolocationGridResult {
   int columns = 0;
-  int rows = 0;
+  int rows = 0;                ///< of the whole arrays
+  PartRows partRows;           ///< the rows written
+  bool skipped = false;        ///< skipExisting found the output complete: nothing done
+  std::string existing;        ///< what it found there
   BatchSummary points;
   Srs srs;                     ///< of the longitudes and latitudes
   std::filesystem::path vrt;   ///< "" when no image was given

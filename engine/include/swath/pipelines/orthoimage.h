@@ -51,6 +51,7 @@
 
 #include <swath/batch_summary.h>
 #include <swath/execution/executor.h>
+#include <swath/execution/output_part.h>
 #include <swath/progress.h>
 #include <swath/resample.h>
 #include <swath/sensors/sensor_model.h>
@@ -95,11 +96,19 @@ struct OrthoOptions {
   /// points, within this many image pixels of the exact ones; on any other grid every pixel is
   /// still solved exactly (the summary's interpolated count says 0).
   double errorThresholdPx = 0.0;
+  /// The part of the output grid to compute and write (--tile I/N; output_part.h): whole rows
+  /// of the output's tiles, georeferenced as that part of the whole grid.
+  OutputPart part;
+  /// When `out` is already this output, complete: skip it (summary.skipped).
+  bool skipExisting = false;
 };
 
 struct OrthoSummary {
-  DemGrid grid;              ///< the output grid
-  std::size_t pixels = 0;    ///< of the output grid
+  DemGrid grid;              ///< the whole output grid
+  PartRows rows;             ///< its rows written
+  bool skipped = false;      ///< skipExisting found the output complete: nothing done
+  std::string existing;      ///< what it found there
+  std::size_t pixels = 0;    ///< computed (the part's, with --tile)
   std::size_t valid = 0;     ///< pixels with a value (not nodata)
   std::size_t demNodata = 0; ///< pixels without a DEM height
   /// The model's groundToImage statuses over the pixels that had a ground point.
