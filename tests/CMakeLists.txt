@@ -415,3 +415,21 @@ set_tests_properties(cli.ortho_grid_failures_leave_nothing PROPERTIES LABELS cli
 if(SWATH_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
+
+# Scale-out on the real engines (tests/engine/cli/cluster_*.sh): GNU parallel runs the parts of
+# swath plan's jobs and the mosaics must equal the single runs; parts stopped by SIGTERM and a
+# resubmission with --skip-existing; a one-node Slurm cluster started in the test's folder runs
+# the job array of scripts/cluster/ (skipped, with the reason, where Slurm cannot start).
+add_test(NAME cluster.parallel_parts_mosaic_as_single_run
+         COMMAND bash ${cli_scripts}/cluster_parallel.sh $<TARGET_FILE:swath>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cluster_parallel ${CMAKE_SOURCE_DIR})
+add_test(NAME cluster.sigterm_then_skip_existing
+         COMMAND bash ${cli_scripts}/cluster_resubmit.sh $<TARGET_FILE:swath>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cluster_resubmit ${CMAKE_SOURCE_DIR})
+set_tests_properties(cluster.parallel_parts_mosaic_as_single_run cluster.sigterm_then_skip_existing
+                     PROPERTIES LABELS cluster SKIP_RETURN_CODE 77 TIMEOUT 300)
+add_test(NAME slurm.one_node_job_array
+         COMMAND bash ${cli_scripts}/cluster_slurm.sh $<TARGET_FILE:swath>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cluster_slurm ${CMAKE_SOURCE_DIR})
+set_tests_properties(slurm.one_node_job_array PROPERTIES LABELS slurm SKIP_RETURN_CODE 77
+                     TIMEOUT 300 RUN_SERIAL TRUE)

@@ -56,11 +56,11 @@ PartRows partRows(const OutputPart& part, int height, int tileRows) {
   if (part.count > tilesDown) {
     refuse("--tile", part.text(),
            "the output has only " + std::to_string(tilesDown) + " row" +
-               (tilesDown == 1 ? "" : "s") + " of blocks (" + std::to_string(tileRows) +
-               " rows each, " + std::to_string(height) +
-               " rows in all), so it splits into at most " + std::to_string(tilesDown) +
-               " parts; use N <= " + std::to_string(tilesDown) +
-               " (or smaller blocks: -co BLOCKYSIZE=...)");
+               (tilesDown == 1 ? "" : "s") + " of tiles (" + std::to_string(tileRows) +
+               " rows each, of " + std::to_string(height) +
+               " in all; a tile is whole output blocks), so it splits into at most " +
+               std::to_string(tilesDown) + " part" + (tilesDown == 1 ? "" : "s") +
+               "; use N <= " + std::to_string(tilesDown));
   }
   const std::int64_t first = part.index * tilesDown / part.count;
   const std::int64_t last = (part.index + 1) * tilesDown / part.count;
