@@ -55,7 +55,8 @@ void run(const Dem2imageArgs& a) {
     saySkipped("dem2image", a.out, part, s.existing);
     return;
   }
-  if (s.valid == 0) {
+  // A part off the footprint is normal; the whole run's parts together say what one run does.
+  if (s.valid == 0 && part.whole()) {
     std::cerr << "swath: warning: the image sees none of " << a.dem
               << "'s pixels: does the DEM cover the image's footprint?\n";
   }
@@ -65,10 +66,11 @@ void run(const Dem2imageArgs& a) {
     std::fprintf(stderr,
                  "dem2image: %zu pixels, %zu valid; nodata: %zu DEM nodata, %zu outside the "
                  "image, %zu without a pixel from the model; %s; %.2f s, %.1f Mpx/s on %d "
-                 "thread%s; wrote %s\n",
+                 "thread%s; wrote %s%s\n",
                  s.pixels, s.valid, s.demNodata, s.outsideImage, s.modelFailed, mode.c_str(), seconds,
                  seconds > 0.0 ? 1e-6 * static_cast<double>(s.pixels) / seconds : 0.0,
-                 executor.threads(), executor.threads() == 1 ? "" : "s", a.out.c_str());
+                 executor.threads(), executor.threads() == 1 ? "" : "s", a.out.c_str(),
+                 partNote(part, s.rows).c_str());
   }
   a.raster.writePreviewIfAsked(a.out, PreviewStyle::falseColour);
 }

@@ -71,7 +71,7 @@ void run(const OrthoArgs& a) {
     saySkipped("ortho", a.out, part, r.existing);
     return;
   }
-  if (r.pixels > 0 && r.valid == 0) {
+  if (r.pixels > 0 && r.valid == 0 && part.whole()) {
     std::cerr << "swath: warning: no pixel of " << a.out << " sees the image: does " << a.dem
               << " cover the image's footprint?\n";
   }
@@ -80,14 +80,15 @@ void run(const OrthoArgs& a) {
   if (!a.raster.quiet) {
     std::fprintf(stderr,
                  "ortho: %d x %d pixels, %zu valid (%.1f %%), %s, %s, %d thread%s, %.2f s, "
-                 "%.2f Mpx/s; wrote %s\n",
+                 "%.2f Mpx/s; wrote %s%s\n",
                  r.grid.width, r.rows.rows, r.valid,
                  r.pixels ? 100.0 * static_cast<double>(r.valid) / static_cast<double>(r.pixels) : 0.0,
                  resampleMethodName(options.method),
                  errorModeText(r.errorThresholdPx, r.interpolated, r.largestCheckedErrorPx).c_str(),
                  executor.threads(),
                  executor.threads() == 1 ? "" : "s", seconds,
-                 static_cast<double>(r.pixels) / seconds * 1e-6, a.out.c_str());
+                 static_cast<double>(r.pixels) / seconds * 1e-6, a.out.c_str(),
+                 partNote(part, r.rows).c_str());
   }
   a.raster.writePreviewIfAsked(a.out, PreviewStyle::grey);
 }

@@ -55,7 +55,7 @@ void run(const OrthoGridArgs& a) {
     saySkipped("ortho-grid", a.out, part, r.existing);
     return;
   }
-  if (!a.dem.empty() && r.points.count(PointStatus::ok) == 0) {
+  if (!a.dem.empty() && r.points.count(PointStatus::ok) == 0 && part.whole()) {
     std::cerr << "swath: warning: no ray of the image meets " << a.dem
               << ": does the DEM cover the image's footprint?\n";
   }
@@ -64,10 +64,10 @@ void run(const OrthoGridArgs& a) {
   if (!a.raster.quiet) {
     std::fprintf(stderr,
                  "ortho-grid: %d x %d points (every %d pixels), %zu on the %s, %zu without; "
-                 "%.2f s; wrote %s%s%s\n",
+                 "%.2f s; wrote %s%s%s%s\n",
                  r.columns, r.partRows.rows, a.step, r.points.count(PointStatus::ok),
                  a.dem.empty() ? "ellipsoid" : "DEM", r.points.failures(), seconds, a.out.c_str(),
-                 r.vrt.empty() ? "" : " and ", r.vrt.c_str());
+                 r.vrt.empty() ? "" : " and ", r.vrt.c_str(), partNote(part, r.partRows).c_str());
   }
   a.raster.writePreviewIfAsked(a.out, PreviewStyle::falseColour);
 }

@@ -65,6 +65,20 @@ void saySkipped(const std::string& command, const std::string& out, const Output
             << ": it exists and is complete (" << found << ")\n";
 }
 
+std::string partNote(const OutputPart& part, const PartRows& rows) {
+  if (part.whole()) return {};
+  std::string note = " (part ";
+  note += part.text();
+  note += ", rows ";
+  note += std::to_string(rows.firstRow);
+  note += " to ";
+  note += std::to_string(rows.firstRow + rows.rows - 1);
+  note += " of ";
+  note += std::to_string(rows.wholeRows);
+  note += ")";
+  return note;
+}
+
 void refuseDemOfAnotherBody(const std::string& demPath, const SensorModel& model) {
   constexpr double kOtherBody = 0.02;
   const RasterReader dem(demPath);

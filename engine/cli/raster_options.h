@@ -58,6 +58,9 @@ void addPartOptions(CLI::App* cmd, PartOptions& options);
 void saySkipped(const std::string& command, const std::string& out, const OutputPart& part,
                 const std::string& found);
 
+/// " (part I/N, rows A to B of H)" for the summary line of a part; "" for the whole grid.
+std::string partNote(const OutputPart& part, const PartRows& rows);
+
 /// Refuses a DEM whose SRS is of another body than the ISD's (an Earth WGS 84 DEM under a Mars
 /// ISD): its equatorial radius more than 2 % from the model's, where the sphere and the
 /// ellipsoid of one body differ by well under 1 %. A DEM without an SRS is left to the

@@ -30,7 +30,7 @@ printf 'command,isd,dem,image,out,tiles,threads,co\ndem2image,scene/linescan.jso
 for part in 0 3 6; do
   line=$(sed -n "$((part + 1))p" "$work/parts.txt")
   out=$(printf '%s/out/lut.part-%d-of-8.tif' "$work" "$part")
-  eval "$line" 2>"$work/term$part.err" &
+  eval "exec $line" 2>"$work/term$part.err" &
   pid=$!
   deadline=$(($(date +%s) + 60))
   until compgen -G "$work/out/.lut.part-$part-of-8.tif.*.tmp" >/dev/null; do
