@@ -367,6 +367,10 @@ JobPlan planJobs(const fs::path& csv, const JobPlanOptions& options) {
       plan.mosaicLines.push_back(text);
     }
   }
+  if (!plan.errors.empty()) {
+    plan.partLines.clear();  // a table with a problem gives no line at all
+    plan.mosaicLines.clear();
+  }
   return plan;
 }
 

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # A real Slurm on this machine: munged, slurmctld and slurmd started as a one-node cluster
-# whose configuration, state, spool, sockets and logs all live in the test's folder (as root,
-# as in the project's container); the job array of scripts/cluster/swath-array.sbatch runs the
-# 8 parts of `swath plan`'s dem2image job, a second array (afterok) their mosaic, and the
-# mosaic must equal the single run band checksum for band checksum and value for value. The
+# whose configuration, state, spool and logs live in the test's folder (the munge socket in a
+# short folder of /tmp), as root, as in the project's container; the job array of
+# scripts/cluster/swath-array.sbatch runs the 8 parts of `swath plan`'s dem2image job, a second
+# array (afterok) their mosaic, and the mosaic must equal the single run band checksum for band checksum and value for value. The
 # daemons are always stopped, by their own pid files, whatever happens.
 #
 # Where Slurm cannot start here (not root, a package missing, a daemon that will not come up)
@@ -40,6 +40,8 @@ stop_daemons() {
     kill -9 "$pid" 2>/dev/null || true
     rm -f "$work/$name.pid"
   done
+  [ -f "$work/socket_dir" ] && rm -rf "$(cat "$work/socket_dir")"
+  return 0
 }
 [ -d "$work" ] && stop_daemons
 rm -rf "$work"
@@ -47,22 +49,26 @@ mkdir -p "$work/out" "$work/state" "$work/spool" "$work/logs"
 trap stop_daemons EXIT
 
 host=$(hostname -s)
+# The munge socket in a short folder of its own: a Unix socket's path has at most 107 bytes,
+# and a build folder's may be longer.
+sockets=$(mktemp -d /tmp/swath-slurm.XXXXXX)
+echo "$sockets" >"$work/socket_dir"
 # Ports of this run only, away from a system Slurm's 6817/6818.
 port=$((20000 + $$ % 20000))
 dd if=/dev/urandom of="$work/munge.key" bs=1024 count=1 2>/dev/null
 chmod 600 "$work/munge.key"
-munged --force --socket="$work/munge.socket" --key-file="$work/munge.key" \
+munged --force --socket="$sockets/munge.socket" --key-file="$work/munge.key" \
   --log-file="$work/munged.log" --pid-file="$work/munged.pid" --seed-file="$work/munged.seed" ||
   skip "munged did not start: $(tail -n 2 "$work/munged.log" 2>/dev/null)"
-munge --socket="$work/munge.socket" -n >/dev/null </dev/null || skip "munge cannot encode a credential through $work/munge.socket"
+munge --socket="$sockets/munge.socket" -n >/dev/null </dev/null || skip "munge cannot encode a credential through $sockets/munge.socket"
 
 cat >"$work/slurm.conf" <<CONF
 ClusterName=swathtest
-SlurmctldHost=$host
+SlurmctldHost=$host(127.0.0.1)
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
-AuthInfo=socket=$work/munge.socket
+AuthInfo=socket=$sockets/munge.socket
 CredType=cred/munge
 SlurmctldPort=$port
 SlurmdPort=$((port + 1))
@@ -85,7 +91,7 @@ SlurmctldTimeout=30
 SlurmdTimeout=30
 KillWait=5
 MinJobAge=600
-NodeName=$host CPUs=$(nproc) State=UNKNOWN
+NodeName=$host NodeAddr=127.0.0.1 CPUs=$(nproc) State=UNKNOWN
 PartitionName=swath Nodes=$host Default=YES MaxTime=INFINITE State=UP
 CONF
 export SLURM_CONF=$work/slurm.conf

@@ -43,7 +43,8 @@ struct JobPlanOptions {
 struct JobPlan {
   std::vector<std::string> partLines;    ///< one per job and part
   std::vector<std::string> mosaicLines;  ///< one per job of several parts
-  std::vector<std::string> errors;       ///< "JOBS.csv line 3, column dem: ..."; empty: valid
+  /// "JOBS.csv line 3, column dem: ..."; with any, both lists of lines are empty.
+  std::vector<std::string> errors;
 };
 
 /// Reads and checks the table (rules above). Problems with the table's rows are in `errors`;
