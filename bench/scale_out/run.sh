@@ -26,12 +26,12 @@ load_before=$(cut -d' ' -f1-3 /proc/loadavg)
 now() { date +%s.%N; }
 # best CMD...: the least wall time of $repeats runs of CMD, in seconds.
 best() {
-  local b="" t0 t
+  local b=1e9 t0 t
   for _ in $(seq "$repeats"); do
     t0=$(now)
     "$@" >/dev/null 2>&1
     t=$(echo "$(now) $t0" | awk '{printf "%.3f", $1 - $2}')
-    b=$(echo "$b $t" | awk '{print ($1 == "" || $2 < $1) ? $2 : $1}')
+    b=$(echo "$b $t" | awk '{print ($2 + 0 < $1 + 0) ? $2 : $1}')
   done
   echo "$b"
 }
