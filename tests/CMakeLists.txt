@@ -433,3 +433,15 @@ add_test(NAME slurm.one_node_job_array
                  ${CMAKE_CURRENT_BINARY_DIR}/cluster_slurm ${CMAKE_SOURCE_DIR})
 set_tests_properties(slurm.one_node_job_array PROPERTIES LABELS slurm SKIP_RETURN_CODE 77
                      TIMEOUT 300 RUN_SERIAL TRUE)
+# Bad values for the scale-out options and commands: one line naming what is wrong.
+swath_cli_failure(tile_index_too_large "--tile 8/8: I must be from 0 to N - 1" dem2image
+                  /no/isd.json /no/dem.tif ${CMAKE_CURRENT_BINARY_DIR}/never.tif --tile 8/8)
+swath_cli_failure(tile_not_numbers "--tile one/8: I and N must be whole numbers" ortho
+                  /no/isd.json /no/image.tif /no/dem.tif ${CMAKE_CURRENT_BINARY_DIR}/never.tif
+                  --tile one/8)
+swath_cli_failure(tile_zero_parts "--tile 0/0: N, the number of parts, must be at least 1"
+                  ortho-grid /no/isd.json ${CMAKE_CURRENT_BINARY_DIR}/never.tif --tile 0/0)
+swath_cli_failure(plan_missing_table "/no/such/jobs.csv: cannot open the file" plan
+                  /no/such/jobs.csv)
+swath_cli_failure(mosaic_missing_part "cannot mosaic /no/such/part.tif: no such file" mosaic
+                  ${CMAKE_CURRENT_BINARY_DIR}/never.vrt /no/such/part.tif)

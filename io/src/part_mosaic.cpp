@@ -59,6 +59,10 @@ std::optional<long long> metadataNumber(GDALDataset& ds, const char* key) {
 Part openPart(const std::filesystem::path& path) {
   Part p;
   p.path = path;
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec) && path.string().rfind("/vsi", 0) != 0) {
+    throw Error(Error::FILE_READ, "cannot mosaic " + path.string() + ": no such file", kFunction);
+  }
   detail::GdalErrorCapture errors;
   p.dataset.reset(GDALDataset::FromHandle(
       GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
