@@ -17,6 +17,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace swath {
@@ -94,6 +95,33 @@ TYPED_TEST(DistortionModelTest, InverseUndoesForwardOverTheDetector) {
   std::ostringstream text;
   text << std::scientific << worst;
   this->RecordProperty("worst_roundtrip_mm", text.str());
+}
+
+/// The share of the detector's points whose iterative direction stops after one Newton step.
+/// RADTAN's test camera is strongly distorted (9 % radially at its corners, where the
+/// fixed-point start of newton_solver.h contracts by only about 0.27 a step): 10 % there.
+template <class M>
+constexpr double kOneStepShare = std::is_same_v<M, distortion::RadTan> ? 0.10 : 0.95;
+
+// The iterative direction starts where points converge at once (issue 12: a closed-form
+// approximate inverse as the start): over the detector at the default tolerances, every point
+// stops after at most three Newton steps (two but for RADTAN), most after one.
+TYPED_TEST(DistortionModelTest, IterativeDirectionConvergesInOneOrTwoSteps) {
+  using M = TypeParam;
+  const bool removeIterates = M::kClosedForm == ClosedForm::apply;
+  int points = 0, oneStep = 0, worst = 0;
+  for (const auto& p : grid(this->r_, 41)) {
+    const DistortionPoint s = removeIterates ? removeDistortionPoint(this->model_, p.x, p.y)
+                                             : applyDistortionPoint(this->model_, p.x, p.y);
+    ASSERT_EQ(s.status, PointStatus::ok) << p.x << ", " << p.y;
+    ++points;
+    oneStep += s.iterations <= 1 ? 1 : 0;
+    worst = std::max(worst, s.iterations);
+  }
+  EXPECT_LE(worst, (std::is_same_v<M, distortion::RadTan> ? 3 : 2));
+  EXPECT_GE(oneStep, kOneStepShare<M> * points) << oneStep << " of " << points << " in one step";
+  this->RecordProperty("one_step_fraction", std::to_string(double(oneStep) / points));
+  this->RecordProperty("worst_iterations", std::to_string(worst));
 }
 
 // The same with the reference's "tight" arguments (1e-12 mm).

@@ -194,7 +194,10 @@ TEST(DistortionSeed, OwnFaceReportsNotConverged) {
                                                   -3.7438e-06, 0.0214, -0.0013796, 1.3502e-05,
                                                   2.7251e-06, -6.1938e-06},
                               72.45);
+  // One step from the fitted start reaches 1e-6 mm (the default) but not 1e-14 mm.
   SolveOptions options;
+  options.precision = 1e-14;
+  options.tolerance = 1e-14;
   options.maxIterations = 1;
   const DistortionPoint p = applyDistortionPoint(model, 10.0, -12.0, options);
   EXPECT_EQ(p.status, PointStatus::notConverged);

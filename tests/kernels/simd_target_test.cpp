@@ -3,6 +3,7 @@
 // partial tails, status blocks) and for NaN and infinite inputs.
 #include <gtest/gtest.h>
 #include <swath/batch_status.h>
+#include <swath/distortion_batch.h>
 #include <swath/focal_plane_batch.h>
 #include <swath/geo_transform_batch.h>
 #include <swath/jitter_batch.h>
@@ -12,6 +13,7 @@
 #include <limits>
 
 #include "bitwise.h"
+#include "distortion_test_cameras.h"
 #include "simd_targets.h"
 
 namespace swath {
@@ -162,6 +164,46 @@ TEST(SimdTarget, JitterBothWaysGivesTheScalarBitsUnderEveryTarget) {
             -5.0, 8.0);
       }
     }
+  });
+}
+
+// Every distortion model both ways, at the default and the tight tolerances and with an
+// iteration cap of 1 (lanes that stop at different steps), over the detector, far outside it,
+// and non-finite points: the one-point face's bits and statuses under every target.
+TEST(SimdTarget, DistortionBothWaysGivesTheScalarBitsUnderEveryTarget) {
+  SolveOptions tight;
+  tight.precision = 1e-12;
+  tight.tolerance = 1e-12;
+  SolveOptions capped;
+  capped.maxIterations = 1;
+  test::forEachSimdTarget([&](const std::string&) {
+    forEachDistortionModel([&](auto tag) {
+      using M = typename decltype(tag)::type;
+      SCOPED_TRACE(std::string(M::kIsdKey));
+      const DistortionModel model = test::cameraModel<M>();
+      const double r = 3.0 * test::Camera<M>::kHalfExtentMm;
+      for (const SolveOptions& options : {SolveOptions{}, tight, capped}) {
+        for (const bool remove : {true, false}) {
+          SCOPED_TRACE(remove ? "remove" : "apply");
+          expectScalarBits(
+              [&](auto& a, auto& b, auto& r0, auto& r1, auto& st) {
+                if (remove) {
+                  removeDistortionBatch(model, {a, b}, {r0, r1}, st, options);
+                } else {
+                  applyDistortionBatch(model, {a, b}, {r0, r1}, st, options);
+                }
+              },
+              [&](double x, double y, double& rx, double& ry, PointStatus& st) {
+                const DistortionPoint p = remove ? removeDistortionPoint(model, x, y, options)
+                                                 : applyDistortionPoint(model, x, y, options);
+                rx = p.x;
+                ry = p.y;
+                st = p.status;
+              },
+              -r, r);
+        }
+      }
+    });
   });
 }
 

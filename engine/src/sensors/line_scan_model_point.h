@@ -179,23 +179,21 @@ inline void poseAt(const LineScanModel& m, double time, Pose& p) {
 template <class M>
 inline bool removeOne(const typename M::Params& params, double dx, double dy, double& ux,
                       double& uy) {
-  distortion::LaneSolution<1> s;
-  distortion::removeLanes<M, 1>(params, distortion::Lanes<1>::Constant(dx),
-                                distortion::Lanes<1>::Constant(dy), distortionSolveOptions(), s);
-  ux = s.x(0);
-  uy = s.y(0);
-  return s.status[0] == PointStatus::ok;
+  const distortion::Solution<double> s =
+      distortion::removeLanes<M>(params, dx, dy, distortionSolveOptions());
+  ux = s.x;
+  uy = s.y;
+  return s.status == static_cast<double>(PointStatus::ok);
 }
 
 template <class M>
 inline bool applyOne(const typename M::Params& params, double ux, double uy, double& dx,
                      double& dy) {
-  distortion::LaneSolution<1> s;
-  distortion::applyLanes<M, 1>(params, distortion::Lanes<1>::Constant(ux),
-                               distortion::Lanes<1>::Constant(uy), distortionSolveOptions(), s);
-  dx = s.x(0);
-  dy = s.y(0);
-  return s.status[0] == PointStatus::ok;
+  const distortion::Solution<double> s =
+      distortion::applyLanes<M>(params, ux, uy, distortionSolveOptions());
+  dx = s.x;
+  dy = s.y;
+  return s.status == static_cast<double>(PointStatus::ok);
 }
 
 // ---- imageToGround ----------------------------------------------------------------------

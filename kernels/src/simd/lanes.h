@@ -8,6 +8,8 @@
 /// of the scalar face, without FMA (-ffp-contract=off, and no MulAdd), so every target gives
 /// the scalar face's bits.
 
+#include <swath/distortion/newton_solver.h>
+#include <swath/distortion_models.h>
 #include <swath/focal_plane.h>
 #include <swath/geo_transform.h>
 #include <swath/jitter.h>
@@ -45,5 +47,14 @@ struct EphemerisSamples {
 /// lagrangeInterpPoint (vectorLength 3) per time, with its closed-form status.
 void lagrangeInterp3(const EphemerisSamples& e, const double* times, double* x, double* y,
                      double* z, PointStatus* status, std::size_t n);
+
+/// removeDistortionPoint / applyDistortionPoint per point (direction.h on vectors), each lane
+/// of an iterative direction stopping on its own.
+void removeDistortion(const DistortionModel& model, const double* inX, const double* inY,
+                      double* outX, double* outY, PointStatus* status, std::size_t n,
+                      const distortion::SolveOptions& options);
+void applyDistortion(const DistortionModel& model, const double* inX, const double* inY,
+                     double* outX, double* outY, PointStatus* status, std::size_t n,
+                     const distortion::SolveOptions& options);
 
 }  // namespace swath::simd

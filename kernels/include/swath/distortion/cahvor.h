@@ -71,16 +71,17 @@ struct Cahvor {
             f - twoSlope * sy * sy};
   }
 
-  template <int W>
-  static void distortLanes(const Params& p, const Lanes<W>& ux, const Lanes<W>& uy,
-                           const SolveOptions& options, LaneSolution<W>& out) {
-    const Lanes<W> ex = ux - p.x0;
-    const Lanes<W> ey = uy - p.y0;
-    const Lanes<W> re = (ex * ex + ey * ey).sqrt();
-    invertOddRadial<W>(p.inverse, re, options, out);
-    const Lanes<W> scale = select(re > 0.0, Lanes<W>(out.x / re), splat<Lanes<W>>(1.0));
+  template <class T>
+  static Solution<T> distortLanes(const Params& p, const T& ux, const T& uy,
+                                  const SolveOptions& options) {
+    const T ex = ux - p.x0;
+    const T ey = uy - p.y0;
+    const T re = sqrtOf(T(ex * ex + ey * ey));
+    Solution<T> out = invertOddRadial(p.inverse, re, options);
+    const T scale = select(re > 0.0, T(out.x / re), splat<T>(1.0));
     out.x = ex * scale + p.x0;
     out.y = ey * scale + p.y0;
+    return out;
   }
 };
 

@@ -57,14 +57,15 @@ struct DawnFc {
     return {f + 2.0 * p.k * ux * ux, cross, cross, f + 2.0 * p.k * uy * uy};
   }
 
-  template <int W>
-  static void undistortLanes(const Params& p, const Lanes<W>& dx, const Lanes<W>& dy,
-                             const SolveOptions& options, LaneSolution<W>& out) {
-    const Lanes<W> rd = (dx * dx + dy * dy).sqrt();
-    invertOddRadial<W>(p.inverse, rd, options, out);
-    const Lanes<W> scale = select(rd > 0.0, Lanes<W>(out.x / rd), splat<Lanes<W>>(1.0));
+  template <class T>
+  static Solution<T> undistortLanes(const Params& p, const T& dx, const T& dy,
+                                    const SolveOptions& options) {
+    const T rd = sqrtOf(T(dx * dx + dy * dy));
+    Solution<T> out = invertOddRadial(p.inverse, rd, options);
+    const T scale = select(rd > 0.0, T(out.x / rd), splat<T>(1.0));
     out.x = dx * scale;
     out.y = dy * scale;
+    return out;
   }
 };
 

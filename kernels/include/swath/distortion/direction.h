@@ -1,8 +1,9 @@
 #pragma once
-/// Both directions of any model, W points at once: the one place that decides, at compile
-/// time, whether a direction is the model's closed form, the model's own inverse, or the
-/// generic Newton solver. The scalar face runs it with W = 1, the batch face with W > 1; the
-/// per-lane arithmetic is the same, so their results are identical bit for bit.
+/// Both directions of any model, on any lane type (lanes.h): the one place that decides, at
+/// compile time, whether a direction is the model's closed form, the model's own inverse, or
+/// the generic Newton solver. The scalar face runs it with T = double, the batch face with a
+/// SIMD vector per instruction set (kernels/src/simd/distortion_lanes.cpp); the per-lane
+/// arithmetic is the same, so their results are identical bit for bit.
 ///
 /// Every point leaves with a status: `invalidInput` for a NaN or infinite input, `outOfDomain`
 /// where a closed form is not finite or a model's own inverse has no solution, the solver's
@@ -14,96 +15,90 @@
 #include <swath/distortion/newton_solver.h>
 #include <swath/point_status.h>
 
-#include <array>
-#include <cmath>
 #include <limits>
 
 namespace swath::distortion {
 
 namespace detail {
 
-/// Finite inputs stay; others become 0 (a harmless value to compute on) and are remembered.
-template <int W>
-std::array<bool, W> takeFinite(Lanes<W>& x, Lanes<W>& y) {
-  std::array<bool, W> invalid;
-  for (int k = 0; k < W; ++k) {
-    invalid[k] = !(std::isfinite(x(k)) && std::isfinite(y(k)));
-    if (invalid[k]) {
-      x(k) = 0.0;
-      y(k) = 0.0;
-    }
-  }
-  return invalid;
+/// Lanes whose value is finite (NaN and infinities fail |v| <= max).
+template <class T>
+MaskOf<T> finiteLanes(const T& v) {
+  return absOf(v) <= std::numeric_limits<double>::max();
 }
 
-template <int W>
-void fromClosedForm(const Point2<Lanes<W>>& p, LaneSolution<W>& out) {
-  out.x = p.x;
-  out.y = p.y;
-  out.residual.setZero();
-  out.iterations.fill(0);
-  for (int k = 0; k < W; ++k) {
-    out.status[k] = (std::isfinite(p.x(k)) && std::isfinite(p.y(k))) ? PointStatus::ok
-                                                                       : PointStatus::outOfDomain;
-  }
+template <class T>
+Solution<T> fromClosedForm(const Point2<T>& p) {
+  const auto finite = finiteLanes(p.x) && finiteLanes(p.y);
+  return {p.x, p.y, splat<T>(0.0), splat<T>(0.0),
+          select(finite, statusLane<T>(PointStatus::ok), statusLane<T>(PointStatus::outOfDomain))};
 }
 
-template <int W>
-void finish(const std::array<bool, W>& invalid, LaneSolution<W>& out) {
-  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  for (int k = 0; k < W; ++k) {
-    if (invalid[k]) {
-      out.status[k] = PointStatus::invalidInput;
-      out.iterations[k] = 0;
-    }
-    if (out.status[k] != PointStatus::ok && out.status[k] != PointStatus::singular) {
-      out.x(k) = kNaN;
-      out.y(k) = kNaN;
-      out.residual(k) = kNaN;
-    }
-  }
+/// `invalid` lanes become invalidInput; lanes neither ok nor singular become NaN.
+template <class T>
+void finish(const MaskOf<T>& invalid, Solution<T>& out) {
+  const T nan = splat<T>(std::numeric_limits<double>::quiet_NaN());
+  out.status = select(invalid, statusLane<T>(PointStatus::invalidInput), out.status);
+  out.iterations = select(invalid, splat<T>(0.0), out.iterations);
+  const auto keep =
+      out.status == statusLane<T>(PointStatus::ok) || out.status == statusLane<T>(PointStatus::singular);
+  out.x = select(keep, out.x, nan);
+  out.y = select(keep, out.y, nan);
+  out.residual = select(keep, out.residual, nan);
+}
+
+/// Newton from t, refined by startNearIdentity, for F(p) = t.
+template <class T, class Map, class Jacobian>
+Solution<T> solveFromIdentity(const Map& map, const Jacobian& jacobian, const T& tx,
+                              const T& ty, const SolveOptions& options) {
+  T x = tx;
+  T y = ty;
+  Point2<T> f = map(x, y);
+  startNearIdentity(map, tx, ty, x, y, f, options);
+  return solveNewton2d(map, jacobian, tx, ty, x, y, f, options);
 }
 
 }  // namespace detail
 
-/// Distorted (dx, dy) -> undistorted, W points.
-template <class M, int W>
-void removeLanes(const typename M::Params& p, Lanes<W> dx, Lanes<W> dy,
-                 const SolveOptions& options, LaneSolution<W>& out) {
-  const auto invalid = detail::takeFinite<W>(dx, dy);
+/// Distorted (dx, dy) -> undistorted, on the lanes of T.
+template <class M, class T>
+Solution<T> removeLanes(const typename M::Params& p, T dx, T dy, const SolveOptions& options) {
+  const auto invalid = !(detail::finiteLanes(dx) && detail::finiteLanes(dy));
+  // Non-finite inputs become 0, a harmless value to compute on, and are remembered.
+  dx = select(invalid, splat<T>(0.0), dx);
+  dy = select(invalid, splat<T>(0.0), dy);
+  Solution<T> out;
   if constexpr (M::kClosedForm == ClosedForm::remove) {
-    detail::fromClosedForm<W>(M::undistort(p, dx, dy), out);
-  } else if constexpr (requires { M::template undistortLanes<W>(p, dx, dy, options, out); }) {
-    M::template undistortLanes<W>(p, dx, dy, options, out);
+    out = detail::fromClosedForm(M::undistort(p, dx, dy));
+  } else if constexpr (requires { M::undistortLanes(p, dx, dy, options); }) {
+    out = M::undistortLanes(p, dx, dy, options);
   } else {
-    auto eval = [&p](const Lanes<W>& x, const Lanes<W>& y, Point2<Lanes<W>>& f,
-                     Jacobian2<Lanes<W>>& j) {
-      f = M::distort(p, x, y);
-      j = M::distortJacobian(p, x, y);
-    };
-    solveNewton2d<W>(eval, dx, dy, dx, dy, options, out);
+    out = detail::solveFromIdentity(
+        [&p](const T& x, const T& y) { return M::distort(p, x, y); },
+        [&p](const T& x, const T& y) { return M::distortJacobian(p, x, y); }, dx, dy, options);
   }
-  detail::finish<W>(invalid, out);
+  detail::finish(invalid, out);
+  return out;
 }
 
-/// Undistorted (ux, uy) -> distorted, W points.
-template <class M, int W>
-void applyLanes(const typename M::Params& p, Lanes<W> ux, Lanes<W> uy,
-                const SolveOptions& options, LaneSolution<W>& out) {
-  const auto invalid = detail::takeFinite<W>(ux, uy);
+/// Undistorted (ux, uy) -> distorted, on the lanes of T.
+template <class M, class T>
+Solution<T> applyLanes(const typename M::Params& p, T ux, T uy, const SolveOptions& options) {
+  const auto invalid = !(detail::finiteLanes(ux) && detail::finiteLanes(uy));
+  ux = select(invalid, splat<T>(0.0), ux);
+  uy = select(invalid, splat<T>(0.0), uy);
+  Solution<T> out;
   if constexpr (M::kClosedForm == ClosedForm::apply) {
-    detail::fromClosedForm<W>(M::distort(p, ux, uy), out);
-  } else if constexpr (requires { M::template distortLanes<W>(p, ux, uy, options, out); }) {
-    M::template distortLanes<W>(p, ux, uy, options, out);
+    out = detail::fromClosedForm(M::distort(p, ux, uy));
+  } else if constexpr (requires { M::distortLanes(p, ux, uy, options); }) {
+    out = M::distortLanes(p, ux, uy, options);
   } else {
-    auto eval = [&p](const Lanes<W>& x, const Lanes<W>& y, Point2<Lanes<W>>& f,
-                     Jacobian2<Lanes<W>>& j) {
-      f = M::undistort(p, x, y);
-      j = M::undistortJacobian(p, x, y);
-    };
-    solveNewton2d<W>(eval, ux, uy, ux, uy, options, out);
+    out = detail::solveFromIdentity(
+        [&p](const T& x, const T& y) { return M::undistort(p, x, y); },
+        [&p](const T& x, const T& y) { return M::undistortJacobian(p, x, y); }, ux, uy, options);
   }
-  detail::finish<W>(invalid, out);
+  detail::finish(invalid, out);
+  return out;
 }
 
 }  // namespace swath::distortion

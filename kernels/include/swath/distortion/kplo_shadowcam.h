@@ -54,12 +54,13 @@ struct KploShadowCam {
     return {splat<T>(1.0), splat<T>(0.0), splat<T>(0.0), 1.0 + 3.0 * p.k * dy * dy};
   }
 
-  template <int W>
-  static void distortLanes(const Params& p, const Lanes<W>& ux, const Lanes<W>& uy,
-                           const SolveOptions& options, LaneSolution<W>& out) {
-    invertOddRadial<W>(p.inverse, uy.abs(), options, out);
-    out.y = select(uy < 0.0, Lanes<W>(-out.x), out.x);
+  template <class T>
+  static Solution<T> distortLanes(const Params& p, const T& ux, const T& uy,
+                                  const SolveOptions& options) {
+    Solution<T> out = invertOddRadial(p.inverse, absOf(uy), options);
+    out.y = select(uy < 0.0, T(-out.x), out.x);
     out.x = ux;
+    return out;
   }
 };
 

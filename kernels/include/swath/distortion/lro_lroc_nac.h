@@ -59,18 +59,19 @@ struct LroLrocNac {
     return {splat<T>(1.0), splat<T>(0.0), splat<T>(0.0), (1.0 - ky2) / (den * den)};
   }
 
-  template <int W>
-  static void distortLanes(const Params& p, const Lanes<W>& ux, const Lanes<W>& uy,
-                           const SolveOptions& /*options*/, LaneSolution<W>& out) {
-    const Lanes<W> disc = 1.0 - 4.0 * p.k * uy * uy;
+  template <class T>
+  static Solution<T> distortLanes(const Params& p, const T& ux, const T& uy,
+                                  const SolveOptions& /*options*/) {
+    const T disc = 1.0 - 4.0 * p.k * uy * uy;
+    Solution<T> out;
     out.x = ux;
-    out.y = 2.0 * uy / (1.0 + disc.sqrt());
-    const Point2<Lanes<W>> back = undistort(p, out.x, out.y);
-    out.residual = maxAbs(Lanes<W>(back.x - ux), Lanes<W>(back.y - uy));
-    out.iterations.fill(0);
-    for (int k = 0; k < W; ++k) {
-      out.status[k] = disc(k) >= 0.0 ? PointStatus::ok : PointStatus::outOfDomain;
-    }
+    out.y = 2.0 * uy / (1.0 + sqrtOf(disc));
+    const Point2<T> back = undistort(p, out.x, out.y);
+    out.residual = maxAbs(T(back.x - ux), T(back.y - uy));
+    out.iterations = splat<T>(0.0);
+    out.status = select(disc >= 0.0, statusLane<T>(PointStatus::ok),
+                        statusLane<T>(PointStatus::outOfDomain));
+    return out;
   }
 };
 

@@ -1,28 +1,35 @@
 #pragma once
 /// The one generic 2-D solver of the distortion models: Newton's method with the analytic
 /// Jacobian, for the direction of a model that has no closed form. It finds p with F(p) = t,
-/// starting from a guess, W points at once (W = 1 for the scalar face).
+/// on any lane type (lanes.h): one point with T = double (the scalar face), a SIMD vector of
+/// points in the batch face. Every lane stops on its own (per-lane masks).
 ///
-/// Each step is p <- p - J(p)^-1 (F(p) - t), clamped to at most
+/// Start (startNearIdentity): the distortion models are close to the identity, so the guess
+/// p = t is refined by at most kStartSteps fixed-point steps p <- p - (F(p) - t), each one
+/// first-order exact in the distortion (p = 2t - F(t) is the one-step closed-form inverse). A
+/// lane keeps a step only where it lowers the residual (max norm), and stops once the residual
+/// is below a quarter of `precision`, so that most points need one Newton step. A map that is
+/// far from the identity (or singular, simpleFramerISD's) keeps its better guess, often t.
+///
+/// Each Newton step is p <- p - J(p)^-1 (F(p) - t), clamped to at most
 /// `maxStepRelative * (1 mm + |t|)` (max norm) so that a far-off first step cannot throw the
-/// iterate out of the region where the model means anything. A point stops ("freezes") at the
-/// first step no longer than `precision`; because one Newton step squares the error, the frozen
-/// iterate is then far closer than `precision` to the root. It is accepted (`ok`) when its
-/// residual |F(p) - t| is at most `tolerance`. A point whose Jacobian is singular stops at the
-/// latest iterate with status `singular` (QUIRKS D8); one that has not stopped after
+/// iterate out of the region where the model means anything. A lane stops ("freezes") at the
+/// first step no longer than `precision`; because one Newton step squares the error, the
+/// frozen iterate is then far closer than `precision` to the root. It is accepted (`ok`) when
+/// its residual |F(p) - t| is at most `tolerance`. A lane whose Jacobian is singular stops at
+/// the latest iterate with status `singular` (QUIRKS D8); one that has not stopped after
 /// `maxIterations` steps is `notConverged`.
 ///
 /// The singularity test is scale-aware: |det J| <= singularRatio * (|Jxx Jyy| + |Jxy Jyx|), i.e.
 /// the determinant has cancelled to (almost) nothing relative to its own terms. An absolute test
 /// (the reference's |det| < 1e-6) depends on the unit of the focal plane.
 ///
-/// Frozen points are never touched again, so every point takes exactly the steps it would take
-/// alone: W points solved together equal W points solved one by one, bit for bit.
+/// Frozen lanes are never touched again, so every point takes exactly the steps it would take
+/// alone: a vector of points solved together equals the points solved one by one, bit for bit.
 
 #include <swath/distortion/lanes.h>
 #include <swath/point_status.h>
 
-#include <array>
 #include <limits>
 
 namespace swath::distortion {
@@ -40,85 +47,104 @@ struct SolveOptions {
   double singularRatio = 1.0e-12;
 };
 
-/// The outcome for W points.
-template <int W>
-struct LaneSolution {
-  Lanes<W> x;
-  Lanes<W> y;
-  Lanes<W> residual;  ///< |F(p) - t|, max norm, mm (0 for closed-form directions)
-  std::array<PointStatus, W> status;
-  std::array<int, W> iterations;
+/// The outcome for the lanes of T. The status and the iteration count are carried as lane
+/// values (a PointStatus as its number), so that the same selects update them as the
+/// coordinates.
+template <class T>
+struct Solution {
+  T x;
+  T y;
+  T residual;    ///< |F(p) - t|, max norm, mm (0 for closed-form directions)
+  T iterations;  ///< Newton steps taken
+  T status;      ///< statusLane(PointStatus)
 };
+
+/// A PointStatus as a lane value.
+template <class T>
+T statusLane(PointStatus s) {
+  return splat<T>(static_cast<double>(s));
+}
 
 /// How close to a value rounding lets an iterate or a residual get: a step or residual below
 /// this cannot be told from zero, so it counts as reaching any requested precision.
-inline double roundingFloor(double magnitude) {
+template <class T>
+T roundingFloor(const T& magnitude) {
   constexpr double kUlps = 8.0;
   return kUlps * std::numeric_limits<double>::epsilon() * (1.0 + magnitude);
 }
 
-/// Solve F(p) = (tx, ty) from (x, y). `eval(x, y, f, j)` writes F and its Jacobian at (x, y)
-/// (both Lanes<W>). Every lane is solved; callers put a harmless value (0) in lanes they will
-/// discard.
-template <int W, class Eval>
-void solveNewton2d(Eval&& eval, const Lanes<W>& tx, const Lanes<W>& ty, Lanes<W> x, Lanes<W> y,
-                   const SolveOptions& options, LaneSolution<W>& out) {
-  std::array<bool, W> active;
-  active.fill(true);
-  out.status.fill(PointStatus::notConverged);
-  out.iterations.fill(0);
-  int activeCount = W;
+/// Fixed-point steps before Newton (see the file comment).
+inline constexpr int kStartSteps = 3;
 
-  Point2<Lanes<W>> f;
-  Jacobian2<Lanes<W>> j;
-  const Lanes<W> clamp = options.maxStepRelative * (1.0 + maxAbs(tx, ty));
+/// Refines the guess (x, y) of F(p) = (tx, ty); `f` is F(x, y) on entry and on return.
+template <class T, class Map>
+void startNearIdentity(const Map& map, const T& tx, const T& ty, T& x, T& y, Point2<T>& f,
+                       const SolveOptions& options) {
+  T residual = maxAbs(T(f.x - tx), T(f.y - ty));
+  const double enough = 0.25 * options.precision;
+  auto going = residual > enough;
+  for (int step = 0; step < kStartSteps && anyOf(going); ++step) {
+    const T nx = x - (f.x - tx);
+    const T ny = y - (f.y - ty);
+    const Point2<T> nf = map(nx, ny);
+    const T nr = maxAbs(T(nf.x - tx), T(nf.y - ty));
+    const auto better = going && nr < residual;
+    x = select(better, nx, x);
+    y = select(better, ny, y);
+    f.x = select(better, nf.x, f.x);
+    f.y = select(better, nf.y, f.y);
+    residual = select(better, nr, residual);
+    going = better && nr > enough;
+  }
+}
 
-  for (int iteration = 0; iteration < options.maxIterations && activeCount > 0; ++iteration) {
-    eval(x, y, f, j);
-    const Lanes<W> rx = f.x - tx;
-    const Lanes<W> ry = f.y - ty;
-    const Lanes<W> det = j.xx * j.yy - j.xy * j.yx;
-    const Lanes<W> scale = (j.xx * j.yy).abs() + (j.xy * j.yx).abs();
-    Lanes<W> sx = (j.yy * rx - j.xy * ry) / det;
-    Lanes<W> sy = (j.xx * ry - j.yx * rx) / det;
-    const Lanes<W> length = maxAbs(sx, sy);
-    const Lanes<W> shrink = select(length > clamp, Lanes<W>(clamp / length), splat<Lanes<W>>(1.0));
-    sx *= shrink;
-    sy *= shrink;
+/// Solve F(p) = (tx, ty) from (x, y), where f = F(x, y). `map(x, y)` gives F as a Point2<T>,
+/// `jacobian(x, y)` its Jacobian2<T>. Every lane is solved; callers put a harmless value (0)
+/// in lanes they will discard.
+template <class T, class Map, class Jacobian>
+Solution<T> solveNewton2d(const Map& map, const Jacobian& jacobian, const T& tx, const T& ty,
+                          T x, T y, Point2<T> f, const SolveOptions& options) {
+  const T ok = statusLane<T>(PointStatus::ok);
+  T status = statusLane<T>(PointStatus::notConverged);
+  T iterations = splat<T>(0.0);
+  auto active = everyLane<T>();
+  const T clamp = options.maxStepRelative * (1.0 + maxAbs(tx, ty));
 
-    for (int k = 0; k < W; ++k) {
-      if (!active[k]) continue;
-      ++out.iterations[k];
-      // `!(a > b)` so that a NaN determinant counts as singular.
-      if (!(std::abs(det(k)) > options.singularRatio * scale(k))) {
-        out.status[k] = PointStatus::singular;
-        active[k] = false;
-        --activeCount;
-        continue;
-      }
-      x(k) -= sx(k);
-      y(k) -= sy(k);
-      const double step = length(k) * shrink(k);
-      if (step <= options.precision ||
-          step <= roundingFloor(std::abs(x(k)) + std::abs(y(k)))) {
-        out.status[k] = PointStatus::ok;
-        active[k] = false;
-        --activeCount;
-      }
+  for (int iteration = 0; iteration < options.maxIterations && anyOf(active); ++iteration) {
+    const Jacobian2<T> j = jacobian(x, y);
+    const T rx = f.x - tx;
+    const T ry = f.y - ty;
+    const T det = j.xx * j.yy - j.xy * j.yx;
+    const T scale = absOf(j.xx * j.yy) + absOf(j.xy * j.yx);
+    T sx = (j.yy * rx - j.xy * ry) / det;
+    T sy = (j.xx * ry - j.yx * rx) / det;
+    T length = maxAbs(sx, sy);
+    const auto far = length > clamp;
+    if (anyOf(far)) {  // the division only where some lane needs it; others keep their bits
+      const T shrink = select(far, T(clamp / length), splat<T>(1.0));
+      sx = sx * shrink;
+      sy = sy * shrink;
+      length = length * shrink;
     }
+    iterations = select(active, T(iterations + 1.0), iterations);
+    // `!(a > b)` so that a NaN determinant counts as singular.
+    const auto singular = active && !(absOf(det) > options.singularRatio * scale);
+    status = select(singular, statusLane<T>(PointStatus::singular), status);
+    const auto moving = active && !singular;
+    x = select(moving, T(x - sx), x);
+    y = select(moving, T(y - sy), y);
+    const auto converged = moving && (length <= options.precision ||
+                                      length <= roundingFloor(T(absOf(x) + absOf(y))));
+    status = select(converged, ok, status);
+    active = moving && !converged;
+    f = map(x, y);
   }
 
-  eval(x, y, f, j);
-  out.residual = maxAbs(Lanes<W>(f.x - tx), Lanes<W>(f.y - ty));
-  for (int k = 0; k < W; ++k) {
-    if (out.status[k] == PointStatus::ok &&
-        !(out.residual(k) <= options.tolerance ||
-          out.residual(k) <= roundingFloor(std::abs(tx(k)) + std::abs(ty(k))))) {
-      out.status[k] = PointStatus::notConverged;
-    }
-  }
-  out.x = x;
-  out.y = y;
+  const T residual = maxAbs(T(f.x - tx), T(f.y - ty));
+  const auto rejected = status == ok && !(residual <= options.tolerance ||
+                                          residual <= roundingFloor(T(absOf(tx) + absOf(ty))));
+  status = select(rejected, statusLane<T>(PointStatus::notConverged), status);
+  return {x, y, residual, iterations, status};
 }
 
 }  // namespace swath::distortion

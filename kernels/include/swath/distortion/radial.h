@@ -64,14 +64,15 @@ struct Radial {
             f - twoSlope * dy * dy};
   }
 
-  template <int W>
-  static void distortLanes(const Params& p, const Lanes<W>& ux, const Lanes<W>& uy,
-                           const SolveOptions& options, LaneSolution<W>& out) {
-    const Lanes<W> ru = (ux * ux + uy * uy).sqrt();
-    invertOddRadial<W>(p.inverse, ru, options, out);
-    const Lanes<W> scale = select(ru > 0.0, Lanes<W>(out.x / ru), splat<Lanes<W>>(1.0));
+  template <class T>
+  static Solution<T> distortLanes(const Params& p, const T& ux, const T& uy,
+                                  const SolveOptions& options) {
+    const T ru = sqrtOf(T(ux * ux + uy * uy));
+    Solution<T> out = invertOddRadial(p.inverse, ru, options);
+    const T scale = select(ru > 0.0, T(out.x / ru), splat<T>(1.0));
     out.x = ux * scale;
     out.y = uy * scale;
+    return out;
   }
 };
 
