@@ -4,14 +4,41 @@
 #include <swath/error.h>
 
 #include <cmath>
+#include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <type_traits>
+#include <vector>
 
 namespace swath {
 namespace {
 
 std::span<const double> asSpan(const std::vector<double>& v) { return {v.data(), v.size()}; }
+
+/// The seed functions take their coefficients on every call. A model fits its start table
+/// once, when built (radial_inverse.h), which costs microseconds: far too much per point. So
+/// each thread keeps the last model it built and reuses it while the type, coefficients and
+/// focal length are the same (the usual loop over the points of one camera).
+const DistortionModel& modelFor(DistortionType type, const std::vector<double>& coefficients,
+                                double focalLength, std::string_view function) {
+  struct Last {
+    DistortionType type = RADIAL;
+    double focalLength = 0.0;
+    std::vector<double> coefficients;
+    std::optional<DistortionModel> model;
+  };
+  thread_local Last last;
+  if (!(last.model && last.type == type && last.focalLength == focalLength &&
+        last.coefficients == coefficients)) {
+    last.model.reset();
+    last.model.emplace(type, asSpan(coefficients), focalLength, function);
+    last.type = type;
+    last.focalLength = focalLength;
+    last.coefficients = coefficients;
+  }
+  return *last.model;
+}
 
 /// The reference raises an error where a model's remove is undefined at a finite point
 /// (LROLROCNAC with 1 + k dy^2 = 0); models that say so in kRemoveDomainMessage keep that.
@@ -32,8 +59,8 @@ void throwIfRemoveUndefined(const DistortionModel& model, double dx, double dy,
 void removeDistortion(double dx, double dy, double& ux, double& uy,
                       const std::vector<double>& opticalDistCoeffs, double focalLength,
                       DistortionType distortionType, double tolerance) {
-  const DistortionModel model(distortionType, asSpan(opticalDistCoeffs), focalLength,
-                              "removeDistortion");
+  const DistortionModel& model =
+      modelFor(distortionType, opticalDistCoeffs, focalLength, "removeDistortion");
   SolveOptions options;
   options.precision = tolerance;
   options.tolerance = tolerance;
@@ -46,8 +73,8 @@ void removeDistortion(double dx, double dy, double& ux, double& uy,
 void applyDistortion(double ux, double uy, double& dx, double& dy,
                      const std::vector<double>& opticalDistCoeffs, double focalLength,
                      DistortionType distortionType, double desiredPrecision, double tolerance) {
-  const DistortionModel model(distortionType, asSpan(opticalDistCoeffs), focalLength,
-                              "applyDistortion");
+  const DistortionModel& model =
+      modelFor(distortionType, opticalDistCoeffs, focalLength, "applyDistortion");
   SolveOptions options;
   options.precision = desiredPrecision;
   options.tolerance = tolerance;
