@@ -16,28 +16,47 @@
 #include <swath/distortion_models.h>
 #include <swath/simd_target.h>
 
+#include <algorithm>
 #include <cstring>
+#include <type_traits>
 #include <variant>
 
 HWY_BEFORE_NAMESPACE();
 namespace swath::simd::HWY_NAMESPACE {
 
-/// The model M one way over n points: whole vectors, then the last partial vector padded with
+/// Vectors per lane value for model M (lane_vector-inl.h): two, but one for TRANSVERSE, whose
+/// 40 coefficients and 2-D Newton step leave few registers for a second vector. Measured under
+/// load, interleaved runs: two vectors gave 1.2x to 2x on the radial inverses and KAGUYALISM,
+/// and nothing (12 against 17 Mpts/s, within the noise) on TRANSVERSE.
+template <class M>
+inline constexpr int kVectorsFor = std::is_same_v<M, distortion::Transverse> ? 1 : 2;
+
+/// The model M one way over n points: whole lane values, then the last partial one padded with
 /// copies of its last point.
 template <class M, bool kRemove>
 HWY_FLATTEN void RunModel(const typename M::Params& p, const double* HWY_RESTRICT inX,
                           const double* HWY_RESTRICT inY, double* outX, double* outY,
                           PointStatus* HWY_RESTRICT status, std::size_t n,
                           const distortion::SolveOptions& options) {
-  const LaneTag d;
-  const std::size_t lanes = hn::Lanes(d);
-  const auto ok = hn::Set(d, static_cast<double>(PointStatus::ok));
+  constexpr int N = kVectorsFor<M>;
+  using LaneVector = LaneVectorOf<N>;
+  const std::size_t lanes = laneCount<N>();
+  HWY_ALIGN double bufferX[kMaxLanes];
+  HWY_ALIGN double bufferY[kMaxLanes];
   HWY_ALIGN double codes[kMaxLanes];
+  static_assert(kMaxLanes >= N * 8, "room for N vectors of AVX-512 doubles");
   for (std::size_t i = 0; i < n; i += lanes) {
     const std::size_t count = std::min(lanes, n - i);
     const bool full = count == lanes;
-    const LaneVector x{full ? hn::LoadU(d, inX + i) : LoadPadded(d, inX + i, count)};
-    const LaneVector y{full ? hn::LoadU(d, inY + i) : LoadPadded(d, inY + i, count)};
+    if (!full) {
+      // The last partial group: copies of its last point in the padding lanes.
+      for (std::size_t k = 0; k < lanes; ++k) {
+        bufferX[k] = inX[i + std::min(k, count - 1)];
+        bufferY[k] = inY[i + std::min(k, count - 1)];
+      }
+    }
+    const LaneVector x = loadLanes<N>(full ? inX + i : bufferX);
+    const LaneVector y = loadLanes<N>(full ? inY + i : bufferY);
     distortion::Solution<LaneVector> s;
     if constexpr (kRemove) {
       s = distortion::removeLanes<M>(p, x, y, options);
@@ -45,17 +64,19 @@ HWY_FLATTEN void RunModel(const typename M::Params& p, const double* HWY_RESTRIC
       s = distortion::applyLanes<M>(p, x, y, options);
     }
     if (full) {
-      hn::StoreU(s.x.v, d, outX + i);
-      hn::StoreU(s.y.v, d, outY + i);
+      storeLanes(s.x, outX + i);
+      storeLanes(s.y, outY + i);
     } else {
-      StorePartial(d, s.x.v, outX + i, count);
-      StorePartial(d, s.y.v, outY + i, count);
+      storeLanes(s.x, bufferX);
+      storeLanes(s.y, bufferY);
+      std::memcpy(outX + i, bufferX, count * sizeof(double));
+      std::memcpy(outY + i, bufferY, count * sizeof(double));
     }
-    if (hn::AllTrue(d, hn::Eq(s.status.v, ok))) {
+    if (allOf(s.status == static_cast<double>(PointStatus::ok))) {
       std::memset(static_cast<void*>(status + i), 0, count * sizeof(PointStatus));
       static_assert(static_cast<int>(PointStatus::ok) == 0);
     } else {
-      hn::Store(s.status.v, d, codes);
+      storeLanes(s.status, codes);
       for (std::size_t k = 0; k < count; ++k) {
         status[i + k] = static_cast<PointStatus>(static_cast<int>(codes[k]));
       }

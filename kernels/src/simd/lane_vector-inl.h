@@ -1,4 +1,4 @@
-// A Highway vector of doubles as a lane type of distortion/lanes.h: the arithmetic operators
+// Highway vectors of doubles (N of them, LaneVectorOf<N>) as a lane type of distortion/lanes.h: the arithmetic operators
 // (a double on either side), comparisons giving a LaneMask, and select / absOf / sqrtOf /
 // truncOf / gatherOf / anyOf found by argument-dependent lookup, so that the models' formula
 // templates (written once, for T = double too) run on whole vectors. Plain Highway operations,
@@ -18,62 +18,155 @@
 
 #include <hwy/highway.h>
 
+#include <cstddef>
+
 HWY_BEFORE_NAMESPACE();
 namespace swath::simd::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
 using LaneTag = hn::ScalableTag<double>;
+using Vd = hn::Vec<LaneTag>;
+using Md = hn::Mask<LaneTag>;
 
-struct LaneMask {
-  hn::Mask<LaneTag> m;
+/// N vectors per lane value: with N = 2, two independent vectors per operation, so that the
+/// long dependency chains of the solvers (sqrt, divisions, gathers) of one overlap with the
+/// other's. N = 1 where the model keeps too many values live for two (TRANSVERSE).
+template <int N>
+struct LaneMaskOf {
+  Md m[N];
 };
 
-struct LaneVector {
-  hn::Vec<LaneTag> v;
-  static LaneVector Constant(double c) { return {hn::Set(LaneTag(), c)}; }
+template <int N>
+struct LaneVectorOf {
+  Vd v[N];
+  static LaneVectorOf Constant(double c) {
+    LaneVectorOf r;
+    for (int k = 0; k < N; ++k) r.v[k] = hn::Set(LaneTag(), c);
+    return r;
+  }
 };
 
-inline hn::Vec<LaneTag> vec(double c) { return hn::Set(LaneTag(), c); }
+/// Lanes of one LaneVectorOf<N>.
+template <int N>
+inline std::size_t laneCount() { return N * hn::Lanes(LaneTag()); }
 
-inline LaneVector operator+(LaneVector a, LaneVector b) { return {hn::Add(a.v, b.v)}; }
-inline LaneVector operator-(LaneVector a, LaneVector b) { return {hn::Sub(a.v, b.v)}; }
-inline LaneVector operator*(LaneVector a, LaneVector b) { return {hn::Mul(a.v, b.v)}; }
-inline LaneVector operator/(LaneVector a, LaneVector b) { return {hn::Div(a.v, b.v)}; }
-inline LaneVector operator+(LaneVector a, double b) { return {hn::Add(a.v, vec(b))}; }
-inline LaneVector operator-(LaneVector a, double b) { return {hn::Sub(a.v, vec(b))}; }
-inline LaneVector operator*(LaneVector a, double b) { return {hn::Mul(a.v, vec(b))}; }
-inline LaneVector operator/(LaneVector a, double b) { return {hn::Div(a.v, vec(b))}; }
-inline LaneVector operator+(double a, LaneVector b) { return {hn::Add(vec(a), b.v)}; }
-inline LaneVector operator-(double a, LaneVector b) { return {hn::Sub(vec(a), b.v)}; }
-inline LaneVector operator*(double a, LaneVector b) { return {hn::Mul(vec(a), b.v)}; }
-inline LaneVector operator/(double a, LaneVector b) { return {hn::Div(vec(a), b.v)}; }
-inline LaneVector operator-(LaneVector a) { return {hn::Neg(a.v)}; }
-
-inline LaneMask operator<(LaneVector a, LaneVector b) { return {hn::Lt(a.v, b.v)}; }
-inline LaneMask operator<=(LaneVector a, LaneVector b) { return {hn::Le(a.v, b.v)}; }
-inline LaneMask operator>(LaneVector a, LaneVector b) { return {hn::Gt(a.v, b.v)}; }
-inline LaneMask operator>=(LaneVector a, LaneVector b) { return {hn::Ge(a.v, b.v)}; }
-inline LaneMask operator==(LaneVector a, LaneVector b) { return {hn::Eq(a.v, b.v)}; }
-inline LaneMask operator<(LaneVector a, double b) { return {hn::Lt(a.v, vec(b))}; }
-inline LaneMask operator<=(LaneVector a, double b) { return {hn::Le(a.v, vec(b))}; }
-inline LaneMask operator>(LaneVector a, double b) { return {hn::Gt(a.v, vec(b))}; }
-inline LaneMask operator>=(LaneVector a, double b) { return {hn::Ge(a.v, vec(b))}; }
-inline LaneMask operator==(LaneVector a, double b) { return {hn::Eq(a.v, vec(b))}; }
-
-inline LaneMask operator&&(LaneMask a, LaneMask b) { return {hn::And(a.m, b.m)}; }
-inline LaneMask operator||(LaneMask a, LaneMask b) { return {hn::Or(a.m, b.m)}; }
-inline LaneMask operator!(LaneMask a) { return {hn::Not(a.m)}; }
-
-inline LaneVector select(LaneMask c, LaneVector a, LaneVector b) {
-  return {hn::IfThenElse(c.m, a.v, b.v)};
+template <int N, class F>
+inline LaneVectorOf<N> each(F f) {
+  LaneVectorOf<N> r;
+  for (int k = 0; k < N; ++k) r.v[k] = f(k);
+  return r;
 }
-inline bool anyOf(LaneMask m) { return !hn::AllFalse(LaneTag(), m.m); }
-inline LaneVector absOf(LaneVector a) { return {hn::Abs(a.v)}; }
-inline LaneVector sqrtOf(LaneVector a) { return {hn::Sqrt(a.v)}; }
-inline LaneVector truncOf(LaneVector a) { return {hn::Trunc(a.v)}; }
-inline LaneVector gatherOf(const double* table, LaneVector index) {
+
+template <int N, class F>
+inline LaneMaskOf<N> eachMask(F f) {
+  LaneMaskOf<N> r;
+  for (int k = 0; k < N; ++k) r.m[k] = f(k);
+  return r;
+}
+
+inline Vd vec(double c) { return hn::Set(LaneTag(), c); }
+
+#define SWATH_LANE_ARITHMETIC(op, fn)                                                      \
+  template <int N>                                                                         \
+  inline LaneVectorOf<N> operator op(LaneVectorOf<N> a, LaneVectorOf<N> b) {               \
+    return each<N>([&](int k) { return hn::fn(a.v[k], b.v[k]); });                        \
+  }                                                                                        \
+  template <int N>                                                                         \
+  inline LaneVectorOf<N> operator op(LaneVectorOf<N> a, double b) {                        \
+    const Vd vb = vec(b);                                                                  \
+    return each<N>([&](int k) { return hn::fn(a.v[k], vb); });                             \
+  }                                                                                        \
+  template <int N>                                                                         \
+  inline LaneVectorOf<N> operator op(double a, LaneVectorOf<N> b) {                        \
+    const Vd va = vec(a);                                                                  \
+    return each<N>([&](int k) { return hn::fn(va, b.v[k]); });                             \
+  }
+SWATH_LANE_ARITHMETIC(+, Add)
+SWATH_LANE_ARITHMETIC(-, Sub)
+SWATH_LANE_ARITHMETIC(*, Mul)
+SWATH_LANE_ARITHMETIC(/, Div)
+#undef SWATH_LANE_ARITHMETIC
+
+template <int N>
+inline LaneVectorOf<N> operator-(LaneVectorOf<N> a) {
+  return each<N>([&](int k) { return hn::Neg(a.v[k]); });
+}
+
+#define SWATH_LANE_COMPARISON(op, fn)                                                      \
+  template <int N>                                                                         \
+  inline LaneMaskOf<N> operator op(LaneVectorOf<N> a, LaneVectorOf<N> b) {                 \
+    return eachMask<N>([&](int k) { return hn::fn(a.v[k], b.v[k]); });                    \
+  }                                                                                        \
+  template <int N>                                                                         \
+  inline LaneMaskOf<N> operator op(LaneVectorOf<N> a, double b) {                          \
+    const Vd vb = vec(b);                                                                  \
+    return eachMask<N>([&](int k) { return hn::fn(a.v[k], vb); });                         \
+  }
+SWATH_LANE_COMPARISON(<, Lt)
+SWATH_LANE_COMPARISON(<=, Le)
+SWATH_LANE_COMPARISON(>, Gt)
+SWATH_LANE_COMPARISON(>=, Ge)
+SWATH_LANE_COMPARISON(==, Eq)
+#undef SWATH_LANE_COMPARISON
+
+template <int N>
+inline LaneMaskOf<N> operator&&(LaneMaskOf<N> a, LaneMaskOf<N> b) {
+  return eachMask<N>([&](int k) { return hn::And(a.m[k], b.m[k]); });
+}
+template <int N>
+inline LaneMaskOf<N> operator||(LaneMaskOf<N> a, LaneMaskOf<N> b) {
+  return eachMask<N>([&](int k) { return hn::Or(a.m[k], b.m[k]); });
+}
+template <int N>
+inline LaneMaskOf<N> operator!(LaneMaskOf<N> a) {
+  return eachMask<N>([&](int k) { return hn::Not(a.m[k]); });
+}
+
+template <int N>
+inline LaneVectorOf<N> select(LaneMaskOf<N> c, LaneVectorOf<N> a, LaneVectorOf<N> b) {
+  return each<N>([&](int k) { return hn::IfThenElse(c.m[k], a.v[k], b.v[k]); });
+}
+template <int N>
+inline bool anyOf(LaneMaskOf<N> m) {
+  bool any = false;
+  for (int k = 0; k < N; ++k) any = any || !hn::AllFalse(LaneTag(), m.m[k]);
+  return any;
+}
+/// Whether every lane of the mask is set.
+template <int N>
+inline bool allOf(LaneMaskOf<N> m) {
+  bool all = true;
+  for (int k = 0; k < N; ++k) all = all && hn::AllTrue(LaneTag(), m.m[k]);
+  return all;
+}
+template <int N>
+inline LaneVectorOf<N> absOf(LaneVectorOf<N> a) {
+  return each<N>([&](int k) { return hn::Abs(a.v[k]); });
+}
+template <int N>
+inline LaneVectorOf<N> sqrtOf(LaneVectorOf<N> a) {
+  return each<N>([&](int k) { return hn::Sqrt(a.v[k]); });
+}
+template <int N>
+inline LaneVectorOf<N> truncOf(LaneVectorOf<N> a) {
+  return each<N>([&](int k) { return hn::Trunc(a.v[k]); });
+}
+template <int N>
+inline LaneVectorOf<N> gatherOf(const double* table, LaneVectorOf<N> index) {
   const hn::RebindToSigned<LaneTag> di;
-  return {hn::GatherIndex(LaneTag(), table, hn::ConvertTo(di, index.v))};
+  return each<N>([&](int k) { return hn::GatherIndex(LaneTag(), table, hn::ConvertTo(di, index.v[k])); });
+}
+
+/// Loads laneCount() doubles (unaligned) / stores them.
+template <int N>
+inline LaneVectorOf<N> loadLanes(const double* from) {
+  const std::size_t lanes = hn::Lanes(LaneTag());
+  return each<N>([&](int k) { return hn::LoadU(LaneTag(), from + k * lanes); });
+}
+template <int N>
+inline void storeLanes(const LaneVectorOf<N>& a, double* to) {
+  const std::size_t lanes = hn::Lanes(LaneTag());
+  for (int k = 0; k < N; ++k) hn::StoreU(a.v[k], LaneTag(), to + k * lanes);
 }
 
 }  // namespace swath::simd::HWY_NAMESPACE
