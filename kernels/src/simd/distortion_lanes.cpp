@@ -1,0 +1,136 @@
+// Every distortion model both ways as SIMD lanes: direction.h's removeLanes / applyLanes, the
+// very templates the scalar face runs with T = double, instantiated on a Highway vector
+// (lane_vector-inl.h). Iterative directions stop lane by lane (masks), each lane taking the
+// steps the scalar face takes, so every target gives the scalar face's bits and statuses.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "simd/distortion_lanes.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+
+#include <hwy/highway.h>
+
+#include "simd/lane_loops-inl.h"
+#include "simd/lane_vector-inl.h"
+#include "simd/lanes.h"
+
+#include <swath/distortion/direction.h>
+#include <swath/distortion_models.h>
+#include <swath/simd_target.h>
+
+#include <algorithm>
+#include <cstring>
+#include <type_traits>
+#include <variant>
+
+HWY_BEFORE_NAMESPACE();
+namespace swath::simd::HWY_NAMESPACE {
+
+/// Vectors per lane value for model M (lane_vector-inl.h): two, but one for TRANSVERSE, whose
+/// 40 coefficients and 2-D Newton step leave few registers for a second vector. Measured under
+/// load, interleaved runs: two vectors gave 1.2x to 2x on the radial inverses and KAGUYALISM,
+/// and nothing (12 against 17 Mpts/s, within the noise) on TRANSVERSE.
+template <class M>
+inline constexpr int kVectorsFor = std::is_same_v<M, distortion::Transverse> ? 1 : 2;
+
+/// The model M one way over n points: whole lane values, then the last partial one padded with
+/// copies of its last point.
+template <class M, bool kRemove>
+HWY_FLATTEN void RunModel(const typename M::Params& p, const double* HWY_RESTRICT inX,
+                          const double* HWY_RESTRICT inY, double* outX, double* outY,
+                          PointStatus* HWY_RESTRICT status, std::size_t n,
+                          const distortion::SolveOptions& options) {
+  constexpr int N = kVectorsFor<M>;
+  using LaneVector = LaneVectorOf<N>;
+  const std::size_t lanes = laneCount<N>();
+  HWY_ALIGN double bufferX[kMaxLanes];
+  HWY_ALIGN double bufferY[kMaxLanes];
+  HWY_ALIGN double codes[kMaxLanes];
+  static_assert(kMaxLanes >= N * 8, "room for N vectors of AVX-512 doubles");
+  for (std::size_t i = 0; i < n; i += lanes) {
+    const std::size_t count = std::min(lanes, n - i);
+    const bool full = count == lanes;
+    if (!full) {
+      // The last partial group: copies of its last point in the padding lanes.
+      for (std::size_t k = 0; k < lanes; ++k) {
+        bufferX[k] = inX[i + std::min(k, count - 1)];
+        bufferY[k] = inY[i + std::min(k, count - 1)];
+      }
+    }
+    const LaneVector x = loadLanes<N>(full ? inX + i : bufferX);
+    const LaneVector y = loadLanes<N>(full ? inY + i : bufferY);
+    distortion::Solution<LaneVector> s;
+    if constexpr (kRemove) {
+      s = distortion::removeLanes<M>(p, x, y, options);
+    } else {
+      s = distortion::applyLanes<M>(p, x, y, options);
+    }
+    if (full) {
+      storeLanes(s.x, outX + i);
+      storeLanes(s.y, outY + i);
+    } else {
+      storeLanes(s.x, bufferX);
+      storeLanes(s.y, bufferY);
+      std::memcpy(outX + i, bufferX, count * sizeof(double));
+      std::memcpy(outY + i, bufferY, count * sizeof(double));
+    }
+    if (allOf(s.status == static_cast<double>(PointStatus::ok))) {
+      std::memset(static_cast<void*>(status + i), 0, count * sizeof(PointStatus));
+      static_assert(static_cast<int>(PointStatus::ok) == 0);
+    } else {
+      storeLanes(s.status, codes);
+      for (std::size_t k = 0; k < count; ++k) {
+        status[i + k] = static_cast<PointStatus>(static_cast<int>(codes[k]));
+      }
+    }
+  }
+}
+
+template <bool kRemove, class... Models>
+void RunAnyModel(ModelList<Models...>, const DistortionModel& model, const double* inX,
+                 const double* inY, double* outX, double* outY, PointStatus* status,
+                 std::size_t n, const distortion::SolveOptions& options) {
+  const auto& bound = model.bound();
+  (void)((std::holds_alternative<BoundDistortion<Models>>(bound)
+              ? (RunModel<Models, kRemove>(std::get<BoundDistortion<Models>>(bound).params, inX,
+                                           inY, outX, outY, status, n, options),
+                 true)
+              : false) ||
+         ...);
+}
+
+void RemoveDistortion(const DistortionModel& model, const double* inX, const double* inY,
+                      double* outX, double* outY, PointStatus* status, std::size_t n,
+                      const distortion::SolveOptions& options) {
+  RunAnyModel<true>(DistortionModels{}, model, inX, inY, outX, outY, status, n, options);
+}
+
+void ApplyDistortion(const DistortionModel& model, const double* inX, const double* inY,
+                     double* outX, double* outY, PointStatus* status, std::size_t n,
+                     const distortion::SolveOptions& options) {
+  RunAnyModel<false>(DistortionModels{}, model, inX, inY, outX, outY, status, n, options);
+}
+
+}  // namespace swath::simd::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace swath::simd {
+
+HWY_EXPORT(RemoveDistortion);
+HWY_EXPORT(ApplyDistortion);
+
+void removeDistortion(const DistortionModel& model, const double* inX, const double* inY,
+                      double* outX, double* outY, PointStatus* status, std::size_t n,
+                      const distortion::SolveOptions& options) {
+  applySimdEnvironment();
+  HWY_DYNAMIC_DISPATCH(RemoveDistortion)(model, inX, inY, outX, outY, status, n, options);
+}
+
+void applyDistortion(const DistortionModel& model, const double* inX, const double* inY,
+                     double* outX, double* outY, PointStatus* status, std::size_t n,
+                     const distortion::SolveOptions& options) {
+  applySimdEnvironment();
+  HWY_DYNAMIC_DISPATCH(ApplyDistortion)(model, inX, inY, outX, outY, status, n, options);
+}
+
+}  // namespace swath::simd
+#endif  // HWY_ONCE

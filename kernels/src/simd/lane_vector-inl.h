@@ -1,0 +1,175 @@
+// Highway vectors of doubles (N of them, LaneVectorOf<N>) as a lane type of distortion/lanes.h: the arithmetic operators
+// (a double on either side), comparisons giving a LaneMask, and select / absOf / sqrtOf /
+// truncOf / gatherOf / anyOf found by argument-dependent lookup, so that the models' formula
+// templates (written once, for T = double too) run on whole vectors. Plain Highway operations,
+// no FMA: lane k equals the double computation bit for bit.
+//
+// The operators are `inline`, not Highway's always_inline: a model's template is defined
+// outside the per-target region, so its instantiation carries no target attribute, and GCC
+// refuses to force a target function into it. The kernels that use these types are
+// HWY_FLATTEN instead, which inlines the whole chain into the target function. Included once
+// per Highway target (the toggle below is Highway's per-target include guard).
+#if defined(SWATH_SIMD_LANE_VECTOR_INL_H_) == defined(HWY_TARGET_TOGGLE)
+#ifdef SWATH_SIMD_LANE_VECTOR_INL_H_
+#undef SWATH_SIMD_LANE_VECTOR_INL_H_
+#else
+#define SWATH_SIMD_LANE_VECTOR_INL_H_
+#endif
+
+#include <hwy/highway.h>
+
+#include <cstddef>
+
+HWY_BEFORE_NAMESPACE();
+namespace swath::simd::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+using LaneTag = hn::ScalableTag<double>;
+using Vd = hn::Vec<LaneTag>;
+using Md = hn::Mask<LaneTag>;
+
+/// N vectors per lane value: with N = 2, two independent vectors per operation, so that the
+/// long dependency chains of the solvers (sqrt, divisions, gathers) of one overlap with the
+/// other's. N = 1 where the model keeps too many values live for two (TRANSVERSE).
+template <int N>
+struct LaneMaskOf {
+  Md m[N];
+};
+
+template <int N>
+struct LaneVectorOf {
+  Vd v[N];
+  static LaneVectorOf Constant(double c) {
+    LaneVectorOf r;
+    for (int k = 0; k < N; ++k) r.v[k] = hn::Set(LaneTag(), c);
+    return r;
+  }
+};
+
+/// Lanes of one LaneVectorOf<N>.
+template <int N>
+inline std::size_t laneCount() { return N * hn::Lanes(LaneTag()); }
+
+template <int N, class F>
+inline LaneVectorOf<N> each(F f) {
+  LaneVectorOf<N> r;
+  for (int k = 0; k < N; ++k) r.v[k] = f(k);
+  return r;
+}
+
+template <int N, class F>
+inline LaneMaskOf<N> eachMask(F f) {
+  LaneMaskOf<N> r;
+  for (int k = 0; k < N; ++k) r.m[k] = f(k);
+  return r;
+}
+
+inline Vd vec(double c) { return hn::Set(LaneTag(), c); }
+
+#define SWATH_LANE_ARITHMETIC(op, fn)                                                      \
+  template <int N>                                                                         \
+  inline LaneVectorOf<N> operator op(LaneVectorOf<N> a, LaneVectorOf<N> b) {               \
+    return each<N>([&](int k) { return hn::fn(a.v[k], b.v[k]); });                        \
+  }                                                                                        \
+  template <int N>                                                                         \
+  inline LaneVectorOf<N> operator op(LaneVectorOf<N> a, double b) {                        \
+    const Vd vb = vec(b);                                                                  \
+    return each<N>([&](int k) { return hn::fn(a.v[k], vb); });                             \
+  }                                                                                        \
+  template <int N>                                                                         \
+  inline LaneVectorOf<N> operator op(double a, LaneVectorOf<N> b) {                        \
+    const Vd va = vec(a);                                                                  \
+    return each<N>([&](int k) { return hn::fn(va, b.v[k]); });                             \
+  }
+SWATH_LANE_ARITHMETIC(+, Add)
+SWATH_LANE_ARITHMETIC(-, Sub)
+SWATH_LANE_ARITHMETIC(*, Mul)
+SWATH_LANE_ARITHMETIC(/, Div)
+#undef SWATH_LANE_ARITHMETIC
+
+template <int N>
+inline LaneVectorOf<N> operator-(LaneVectorOf<N> a) {
+  return each<N>([&](int k) { return hn::Neg(a.v[k]); });
+}
+
+#define SWATH_LANE_COMPARISON(op, fn)                                                      \
+  template <int N>                                                                         \
+  inline LaneMaskOf<N> operator op(LaneVectorOf<N> a, LaneVectorOf<N> b) {                 \
+    return eachMask<N>([&](int k) { return hn::fn(a.v[k], b.v[k]); });                    \
+  }                                                                                        \
+  template <int N>                                                                         \
+  inline LaneMaskOf<N> operator op(LaneVectorOf<N> a, double b) {                          \
+    const Vd vb = vec(b);                                                                  \
+    return eachMask<N>([&](int k) { return hn::fn(a.v[k], vb); });                         \
+  }
+SWATH_LANE_COMPARISON(<, Lt)
+SWATH_LANE_COMPARISON(<=, Le)
+SWATH_LANE_COMPARISON(>, Gt)
+SWATH_LANE_COMPARISON(>=, Ge)
+SWATH_LANE_COMPARISON(==, Eq)
+#undef SWATH_LANE_COMPARISON
+
+template <int N>
+inline LaneMaskOf<N> operator&&(LaneMaskOf<N> a, LaneMaskOf<N> b) {
+  return eachMask<N>([&](int k) { return hn::And(a.m[k], b.m[k]); });
+}
+template <int N>
+inline LaneMaskOf<N> operator||(LaneMaskOf<N> a, LaneMaskOf<N> b) {
+  return eachMask<N>([&](int k) { return hn::Or(a.m[k], b.m[k]); });
+}
+template <int N>
+inline LaneMaskOf<N> operator!(LaneMaskOf<N> a) {
+  return eachMask<N>([&](int k) { return hn::Not(a.m[k]); });
+}
+
+template <int N>
+inline LaneVectorOf<N> select(LaneMaskOf<N> c, LaneVectorOf<N> a, LaneVectorOf<N> b) {
+  return each<N>([&](int k) { return hn::IfThenElse(c.m[k], a.v[k], b.v[k]); });
+}
+template <int N>
+inline bool anyOf(LaneMaskOf<N> m) {
+  bool any = false;
+  for (int k = 0; k < N; ++k) any = any || !hn::AllFalse(LaneTag(), m.m[k]);
+  return any;
+}
+/// Whether every lane of the mask is set.
+template <int N>
+inline bool allOf(LaneMaskOf<N> m) {
+  bool all = true;
+  for (int k = 0; k < N; ++k) all = all && hn::AllTrue(LaneTag(), m.m[k]);
+  return all;
+}
+template <int N>
+inline LaneVectorOf<N> absOf(LaneVectorOf<N> a) {
+  return each<N>([&](int k) { return hn::Abs(a.v[k]); });
+}
+template <int N>
+inline LaneVectorOf<N> sqrtOf(LaneVectorOf<N> a) {
+  return each<N>([&](int k) { return hn::Sqrt(a.v[k]); });
+}
+template <int N>
+inline LaneVectorOf<N> truncOf(LaneVectorOf<N> a) {
+  return each<N>([&](int k) { return hn::Trunc(a.v[k]); });
+}
+template <int N>
+inline LaneVectorOf<N> gatherOf(const double* table, LaneVectorOf<N> index) {
+  const hn::RebindToSigned<LaneTag> di;
+  return each<N>([&](int k) { return hn::GatherIndex(LaneTag(), table, hn::ConvertTo(di, index.v[k])); });
+}
+
+/// Loads laneCount() doubles (unaligned) / stores them.
+template <int N>
+inline LaneVectorOf<N> loadLanes(const double* from) {
+  const std::size_t lanes = hn::Lanes(LaneTag());
+  return each<N>([&](int k) { return hn::LoadU(LaneTag(), from + k * lanes); });
+}
+template <int N>
+inline void storeLanes(const LaneVectorOf<N>& a, double* to) {
+  const std::size_t lanes = hn::Lanes(LaneTag());
+  for (int k = 0; k < N; ++k) hn::StoreU(a.v[k], LaneTag(), to + k * lanes);
+}
+
+}  // namespace swath::simd::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#endif  // per-target include guard
