@@ -67,6 +67,17 @@ add_test(NAME cli.full_and_read_only_disks
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_full_disk)
 set_tests_properties(cli.full_and_read_only_disks PROPERTIES LABELS cli SKIP_RETURN_CODE 77
                      TIMEOUT 120)
+# The rename moment, made deterministic: a test-only LD_PRELOAD library sends the signal from
+# inside rename(2). Not instrumented, so that it loads ahead of a sanitizer's runtime.
+add_library(swath_signal_at_rename MODULE preload/signal_at_rename.cpp)
+target_link_libraries(swath_signal_at_rename PRIVATE ${CMAKE_DL_LIBS})
+target_compile_options(swath_signal_at_rename PRIVATE -fno-sanitize=all)
+target_link_options(swath_signal_at_rename PRIVATE -fno-sanitize=all)
+swath_set_warnings(swath_signal_at_rename)
+add_test(NAME cli.signal_at_rename
+         COMMAND bash ${cli_scripts}/signal_at_rename.sh $<TARGET_FILE:swath>
+                 $<TARGET_FILE:swath_signal_at_rename> ${CMAKE_CURRENT_BINARY_DIR}/cli_rename)
+set_tests_properties(cli.signal_at_rename PROPERTIES LABELS "cli;signals" TIMEOUT 300)
 set(SWATH_SOAK_SECONDS 90 CACHE STRING "How long the soak ctest runs random commands (s)")
 add_test(NAME soak.random_runs_and_interruptions
          COMMAND bash ${cli_scripts}/soak.sh $<TARGET_FILE:swath>

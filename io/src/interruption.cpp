@@ -3,6 +3,7 @@
 #include <swath/output_file.h>
 #include <swath/progress.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -13,6 +14,7 @@
 #include <pthread.h>
 #include <thread>
 #include <unistd.h>
+#include <vector>
 
 namespace swath {
 
@@ -26,7 +28,7 @@ std::atomic<bool> exitClaimed{false};
 struct InterruptionReport {
   std::mutex mutex;
   std::string command;
-  std::string outputs;
+  std::vector<std::filesystem::path> outputs;
 };
 
 InterruptionReport& report() {
@@ -43,15 +45,47 @@ sigset_t interruptionSignals() {
   return set;
 }
 
-void recordOutputsInProgress() {
+/// "a, b, c": each path once, in order.
+std::string listOnce(const std::vector<std::filesystem::path>& paths) {
+  std::vector<std::string> seen;
   std::string names;
-  for (const std::filesystem::path& output : outputsInProgress()) {
-    if (names.find(output.string()) != std::string::npos) continue;
-    names.append(names.empty() ? "" : ", ").append(output.string());
+  for (const std::filesystem::path& path : paths) {
+    if (std::find(seen.begin(), seen.end(), path.string()) != seen.end()) continue;
+    seen.push_back(path.string());
+    names.append(names.empty() ? "" : ", ").append(path.string());
   }
+  return names;
+}
+
+void recordOutputsInProgress() {
+  const std::vector<std::filesystem::path> outputs = outputsInProgress();
   InterruptionReport& r = report();
   std::lock_guard lock(r.mutex);
-  r.outputs = names;
+  r.outputs = outputs;
+}
+
+/// "; written: A; not written: B, C": what a user finds complete and what not. The outputs
+/// being written when the signal came, those refused since (still pending) and those taken
+/// back are not written; those moved into place, before or during the signal (a rename under
+/// way), are.
+std::string outcomeOfOutputs() {
+  const std::vector<std::filesystem::path> written = outputsWritten();
+  std::vector<std::filesystem::path> notWritten;
+  {
+    InterruptionReport& r = report();
+    std::lock_guard lock(r.mutex);
+    notWritten = r.outputs;
+  }
+  for (const std::filesystem::path& output : outputsInProgress()) notWritten.push_back(output);
+  for (const std::filesystem::path& output : outputsWithdrawn()) notWritten.push_back(output);
+  std::erase_if(notWritten, [&](const std::filesystem::path& output) {
+    return std::find(written.begin(), written.end(), output) != written.end();
+  });
+  std::string outcome;
+  if (!written.empty()) outcome += "; written: " + listOnce(written);
+  if (!notWritten.empty()) outcome += "; not written: " + listOnce(notWritten);
+  if (outcome.empty()) outcome = "; no output was being written";
+  return outcome;
 }
 
 /// Only one thread ends the process; the other waits for it to do so.
@@ -59,6 +93,7 @@ void recordOutputsInProgress() {
   if (exitClaimed.exchange(true)) {
     for (;;) pause();
   }
+  const std::string outcome = outcomeOfOutputs();
   abandonAllTemporariesForExit();
   const int signal = receivedSignal.load();
   std::string line;
@@ -66,9 +101,7 @@ void recordOutputsInProgress() {
     InterruptionReport& r = report();
     std::lock_guard lock(r.mutex);
     line = "swath: " + r.command + (r.command.empty() ? "" : " ") + "interrupted by " +
-           signalName(signal) +
-           (r.outputs.empty() ? std::string("; no output was being written")
-                              : "; not written: " + r.outputs);
+           signalName(signal) + outcome;
   }
   std::fflush(stdout);
   std::fprintf(stderr, "%s%s\n", terminalBarLineOpen() ? "\n" : "", line.c_str());

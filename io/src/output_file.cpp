@@ -24,6 +24,8 @@ namespace {
 struct PendingOutputs {
   std::mutex mutex;
   std::map<std::filesystem::path, std::filesystem::path> byTemporary;
+  std::vector<std::filesystem::path> written;
+  std::vector<std::filesystem::path> withdrawn;
 };
 
 PendingOutputs& pending() {
@@ -71,6 +73,14 @@ void moveIntoPlace(const std::filesystem::path& temporaryPath,
     if (signal == 0) {
       outputs.byTemporary.erase(temporaryPath);
       std::filesystem::rename(temporaryPath, finalPath, ec);
+      // The side-car in the same critical section: an interruption leaves no temporary
+      // ".aux.xml" behind, and the output is complete with its side-car or absent.
+      std::error_code auxError;
+      if (!ec && std::filesystem::exists(auxPathOf(temporaryPath), auxError)) {
+        std::filesystem::rename(auxPathOf(temporaryPath), auxPathOf(finalPath), auxError);
+        if (auxError) std::filesystem::remove(auxPathOf(temporaryPath), auxError);
+      }
+      if (!ec) outputs.written.push_back(finalPath);
     }
   }
   if (signal != 0) {
@@ -149,6 +159,26 @@ std::vector<std::filesystem::path> outputsInProgress() {
   std::vector<std::filesystem::path> finals;
   for (const auto& [temporary, final] : outputs.byTemporary) finals.push_back(final);
   return finals;
+}
+
+std::vector<std::filesystem::path> outputsWritten() {
+  PendingOutputs& outputs = pending();
+  std::lock_guard lock(outputs.mutex);
+  return outputs.written;
+}
+
+void withdrawOutput(const std::filesystem::path& finalPath) noexcept {
+  PendingOutputs& outputs = pending();
+  std::lock_guard lock(outputs.mutex);
+  removeQuietly(finalPath);
+  std::erase(outputs.written, finalPath);
+  outputs.withdrawn.push_back(finalPath);
+}
+
+std::vector<std::filesystem::path> outputsWithdrawn() {
+  PendingOutputs& outputs = pending();
+  std::lock_guard lock(outputs.mutex);
+  return outputs.withdrawn;
 }
 
 void abandonAllTemporariesForExit() noexcept {

@@ -239,9 +239,6 @@ void RasterWriter::commit() {
     abandon();
     throw;
   }
-  if (std::filesystem::exists(auxPath(temporaryPath_), ec)) {
-    std::filesystem::rename(auxPath(temporaryPath_), auxPath(finalPath_), ec);
-  }
   committed_ = true;
 }
 

@@ -6,6 +6,7 @@
 #include <swath/error.h>
 #include <swath/pipelines/output_defaults.h>
 #include <swath/geolocation_vrt.h>
+#include <swath/output_file.h>
 #include <swath/raster.h>
 #include <swath/srs_transform.h>
 #include <swath/surface/dem_intersection.h>
@@ -216,8 +217,7 @@ GeolocationGridResult writeGeolocationGrid(const SensorModel& model, const std::
   try {
     writer.commit();
   } catch (const Error&) {
-    std::error_code ignored;
-    if (!result.vrt.empty()) std::filesystem::remove(result.vrt, ignored);
+    if (!result.vrt.empty()) withdrawOutput(result.vrt);
     throw;
   }
   progress(1.0, "ortho-grid");

@@ -149,10 +149,7 @@ void writeSyntheticScene(const fs::path& outdir, const SyntheticScene& scene,
   } catch (...) {
     // A rename that failed after others succeeded: take those back too, so that the scene is
     // there whole or not at all.
-    for (const fs::path& path : renamed) {
-      std::error_code ec;
-      fs::remove(path, ec);
-    }
+    for (const fs::path& path : renamed) withdrawOutput(path);
     if (madeFolder) {
       std::error_code ec;
       fs::remove(outdir, ec);  // only when empty: every temporary file is gone by now

@@ -21,9 +21,9 @@ namespace swath {
 /// until moveIntoPlace or discardTemporary.
 std::filesystem::path temporaryPathFor(const std::filesystem::path& finalPath);
 
-/// Renames `temporaryPath` to `finalPath`, replacing a file there. Throws swath::Error
-/// (FILE_WRITE) naming finalPath when the rename fails or the process has been interrupted;
-/// the temporary file is then removed.
+/// Renames `temporaryPath` to `finalPath`, replacing a file there, and the ".aux.xml" GDAL
+/// may have put beside it with it. Throws swath::Error (FILE_WRITE) naming finalPath when the
+/// rename fails or the process has been interrupted; the temporary file is then removed.
 void moveIntoPlace(const std::filesystem::path& temporaryPath,
                    const std::filesystem::path& finalPath);
 
@@ -43,6 +43,17 @@ void writeTextFile(const std::filesystem::path& finalPath, std::string_view text
 
 /// The final names of the outputs being written at this moment (temporary files pending).
 std::vector<std::filesystem::path> outputsInProgress();
+
+/// The final names moved into place so far, in order: complete outputs.
+std::vector<std::filesystem::path> outputsWritten();
+
+/// Takes back an output moved into place earlier (its side-car too), for a set of outputs
+/// that must appear whole or not at all; it is then among outputsWithdrawn(), no longer
+/// among outputsWritten().
+void withdrawOutput(const std::filesystem::path& finalPath) noexcept;
+
+/// The outputs taken back by withdrawOutput, in order.
+std::vector<std::filesystem::path> outputsWithdrawn();
 
 /// For a process about to end on a signal: removes every pending temporary file and blocks
 /// every later temporary name and rename (they wait for ever: the process ends first).
