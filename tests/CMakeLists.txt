@@ -78,6 +78,16 @@ add_test(NAME cli.signal_at_rename
          COMMAND bash ${cli_scripts}/signal_at_rename.sh $<TARGET_FILE:swath>
                  $<TARGET_FILE:swath_signal_at_rename> ${CMAKE_CURRENT_BINARY_DIR}/cli_rename)
 set_tests_properties(cli.signal_at_rename PROPERTIES LABELS "cli;signals" TIMEOUT 300)
+# Inputs truncated or removed while they are read, from inside the reads (LD_PRELOAD again).
+add_library(swath_cut_while_reading MODULE preload/cut_while_reading.cpp)
+target_link_libraries(swath_cut_while_reading PRIVATE ${CMAKE_DL_LIBS})
+target_compile_options(swath_cut_while_reading PRIVATE -fno-sanitize=all)
+target_link_options(swath_cut_while_reading PRIVATE -fno-sanitize=all)
+swath_set_warnings(swath_cut_while_reading)
+add_test(NAME cli.inputs_cut_while_read
+         COMMAND bash ${cli_scripts}/cut_while_reading.sh $<TARGET_FILE:swath>
+                 $<TARGET_FILE:swath_cut_while_reading> ${CMAKE_CURRENT_BINARY_DIR}/cli_cut)
+set_tests_properties(cli.inputs_cut_while_read PROPERTIES LABELS cli TIMEOUT 300)
 set(SWATH_SOAK_SECONDS 90 CACHE STRING "How long the soak ctest runs random commands (s)")
 add_test(NAME soak.random_runs_and_interruptions
          COMMAND bash ${cli_scripts}/soak.sh $<TARGET_FILE:swath>

@@ -234,10 +234,21 @@ std::vector<std::uint8_t> readIsdFileBytes(const std::filesystem::path& path) {
     throw Error(Error::FILE_READ, path.string() + ": cannot open the ISD file.",
                 "swath::readIsd");
   }
+  const std::uintmax_t openedBytes = std::filesystem::file_size(path, ec);
+  const bool sized = !ec;
   std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
                                   std::istreambuf_iterator<char>());
   if (in.bad()) {
     throw Error(Error::FILE_READ, path.string() + ": cannot read the ISD file.",
+                "swath::readIsd");
+  }
+  // Another job rewriting the ISD, or a file system losing it, would otherwise read as a
+  // JSON syntax error somewhere in the middle of the file.
+  if (sized && bytes.size() != openedBytes) {
+    throw Error(Error::FILE_READ,
+                path.string() + ": the ISD file changed while it was read (" +
+                    std::to_string(openedBytes) + " bytes when opened, " +
+                    std::to_string(bytes.size()) + " read)",
                 "swath::readIsd");
   }
   return bytes;

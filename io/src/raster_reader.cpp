@@ -41,6 +41,10 @@ RasterReader::RasterReader(const std::filesystem::path& path, SrsRequirement srs
     fail(Error::FILE_READ, "cannot open " + quoted(path) + ": the file cannot be read",
          kFunction);
   }
+  if (std::filesystem::is_regular_file(path, ec)) {
+    const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+    if (!ec) openedBytes_ = bytes;
+  }
   {
     detail::GdalErrorCapture errors;
     GDALDataset* ds = GDALDataset::FromHandle(
@@ -157,9 +161,23 @@ void RasterReader::readAs(int band, const RasterWindow& window, void* out, std::
   if (err != CE_None) {
     fail(Error::FILE_READ,
          "cannot read " + quoted(path_) + " band " + std::to_string(band) + ": " +
-             errors.message("read failed"),
+             whyReadFailed(errors.message("read failed")),
          kFunction);
   }
+}
+
+std::string RasterReader::whyReadFailed(const std::string& gdalReason) const {
+  // A file that another job rewrote, or that a network file system lost, makes libtiff
+  // report a tile it cannot decode; the file itself says what happened.
+  if (!openedBytes_) return gdalReason;
+  std::error_code ec;
+  if (!std::filesystem::exists(path_, ec)) return "the file was removed while it was read";
+  const std::uintmax_t bytes = std::filesystem::file_size(path_, ec);
+  if (!ec && bytes != *openedBytes_) {
+    return "the file changed while it was read (" + std::to_string(*openedBytes_) +
+           " bytes when opened, " + std::to_string(bytes) + " now)";
+  }
+  return gdalReason;
 }
 
 }  // namespace swath

@@ -21,6 +21,7 @@
 #include <swath/srs.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -104,8 +105,10 @@ class RasterReader {
   void readAs(int band, const RasterWindow& window, void* out, std::size_t size,
               bool asDouble) const;
   void checkBand(int band, const char* function) const;
+  std::string whyReadFailed(const std::string& gdalReason) const;
 
   std::filesystem::path path_;
+  std::optional<std::uintmax_t> openedBytes_;  ///< a plain file's size when it was opened
   std::unique_ptr<GDALDataset, Close> dataset_;
   int width_ = 0;
   int height_ = 0;
