@@ -16,6 +16,7 @@ foreach(layer kernels io engine workloads)
     set(layer_dir bench/workloads)
   endif()
   file(GLOB_RECURSE layer_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${layer_dir}/*.cpp")
+  list(FILTER layer_tests EXCLUDE REGEX "_soak_test\\.cpp$")
   if(NOT layer_tests)
     continue()
   endif()
@@ -28,6 +29,12 @@ foreach(layer kernels io engine workloads)
 endforeach()
 # The engine's tests reach its private headers (the line-scan projector) by their part's name.
 target_include_directories(swath_engine_tests PRIVATE ${CMAKE_SOURCE_DIR}/engine/src)
+# In-process soaks (memory across repeated runs): their own executable, the label `soak`.
+file(GLOB_RECURSE soak_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/engine/*_soak_test.cpp")
+add_executable(swath_soak_tests ${soak_tests})
+target_link_libraries(swath_soak_tests PRIVATE swath::engine swath_test_support GTest::gtest_main)
+swath_set_warnings(swath_soak_tests)
+gtest_discover_tests(swath_soak_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS soak TIMEOUT 300)
 
 # kernels/ may see only the standard library, Eigen and Highway.
 get_target_property(hwy_include_dirs hwy::hwy INTERFACE_INCLUDE_DIRECTORIES)
