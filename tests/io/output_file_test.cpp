@@ -81,5 +81,29 @@ TEST(OutputFile, PendingOutputsAreKnownUntilMovedOrDiscarded) {
   EXPECT_EQ(names, std::vector<std::string>{"kept.txt"});
 }
 
+TEST(OutputFile, SideCarsMoveWithTheirOutputAndWrittenOutputsAreKnown) {
+  const fs::path dir = freshDir();
+  const auto contains = [](const std::vector<fs::path>& all, const fs::path& output) {
+    return std::find(all.begin(), all.end(), output) != all.end();
+  };
+  const fs::path temporary = temporaryPathFor(dir / "lut.tif");
+  std::ofstream(temporary) << "raster";
+  std::ofstream(fs::path(temporary.string() + ".aux.xml")) << "<PAMDataset/>";
+  moveIntoPlace(temporary, dir / "lut.tif");
+  EXPECT_EQ(contents(dir / "lut.tif.aux.xml"), "<PAMDataset/>");
+  EXPECT_TRUE(contains(outputsWritten(), dir / "lut.tif"));
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"lut.tif", "lut.tif.aux.xml"}));
+
+  // Withdrawn with the rest of a set that failed: gone, side-car too, and listed as such.
+  withdrawOutput(dir / "lut.tif");
+  EXPECT_FALSE(fs::exists(dir / "lut.tif"));
+  EXPECT_FALSE(fs::exists(dir / "lut.tif.aux.xml"));
+  EXPECT_FALSE(contains(outputsWritten(), dir / "lut.tif"));
+  EXPECT_TRUE(contains(outputsWithdrawn(), dir / "lut.tif"));
+}
+
 }  // namespace
 }  // namespace swath
