@@ -5,6 +5,7 @@
 /// the thread count, grain size or partitioner.
 
 #include <swath/batch_summary.h>
+#include <swath/execution/fork_join_edges.h>
 
 #include <cstddef>
 #include <utility>
@@ -59,10 +60,13 @@ class Executor {
     if (n == 0) return {};
     if (threads_ == 1 || n <= grainSize) return body(std::size_t{0}, n);
     BatchSummary total;
+    ForkJoinEdges::beforeFork();
     arena_.execute([&] {
       const tbb::blocked_range<std::size_t> range(0, n, grainSize);
       const auto slice = [&](const tbb::blocked_range<std::size_t>& r, BatchSummary acc) {
+        ForkJoinEdges::sliceStarts();
         acc.merge(body(r.begin(), r.end()));
+        ForkJoinEdges::sliceEnds();
         return acc;
       };
       const auto join = [](BatchSummary a, const BatchSummary& b) {
@@ -81,6 +85,7 @@ class Executor {
           break;
       }
     });
+    ForkJoinEdges::afterJoin();
     return total;
   }
 
