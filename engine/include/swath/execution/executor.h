@@ -60,7 +60,6 @@ class Executor {
     if (n == 0) return {};
     if (threads_ == 1 || n <= grainSize) return body(std::size_t{0}, n);
     BatchSummary total;
-    ForkJoinEdges::beforeFork();
     arena_.execute([&] {
       const tbb::blocked_range<std::size_t> range(0, n, grainSize);
       const auto slice = [&](const tbb::blocked_range<std::size_t>& r, BatchSummary acc) {
@@ -73,6 +72,8 @@ class Executor {
         a.merge(b);
         return a;
       };
+      // After the range and the closures the slices read are built: they are published too.
+      ForkJoinEdges::beforeFork();
       switch (options_.partitioner) {
         case Partitioner::automatic:
           total = tbb::parallel_reduce(range, BatchSummary{}, slice, join, tbb::auto_partitioner());
