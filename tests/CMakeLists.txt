@@ -16,6 +16,7 @@ foreach(layer kernels io engine workloads)
     set(layer_dir bench/workloads)
   endif()
   file(GLOB_RECURSE layer_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${layer_dir}/*.cpp")
+  list(FILTER layer_tests EXCLUDE REGEX "_soak_test\\.cpp$")
   if(NOT layer_tests)
     continue()
   endif()
@@ -28,6 +29,12 @@ foreach(layer kernels io engine workloads)
 endforeach()
 # The engine's tests reach its private headers (the line-scan projector) by their part's name.
 target_include_directories(swath_engine_tests PRIVATE ${CMAKE_SOURCE_DIR}/engine/src)
+# In-process soaks (memory across repeated runs): their own executable, the label `soak`.
+file(GLOB_RECURSE soak_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/engine/*_soak_test.cpp")
+add_executable(swath_soak_tests ${soak_tests})
+target_link_libraries(swath_soak_tests PRIVATE swath::engine swath_test_support GTest::gtest_main)
+swath_set_warnings(swath_soak_tests)
+gtest_discover_tests(swath_soak_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS soak TIMEOUT 300)
 
 # kernels/ may see only the standard library, Eigen and Highway.
 get_target_property(hwy_include_dirs hwy::hwy INTERFACE_INCLUDE_DIRECTORIES)
@@ -67,6 +74,27 @@ add_test(NAME cli.full_and_read_only_disks
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_full_disk)
 set_tests_properties(cli.full_and_read_only_disks PROPERTIES LABELS cli SKIP_RETURN_CODE 77
                      TIMEOUT 120)
+# The rename moment, made deterministic: a test-only LD_PRELOAD library sends the signal from
+# inside rename(2). Not instrumented, so that it loads ahead of a sanitizer's runtime.
+add_library(swath_signal_at_rename MODULE preload/signal_at_rename.cpp)
+target_link_libraries(swath_signal_at_rename PRIVATE ${CMAKE_DL_LIBS})
+target_compile_options(swath_signal_at_rename PRIVATE -fno-sanitize=all)
+target_link_options(swath_signal_at_rename PRIVATE -fno-sanitize=all)
+swath_set_warnings(swath_signal_at_rename)
+add_test(NAME cli.signal_at_rename
+         COMMAND bash ${cli_scripts}/signal_at_rename.sh $<TARGET_FILE:swath>
+                 $<TARGET_FILE:swath_signal_at_rename> ${CMAKE_CURRENT_BINARY_DIR}/cli_rename)
+set_tests_properties(cli.signal_at_rename PROPERTIES LABELS "cli;signals" TIMEOUT 300)
+# Inputs truncated or removed while they are read, from inside the reads (LD_PRELOAD again).
+add_library(swath_cut_while_reading MODULE preload/cut_while_reading.cpp)
+target_link_libraries(swath_cut_while_reading PRIVATE ${CMAKE_DL_LIBS})
+target_compile_options(swath_cut_while_reading PRIVATE -fno-sanitize=all)
+target_link_options(swath_cut_while_reading PRIVATE -fno-sanitize=all)
+swath_set_warnings(swath_cut_while_reading)
+add_test(NAME cli.inputs_cut_while_read
+         COMMAND bash ${cli_scripts}/cut_while_reading.sh $<TARGET_FILE:swath>
+                 $<TARGET_FILE:swath_cut_while_reading> ${CMAKE_CURRENT_BINARY_DIR}/cli_cut)
+set_tests_properties(cli.inputs_cut_while_read PROPERTIES LABELS cli TIMEOUT 300)
 set(SWATH_SOAK_SECONDS 90 CACHE STRING "How long the soak ctest runs random commands (s)")
 add_test(NAME soak.random_runs_and_interruptions
          COMMAND bash ${cli_scripts}/soak.sh $<TARGET_FILE:swath>

@@ -5,6 +5,7 @@
 /// the thread count, grain size or partitioner.
 
 #include <swath/batch_summary.h>
+#include <swath/execution/fork_join_edges.h>
 
 #include <cstddef>
 #include <utility>
@@ -62,13 +63,17 @@ class Executor {
     arena_.execute([&] {
       const tbb::blocked_range<std::size_t> range(0, n, grainSize);
       const auto slice = [&](const tbb::blocked_range<std::size_t>& r, BatchSummary acc) {
+        ForkJoinEdges::sliceStarts();
         acc.merge(body(r.begin(), r.end()));
+        ForkJoinEdges::sliceEnds();
         return acc;
       };
       const auto join = [](BatchSummary a, const BatchSummary& b) {
         a.merge(b);
         return a;
       };
+      // After the range and the closures the slices read are built: they are published too.
+      ForkJoinEdges::beforeFork();
       switch (options_.partitioner) {
         case Partitioner::automatic:
           total = tbb::parallel_reduce(range, BatchSummary{}, slice, join, tbb::auto_partitioner());
@@ -81,6 +86,7 @@ class Executor {
           break;
       }
     });
+    ForkJoinEdges::afterJoin();
     return total;
   }
 
