@@ -78,6 +78,8 @@ int runInfo(const std::string& path) {
       const PushFrameTiming& p = strict->pushFrame;
       const int framelets = strict->lines / p.frameletHeight;
       end = strict->startingTimeS + (framelets - 1) * p.interframeDelayS + p.exposureDurationS;
+    } else if (strict->kind == SensorModelKind::sar) {
+      end = strict->sar.endingTimeS;
     } else if (!strict->lineScanRate.empty()) {
       // The end of the last line from the rate table (times relative to the centre).
       const LineScanRate& last = strict->lineScanRate.back();
@@ -106,9 +108,17 @@ int runInfo(const std::string& path) {
   }
 
   if (strict) {
-    const char* kind = strict->kind == SensorModelKind::frame      ? "frame camera"
-                       : strict->kind == SensorModelKind::lineScan ? "line scanner"
-                                                                   : "push frame";
+    const char* kind = strict->kind == SensorModelKind::frame       ? "frame camera"
+                       : strict->kind == SensorModelKind::lineScan  ? "line scanner"
+                       : strict->kind == SensorModelKind::pushFrame ? "push frame"
+                                                                    : "SAR";
+    if (strict->kind == SensorModelKind::sar) {
+      const SarParams& r = strict->sar;
+      std::printf("  radar          looks %s, wavelength %.6g m, line every %.6g s, %.6g m "
+                  "ground range a sample, %zu range conversions\n",
+                  r.lookLeft ? "left" : "right", r.wavelengthM, r.exposureDurationS,
+                  r.scaledPixelWidthM, r.rangeTimesS.size());
+    }
     if (strict->kind == SensorModelKind::pushFrame) {
       const PushFrameTiming& p = strict->pushFrame;
       std::printf("  framelets      %d lines each, exposure %.6g s every %.6g s%s%s\n",

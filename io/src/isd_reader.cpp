@@ -21,6 +21,7 @@ using isd_reader::Node;
 constexpr std::string_view kFrameModel = "USGS_ASTRO_FRAME_SENSOR_MODEL";
 constexpr std::string_view kLineScanModel = "USGS_ASTRO_LINE_SCANNER_SENSOR_MODEL";
 constexpr std::string_view kPushFrameModel = "USGS_ASTRO_PUSH_FRAME_SENSOR_MODEL";
+constexpr std::string_view kSarModel = "USGS_ASTRO_SAR_SENSOR_MODEL";
 constexpr const char* kReader = "swath::readIsd";
 
 // A line scanner or push frame interpolates its ephemerides, which takes two nodes; a frame is
@@ -38,9 +39,12 @@ void readModel(const Node& root, Isd& isd) {
     isd.kind = SensorModelKind::lineScan;
   } else if (isd.modelName == kPushFrameModel) {
     isd.kind = SensorModelKind::pushFrame;
+  } else if (isd.modelName == kSarModel) {
+    isd.kind = SensorModelKind::sar;
   } else {
     name.fail("\"" + std::string(kFrameModel) + "\", \"" + std::string(kLineScanModel) +
-              "\" or \"" + std::string(kPushFrameModel) + "\" (the models swath reads)");
+              "\", \"" + std::string(kPushFrameModel) + "\" or \"" + std::string(kSarModel) +
+              "\" (the models swath reads)");
   }
 }
 
@@ -118,6 +122,32 @@ void readPushFrame(const Node& root, Isd& isd) {
   }
 }
 
+void readSar(const Node& root, Isd& isd) {
+  SarParams& p = isd.sar;
+  p.exposureDurationS = root.at("line_exposure_duration").positiveNumber();
+  p.scaledPixelWidthM = root.at("scaled_pixel_width").positiveNumber();
+  p.wavelengthM = root.at("wavelength").positiveNumber();
+  const Node look = root.at("look_direction");
+  const std::string side = look.string();
+  if (side != "left" && side != "right") look.fail("\"left\" or \"right\"");
+  p.lookLeft = side == "left";
+  const Node end = root.at("ending_ephemeris_time");
+  p.endingTimeS = end.number();
+  if (!(p.endingTimeS > isd.startingTimeS)) end.fail("a time after starting_ephemeris_time");
+
+  const Node coefficients = root.at("range_conversion_coefficients");
+  p.rangeCoefficients = coefficients.rows(4);
+  if (p.rangeCoefficients.empty()) coefficients.fail("at least one row of 4 coefficients");
+  const Node times = root.at("range_conversion_times");
+  const std::size_t rows = p.rangeCoefficients.size() / 4;
+  p.rangeTimesS = times.numbers(rows, rows, "times (s), one per coefficient row");
+  for (std::size_t i = 1; i < rows; ++i) {
+    if (!(p.rangeTimesS[i] > p.rangeTimesS[i - 1])) {
+      times.element(i).fail("a time later than the one before it");
+    }
+  }
+}
+
 void readFocalPlaneTransform(const Node& root, Isd& isd) {
   const Node lines = root.at("focal2pixel_lines");
   const Node samples = root.at("focal2pixel_samples");
@@ -178,6 +208,12 @@ void readEphemerides(const Node& root, Isd& isd) {
   const std::size_t minPoints = minEphemerisPoints(isd.kind);
   isd.instrumentPosition = isd_reader::readStateTable(root.at("instrument_position"), minPoints,
                                                       /*requireVelocities=*/true);
+  if (isd.kind == SensorModelKind::sar) {
+    // A radar has no pointing, and its geometry needs no sun: only the body's rotation.
+    isd.bodyRotation =
+        isd_reader::readOrientationTable(root.at("body_rotation"), 1, isd.warnings);
+    return;
+  }
   isd.instrumentPointing = isd_reader::readOrientationTable(root.at("instrument_pointing"),
                                                             minPoints, isd.warnings);
   isd.bodyRotation =
@@ -211,8 +247,12 @@ Isd readIsd(const nlohmann::json& document, std::string_view sourceName) {
   readNames(root, sourceName, isd);
   readImage(root, isd);
   if (isd.kind == SensorModelKind::pushFrame) readPushFrame(root, isd);
-  readDetector(root, isd);
-  isd_reader::readDistortion(root, isd);
+  if (isd.kind == SensorModelKind::sar) {
+    readSar(root, isd);
+  } else {
+    readDetector(root, isd);
+    isd_reader::readDistortion(root, isd);
+  }
   readBody(root, isd);
   readEphemerides(root, isd);
   if (isd.kind == SensorModelKind::frame) readJitter(root, isd);

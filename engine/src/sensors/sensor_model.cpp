@@ -8,6 +8,7 @@ namespace {
 const FrameState& imageState(const FrameModel& m) { return m.state(); }
 const LineScanState& imageState(const LineScanModel& m) { return m.state(); }
 const LineScanState& imageState(const PushFrameModel& m) { return m.state().camera; }
+const SarState& imageState(const SarModel& m) { return m.state(); }
 
 template <class... F>
 struct Overloaded : F... {
@@ -24,6 +25,7 @@ SensorModel SensorModel::fromIsd(const Isd& isd) {
   switch (isd.kind) {
     case SensorModelKind::frame: return SensorModel(FrameModel(buildFrameState(isd)));
     case SensorModelKind::pushFrame: return SensorModel(PushFrameModel(buildPushFrameState(isd)));
+    case SensorModelKind::sar: return SensorModel(SarModel(buildSarState(isd)));
     case SensorModelKind::lineScan: break;
   }
   return SensorModel(LineScanModel(buildLineScanState(isd)));
@@ -32,7 +34,8 @@ SensorModel SensorModel::fromIsd(const Isd& isd) {
 std::string SensorModel::kindName() const {
   return std::visit(Overloaded{[](const FrameModel&) { return "frame camera"; },
                                [](const LineScanModel&) { return "line scanner"; },
-                               [](const PushFrameModel&) { return "push frame"; }},
+                               [](const PushFrameModel&) { return "push frame"; },
+                               [](const SarModel&) { return "SAR"; }},
                     model_);
 }
 

@@ -11,6 +11,7 @@ namespace {
 constexpr const char* kFrameFunction = "swath::buildFrameState";
 constexpr const char* kLineScanFunction = "swath::buildLineScanState";
 constexpr const char* kPushFrameFunction = "swath::buildPushFrameState";
+constexpr const char* kSarFunction = "swath::buildSarState";
 
 /// The reference's line scanner resamples its ephemeris at no fewer nodes than this.
 constexpr std::size_t kMinLineScanNodes = 25;
@@ -200,6 +201,53 @@ PushFrameState buildPushFrameState(const Isd& isd) {
   } else {
     s.camera.lineScanRate = {{0.0, first, perLine}};
   }
+  return s;
+}
+
+SarState buildSarState(const Isd& isd) {
+  if (isd.kind != SensorModelKind::sar) {
+    refuse(isd, "not a SAR ISD (name_model " + isd.modelName + ")", kSarFunction);
+  }
+  const ale::States position = ale::States::fromTable(isd.instrumentPosition);
+  const ale::Orientations body = ale::Orientations::fromTable(isd.bodyRotation);
+  const std::vector<double>& times = position.times();
+  if (times.size() < 2 || !position.hasVelocity()) {
+    refuse(isd, "a SAR needs at least two instrument_position nodes with velocities",
+           kSarFunction);
+  }
+  const double start = isd.startingTimeS;
+  SarState s;
+  s.imageId = isd.imageId;
+  s.lines = isd.lines;
+  s.samples = isd.samples;
+  s.ellipsoid = {isd.semiMajorM, isd.semiMinorM};
+  s.minHeightM = isd.minHeightM;
+  s.maxHeightM = isd.maxHeightM;
+  s.startingTimeS = start;
+  s.centerTimeS = isd.centerTimeS;
+  s.endingTimeS = isd.sar.endingTimeS - start;
+  s.exposureDurationS = isd.sar.exposureDurationS;
+  s.scaledPixelWidthM = isd.sar.scaledPixelWidthM;
+  s.wavelengthM = isd.sar.wavelengthM;
+  s.lookLeft = isd.sar.lookLeft;
+
+  // The reference keeps the ISD's node count and moves the nodes onto a uniform grid.
+  const std::size_t nodes = times.size();
+  const double first = times.front();
+  const double step = (times.back() - first) / static_cast<double>(nodes - 1);
+  s.dtEphemS = step;
+  s.t0EphemS = first - start;
+  s.positionsM.reserve(3 * nodes);
+  s.velocitiesMPerS.reserve(3 * nodes);
+  for (std::size_t k = 0; k < nodes; ++k) {
+    const double t = first + static_cast<double>(k) * step;
+    const ale::StateVector sensor = body.rotateState(t, position.at(t));
+    put(s.positionsM, sensor.position);
+    put(s.velocitiesMPerS, sensor.velocity);
+  }
+  s.rangeCoefficients = isd.sar.rangeCoefficients;
+  s.rangeTimesS.reserve(isd.sar.rangeTimesS.size());
+  for (const double t : isd.sar.rangeTimesS) s.rangeTimesS.push_back(t - start);
   return s;
 }
 

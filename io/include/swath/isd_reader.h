@@ -1,6 +1,6 @@
 #pragma once
 /// swath's own strict ISD reader: an ISD (JSON or MessagePack) in, validated typed parameters for
-/// the frame, line-scan and push-frame sensor models out, or a swath::Error whose message names the source,
+/// the frame, line-scan, push-frame and SAR sensor models out, or a swath::Error whose message names the source,
 /// the JSON pointer of the offending value (/instrument_pointing/quaternions/17) and what was
 /// expected there. Unlike the seed's getters (swath/isd.h) nothing is defaulted silently.
 ///
@@ -26,7 +26,7 @@
 namespace swath {
 
 /// The sensor models readIsd() serves.
-enum class SensorModelKind { frame, lineScan, pushFrame };
+enum class SensorModelKind { frame, lineScan, pushFrame, sar };
 
 /// Positions (and velocities, when given) sampled at times: a spacecraft or the sun.
 struct StateTable {
@@ -77,7 +77,23 @@ struct PushFrameTiming {
   int numLinesOverlap = 0;  ///< `num_lines_overlap` (even; 0 when absent): lines shared by neighbours
 };
 
-/// Everything a frame, line-scan or push-frame sensor model takes from one ISD, validated.
+/// A synthetic-aperture radar's range-Doppler geometry (USGSCSM's SAR ISD keys): lines are
+/// azimuth times, one every `exposureDurationS` from `starting_ephemeris_time`; samples are
+/// ground range in steps of `scaledPixelWidthM`, turned into slant range by a cubic whose
+/// coefficients the ISD gives at a few times.
+struct SarParams {
+  double exposureDurationS = 0.0;   ///< `line_exposure_duration`, > 0
+  double scaledPixelWidthM = 0.0;   ///< `scaled_pixel_width`, ground range per sample, > 0
+  double wavelengthM = 0.0;         ///< `wavelength`, > 0
+  bool lookLeft = false;            ///< `look_direction`: "left" or "right" of the ground track
+  double endingTimeS = 0.0;         ///< `ending_ephemeris_time`, after the start
+  /// `range_conversion_coefficients`: per time, slant = c0 + c1 g + c2 g^2 + c3 g^3 (m, g the
+  /// ground range in m), flat, 4 per row.
+  std::vector<double> rangeCoefficients;
+  std::vector<double> rangeTimesS;  ///< `range_conversion_times` (ET), one per row, increasing
+};
+
+/// Everything a frame, line-scan, push-frame or SAR sensor model takes from one ISD, validated.
 struct Isd {
   std::string source;  ///< the file (or name) it was read from, for messages
   SensorModelKind kind = SensorModelKind::frame;
@@ -117,6 +133,7 @@ struct Isd {
   OrientationTable bodyRotation;
   FrameJitter jitter;  ///< frame only; empty when the ISD has none
   PushFrameTiming pushFrame;  ///< push frame only
+  SarParams sar;              ///< SAR only (which has no detector, distortion or pointing)
 
   /// What the reader read leniently because no model needs it (a null `angular_velocities`,
   /// say), or found unusual but usable (a scan whose time runs backwards): one warning each,

@@ -9,6 +9,7 @@
 #include <swath/sensors/frame_model.h>
 #include <swath/sensors/line_scan_model.h>
 #include <swath/sensors/push_frame_model.h>
+#include <swath/sensors/sar_model.h>
 #include <swath/soa_views.h>
 
 #include <array>
@@ -26,7 +27,7 @@ class SensorModel {
   static SensorModel fromIsdFile(const std::filesystem::path& isdPath);
   static SensorModel fromIsd(const Isd& isd);
 
-  /// "frame camera", "line scanner" or "push frame".
+  /// "frame camera", "line scanner", "push frame" or "SAR".
   std::string kindName() const;
   int lines() const;
   int samples() const;
@@ -35,6 +36,8 @@ class SensorModel {
   /// The line scanner behind the facade, or nullptr for any other model: for pipelines that use
   /// what only the line scanner offers (its exact detector-line residual, a warm start).
   const LineScanModel* lineScanModel() const { return std::get_if<LineScanModel>(&model_); }
+  /// The SAR behind the facade, or nullptr: its pixels see along circles, not rays.
+  const SarModel* sarModel() const { return std::get_if<SarModel>(&model_); }
 
   /// One point through the model's scalar face: body-fixed x, y, z (m) and a status.
   struct Ground {
@@ -65,7 +68,7 @@ class SensorModel {
                              std::span<double> precisionPx, std::span<PointStatus> status) const;
 
  private:
-  using Model = std::variant<FrameModel, LineScanModel, PushFrameModel>;
+  using Model = std::variant<FrameModel, LineScanModel, PushFrameModel, SarModel>;
   explicit SensorModel(Model model) : model_(std::move(model)) {}
   Model model_;
 };

@@ -102,4 +102,34 @@ inline PushFrameLayout pushFrameLayout(const PushFrameState& s) {
   return l;
 }
 
+/// A synthetic-aperture radar (USGS_ASTRO_SAR_SENSOR_MODEL): the trajectory alone (no attitude),
+/// and the range-Doppler parameters. Every time is relative to the image's start
+/// (`startingTimeS`), not absolute: an absolute ET of 3e8 s has a step of 6e-8 s, which moves
+/// Mini-RF's 4.7 ms lines by 1e-5 px (QUIRKS S9).
+struct SarState {
+  std::string imageId;
+  int lines = 0;
+  int samples = 0;
+  EllipsoidRadii ellipsoid;
+  double minHeightM = 0.0;
+  double maxHeightM = 0.0;
+
+  double startingTimeS = 0.0;  ///< ET of the image's start; the times below are relative to it
+  double centerTimeS = 0.0;    ///< ET
+  double endingTimeS = 0.0;    ///< relative
+  double exposureDurationS = 0.0;  ///< one line
+  double scaledPixelWidthM = 0.0;  ///< ground range of one sample
+  double wavelengthM = 0.0;
+  bool lookLeft = false;
+
+  double t0EphemS = 0.0;  ///< time of the first node, relative to the start
+  double dtEphemS = 0.0;  ///< spacing of the nodes
+  std::vector<double> positionsM;       ///< x, y, z per node, body-fixed
+  std::vector<double> velocitiesMPerS;  ///< x, y, z per node, body-fixed
+
+  /// Ground-to-slant range cubics (c0..c3 per row) at rangeTimesS (relative to the start).
+  std::vector<double> rangeCoefficients;
+  std::vector<double> rangeTimesS;
+};
+
 }  // namespace swath

@@ -10,7 +10,7 @@
 /// Line scanner: max(25, n) equally spaced nodes over the instrument-position span, each the
 /// ISD ephemeris's cubic Hermite (ALE's SPLINE) rotated at its time; quaternions at equally
 /// spaced times over the union of the body and pointing node times. Push frame: as the line
-/// scanner.
+/// scanner. SAR: the line scanner's positions at the ISD's node count, no attitude.
 
 #include <swath/sensors/sensor_state.h>
 
@@ -32,5 +32,11 @@ LineScanState buildLineScanState(const Isd& isd);
 /// reference's push-frame model builds them (the same nodes), and the ISD's framelet timing.
 /// Throws as buildLineScanState.
 PushFrameState buildPushFrameState(const Isd& isd);
+
+/// The state of a SAR: positions and velocities at as many equally spaced nodes as the ISD's
+/// instrument_position has, over its span (the reference's resampling), each the ISD's cubic
+/// Hermite rotated into the body-fixed frame at its time; the radar's parameters as given; all
+/// times relative to the starting time. Throws as buildLineScanState.
+SarState buildSarState(const Isd& isd);
 
 }  // namespace swath
