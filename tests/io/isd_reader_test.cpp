@@ -249,8 +249,14 @@ TEST(IsdReader, DamagedIsdsGiveErrorsNamingTheSourcePointerAndExpectation) {
        "/line_scan_rate", "at least one row"},
       {"zero integration time", [](json& j) { j["line_scan_rate"][0][2] = 0.0; },
        "/line_scan_rate/0/2", "non-zero integration time"},
-      {"SAR model", [](json& j) { j["name_model"] = "USGS_ASTRO_SAR_SENSOR_MODEL"; },
-       "/name_model", "USGS_ASTRO_PUSH_FRAME_SENSOR_MODEL"},
+      {"unknown model", [](json& j) { j["name_model"] = "USGS_ASTRO_RADAR_MODEL"; },
+       "/name_model", "USGS_ASTRO_SAR_SENSOR_MODEL"},
+      {"SAR without its line time",
+       [](json& j) {
+         j["name_model"] = "USGS_ASTRO_SAR_SENSOR_MODEL";
+         j.erase("line_exposure_duration");
+       },
+       "/line_exposure_duration", "the key is missing"},
       {"push frame without its framelet timing",
        [](json& j) { j["name_model"] = "USGS_ASTRO_PUSH_FRAME_SENSOR_MODEL"; },
        "/exposure_duration", "the key is missing"},
@@ -433,41 +439,102 @@ TEST(IsdReader, MessagePackRoundTrip) {
 const std::set<std::string>& sensorModelIsds() {
   static const std::set<std::string> names{"USGS_ASTRO_FRAME_SENSOR_MODEL",
                                            "USGS_ASTRO_LINE_SCANNER_SENSOR_MODEL",
-                                           "USGS_ASTRO_PUSH_FRAME_SENSOR_MODEL"};
+                                           "USGS_ASTRO_PUSH_FRAME_SENSOR_MODEL",
+                                           "USGS_ASTRO_SAR_SENSOR_MODEL"};
   return names;
 }
 
-TEST(IsdReader, EveryRealFrameLineScanAndPushFrameIsdReads) {
+// A SAR's keys, read by the strict reader and by the seed's SAR getters alike.
+void expectSarAgreesWithGetters(const Isd& isd, const json& doc) {
+  EXPECT_EQ(isd.lines, getTotalLines(doc));
+  EXPECT_EQ(isd.samples, getTotalSamples(doc));
+  EXPECT_EQ(isd.startingTimeS, getStartingTime(doc));
+  EXPECT_EQ(isd.sar.endingTimeS, getEndingTime(doc));
+  EXPECT_EQ(isd.sar.exposureDurationS, getExposureDuration(doc));
+  EXPECT_EQ(isd.sar.scaledPixelWidthM, getScaledPixelWidth(doc));
+  EXPECT_EQ(isd.sar.wavelengthM, getWavelength(doc));
+  EXPECT_EQ(isd.sar.lookLeft, getLookDirection(doc) == "left");
+  EXPECT_EQ(isd.sar.rangeCoefficients, getScaleConversionCoefficients(doc));
+  EXPECT_EQ(isd.sar.rangeTimesS, getScaleConversionTimes(doc));
+  EXPECT_EQ(isd.semiMajorM, getSemiMajorRadius(doc));
+  EXPECT_EQ(isd.instrumentPosition.positionsM, getSensorPositions(doc));
+}
+
+TEST(IsdReader, SarKeysAreChecked) {
+  SWATH_REQUIRE_SHARED();
+  const json good = test::loadJsonFile(test::sharedDir() / "isds" / "lrominirf_isd.json");
+  const std::vector<Damage> damages{
+      {"look direction", [](json& j) { j["look_direction"] = "up"; }, "/look_direction",
+       "\"left\" or \"right\""},
+      {"zero pixel width", [](json& j) { j["scaled_pixel_width"] = 0; }, "/scaled_pixel_width",
+       "positive number"},
+      {"negative wavelength", [](json& j) { j["wavelength"] = -0.1; }, "/wavelength",
+       "positive number"},
+      {"end before start",
+       [](json& j) { j["ending_ephemeris_time"] = j["starting_ephemeris_time"]; },
+       "/ending_ephemeris_time", "after starting_ephemeris_time"},
+      {"range row of 3", [](json& j) { j["range_conversion_coefficients"][2] = {1, 2, 3}; },
+       "/range_conversion_coefficients/2", "4 finite numbers"},
+      {"range times short", [](json& j) { j["range_conversion_times"].erase(3); },
+       "/range_conversion_times", "one per coefficient row"},
+      {"range times not increasing", [](json& j) { j["range_conversion_times"][4] = 0.0; },
+       "/range_conversion_times/4", "later than"},
+      {"no exposure", [](json& j) { j.erase("line_exposure_duration"); },
+       "/line_exposure_duration", "the key is missing"},
+  };
+  for (const Damage& d : damages) {
+    SCOPED_TRACE(d.what);
+    json isd = good;
+    d.apply(isd);
+    const std::string message = errorOf(isd, "dir/damaged.json");
+    EXPECT_EQ(message.rfind("dir/damaged.json: " + std::string(d.pointer) + ": expected ", 0), 0u)
+        << message;
+    EXPECT_NE(message.find(d.expected), std::string::npos) << message;
+  }
+  // What a radar does not use is not read: no pointing, no sun, no detector.
+  json bare = good;
+  for (const char* key : {"instrument_pointing", "sun_position", "naif_keywords"}) bare.erase(key);
+  EXPECT_EQ(readIsd(bare, "bare.json").kind, SensorModelKind::sar);
+}
+
+TEST(IsdReader, EveryRealIsdOfASensorModelReads) {
   SWATH_REQUIRE_SHARED();
   int frames = 0;
   int lineScans = 0;
   int pushFrames = 0;
+  int sars = 0;
   int refused = 0;
   for (const auto& entry : std::filesystem::directory_iterator(test::sharedDir() / "isds")) {
     const std::string file = entry.path().filename().string();
     SCOPED_TRACE(file);
     const json doc = test::loadJsonFile(entry.path());
     if (!doc.is_object() || !sensorModelIsds().count(doc.value("name_model", ""))) {
-      // SAR and the two non-ISDs: a clear error, not a crash.
+      // The two non-ISDs: a clear error, not a crash.
       EXPECT_THROW(readIsd(entry.path()), Error);
       ++refused;
       continue;
     }
     const Isd isd = readIsd(entry.path());
-    (isd.kind == SensorModelKind::frame      ? frames
-     : isd.kind == SensorModelKind::lineScan ? lineScans
-                                             : pushFrames)++;
+    (isd.kind == SensorModelKind::frame       ? frames
+     : isd.kind == SensorModelKind::lineScan  ? lineScans
+     : isd.kind == SensorModelKind::pushFrame ? pushFrames
+                                              : sars)++;
     // Nothing in a real ISD is read leniently but the cases the warnings name.
     EXPECT_TRUE(isd.warnings.empty()) << isd.warnings.front().getMessage();
     EXPECT_EQ(isd.imageId, doc.value("image_identifier", entry.path().stem().string()));
-    expectAgreesWithGetters(isd, doc);
+    if (isd.kind == SensorModelKind::sar) {
+      expectSarAgreesWithGetters(isd, doc);
+    } else {
+      expectAgreesWithGetters(isd, doc);
+    }
     // MessagePack of the same ISD reads the same.
     expectSame(readIsdFromBytes(json::to_msgpack(doc), file), isd);
   }
   EXPECT_EQ(frames, 12);
   EXPECT_EQ(lineScans, 11);
   EXPECT_EQ(pushFrames, 4);
-  EXPECT_EQ(refused, 4);
+  EXPECT_EQ(sars, 2);
+  EXPECT_EQ(refused, 2);
 }
 
 }  // namespace
