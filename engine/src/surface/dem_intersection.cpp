@@ -88,6 +88,7 @@ struct Scratch {
 
 struct DemIntersector::Impl {
   const SensorModel& model;
+  const SarModel* sar;  ///< a SAR's pixels see along circles; every other model's along rays
   const DemSurface& dem;
   DemIntersectionOptions options;
   double topHeightM = kNaN;
@@ -100,6 +101,7 @@ struct DemIntersector::Impl {
 
   Impl(const SensorModel& m, const DemSurface& d, DemIntersectionOptions o)
       : model(m),
+        sar(m.sarModel()),
         dem(d),
         options(o),
         prototype(SrsTransform::mapFromBody(d.grid().srs)),
@@ -133,11 +135,31 @@ struct DemIntersector::Impl {
     }
   }
 
-  /// Puts the point at parameter t of ray i's segment into trial slot `slot`.
-  static void pointOnRay(Scratch& s, std::size_t i, double t, std::size_t slot) {
-    s.tx[slot] = s.ax[i] + t * (s.bx[i] - s.ax[i]);
-    s.ty[slot] = s.ay[i] + t * (s.by[i] - s.ay[i]);
-    s.tz[slot] = s.az[i] + t * (s.bz[i] - s.az[i]);
+  /// The body-fixed point at parameter t of pixel i's locus: on a ray, the segment's point; on
+  /// a SAR's range circle, the circle's point at the height t of the way from top to bottom
+  /// (the chord between them would miss the circle by tens of metres over a few km of relief).
+  void pointAt(const Scratch& s, LineSampleIn pixels, std::size_t i, double t,
+               double out[3]) const {
+    if (sar == nullptr) {
+      out[0] = s.ax[i] + t * (s.bx[i] - s.ax[i]);
+      out[1] = s.ay[i] + t * (s.by[i] - s.ay[i]);
+      out[2] = s.az[i] + t * (s.bz[i] - s.az[i]);
+      return;
+    }
+    const GroundResult g = sar->imageToGround(pixels.line[i], pixels.sample[i],
+                                              topHeightM + t * (bottomHeightM - topHeightM));
+    const bool ok = g.status == PointStatus::ok;
+    for (int k = 0; k < 3; ++k) out[k] = ok ? g.xyzM[k] : kNaN;
+  }
+
+  /// Puts the point at parameter t of pixel i's locus into trial slot `slot`.
+  void pointOnRay(Scratch& s, LineSampleIn pixels, std::size_t i, double t,
+                  std::size_t slot) const {
+    double p[3];
+    pointAt(s, pixels, i, t, p);
+    s.tx[slot] = p[0];
+    s.ty[slot] = p[1];
+    s.tz[slot] = p[2];
   }
 
   BatchSummary chunk(std::size_t offset, LineSampleIn pixels, DemHitsOut hits,
@@ -202,7 +224,7 @@ BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels
   while (!active.empty()) {
     for (std::size_t k = 0; k < active.size(); ++k) {
       const std::size_t i = active[k];
-      pointOnRay(s, i, static_cast<double>(s.step[i]) / static_cast<double>(s.steps[i]), k);
+      pointOnRay(s, pixels, i, static_cast<double>(s.step[i]) / static_cast<double>(s.steps[i]), k);
     }
     evaluate(s, active.size(), toMap);
     std::size_t kept = 0;
@@ -249,7 +271,7 @@ BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels
         if (!(t > s.sLo[i] && t < s.sHi[i])) t = 0.5 * (s.sLo[i] + s.sHi[i]);
       }
       s.sPrev[i] = t;
-      pointOnRay(s, i, t, k);
+      pointOnRay(s, pixels, i, t, k);
     }
     evaluate(s, active.size(), toMap);
     std::size_t kept = 0;
@@ -266,9 +288,11 @@ BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels
         continue;
       }
       if (converged || iterations[i] >= options.maxIterations) {
-        hits.bodyM.x[i] = s.ax[i] + t * (s.bx[i] - s.ax[i]);
-        hits.bodyM.y[i] = s.ay[i] + t * (s.by[i] - s.ay[i]);
-        hits.bodyM.z[i] = s.az[i] + t * (s.bz[i] - s.az[i]);
+        double p[3];
+        pointAt(s, pixels, i, t, p);
+        hits.bodyM.x[i] = p[0];
+        hits.bodyM.y[i] = p[1];
+        hits.bodyM.z[i] = p[2];
         hits.mapX[i] = s.tx[k];
         hits.mapY[i] = s.ty[k];
         hits.heightM[i] = s.tz[k];

@@ -4,7 +4,8 @@
 ///
 /// Method. The ray of a pixel is the line through its ground points at two geodetic heights of
 /// the ISD's ellipsoid, one above the DEM's highest point and one below its lowest (the sensor
-/// model's imageToGround). Along that segment, from the camera's end, the height of the ray
+/// model's imageToGround); a SAR's pixel sees along its range-Doppler circle instead, followed
+/// by height between the two. Along that segment, from the camera's end, the height of the ray
 /// above the DEM's ellipsoid minus the DEM's height there is sampled every half DEM pixel of
 /// horizontal travel until it changes sign; the crossing is then refined by the Illinois
 /// variant of regula falsi. Every step runs on whole batches (one OGR transformation of the
