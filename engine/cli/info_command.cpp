@@ -108,10 +108,19 @@ int runInfo(const std::string& path) {
   }
 
   if (strict) {
+    const bool projected = strict->projected.present;
     const char* kind = strict->kind == SensorModelKind::frame       ? "frame camera"
+                       : projected                                  ? "projected image"
                        : strict->kind == SensorModelKind::lineScan  ? "line scanner"
                        : strict->kind == SensorModelKind::pushFrame ? "push frame"
                                                                     : "SAR";
+    if (projected) {
+      // The model the reference's plugin builds from it (QUIRKS S10).
+      const auto& gt = strict->projected.geoTransform;
+      std::printf("  projected      USGS_ASTRO_PROJECTED_SENSOR_MODEL over the line scanner: "
+                  "%s, geotransform [%.12g, %.12g, %.12g, %.12g, %.12g, %.12g]\n",
+                  strict->projected.projection.c_str(), gt[0], gt[1], gt[2], gt[3], gt[4], gt[5]);
+    }
     if (strict->kind == SensorModelKind::sar) {
       const SarParams& r = strict->sar;
       std::printf("  radar          looks %s, wavelength %.6g m, line every %.6g s, %.6g m "

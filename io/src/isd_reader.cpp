@@ -148,6 +148,32 @@ void readSar(const Node& root, Isd& isd) {
   }
 }
 
+// The reference's plugin builds the projected model from any line-scan ISD with both keys; one
+// without the other is a plain line scanner, said in a warning.
+void readProjection(const Node& root, Isd& isd) {
+  const auto transform = root.find("geotransform");
+  const auto projection = root.find("projection");
+  if (!transform && !projection) return;
+  if (!transform || !projection) {
+    isd.warnings.emplace_back(
+        Warning::UNKNOWN_WARNING,
+        std::string(transform ? "/geotransform" : "/projection") + " without " +
+            (transform ? "/projection" : "/geotransform") +
+            ": read as a line scanner, not as a projected image",
+        kReader);
+    return;
+  }
+  const std::vector<double> gt = transform->numbers(6, 6);
+  std::copy(gt.begin(), gt.end(), isd.projected.geoTransform.begin());
+  const double determinant = gt[1] * gt[5] - gt[2] * gt[4];
+  if (!(std::abs(determinant) > 0.0) || !std::isfinite(determinant)) {
+    transform->fail("an invertible geotransform (gt[1] gt[5] - gt[2] gt[4] != 0)");
+  }
+  isd.projected.projection = projection->string();
+  if (isd.projected.projection.empty()) projection->fail("a map projection (a PROJ string)");
+  isd.projected.present = true;
+}
+
 void readFocalPlaneTransform(const Node& root, Isd& isd) {
   const Node lines = root.at("focal2pixel_lines");
   const Node samples = root.at("focal2pixel_samples");
@@ -255,6 +281,7 @@ Isd readIsd(const nlohmann::json& document, std::string_view sourceName) {
   }
   readBody(root, isd);
   readEphemerides(root, isd);
+  if (isd.kind == SensorModelKind::lineScan) readProjection(root, isd);
   if (isd.kind == SensorModelKind::frame) readJitter(root, isd);
   return isd;
 }

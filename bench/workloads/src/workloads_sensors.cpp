@@ -1,6 +1,6 @@
 // Sensor-model workloads: image_to_ground/<ISD stem> and ground_to_image/<ISD stem> for the ISDs
-// the reference was timed on (throughput.md) and two push frames (THEMIS VIS, LRO WAC; the
-// reference has no figure for them), from the folder given with --isd-dir: random pixels over
+// the reference was timed on (throughput.md), two push frames (THEMIS VIS, LRO WAC) and a SAR
+// (Mini-RF; the reference has no figure for these three), from the folder given with --isd-dir: random pixels over
 // the whole image at height 0, and the ground points of those pixels.
 #include <swath/sensors/sensor_model.h>
 #include <swath/workloads/workload.h>
@@ -91,7 +91,7 @@ class SensorWorkload : public Workload {
 void addSensorWorkloads(const std::filesystem::path& isdDir, WorkloadList& out) {
   if (isdDir.empty()) return;
   for (const char* stem : {"messmdis_isd", "cassiniiss_isd", "ctxLineScan", "ctx_isd",
-                           "themisvis_isd", "lrolrocwac_isd"}) {
+                           "themisvis_isd", "lrolrocwac_isd", "lrominirf_isd"}) {
     const std::filesystem::path isd = isdDir / (std::string(stem) + ".json");
     if (!std::filesystem::exists(isd)) continue;
     out.push_back(std::make_unique<SensorWorkload>(isd, SensorModel::fromIsdFile(isd), true));

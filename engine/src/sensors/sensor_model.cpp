@@ -9,6 +9,8 @@ const FrameState& imageState(const FrameModel& m) { return m.state(); }
 const LineScanState& imageState(const LineScanModel& m) { return m.state(); }
 const LineScanState& imageState(const PushFrameModel& m) { return m.state().camera; }
 const SarState& imageState(const SarModel& m) { return m.state(); }
+// A projected image has the camera's size (the map grid the reference keeps).
+const LineScanState& imageState(const ProjectedModel& m) { return m.state().camera; }
 
 template <class... F>
 struct Overloaded : F... {
@@ -26,7 +28,10 @@ SensorModel SensorModel::fromIsd(const Isd& isd) {
     case SensorModelKind::frame: return SensorModel(FrameModel(buildFrameState(isd)));
     case SensorModelKind::pushFrame: return SensorModel(PushFrameModel(buildPushFrameState(isd)));
     case SensorModelKind::sar: return SensorModel(SarModel(buildSarState(isd)));
-    case SensorModelKind::lineScan: break;
+    case SensorModelKind::lineScan:
+      // An ISD with a geotransform and a projection is a projected image (QUIRKS S10).
+      if (isd.projected.present) return SensorModel(ProjectedModel(buildProjectedState(isd)));
+      break;
   }
   return SensorModel(LineScanModel(buildLineScanState(isd)));
 }
@@ -35,7 +40,8 @@ std::string SensorModel::kindName() const {
   return std::visit(Overloaded{[](const FrameModel&) { return "frame camera"; },
                                [](const LineScanModel&) { return "line scanner"; },
                                [](const PushFrameModel&) { return "push frame"; },
-                               [](const SarModel&) { return "SAR"; }},
+                               [](const SarModel&) { return "SAR"; },
+                               [](const ProjectedModel&) { return "projected image"; }},
                     model_);
 }
 

@@ -204,6 +204,18 @@ PushFrameState buildPushFrameState(const Isd& isd) {
   return s;
 }
 
+ProjectedState buildProjectedState(const Isd& isd) {
+  if (isd.kind != SensorModelKind::lineScan || !isd.projected.present) {
+    refuse(isd, "not a projected image (a line-scan ISD with geotransform and projection)",
+           "swath::buildProjectedState");
+  }
+  ProjectedState s;
+  s.camera = buildLineScanState(isd);
+  s.geoTransform = GeoTransform::fromGdal(isd.projected.geoTransform);
+  s.projection = isd.projected.projection;
+  return s;
+}
+
 SarState buildSarState(const Isd& isd) {
   if (isd.kind != SensorModelKind::sar) {
     refuse(isd, "not a SAR ISD (name_model " + isd.modelName + ")", kSarFunction);

@@ -93,6 +93,14 @@ struct SarParams {
   std::vector<double> rangeTimesS;  ///< `range_conversion_times` (ET), one per row, increasing
 };
 
+/// A projected image (USGS_ASTRO_PROJECTED_SENSOR_MODEL): a line-scan ISD that also carries
+/// the map the image was projected onto, as the reference's plugin decides (QUIRKS S10).
+struct ProjectedImage {
+  bool present = false;                 ///< both `geotransform` and `projection` given
+  std::array<double, 6> geoTransform{};  ///< `geotransform`, GDAL's six terms
+  std::string projection;               ///< `projection`, a PROJ string (or anything OGR reads)
+};
+
 /// Everything a frame, line-scan, push-frame or SAR sensor model takes from one ISD, validated.
 struct Isd {
   std::string source;  ///< the file (or name) it was read from, for messages
@@ -134,6 +142,7 @@ struct Isd {
   FrameJitter jitter;  ///< frame only; empty when the ISD has none
   PushFrameTiming pushFrame;  ///< push frame only
   SarParams sar;              ///< SAR only (which has no detector, distortion or pointing)
+  ProjectedImage projected;   ///< line scanner only: the image is map-projected
 
   /// What the reader read leniently because no model needs it (a null `angular_velocities`,
   /// say), or found unusual but usable (a scan whose time runs backwards): one warning each,

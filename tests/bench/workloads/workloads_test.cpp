@@ -2,6 +2,8 @@
 // sliced by the Executor gives the same bits for 1, 2 and 3 threads and any grain, and the same
 // values as the seed-compatible scalar face where that one is defined (ok points).
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <swath/execution/executor.h>
 #include <swath/workloads/workload.h>
 
@@ -34,8 +36,15 @@ TEST(Workloads, EveryBatchKernelIsThreadCountIndependentAndAgreesWithItsScalarFa
   WorkloadConfig config;
   if (test::haveShared()) config.isdDir = test::sharedDir() / "isds";
   auto workloads = makeWorkloads(config);
-  // 11 utilities, 18 distortion directions, and with the reference ISDs 12 sensor-model ones.
-  ASSERT_GE(workloads.size(), test::haveShared() ? 41u : 29u);
+  // 11 utilities, 18 distortion directions, and with the reference ISDs 14 sensor-model ones.
+  ASSERT_GE(workloads.size(), test::haveShared() ? 43u : 29u);
+  if (test::haveShared()) {
+    for (const char* name : {"image_to_ground/lrominirf_isd", "ground_to_image/lrominirf_isd"}) {
+      EXPECT_TRUE(std::any_of(workloads.begin(), workloads.end(),
+                              [&](const auto& w) { return w->name() == name; }))
+          << name;
+    }
+  }
   const std::size_t n = 20011;
   for (auto& w : workloads) {
     SCOPED_TRACE(w->name());

@@ -8,6 +8,7 @@
 #include <swath/isd_reader.h>
 #include <swath/sensors/frame_model.h>
 #include <swath/sensors/line_scan_model.h>
+#include <swath/sensors/projected_model.h>
 #include <swath/sensors/push_frame_model.h>
 #include <swath/sensors/sar_model.h>
 #include <swath/soa_views.h>
@@ -27,13 +28,14 @@ class SensorModel {
   static SensorModel fromIsdFile(const std::filesystem::path& isdPath);
   static SensorModel fromIsd(const Isd& isd);
 
-  /// "frame camera", "line scanner", "push frame" or "SAR".
+  /// "frame camera", "line scanner", "push frame", "SAR" or "projected image".
   std::string kindName() const;
   int lines() const;
   int samples() const;
   EllipsoidRadii ellipsoid() const;
 
-  /// The line scanner behind the facade, or nullptr for any other model: for pipelines that use
+  /// The line scanner behind the facade, or nullptr for any other model (a projected image's
+  /// camera included: its pixels are the map's): for pipelines that use
   /// what only the line scanner offers (its exact detector-line residual, a warm start).
   const LineScanModel* lineScanModel() const { return std::get_if<LineScanModel>(&model_); }
   /// The SAR behind the facade, or nullptr: its pixels see along circles, not rays.
@@ -68,7 +70,8 @@ class SensorModel {
                              std::span<double> precisionPx, std::span<PointStatus> status) const;
 
  private:
-  using Model = std::variant<FrameModel, LineScanModel, PushFrameModel, SarModel>;
+  using Model =
+      std::variant<FrameModel, LineScanModel, PushFrameModel, SarModel, ProjectedModel>;
   explicit SensorModel(Model model) : model_(std::move(model)) {}
   Model model_;
 };

@@ -7,6 +7,7 @@
 /// half can be checked by itself.
 
 #include <swath/focal_plane.h>
+#include <swath/geo_transform.h>
 #include <swath/isd_reader.h>
 
 #include <array>
@@ -130,6 +131,14 @@ struct SarState {
   /// Ground-to-slant range cubics (c0..c3 per row) at rangeTimesS (relative to the start).
   std::vector<double> rangeCoefficients;
   std::vector<double> rangeTimesS;
+};
+
+/// A projected image (USGS_ASTRO_PROJECTED_SENSOR_MODEL): a line scanner's image resampled onto
+/// a map; its pixels are the map's (QUIRKS S10).
+struct ProjectedState {
+  LineScanState camera;      ///< the line scanner the image was taken with
+  GeoTransform geoTransform; ///< image (line, sample) -> map (x, y)
+  std::string projection;    ///< the map's definition (a PROJ string, or anything OGR reads)
 };
 
 }  // namespace swath

@@ -33,6 +33,10 @@ LineScanState buildLineScanState(const Isd& isd);
 /// Throws as buildLineScanState.
 PushFrameState buildPushFrameState(const Isd& isd);
 
+/// The state of a projected image: the line scanner's, with the ISD's geotransform and
+/// projection. Throws as buildLineScanState, and when the ISD carries no projection.
+ProjectedState buildProjectedState(const Isd& isd);
+
 /// The state of a SAR: positions and velocities at as many equally spaced nodes as the ISD's
 /// instrument_position has, over its span (the reference's resampling), each the ISD's cubic
 /// Hermite rotated into the body-fixed frame at its time; the radar's parameters as given; all
