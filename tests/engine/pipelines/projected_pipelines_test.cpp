@@ -1,0 +1,221 @@
+// dem2image, ortho-grid and ortho on a projected image (marsLineScanProj: a 16 km sinusoidal map
+// of Mars) over a synthetic DEM made for the middle of its footprint. Each output is checked by an independent
+// path: the LUT's pixels through imageToGround land on their DEM points; each geolocation
+// element is where its pixel sees it; the orthoimage of an image holding a plane of its own
+// coordinates reproduces the plane at each ground point's pixel.
+#include <swath/ellipsoid.h>
+#include <swath/execution/executor.h>
+#include <swath/geo_transform.h>
+#include <swath/pipelines/dem_to_image.h>
+#include <swath/pipelines/geolocation_grid.h>
+#include <swath/pipelines/orthoimage.h>
+#include <swath/raster.h>
+#include <swath/sensors/sensor_model.h>
+#include <swath/srs_transform.h>
+#include <swath/surface/dem_surface.h>
+#include <swath/synthetic/synthetic_dem.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "reference.h"
+#include "scratch.h"
+
+namespace swath {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+const SensorModel& marsMap() {
+  static const SensorModel m =
+      SensorModel::fromIsdFile(test::sharedDir() / "isds" / "marsLineScanProj.json");
+  return m;
+}
+
+struct Scene {
+  fs::path dir, dem;
+};
+
+/// A 100 x 100 DEM of 100 m pixels (10 km of the 16 km map) at the footprint's centre, on the
+/// ISD's ellipsoid, written once.
+const Scene& scene() {
+  static const Scene s = [] {
+    Scene sc;
+    sc.dir = test::freshTestDir("projected_pipelines");
+    const SensorModel& m = marsMap();
+    const auto c = m.imageToGroundPoint(m.lines() / 2.0, m.samples() / 2.0, 0.0);
+    const EllipsoidRadii r = m.ellipsoid();
+    const GeodeticPoint g =
+        geodeticFromBody(c.xyzM[0], c.xyzM[1], c.xyzM[2], r.semiMajorM, r.semiMinorM, 1e-9);
+    SyntheticDemOptions o;
+    o.width = o.height = 100;
+    o.pixelSizeM = 100.0;
+    o.centreLongitudeDeg = g.longitudeRad * kDeg;
+    o.centreLatitudeDeg = g.latitudeRad * kDeg;
+    o.srs = "+proj=eqc +lat_ts=" + std::to_string(o.centreLatitudeDeg) +
+            " +lon_0=" + std::to_string(o.centreLongitudeDeg) + " +a=" +
+            std::to_string(r.semiMajorM) + " +b=" + std::to_string(r.semiMinorM) +
+            " +units=m +no_defs";
+    o.craterCount = 10;
+    o.regionalAmplitudeM = 300.0;
+    o.roughAmplitudeM = 50.0;
+    Executor executor({1});
+    const SyntheticDem dem = makeSyntheticDem(o, executor);
+    sc.dem = sc.dir / "dem.tif";
+    writeGridBand(sc.dem, dem.grid, dem.heightsM, "height");
+    return sc;
+  }();
+  return s;
+}
+
+std::vector<double> band(const RasterReader& r, int b) {
+  std::vector<double> v(static_cast<std::size_t>(r.width()) * r.height());
+  r.read(b, RasterWindow{0, 0, r.width(), r.height()}, std::span<double>(v));
+  return v;
+}
+
+/// The body-fixed point of every DEM pixel centre, and its height.
+struct DemPoints {
+  std::vector<double> x, y, z, h;
+};
+
+DemPoints demPoints(const fs::path& path) {
+  const RasterReader dem(path, SrsRequirement::required);
+  DemPoints p;
+  p.h = band(dem, 1);
+  const std::size_t n = p.h.size();
+  p.x.resize(n);
+  p.y.resize(n);
+  p.z = p.h;
+  for (int r = 0; r < dem.height(); ++r) {
+    for (int c = 0; c < dem.width(); ++c) {
+      const std::size_t i = static_cast<std::size_t>(r) * dem.width() + c;
+      mapFromPixel(dem.geoTransform(), r + 0.5, c + 0.5, p.x[i], p.y[i]);
+    }
+  }
+  std::vector<PointStatus> status(n);
+  SrsTransform::bodyFromMap(dem.srs()).transform(XyzIn{p.x, p.y, p.z}, XyzOut{p.x, p.y, p.z},
+                                                 status);
+  return p;
+}
+
+double planeOf(double line, double sample) { return 0.05 * line + 0.1 * sample; }
+
+TEST(ProjectedPipelines, Dem2ImageLutSeesEachDemPointThroughImageToGround) {
+  SWATH_REQUIRE_SHARED();
+  const Scene& sc = scene();
+  const SensorModel& m = marsMap();
+  Executor executor({2});
+  const DemToImageSummary s = demToImage(m, sc.dem, sc.dir / "lut.tif", {}, executor);
+  EXPECT_EQ(s.valid + s.demNodata + s.outsideImage + s.modelFailed, s.pixels);
+  EXPECT_GT(s.valid, s.pixels / 2);
+  const RasterReader lut(sc.dir / "lut.tif");
+  const std::vector<double> line = band(lut, 1), sample = band(lut, 2);
+  const DemPoints p = demPoints(sc.dem);
+  double worst = 0.0;
+  std::size_t checked = 0;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    if (std::isnan(line[i])) continue;
+    const auto g = m.imageToGroundPoint(line[i], sample[i], p.h[i]);
+    ASSERT_EQ(g.status, PointStatus::ok) << i;
+    worst = std::max(worst, std::hypot(g.xyzM[0] - p.x[i], g.xyzM[1] - p.y[i],
+                                       g.xyzM[2] - p.z[i]));
+    ++checked;
+  }
+  EXPECT_EQ(checked, s.valid);
+  // 1e-6 px of a 1 km pixel.
+  EXPECT_LE(worst, 1e-3) << "worst " << worst << " m";
+  std::printf("projected dem2image: %zu valid of %zu, worst %.2e m\n", s.valid, s.pixels, worst);
+}
+
+TEST(ProjectedPipelines, OrthoGridElementsProjectBackToTheirPixels) {
+  SWATH_REQUIRE_SHARED();
+  const Scene& sc = scene();
+  const SensorModel& m = marsMap();
+  GeolocationGridOptions o;
+  o.step = 1;
+  o.dem = sc.dem;
+  Executor executor({2});
+  const GeolocationGridResult r = writeGeolocationGrid(m, sc.dir / "geoloc.tif", o, executor);
+  EXPECT_EQ(r.columns, 16);
+  EXPECT_EQ(r.rows, 16);
+  const RasterReader grid(sc.dir / "geoloc.tif");
+  const std::vector<double> lon = band(grid, 1), lat = band(grid, 2), h = band(grid, 3);
+  const EllipsoidRadii radii = m.ellipsoid();
+  int valid = 0;
+  double worst = 0.0;
+  for (int j = 0; j < r.rows; ++j) {
+    for (int i = 0; i < r.columns; ++i) {
+      const std::size_t k = static_cast<std::size_t>(j) * r.columns + i;
+      if (lon[k] == kGeolocationNodata) continue;
+      ++valid;
+      const EcefVector b = bodyFromGeodetic(lat[k] / kDeg, lon[k] / kDeg, h[k],
+                                            radii.semiMajorM, radii.semiMinorM);
+      // The element is above its map pixel's longitude and latitude, at its height.
+      const auto seen = m.imageToGroundPoint((j + 0.5) * 1, (i + 0.5) * 1, h[k]);
+      ASSERT_EQ(seen.status, PointStatus::ok);
+      worst = std::max(worst, std::hypot(seen.xyzM[0] - b.x, seen.xyzM[1] - b.y,
+                                         seen.xyzM[2] - b.z));
+    }
+  }
+  EXPECT_GT(valid, 20);
+  // Metres: the elements are Float64 degrees and metres.
+  EXPECT_LE(worst, 1e-4) << "worst " << worst << " m";
+  std::printf("projected ortho-grid: %d elements on the DEM, worst %.2e m off their pixels\n",
+              valid, worst);
+}
+
+TEST(ProjectedPipelines, OrthoReproducesAPlaneOfImageCoordinates) {
+  SWATH_REQUIRE_SHARED();
+  const Scene& sc = scene();
+  const SensorModel& m = marsMap();
+  const fs::path image = sc.dir / "image.tif";
+  {
+    RasterSpec spec;
+    spec.width = m.samples();
+    spec.height = m.lines();
+    spec.type = BandType::float32;
+    RasterWriter w(image, spec);
+    std::vector<float> v(static_cast<std::size_t>(m.lines()) * m.samples());
+    for (int l = 0; l < m.lines(); ++l) {
+      for (int s = 0; s < m.samples(); ++s) {
+        v[static_cast<std::size_t>(l) * m.samples() + s] =
+            static_cast<float>(planeOf(l + 0.5, s + 0.5));
+      }
+    }
+    w.write(1, RasterWindow{0, 0, m.samples(), m.lines()}, std::span<const float>(v));
+    w.commit();
+  }
+  const DemSurface dem = DemSurface::fromFile(sc.dem);
+  Executor executor({2});
+  const OrthoSummary s = writeOrthoimage(m, image, dem, sc.dir / "ortho.tif", {}, executor);
+  EXPECT_GT(s.valid, s.pixels / 2);
+  const RasterReader ortho(sc.dir / "ortho.tif");
+  const std::vector<double> value = band(ortho, 1);
+  const DemPoints p = demPoints(sc.dem);
+  double worst = 0.0;
+  std::size_t checked = 0;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const auto px = m.groundToImagePoint(p.x[i], p.y[i], p.z[i]);
+    const bool inside = px.status == PointStatus::ok && px.line > 1.0 &&
+                        px.line < m.lines() - 1.0 && px.sample > 1.0 &&
+                        px.sample < m.samples() - 1.0;
+    if (!inside) continue;
+    ASSERT_FALSE(std::isnan(value[i])) << i;
+    worst = std::max(worst, std::abs(value[i] - planeOf(px.line, px.sample)));
+    ++checked;
+  }
+  EXPECT_GT(checked, value.size() / 2);
+  // Bilinear reproduces a plane; Float32 output of values up to ~280.
+  EXPECT_LE(worst, 1e-4);
+}
+
+}  // namespace
+}  // namespace swath
