@@ -125,8 +125,10 @@ if(EXISTS "${SWATH_SHARED_DIR}/isds/ctx_isd.json")
                     --in ${cli_dir}/pixels_bad.csv --out ${cli_dir}/never.csv)
   swath_cli_failure(image2ground_bad_output "cannot write" image2ground ${ctx}
                     --in ${cli_dir}/pixels.csv --out ${cli_dir}/no/such/dir/out.csv)
-  swath_cli_failure(camtest_sar "USGS_ASTRO_SAR_SENSOR_MODEL" camtest
-                    ${SWATH_SHARED_DIR}/isds/orbitalSar.json)
+  swath_cli_test(camtest_sar "SAR, 64576 lines x 2367 samples.*ok \\(tolerance" camtest
+                 ${SWATH_SHARED_DIR}/isds/orbitalSar.json --step 1024)
+  swath_cli_test(info_projected "swath model +ready \\(projected image\\)" info
+                 ${SWATH_SHARED_DIR}/isds/marsLineScanProj.json)
   # Push frame (issue 14): THEMIS VIS (flipped framelets), LRO WAC (summing 4).
   set(themis ${SWATH_SHARED_DIR}/isds/themisvis_isd.json)
   set(wac ${SWATH_SHARED_DIR}/isds/lrolrocwac_isd.json)

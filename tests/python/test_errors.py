@@ -77,8 +77,8 @@ def test_missing_and_bad_isds(scene, shared_dir, scratch):
     assert missing.value.filename == str(scratch / "no_such_isd.json")
     with pytest.raises(swath.Error, match="hello.json"):
         swath.SensorModel(shared_dir / "isds" / "hello.json")
-    with pytest.raises(swath.Error, match="USGS_ASTRO_SAR_SENSOR_MODEL"):
-        swath.SensorModel(shared_dir / "isds" / "orbitalSar.json")
+    with pytest.raises(swath.Error, match="name_model"):
+        swath.SensorModel({"name_model": "USGS_ASTRO_RADAR_MODEL"})
     with pytest.raises(swath.Error, match="is a directory"):
         swath.SensorModel(scratch)
     with pytest.raises(TypeError, match="isd: expected a path"):

@@ -36,6 +36,8 @@ TEST(SensorModel, LineScannersFromTheirIsdsAgreeWithTheReference) {
     const json& r = results.at("USGS_ASTRO_LINE_SCANNER_SENSOR_MODEL");
     const SensorModel model =
         SensorModel::fromIsdFile(test::sharedDir() / "isds" / ref.at("isd").get<std::string>());
+    // A line-scan ISD with a map is a projected image (projected_model_test.cpp).
+    if (model.kindName() == "projected image") continue;
     ASSERT_EQ(model.kindName(), "line scanner");
     const json& h0 = r.at("heights").at(1);
     ASSERT_EQ(h0.at("height").get<double>(), 0.0);
@@ -83,10 +85,10 @@ TEST(SensorModel, BuildsAFrameCameraAndRefusesWhatItCannotModel) {
   EXPECT_EQ(frame.lines(), 512);
   EXPECT_NEAR(frame.ellipsoid().semiMajorM, 2439400.0, 1e-6);
   try {
-    SensorModel::fromIsdFile(test::sharedDir() / "isds" / "orbitalSar.json");
-    ADD_FAILURE() << "a SAR ISD was accepted";
+    SensorModel::fromIsdFile(test::sharedDir() / "isds" / "hello.json");
+    ADD_FAILURE() << "a document that is not an ISD was accepted";
   } catch (const Error& e) {
-    EXPECT_NE(e.getMessage().find("orbitalSar.json"), std::string::npos) << e.getMessage();
+    EXPECT_NE(e.getMessage().find("hello.json"), std::string::npos) << e.getMessage();
   }
 }
 
