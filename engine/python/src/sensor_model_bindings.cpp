@@ -26,7 +26,7 @@ PythonSensorModel PythonSensorModel::fromDocument(const py::handle& pathOrDict) 
 const PythonSensorModel& PythonSensorModel::of(const py::handle& modelOrIsd,
                                                std::optional<PythonSensorModel>& storage) {
   if (py::isinstance<PythonSensorModel>(modelOrIsd)) return modelOrIsd.cast<const PythonSensorModel&>();
-  storage = fromDocument(modelOrIsd);
+  storage.emplace(fromDocument(modelOrIsd));  // a SensorModel is moved, never assigned
   return *storage;
 }
 
