@@ -164,6 +164,7 @@ struct Scratch {
 
 struct DemIntersector::Impl {
   const SensorModel& model;
+  const SarModel* sar;  ///< a SAR's pixels see along circles; every other model's along rays
   const DemSurface& dem;
   DemIntersectionOptions options;
   std::optional<AffineGeodeticGrid> affine;  // the closed form, where the DEM's grid allows it
@@ -179,6 +180,7 @@ struct DemIntersector::Impl {
 
   Impl(const SensorModel& m, const DemSurface& d, DemIntersectionOptions o)
       : model(m),
+        sar(m.sarModel()),
         dem(d),
         options(o),
         affine(o.closedForm ? affineGeodeticGrid(d.grid()) : std::nullopt),
@@ -235,11 +237,31 @@ struct DemIntersector::Impl {
     }
   }
 
-  /// Puts the point at parameter t of ray i's segment into trial slot `slot`.
-  static void pointOnRay(Scratch& s, std::size_t i, double t, std::size_t slot) {
-    s.tx[slot] = s.ax[i] + t * (s.bx[i] - s.ax[i]);
-    s.ty[slot] = s.ay[i] + t * (s.by[i] - s.ay[i]);
-    s.tz[slot] = s.az[i] + t * (s.bz[i] - s.az[i]);
+  /// The body-fixed point at parameter t of pixel i's locus: on a ray, the segment's point; on
+  /// a SAR's range circle, the circle's point at the height t of the way from top to bottom
+  /// (the chord between them would miss the circle by tens of metres over a few km of relief).
+  void pointAt(const Scratch& s, LineSampleIn pixels, std::size_t i, double t,
+               double out[3]) const {
+    if (sar == nullptr) {
+      out[0] = s.ax[i] + t * (s.bx[i] - s.ax[i]);
+      out[1] = s.ay[i] + t * (s.by[i] - s.ay[i]);
+      out[2] = s.az[i] + t * (s.bz[i] - s.az[i]);
+      return;
+    }
+    const GroundResult g = sar->imageToGround(pixels.line[i], pixels.sample[i],
+                                              topHeightM + t * (bottomHeightM - topHeightM));
+    const bool ok = g.status == PointStatus::ok;
+    for (int k = 0; k < 3; ++k) out[k] = ok ? g.xyzM[k] : kNaN;
+  }
+
+  /// Puts the point at parameter t of pixel i's locus into trial slot `slot`.
+  void pointOnRay(Scratch& s, LineSampleIn pixels, std::size_t i, double t,
+                  std::size_t slot) const {
+    double p[3];
+    pointAt(s, pixels, i, t, p);
+    s.tx[slot] = p[0];
+    s.ty[slot] = p[1];
+    s.tz[slot] = p[2];
   }
 
   BatchSummary chunk(std::size_t offset, LineSampleIn pixels, DemHitsOut hits,
@@ -293,7 +315,9 @@ BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels
     s.segmentM[i] = std::sqrt(lengthSquared);
     const long steps = std::clamp(static_cast<long>(std::ceil(across / stepM)), 1L, kMaxSteps);
     s.fixedStep[i] = 1.0 / static_cast<double>(steps);
-    s.closingRate[i] = options.adaptiveSteps ? closingRate(s.segmentM[i], across, r) : 0.0;
+    // A SAR's locus is a circle, not the straight segment the closing rate is derived for.
+    s.closingRate[i] =
+        options.adaptiveSteps && sar == nullptr ? closingRate(s.segmentM[i], across, r) : 0.0;
     s.sNext[i] = 0.0;
     s.fPrev[i] = kNaN;
     s.active.push_back(i);
@@ -309,7 +333,7 @@ BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels
   while (!active.empty()) {
     for (std::size_t k = 0; k < active.size(); ++k) {
       const std::size_t i = active[k];
-      pointOnRay(s, i, s.sNext[i], k);
+      pointOnRay(s, pixels, i, s.sNext[i], k);
     }
     evaluate(s, active.size(), toMap, heights);
     std::size_t kept = 0;
@@ -357,7 +381,7 @@ BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels
         if (!(t > s.sLo[i] && t < s.sHi[i])) t = 0.5 * (s.sLo[i] + s.sHi[i]);
       }
       s.sPrev[i] = t;
-      pointOnRay(s, i, t, k);
+      pointOnRay(s, pixels, i, t, k);
     }
     evaluate(s, active.size(), toMap, heights);
     std::size_t kept = 0;
@@ -374,9 +398,11 @@ BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels
         continue;
       }
       if (converged || iterations[i] >= options.maxIterations) {
-        hits.bodyM.x[i] = s.ax[i] + t * (s.bx[i] - s.ax[i]);
-        hits.bodyM.y[i] = s.ay[i] + t * (s.by[i] - s.ay[i]);
-        hits.bodyM.z[i] = s.az[i] + t * (s.bz[i] - s.az[i]);
+        double p[3];
+        pointAt(s, pixels, i, t, p);
+        hits.bodyM.x[i] = p[0];
+        hits.bodyM.y[i] = p[1];
+        hits.bodyM.z[i] = p[2];
         hits.mapX[i] = s.tx[k];
         hits.mapY[i] = s.ty[k];
         hits.heightM[i] = s.tz[k];

@@ -4,7 +4,8 @@
 ///
 /// Method. The ray of a pixel is the line through its ground points at two geodetic heights of
 /// the ISD's ellipsoid, one above the DEM's highest point and one below its lowest (the sensor
-/// model's imageToGround). Along that segment, from the camera's end, the height of the ray
+/// model's imageToGround); a SAR's pixel sees along its range-Doppler circle instead, followed
+/// by height between the two. Along that segment, from the camera's end, the height of the ray
 /// above the DEM's ellipsoid minus the DEM's height there is sampled every half DEM pixel of
 /// horizontal travel until it changes sign, or further where the ray is so far above the
 /// terrain that the DEM's steepest slope cannot bring it down within the step (such a step
