@@ -42,7 +42,8 @@ struct DemIntersectionOptions {
   /// point, as on other grids.
   bool closedForm = true;
   /// Longer steps where the ray is too far above the terrain to meet it within them (by the
-  /// DEM's steepest slope and the ray's own descent); false: every step is stepPixels.
+  /// DEM's steepest slope and the ray's own descent; not on a SAR's circles); false: every
+  /// step is stepPixels.
   bool adaptiveSteps = true;
 };
 
