@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "reference.h"
+#include "footprint_scene.h"
 #include "scratch.h"
 
 namespace swath {
@@ -50,63 +51,16 @@ const Scene& scene() {
     Scene sc;
     sc.dir = test::freshTestDir("push_frame_pipelines");
     const SensorModel& m = themis();
-    const auto c = m.imageToGroundPoint(m.lines() / 2.0, m.samples() / 2.0, 0.0);
-    const EllipsoidRadii r = m.ellipsoid();
-    const GeodeticPoint g =
-        geodeticFromBody(c.xyzM[0], c.xyzM[1], c.xyzM[2], r.semiMajorM, r.semiMinorM, 1e-9);
-    SyntheticDemOptions o;
-    o.width = o.height = 160;
-    o.pixelSizeM = 40.0;
-    o.centreLongitudeDeg = g.longitudeRad * kDeg;
-    o.centreLatitudeDeg = g.latitudeRad * kDeg;
-    o.srs = "+proj=eqc +lat_ts=" + std::to_string(o.centreLatitudeDeg) +
-            " +lon_0=" + std::to_string(o.centreLongitudeDeg) + " +a=" +
-            std::to_string(r.semiMajorM) + " +b=" + std::to_string(r.semiMinorM) +
-            " +units=m +no_defs";
-    o.craterCount = 10;
-    o.regionalAmplitudeM = 300.0;
-    o.roughAmplitudeM = 50.0;
-    Executor executor({1});
-    const SyntheticDem dem = makeSyntheticDem(o, executor);
-    sc.dem = sc.dir / "dem.tif";
-    writeGridBand(sc.dem, dem.grid, dem.heightsM, "height");
+    sc.dem = test::writeFootprintDem(m, sc.dir, 160, 40.0);
     return sc;
   }();
   return s;
 }
 
-std::vector<double> band(const RasterReader& r, int b) {
-  std::vector<double> v(static_cast<std::size_t>(r.width()) * r.height());
-  r.read(b, RasterWindow{0, 0, r.width(), r.height()}, std::span<double>(v));
-  return v;
-}
-
-/// The body-fixed point of every DEM pixel centre, and its height.
-struct DemPoints {
-  std::vector<double> x, y, z, h;
-};
-
-DemPoints demPoints(const fs::path& path) {
-  const RasterReader dem(path, SrsRequirement::required);
-  DemPoints p;
-  p.h = band(dem, 1);
-  const std::size_t n = p.h.size();
-  p.x.resize(n);
-  p.y.resize(n);
-  p.z = p.h;
-  for (int r = 0; r < dem.height(); ++r) {
-    for (int c = 0; c < dem.width(); ++c) {
-      const std::size_t i = static_cast<std::size_t>(r) * dem.width() + c;
-      mapFromPixel(dem.geoTransform(), r + 0.5, c + 0.5, p.x[i], p.y[i]);
-    }
-  }
-  std::vector<PointStatus> status(n);
-  SrsTransform::bodyFromMap(dem.srs()).transform(XyzIn{p.x, p.y, p.z}, XyzOut{p.x, p.y, p.z},
-                                                 status);
-  return p;
-}
-
-double planeOf(double line, double sample) { return 0.05 * line + 0.1 * sample; }
+using test::band;
+using test::demPoints;
+using test::DemPoints;
+using test::planeOf;
 
 TEST(PushFramePipelines, Dem2ImageLutSeesEachDemPointThroughImageToGround) {
   SWATH_REQUIRE_SHARED();
