@@ -1,31 +1,33 @@
-// dem2image, ortho-grid and ortho on a SAR (LRO Mini-RF) over a synthetic DEM made for the middle
-// of its footprint. Each output is checked by an independent
-// path: the LUT's pixels through imageToGround land on their DEM points; each geolocation
-// element is where its pixel sees it; the orthoimage of an image holding a plane of its own
-// coordinates reproduces the plane at each ground point's pixel.
+// dem2image, ortho-grid and ortho on the sensor models that have no synthetic scene of their
+// own — a push-frame camera (THEMIS VIS: flipped framelets), a SAR (LRO Mini-RF) and a
+// projected image (marsLineScanProj: a 16 km sinusoidal map of Mars) — each over a synthetic
+// DEM made for the middle of its footprint. Each output is checked by an independent path: the
+// LUT's pixels through imageToGround land on their DEM points; each geolocation element is
+// where its pixel sees it (for the SAR, on its pixel's range-Doppler circle: the search follows
+// the circle, not the chord between two heights; where THEMIS framelets overlap, either
+// framelet sees it); the orthoimage of an image holding a plane of its own coordinates
+// reproduces the plane at each ground point's pixel.
 #include <swath/ellipsoid.h>
 #include <swath/execution/executor.h>
-#include <swath/geo_transform.h>
 #include <swath/pipelines/dem_to_image.h>
 #include <swath/pipelines/geolocation_grid.h>
 #include <swath/pipelines/orthoimage.h>
 #include <swath/raster.h>
 #include <swath/sensors/sensor_model.h>
-#include <swath/srs_transform.h>
 #include <swath/surface/dem_surface.h>
-#include <swath/synthetic/synthetic_dem.h>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <numbers>
 #include <string>
 #include <vector>
 
-#include "reference.h"
 #include "footprint_scene.h"
+#include "reference.h"
 #include "scratch.h"
 
 namespace swath {
@@ -33,39 +35,59 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr double kDeg = 180.0 / std::numbers::pi;
-
-const SensorModel& miniRf() {
-  static const SensorModel m =
-      SensorModel::fromIsdFile(test::sharedDir() / "isds" / "lrominirf_isd.json");
-  return m;
-}
-
-struct Scene {
-  fs::path dir, dem;
-};
-
-/// A 160 x 160 DEM of 20 m pixels (3.2 km: most of the 5.3 km image's length, a fifth of its
-/// 18 km range swath) at the footprint's centre, on the ISD's sphere, written once.
-const Scene& scene() {
-  static const Scene s = [] {
-    Scene sc;
-    sc.dir = test::freshTestDir("sar_pipelines");
-    const SensorModel& m = miniRf();
-    sc.dem = test::writeFootprintDem(m, sc.dir, 160, 20.0);
-    return sc;
-  }();
-  return s;
-}
-
 using test::band;
-using test::demPoints;
 using test::DemPoints;
+using test::demPoints;
 using test::planeOf;
 
-TEST(SarPipelines, Dem2ImageLutSeesEachDemPointThroughImageToGround) {
+struct FootprintCase {
+  const char* name;
+  const char* isd;
+  int demSize;        // pixels a side
+  double demPixelM;
+  double lutWorstM;   // 1e-6 px of the image's ground pixel
+  int gridStep;       // ortho-grid's --step
+  int leastElements;  // ortho-grid elements on the DEM
+};
+
+std::ostream& operator<<(std::ostream& os, const FootprintCase& c) { return os << c.name; }
+
+const FootprintCase kCases[] = {
+    // 160 x 160 DEM of 40 m: a third of the 18 km swath; 1e-6 px of an 18 m pixel.
+    {"themis", "themisvis_isd.json", 160, 40.0, 2e-5, 16, 100},
+    // 160 x 160 DEM of 20 m: most of the 5.3 km image's length, a fifth of its 18 km range
+    // swath; 1e-6 px of a 7.5 m pixel.
+    {"minirf", "lrominirf_isd.json", 160, 20.0, 1e-5, 16, 100},
+    // 100 x 100 DEM of 100 m: 10 km of the 16 km map; 1e-6 px of a 1 km pixel.
+    {"projected", "marsLineScanProj.json", 100, 100.0, 1e-3, 1, 20},
+};
+
+class FootprintPipelines : public ::testing::TestWithParam<FootprintCase> {
+ protected:
+  struct Scene {
+    SensorModel model;
+    fs::path dir, dem;
+  };
+
+  /// The case's model and DEM, made once per case.
+  static const Scene& scene() {
+    static std::map<std::string, Scene> scenes;
+    const FootprintCase& c = GetParam();
+    auto it = scenes.find(c.name);
+    if (it == scenes.end()) {
+      SensorModel m = SensorModel::fromIsdFile(test::sharedDir() / "isds" / c.isd);
+      const fs::path dir = test::freshTestDir(std::string("footprint_pipelines_") + c.name);
+      const fs::path dem = test::writeFootprintDem(m, dir, c.demSize, c.demPixelM);
+      it = scenes.emplace(c.name, Scene{std::move(m), dir, dem}).first;
+    }
+    return it->second;
+  }
+};
+
+TEST_P(FootprintPipelines, Dem2ImageLutSeesEachDemPointThroughImageToGround) {
   SWATH_REQUIRE_SHARED();
   const Scene& sc = scene();
-  const SensorModel& m = miniRf();
+  const SensorModel& m = sc.model;
   Executor executor({2});
   const DemToImageSummary s = demToImage(m, sc.dem, sc.dir / "lut.tif", {}, executor);
   EXPECT_EQ(s.valid + s.demNodata + s.outsideImage + s.modelFailed, s.pixels);
@@ -84,22 +106,23 @@ TEST(SarPipelines, Dem2ImageLutSeesEachDemPointThroughImageToGround) {
     ++checked;
   }
   EXPECT_EQ(checked, s.valid);
-  // 1e-6 px of a 7.5 m pixel.
-  EXPECT_LE(worst, 1e-5) << "worst " << worst << " m";
-  std::printf("mini-rf dem2image: %zu valid of %zu, worst %.2e m\n", s.valid, s.pixels, worst);
+  EXPECT_LE(worst, GetParam().lutWorstM) << "worst " << worst << " m";
+  std::printf("%s dem2image: %zu valid of %zu, worst %.2e m\n", GetParam().name, s.valid,
+              s.pixels, worst);
 }
 
-TEST(SarPipelines, OrthoGridElementsProjectBackToTheirPixels) {
+TEST_P(FootprintPipelines, OrthoGridElementsProjectBackToTheirPixels) {
   SWATH_REQUIRE_SHARED();
   const Scene& sc = scene();
-  const SensorModel& m = miniRf();
+  const SensorModel& m = sc.model;
+  const int step = GetParam().gridStep;
   GeolocationGridOptions o;
-  o.step = 16;
+  o.step = step;
   o.dem = sc.dem;
   Executor executor({2});
   const GeolocationGridResult r = writeGeolocationGrid(m, sc.dir / "geoloc.tif", o, executor);
-  EXPECT_GE(r.columns, 2367 / 16);
-  EXPECT_GE(r.rows, 700 / 16);
+  EXPECT_EQ(r.columns, (m.samples() + step - 1) / step);
+  EXPECT_EQ(r.rows, (m.lines() + step - 1) / step);
   const RasterReader grid(sc.dir / "geoloc.tif");
   const std::vector<double> lon = band(grid, 1), lat = band(grid, 2), h = band(grid, 3);
   const EllipsoidRadii radii = m.ellipsoid();
@@ -112,25 +135,23 @@ TEST(SarPipelines, OrthoGridElementsProjectBackToTheirPixels) {
       ++valid;
       const EcefVector b = bodyFromGeodetic(lat[k] / kDeg, lon[k] / kDeg, h[k],
                                             radii.semiMajorM, radii.semiMinorM);
-      // The element lies on its pixel's range-Doppler circle at its height (the search
-      // follows the circle, not the chord between two heights).
-      const auto seen = m.imageToGroundPoint((j + 0.5) * 16, (i + 0.5) * 16, h[k]);
+      const auto seen = m.imageToGroundPoint((j + 0.5) * step, (i + 0.5) * step, h[k]);
       ASSERT_EQ(seen.status, PointStatus::ok);
       worst = std::max(worst, std::hypot(seen.xyzM[0] - b.x, seen.xyzM[1] - b.y,
                                          seen.xyzM[2] - b.z));
     }
   }
-  EXPECT_GT(valid, 100);
+  EXPECT_GT(valid, GetParam().leastElements);
   // Metres: the elements are Float64 degrees and metres.
   EXPECT_LE(worst, 1e-4) << "worst " << worst << " m";
-  std::printf("mini-rf ortho-grid: %d elements on the DEM, worst %.2e m off their circles\n",
-              valid, worst);
+  std::printf("%s ortho-grid: %d elements on the DEM, worst %.2e m off their pixels\n",
+              GetParam().name, valid, worst);
 }
 
-TEST(SarPipelines, OrthoReproducesAPlaneOfImageCoordinates) {
+TEST_P(FootprintPipelines, OrthoReproducesAPlaneOfImageCoordinates) {
   SWATH_REQUIRE_SHARED();
   const Scene& sc = scene();
-  const SensorModel& m = miniRf();
+  const SensorModel& m = sc.model;
   const fs::path image = sc.dir / "image.tif";
   {
     RasterSpec spec;
@@ -168,9 +189,12 @@ TEST(SarPipelines, OrthoReproducesAPlaneOfImageCoordinates) {
     ++checked;
   }
   EXPECT_GT(checked, value.size() / 2);
-  // Bilinear reproduces a plane; Float32 output of values up to ~280.
+  // Bilinear reproduces a plane; Float32 output of values up to a few hundred.
   EXPECT_LE(worst, 1e-4);
 }
+
+INSTANTIATE_TEST_SUITE_P(Models, FootprintPipelines, ::testing::ValuesIn(kCases),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
 }  // namespace swath
