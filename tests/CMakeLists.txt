@@ -202,7 +202,7 @@ if(EXISTS "${SWATH_SHARED_DIR}/isds/ctx_isd.json" AND SWATH_GDAL_CREATE)
   set_tests_properties(cli.dem2image_setup cli.dem2image_setup_no_srs PROPERTIES
                        LABELS cli FIXTURES_SETUP dem2image_dems)
   swath_cli_test(dem2image_ctx
-                 "dem2image: 4096 pixels, [1-9][0-9]* valid; nodata: 0 DEM nodata, [1-9][0-9]* outside the image, 0 without.*preview: "
+                 "dem2image: 4096 pixels, [1-9][0-9]* valid; nodata: 0 DEM nodata, [1-9][0-9]* outside the image \\([0-9]* in blocks it does not see, not solved\\), 0 without.*preview: "
                  dem2image ${ctx} ${d2i_dir}/dem.tif ${d2i_dir}/lut.tif --threads 2
                  --preview ${d2i_dir}/lut.png)
   swath_cli_test(dem2image_float32 "dem2image: 4096 pixels, [1-9][0-9]* valid"

@@ -65,9 +65,10 @@ void run(const Dem2imageArgs& a) {
         errorModeText(s.errorThresholdPx, s.interpolated, s.largestCheckedErrorPx);
     std::fprintf(stderr,
                  "dem2image: %zu pixels, %zu valid; nodata: %zu DEM nodata, %zu outside the "
-                 "image, %zu without a pixel from the model; %s; %.2f s, %.1f Mpx/s on %d "
-                 "thread%s; wrote %s%s\n",
-                 s.pixels, s.valid, s.demNodata, s.outsideImage, s.modelFailed, mode.c_str(), seconds,
+                 "image (%zu in blocks it does not see, not solved), %zu without a pixel from "
+                 "the model; %s; %.2f s, %.1f Mpx/s on %d thread%s; wrote %s%s\n",
+                 s.pixels, s.valid, s.demNodata, s.outsideImage, s.outsideSkipped, s.modelFailed,
+                 mode.c_str(), seconds,
                  seconds > 0.0 ? 1e-6 * static_cast<double>(s.pixels) / seconds : 0.0,
                  executor.threads(), executor.threads() == 1 ? "" : "s", a.out.c_str(),
                  partNote(part, s.rows).c_str());

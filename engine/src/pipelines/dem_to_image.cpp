@@ -3,6 +3,7 @@
 #include "dem_to_image_approx.h"
 #include "dem_to_image_body.h"
 #include "dem_to_image_line_scan.h"
+#include "pipelines/outside_tile.h"
 #include "pipelines/part_output.h"
 #include "pipelines/tile_writer.h"
 
@@ -22,6 +23,7 @@ namespace swath {
 namespace {
 
 constexpr const char* kFunction = "demToImage";
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// Tiles smaller than this (a strip-organised output) are grown to several whole block rows.
 constexpr std::size_t kMinTilePixels = 65536;
@@ -35,6 +37,7 @@ struct Scratch {
   // thread-safe, but separate datasets of one file are).
   std::optional<RasterReader> dem;
   dem_to_image::ApproxScratch approx;
+  pipelines::OutsideTileScratch outside;
 
   void resize(std::size_t n) {
     for (auto* v : {&heights, &x, &y, &z, &line, &sample}) v->resize(n);
@@ -45,7 +48,7 @@ struct Scratch {
 
 struct Counts {
   std::atomic<std::size_t> valid{0}, demNodata{0}, outsideImage{0}, modelFailed{0};
-  std::atomic<std::size_t> evaluations{0}, coldStarts{0}, interpolated{0};
+  std::atomic<std::size_t> evaluations{0}, coldStarts{0}, interpolated{0}, skippedOutside{0};
   std::atomic<double> largestCheckedErrorPx{0.0};
 
   void checked(double errorPx) {
@@ -196,7 +199,22 @@ DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::pa
       }
     }
     const LineSampleOut pixels{s.line, s.sample};
-    if (threshold > 0.0) {
+    std::size_t skipped = 0;
+    if (options.skipTilesOutsideImage && noHeight < n) {
+      const auto toBody = [&](std::span<const int> rows, std::span<const int> columns,
+                              std::span<const double> heightsM, XyzOut out) {
+        mapToBody.pixels(rows, columns, heightsM, out, s.ogr);
+      };
+      // The bounded-error mode's cells take a tile whole or nothing.
+      const int smallest = threshold > 0.0 ? std::max(tile.width, tile.height)
+                                           : pipelines::kSmallestBlock;
+      skipped = pipelines::markPixelsOutsideImage(toBody, solver, tile.x0, tile.y0, tile.width,
+                                                  tile.height, s.heights, s.noHeight, lines,
+                                                  samples, smallest, s.outside);
+    }
+    if (skipped == n - noHeight) {
+      // Nothing left to solve; classified below as outside the image.
+    } else if (threshold > 0.0) {
       dem_to_image::ApproxCounters ac;
       dem_to_image::approximateTile(mapToBody, solver, tile.x0, tile.y0, tile.width, tile.height,
                                     s.heights, s.noHeight, lines, samples, threshold, pixels,
@@ -206,7 +224,23 @@ DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::pa
     } else {
       const XyzOut ground{s.x, s.y, s.z};
       mapToBody.tile(tile.x0, tile.y0, tile.width, tile.height, s.heights, ground, s.ogr);
+      // A model without the line scanner's skipping of marked points sees no point there.
+      if (skipped > 0) {
+        for (std::size_t i = 0; i < n; ++i) {
+          if (s.noHeight[i] == pipelines::kOutsideImage) s.x[i] = kNaN;
+        }
+      }
       solver.solve(XyzIn(ground), s.noHeight, tile.width, tile.height, pixels, s.status);
+    }
+    if (skipped > 0) {
+      // As every exact solve would leave them: ok, outside the image.
+      for (std::size_t i = 0; i < n; ++i) {
+        if (s.noHeight[i] != pipelines::kOutsideImage) continue;
+        s.noHeight[i] = 0;
+        s.status[i] = PointStatus::ok;
+        s.line[i] = kNaN;
+      }
+      counts.skippedOutside += skipped;
     }
 
     std::size_t valid = 0, outside = 0, failed = 0;
@@ -261,6 +295,7 @@ DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::pa
   summary.modelFailed = counts.modelFailed;
   summary.residualEvaluations = counts.evaluations;
   summary.coldStarts = counts.coldStarts;
+  summary.outsideSkipped = counts.skippedOutside;
   summary.errorThresholdPx = threshold;
   summary.interpolated = counts.interpolated;
   summary.largestCheckedErrorPx = counts.largestCheckedErrorPx;

@@ -60,13 +60,14 @@ const SensorModel& mdis() {
 
 /// Where the model sees the ground: the image centre's longitude and latitude in `srs`'s own
 /// geographic CRS (geodetic on an ellipsoid: kilometres from the geocentric latitude on Mars,
-/// more than a CTX footprint) and the pixel size (m) that makes a size x size DEM 1.5 times
-/// the footprint's shorter side.
+/// more than a CTX footprint) and the pixel size (m) that makes a size x size DEM `footprints`
+/// times the footprint's shorter side.
 struct Footprint {
   double lonDeg, latDeg, pixelM;
 };
 
-Footprint footprintOf(const SensorModel& m, int size, const std::string& srs) {
+Footprint footprintOf(const SensorModel& m, int size, const std::string& srs,
+                      double footprints = 1.5) {
   const auto c = m.imageToGroundPoint(0.5 * m.lines(), 0.5 * m.samples(), 0.0);
   const auto top = m.imageToGroundPoint(0.0, 0.5 * m.samples(), 0.0);
   const auto bottom = m.imageToGroundPoint(m.lines(), 0.5 * m.samples(), 0.0);
@@ -81,7 +82,7 @@ Footprint footprintOf(const SensorModel& m, int size, const std::string& srs) {
   std::vector<PointStatus> status(1);
   SrsTransform(bodyFixedSrsOf(map), geographicSrsOf(map))
       .transform(XyzIn{x, y, z}, XyzOut{x, y, z}, status);
-  return {x[0], y[0], 1.5 * shorter / size};
+  return {x[0], y[0], footprints * shorter / size};
 }
 
 std::string radiiText(const SensorModel& m) {
@@ -89,10 +90,12 @@ std::string radiiText(const SensorModel& m) {
   return "+a=" + std::to_string(r.semiMajorM) + " +b=" + std::to_string(r.semiMinorM);
 }
 
-/// A synthetic DEM of width x height pixels in `srs` centred on the model's footprint, with
-/// gentler relief than the default (the footprints are a few km).
-SyntheticDem demFor(const SensorModel& m, const std::string& srs, int width, int height) {
-  const Footprint f = footprintOf(m, std::max(width, height), srs);
+/// A synthetic DEM of width x height pixels in `srs` centred on the model's footprint (its
+/// longer side `footprints` times the footprint's shorter one), with gentler relief than the
+/// default (the footprints are a few km).
+SyntheticDem demFor(const SensorModel& m, const std::string& srs, int width, int height,
+                    double footprints = 1.5) {
+  const Footprint f = footprintOf(m, std::max(width, height), srs, footprints);
   SyntheticDemOptions o;
   o.width = width;
   o.height = height;
@@ -463,6 +466,49 @@ double expectWithinThreshold(const Lut& exact, const Lut& approx, double thresho
   EXPECT_EQ(maskDiffers, 0u);
   EXPECT_EQ(beyond, 0u) << "largest difference " << worst << " px";
   return worst;
+}
+
+// A DEM six times the footprint, in tiles of 128^2: most blocks of pixels are seen by no
+// image pixel, and the boundary test (outside_tile.h) finds them without solving their
+// pixels. The same nodata mask and counts as with every pixel solved, the same values to the
+// solver's precision (a line scanner's warm-start chains run past the skipped pixels), and
+// every pixel checked against the model.
+TEST(DemToImage, PixelsNoImagePixelSeesAreSkippedWithTheSameOutput) {
+  SWATH_REQUIRE_SHARED();
+  const fs::path dir = freshDir();
+  const std::string mdisSrs = "+proj=eqc +R=" + std::to_string(mdis().ellipsoid().semiMajorM) +
+                              " +units=m +no_defs";
+  struct Case {
+    const SensorModel* model;
+    std::string srs;
+    const char* name;
+  };
+  for (const Case& c : {Case{&ctx(), ctxEllipsoidEqc(), "ctx"}, Case{&mdis(), mdisSrs, "mdis"}}) {
+    SCOPED_TRACE(c.name);
+    const SyntheticDem dem = demFor(*c.model, c.srs, 640, 640, 6.0);
+    const fs::path demPath = dir / (std::string(c.name) + "_dem.tif");
+    writeDem(demPath, dem.grid, withHoles(dem), kDemNodata);
+    DemToImageOptions options;
+    options.creationOptions = {"BLOCKXSIZE=128", "BLOCKYSIZE=128"};
+    const DemToImageSummary skipping = run(*c.model, demPath, dir / "skipping.tif", 2, options);
+    options.skipTilesOutsideImage = false;
+    const DemToImageSummary solving = run(*c.model, demPath, dir / "solving.tif", 2, options);
+    // Most of the pixels outside skipped, not all: the blocks along the footprint's edge.
+    EXPECT_GT(skipping.outsideSkipped, skipping.outsideImage / 2);
+    EXPECT_LT(skipping.outsideSkipped, skipping.outsideImage);
+    EXPECT_EQ(solving.outsideSkipped, 0u);
+    EXPECT_EQ(skipping.valid, solving.valid);
+    EXPECT_EQ(skipping.outsideImage, solving.outsideImage);
+    EXPECT_EQ(skipping.demNodata, solving.demNodata);
+    EXPECT_EQ(skipping.modelFailed, solving.modelFailed);
+    const Lut a = readLut(dir / "skipping.tif"), b = readLut(dir / "solving.tif");
+    EXPECT_EQ(expectWithinThreshold(b, a, 1e-9) <= 1e-9, true);
+    const Check check = checkAgainstModel(*c.model, demPath, a);
+    EXPECT_EQ(check.valid, skipping.valid);
+    EXPECT_GT(skipping.valid, 0u);
+    std::printf("%s: %zu of %zu pixels outside the image skipped, %zu valid\n", c.name,
+                skipping.outsideSkipped, skipping.outsideImage, skipping.valid);
+  }
 }
 
 TEST(DemToImage, BoundedErrorModeStaysWithinItsThresholdOnRealIsds) {

@@ -78,6 +78,10 @@ struct DemToImageOptions {
   OutputPart part;
   /// When `outPath` is already this output, complete: skip it (summary.skipped).
   bool skipExisting = false;
+  /// Blocks of pixels whose boundary shows that no image pixel sees them are written as nodata
+  /// without solving their pixels (engine/src/pipelines/outside_tile.h); false solves every
+  /// pixel (for tests that compare).
+  bool skipTilesOutsideImage = true;
 };
 
 struct DemToImageSummary {
@@ -96,6 +100,8 @@ struct DemToImageSummary {
   std::size_t residualEvaluations = 0;
   std::size_t coldStarts = 0;
   bool separableGrid = false;       ///< the closed-form map -> body-fixed path was taken
+  /// Of outsideImage, the pixels told from the boundary of a block of them, not solved.
+  std::size_t outsideSkipped = 0;
   /// The bounded-error mode's threshold (0: the exact mode ran), how many pixels it
   /// interpolated, and the largest error its checks measured in the cells it accepted.
   double errorThresholdPx = 0.0;
