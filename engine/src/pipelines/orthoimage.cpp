@@ -4,6 +4,7 @@
 #include "dem_to_image_approx.h"
 #include "dem_to_image_body.h"
 #include "dem_to_image_line_scan.h"
+#include "pipelines/outside_tile.h"
 #include "pipelines/part_output.h"
 #include "pipelines/tile_writer.h"
 
@@ -49,11 +50,12 @@ struct Plan {
   std::optional<float> imageNodata;
   ResampleMethod method = ResampleMethod::bilinear;
   float nodata = std::numeric_limits<float>::quiet_NaN();
-  // The bounded-error mode, on the DEM's own grid only: its map -> body path and the exact
-  // solver it checks against.
+  // The exact groundToImage of every mode (the line scanner's fast projector when there is
+  // one), and the bounded-error mode's map -> body path, on the DEM's own grid only.
+  std::optional<dem_to_image::ModelSolver> solver;
   double errorThresholdPx = 0.0;
   std::optional<dem_to_image::MapToBody> approxBody;
-  std::optional<dem_to_image::ModelSolver> solver;
+  bool skipOutside = true;
 };
 
 /// One worker's buffers and handles, reused from tile to tile.
@@ -66,6 +68,9 @@ struct Scratch {
   std::optional<RasterReader> image;
   dem_to_image::ApproxScratch approx;
   dem_to_image::MapToBody::OgrScratch ogr;
+  pipelines::OutsideTileScratch outside;
+  std::vector<double> bx, by;  // map coordinates of a block's boundary
+  std::vector<PointStatus> boundaryStatus;
 
   void resize(std::size_t n) {
     for (auto* v : {&x, &y, &h, &gx, &gy, &gz, &line, &sample}) v->resize(n);
@@ -79,6 +84,7 @@ struct TileCounts {
   std::atomic<std::size_t> valid{0};
   std::atomic<std::size_t> demNodata{0};
   std::atomic<std::size_t> interpolated{0};
+  std::atomic<std::size_t> outsideSkipped{0};
   std::atomic<double> largestCheckedErrorPx{0.0};
 
   void checked(double errorPx) {
@@ -88,8 +94,34 @@ struct TileCounts {
   }
 };
 
-/// Steps 3 and 4 of orthoTile, every pixel solved exactly: body-fixed points, then image
-/// coordinates.
+/// Body-fixed points of output pixels (rows[i], columns[i]) at heightsM[i], by the steps of
+/// orthoTile: map coordinates, the DEM's map, body-fixed (NaN where OGR fails).
+void bodyOfPixels(const Plan& p, std::span<const int> rows, std::span<const int> columns,
+                  std::span<const double> heightsM, XyzOut out, Scratch& s) {
+  const std::size_t n = rows.size();
+  if (p.separable) {
+    for (std::size_t i = 0; i < n; ++i) {
+      dem_to_image::bodyFromTables(*p.separable, rows[i], columns[i], heightsM[i], out.x[i],
+                                   out.y[i], out.z[i]);
+    }
+    return;
+  }
+  s.bx.resize(n);
+  s.by.resize(n);
+  s.boundaryStatus.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    mapFromPixel(p.grid.geoTransform, rows[i] + 0.5, columns[i] + 0.5, s.bx[i], s.by[i]);
+  }
+  if (p.toDem) {
+    if (!s.toDem) s.toDem.emplace(p.toDem->clone());
+    s.toDem->transform(XyIn{s.bx, s.by}, XyOut{s.bx, s.by}, s.boundaryStatus);
+  }
+  if (!s.toBody) s.toBody.emplace(p.toBody->clone());
+  s.toBody->transform(XyzIn{s.bx, s.by, heightsM}, out, s.boundaryStatus);
+}
+
+/// Steps 3 and 4 of orthoTile, every pixel solved exactly except those marked
+/// kOutsideImage in s.noHeight: body-fixed points, then image coordinates.
 void exactImagePoints(const Plan& p, const Tile& t, Scratch& s) {
   const std::size_t n = t.pixelCount();
   // 3. Body-fixed points.
@@ -105,19 +137,15 @@ void exactImagePoints(const Plan& p, const Tile& t, Scratch& s) {
     if (!s.toBody) s.toBody.emplace(p.toBody->clone());
     s.toBody->transform(XyzIn{s.x, s.y, s.h}, XyzOut{s.gx, s.gy, s.gz}, s.status);
   }
-
+  // A model without the line scanner's skipping of marked points sees no point there.
+  for (std::size_t i = 0; i < n; ++i) {
+    if (s.noHeight[i] == pipelines::kOutsideImage) s.gx[i] = kNaN;
+  }
   // 4. Image coordinates. A line scanner's through dem2image's fast projector, warm-started
   // along the tile's rows (dem_to_image_line_scan.h): neighbouring ground points are seen by
   // neighbouring lines. The chains stay within the tile, so tiles, not threads, decide them.
-  if (p.lineScan) {
-    for (std::size_t i = 0; i < n; ++i) s.noHeight[i] = std::isnan(s.h[i]) ? 1 : 0;
-    dem_to_image::WarmCounters warmCounts;
-    dem_to_image::lineScanTile(*p.lineScan, XyzIn{s.gx, s.gy, s.gz}, s.noHeight, t.width,
-                               t.height, LineSampleOut{s.line, s.sample}, s.status, warmCounts);
-  } else {
-    p.model->groundToImage(XyzIn{s.gx, s.gy, s.gz}, LineSampleOut{s.line, s.sample}, {},
-                           s.status);
-  }
+  p.solver->solve(XyzIn{s.gx, s.gy, s.gz}, s.noHeight, t.width, t.height,
+                  LineSampleOut{s.line, s.sample}, s.status);
 }
 
 /// The orthoimage values of tile `t` into s.values; returns the groundToImage summary of its
@@ -149,10 +177,28 @@ BatchSummary orthoTile(const Plan& p, const Tile& t, Scratch& s, TileCounts& cou
     for (std::size_t i = 0; i < n; ++i) s.h[i] = heights.heightAt(s.x[i], s.y[i]);
   }
 
+  for (std::size_t i = 0; i < n; ++i) s.noHeight[i] = std::isnan(s.h[i]) ? 1 : 0;
+  // Blocks no image pixel sees (outside_tile.h); the bounded-error mode's cells take a tile
+  // whole or nothing.
+  std::size_t skipped = 0;
+  if (p.skipOutside) {
+    const auto toBody = [&](std::span<const int> rows, std::span<const int> columns,
+                            std::span<const double> heightsM, XyzOut out) {
+      bodyOfPixels(p, rows, columns, heightsM, out, s);
+    };
+    const int smallest =
+        p.approxBody ? std::max(t.width, t.height) : pipelines::kSmallestBlock;
+    skipped = pipelines::markPixelsOutsideImage(toBody, *p.solver, t.x0, t.y0, t.width,
+                                                t.height, s.h, s.noHeight, p.lines, p.samples,
+                                                smallest, s.outside);
+  }
+  std::size_t withHeight = 0;
+  for (std::size_t i = 0; i < n; ++i) withHeight += s.noHeight[i] != 1;
   // 3-4. The bounded-error mode on the DEM's grid: body-fixed points and image coordinates
   // together, interpolated on a checked lattice (dem_to_image_approx.h).
-  if (p.approxBody) {
-    for (std::size_t i = 0; i < n; ++i) s.noHeight[i] = std::isnan(s.h[i]) ? 1 : 0;
+  if (skipped == withHeight) {
+    // Nothing left to solve.
+  } else if (p.approxBody) {
     dem_to_image::ApproxCounters ac;
     dem_to_image::approximateTile(*p.approxBody, *p.solver, t.x0, t.y0, t.width, t.height, s.h,
                                   s.noHeight, p.lines, p.samples, p.errorThresholdPx,
@@ -162,6 +208,15 @@ BatchSummary orthoTile(const Plan& p, const Tile& t, Scratch& s, TileCounts& cou
     counts.checked(ac.largestCheckedErrorPx);
   } else {
     exactImagePoints(p, t, s);
+  }
+  if (skipped > 0) {
+    // As every exact solve would leave them: ok, outside the image.
+    for (std::size_t i = 0; i < n; ++i) {
+      if (s.noHeight[i] != pipelines::kOutsideImage) continue;
+      s.status[i] = PointStatus::ok;
+      s.line[i] = kNaN;
+    }
+    counts.outsideSkipped += skipped;
   }
 
   // The points that are resampled, and the box of image coordinates they need.
@@ -289,10 +344,11 @@ OrthoSummary writeOrthoimage(const SensorModel& model, const std::filesystem::pa
                 kFunction);
   }
   plan.errorThresholdPx = options.errorThresholdPx;
+  plan.solver.emplace(model, plan.lineScan ? &*plan.lineScan : nullptr);
   if (plan.errorThresholdPx > 0.0 && plan.onDemGrid) {
     plan.approxBody.emplace(demGrid.srs, b, demGrid.width, demGrid.height, false);
-    plan.solver.emplace(model, plan.lineScan ? &*plan.lineScan : nullptr);
   }
+  plan.skipOutside = options.skipTilesOutsideImage;
 
   RasterSpec spec;
   spec.width = plan.grid.width;
@@ -356,6 +412,7 @@ OrthoSummary writeOrthoimage(const SensorModel& model, const std::filesystem::pa
   if (!radiiCheck.agree) result.warnings.push_back(radiiCheck.warning);
   result.valid = counts.valid;
   result.demNodata = counts.demNodata;
+  result.outsideSkipped = counts.outsideSkipped;
   result.groundToImage = summary;
   result.errorThresholdPx = options.errorThresholdPx;
   result.interpolated = counts.interpolated;

@@ -456,6 +456,48 @@ TEST_F(Orthoimage, IdenticalWhateverTheThreadCount) {
   }
 }
 
+// Blocks of output pixels no image pixel sees are written as nodata without solving them
+// (outside_tile.h): on the DEM's grid and on a polar stereographic box mostly off the
+// footprint, the same nodata mask, statuses and values as with every pixel solved.
+TEST_F(Orthoimage, PixelsNoImagePixelSeesAreSkippedWithTheSameOutput) {
+  const Scene& sc = scene();
+  const char* polar = sc.centreLatitudeDeg >= 0.0 ? "IAU_2015:49930" : "IAU_2015:49935";
+  for (const char* target : {"", polar}) {
+    SCOPED_TRACE(target);
+    OrthoOptions o;
+    o.creationOptions = {"BLOCKXSIZE=64", "BLOCKYSIZE=64"};
+    if (*target != '\0') o.grid.targetSrs = Srs::fromUserInput(target);
+    Executor executor({2});
+    const fs::path skippingPath = tmpDir() / "skipping.tif", solvingPath = tmpDir() / "solving.tif";
+    const OrthoSummary skipping =
+        writeOrthoimage(*sc.model, sc.image, *sc.dem, skippingPath, o, executor);
+    o.skipTilesOutsideImage = false;
+    const OrthoSummary solving =
+        writeOrthoimage(*sc.model, sc.image, *sc.dem, solvingPath, o, executor);
+    EXPECT_GT(skipping.outsideSkipped, skipping.pixels / 10);
+    EXPECT_EQ(solving.outsideSkipped, 0u);
+    EXPECT_EQ(skipping.valid, solving.valid);
+    EXPECT_EQ(skipping.demNodata, solving.demNodata);
+    EXPECT_EQ(skipping.groundToImage.counts, solving.groundToImage.counts);
+    const Raster a = readBack(skippingPath), b = readBack(solvingPath);
+    ASSERT_EQ(a.values.size(), b.values.size());
+    std::size_t maskDiffers = 0;
+    float worst = 0.0f;
+    for (std::size_t i = 0; i < a.values.size(); ++i) {
+      if (std::isnan(a.values[i]) != std::isnan(b.values[i])) {
+        ++maskDiffers;
+      } else if (!std::isnan(a.values[i])) {
+        worst = std::max(worst, std::abs(a.values[i] - b.values[i]));
+      }
+    }
+    EXPECT_EQ(maskDiffers, 0u);
+    EXPECT_LT(worst, 1e-4f);  // Float32 values of up to ~520 from points 1e-9 px apart
+    checkAgainstFunction(skippingPath, skipping.grid, ResampleMethod::bilinear, true);
+    std::printf("%s: %zu of %zu pixels skipped, %zu valid\n", *target ? target : "DEM grid",
+                skipping.outsideSkipped, skipping.pixels, skipping.valid);
+  }
+}
+
 TEST_F(Orthoimage, NodataValueAndStripedOutput) {
   const Scene& sc = scene();
   Executor executor({2});

@@ -101,6 +101,10 @@ struct OrthoOptions {
   OutputPart part;
   /// When `out` is already this output, complete: skip it (summary.skipped).
   bool skipExisting = false;
+  /// Blocks of output pixels whose boundary shows that no image pixel sees them are written
+  /// as nodata without solving their pixels (engine/src/pipelines/outside_tile.h); false
+  /// solves every pixel (for tests that compare).
+  bool skipTilesOutsideImage = true;
 };
 
 struct OrthoSummary {
@@ -111,6 +115,9 @@ struct OrthoSummary {
   std::size_t pixels = 0;    ///< computed (the part's, with --tile)
   std::size_t valid = 0;     ///< pixels with a value (not nodata)
   std::size_t demNodata = 0; ///< pixels without a DEM height
+  /// Pixels with a height told outside the image from the boundary of a block of them, not
+  /// solved (their status counted ok, as solving them would).
+  std::size_t outsideSkipped = 0;
   /// The model's groundToImage statuses over the pixels that had a ground point.
   BatchSummary groundToImage;
   double seconds = 0.0;  ///< wall time of the whole run, I/O included
