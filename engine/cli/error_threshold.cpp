@@ -6,10 +6,10 @@ namespace swath::cli {
 
 void addErrorThresholdOption(CLI::App* cmd, double& thresholdPx) {
   cmd->add_option("--error-threshold", thresholdPx,
-                  "Bounded-error mode, as gdalwarp's -et: image pixels the image points may be "
-                  "off by, interpolated on a lattice whose every cell is checked against exact "
-                  "solutions inside it (and subdivided until they agree); default 0: every "
-                  "pixel exact")
+                  "Bounded-error mode, as gdalwarp's -et: image pixels the results may be off "
+                  "by, interpolated on a lattice whose every cell is checked against exact "
+                  "solutions inside it (else solved finer or exactly); default 0: every pixel "
+                  "exact")
       ->check(CLI::NonNegativeNumber);
 }
 

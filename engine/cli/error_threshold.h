@@ -1,5 +1,5 @@
 #pragma once
-// --error-threshold PX, the bounded-error mode of dem2image and ortho (gdalwarp's -et), and the
+// --error-threshold PX, the bounded-error mode of dem2image, ortho and ortho-grid (gdalwarp's -et), and the
 // words their summary lines use for the mode that ran.
 
 #include <CLI/CLI.hpp>

@@ -1,6 +1,7 @@
 // swath ortho-grid: GDAL geolocation arrays of an image (where every step-th pixel sees the
 // DEM or the ellipsoid), and the VRT that lets gdalwarp -geoloc orthorectify the image.
 #include "commands.h"
+#include "error_threshold.h"
 #include "raster_options.h"
 
 #include <swath/pipelines/geolocation_grid.h>
@@ -22,6 +23,7 @@ struct OrthoGridArgs {
   int step = 1;
   std::string image;
   std::string vrt;
+  double errorThreshold = 0.0;
   RasterCommandOptions raster;
   PartOptions parts;
 };
@@ -47,6 +49,7 @@ void run(const OrthoGridArgs& a) {
   options.creationOptions = a.raster.creationOptions;
   options.part = part;
   options.skipExisting = a.parts.skipExisting;
+  options.errorThresholdPx = a.errorThreshold;
   Executor executor = a.raster.executor();
   const Progress progress = a.raster.progress();
   const GeolocationGridResult r = writeGeolocationGrid(model, a.out, options, executor, progress);
@@ -62,11 +65,14 @@ void run(const OrthoGridArgs& a) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!a.raster.quiet) {
+    const std::string mode =
+        errorModeText(r.errorThresholdPx, r.interpolated, r.largestCheckedErrorPx);
     std::fprintf(stderr,
                  "ortho-grid: %d x %d points (every %d pixels), %zu on the %s, %zu without; "
-                 "%.2f s; wrote %s%s%s%s\n",
+                 "%s; %.2f s; wrote %s%s%s%s\n",
                  r.columns, r.partRows.rows, a.step, r.points.count(PointStatus::ok),
-                 a.dem.empty() ? "ellipsoid" : "DEM", r.points.failures(), seconds, a.out.c_str(),
+                 a.dem.empty() ? "ellipsoid" : "DEM", r.points.failures(), mode.c_str(), seconds,
+                 a.out.c_str(),
                  r.vrt.empty() ? "" : " and ", r.vrt.c_str(), partNote(part, r.partRows).c_str());
   }
   a.raster.writePreviewIfAsked(a.out, PreviewStyle::falseColour);
@@ -95,6 +101,7 @@ void addOrthoGridCommand(CLI::App& app) {
   cmd->add_option("--image", a->image,
                   "The image (same size as the ISD's): also write a VRT of it with the arrays");
   cmd->add_option("--vrt", a->vrt, "Where the VRT goes (default: OUT with extension .vrt)");
+  addErrorThresholdOption(cmd, a->errorThreshold);
   addRasterOptions(cmd, a->raster);
   addPartOptions(cmd, a->parts);
   cmd->callback([a] { run(*a); });

@@ -1,5 +1,6 @@
 #include <swath/pipelines/geolocation_grid.h>
 
+#include "pipelines/geolocation_approx.h"
 #include "pipelines/part_output.h"
 #include "pipelines/tile_writer.h"
 
@@ -80,6 +81,12 @@ GeolocationGridResult writeGeolocationGrid(const SensorModel& model, const std::
                                const Progress& progress) {
   if (options.step < 1) {
     throw Error(Error::INVALID_USE, "--step must be at least 1, not " + std::to_string(options.step),
+                kFunction);
+  }
+  if (!(std::isfinite(options.errorThresholdPx) && options.errorThresholdPx >= 0.0)) {
+    throw Error(Error::INVALID_USE,
+                "the error threshold must be a finite number of pixels, 0 or more, not " +
+                    std::to_string(options.errorThresholdPx),
                 kFunction);
   }
   if (!std::isfinite(options.heightM)) {
@@ -164,6 +171,8 @@ GeolocationGridResult writeGeolocationGrid(const SensorModel& model, const std::
                                                       : "ellipsoid height " + std::to_string(options.heightM));
 
   const bool overAntimeridian = straddlesAntimeridian(model, options.heightM, executor);
+  const bool approximate = intersector && options.errorThresholdPx > 0.0;
+  pipelines::GeolocationApproxCounters approx;
   // Row bands are written by a thread of their own while the next band computes.
   pipelines::TileWriter tileWriter(writer, 6);
   RowBand band;
@@ -181,10 +190,14 @@ GeolocationGridResult writeGeolocationGrid(const SensorModel& model, const std::
     }
     BatchSummary s;
     if (intersector) {
-      s = intersector->intersect(executor, {band.line, band.sample},
-                                 DemHitsOut{XyzOut{band.x, band.y, band.z}, band.mapX, band.mapY,
-                                            band.height},
-                                 band.status);
+      const DemHitsOut hits{XyzOut{band.x, band.y, band.z}, band.mapX, band.mapY, band.height};
+      if (approximate) {
+        s = pipelines::approximateBand(*intersector, *dem, executor, rows, result.columns,
+                                       options.step, options.errorThresholdPx,
+                                       {band.line, band.sample}, hits, band.status, approx);
+      } else {
+        s = intersector->intersect(executor, {band.line, band.sample}, hits, band.status);
+      }
       if (toGeographic) {
         std::vector<PointStatus> st(n);
         toGeographic->transform(XyIn{band.mapX, band.mapY}, XyOut{band.mapX, band.mapY}, st);
@@ -245,6 +258,11 @@ GeolocationGridResult writeGeolocationGrid(const SensorModel& model, const std::
     throw;
   }
   progress(1.0, "ortho-grid");
+  if (approximate) {
+    result.errorThresholdPx = options.errorThresholdPx;
+    result.interpolated = approx.interpolated;
+    result.largestCheckedErrorPx = approx.largestCheckedErrorPx;
+  }
   return result;
 }
 

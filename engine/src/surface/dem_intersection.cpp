@@ -18,6 +18,8 @@ namespace swath {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// A ray this many pixels outside the DEM, and farther at its next sample, has left it for good.
+constexpr double kLeavingPx = 2.0;
 constexpr const char* kFunction = "DemIntersector::intersect";
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 // Points handled together by one serial call: one batch transformation per step over them.
@@ -140,6 +142,8 @@ struct Scratch {
   // horizontal travel), and the fastest the ray can close on the terrain (metres a unit of
   // parameter).
   std::vector<double> sNext, fixedStep, closingRate;
+  // How far outside the DEM's pixel rectangle the last trial point was (NaN: on it).
+  std::vector<double> outsidePx;
   std::vector<int> side;
   // Points still searching, and their trial points (body-fixed in, map out).
   std::vector<std::size_t> active;
@@ -148,7 +152,7 @@ struct Scratch {
 
   void resize(std::size_t n) {
     for (auto* v : {&ax, &ay, &az, &bx, &by, &bz, &sPrev, &fPrev, &sLo, &fLo, &sHi, &fHi,
-                    &segmentM, &sNext, &fixedStep, &closingRate}) {
+                    &segmentM, &sNext, &fixedStep, &closingRate, &outsidePx}) {
       v->resize(n);
     }
     statusA.resize(n);
@@ -173,6 +177,7 @@ struct DemIntersector::Impl {
   double stepM = kNaN;
   double radiiGapM = 0.0;
   double slopeBound = kNaN;  // of the bilinear DEM surface, metres a metre
+  GeoTransformInverse toPixel;  // the DEM's map -> pixel
   SrsTransform prototype;
   std::mutex cloning;  // clone() reads the prototype's OGR object, which is not thread-safe
   tbb::enumerable_thread_specific<SrsTransform> transforms;
@@ -184,6 +189,7 @@ struct DemIntersector::Impl {
         dem(d),
         options(o),
         affine(o.closedForm ? affineGeodeticGrid(d.grid()) : std::nullopt),
+        toPixel(invertGeoTransform(d.grid().geoTransform)),
         prototype(SrsTransform::mapFromBody(d.grid().srs)),
         transforms([this] {
           const std::lock_guard lock(cloning);
@@ -217,6 +223,15 @@ struct DemIntersector::Impl {
     const double bend = lengthM * lengthM / radiusM;
     const double descent = (topHeightM - bottomHeightM) + bend + radiiGapM * lengthM / radiusM;
     return 1.25 * (descent + slopeBound * (acrossM + bend));
+  }
+
+  /// How far map point (x, y) lies outside the DEM's pixel rectangle, in pixels along the
+  /// farther axis (a maximum of four affine functions of the point: convex along a line).
+  double outsideDemPx(double x, double y) const {
+    double line, sample;
+    pixelFromMap(toPixel, x, y, line, sample);
+    const double w = dem.grid().width, h = dem.grid().height;
+    return std::max(std::max(-sample, sample - w), std::max(-line, line - h));
   }
 
   /// Ray height above the DEM minus the DEM's height, at the trial points tx, ty, tz of the
@@ -320,6 +335,7 @@ BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels
         options.adaptiveSteps && sar == nullptr ? closingRate(s.segmentM[i], across, r) : 0.0;
     s.sNext[i] = 0.0;
     s.fPrev[i] = kNaN;
+    s.outsidePx[i] = kNaN;
     s.active.push_back(i);
   }
 
@@ -359,6 +375,19 @@ BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels
       if (t >= 1.0) {
         fill(i, PointStatus::noIntersection);
         continue;
+      }
+      // Off the DEM and moving away from it: a ray's track in the DEM's pixels is all but
+      // straight, and its distance outside the rectangle convex along it, so it never comes
+      // back (a SAR's circle is not a line). Part of the adaptive steps.
+      if (std::isnan(f) && sar == nullptr && options.adaptiveSteps) {
+        const double outside = outsideDemPx(s.tx[k], s.ty[k]);
+        if (outside > kLeavingPx && s.outsidePx[i] > kLeavingPx && outside > s.outsidePx[i]) {
+          fill(i, PointStatus::noIntersection);
+          continue;
+        }
+        s.outsidePx[i] = outside;
+      } else {
+        s.outsidePx[i] = kNaN;
       }
       const double safe = f > 0.0 && s.closingRate[i] > 0.0 ? f / s.closingRate[i] : 0.0;
       s.sNext[i] = std::min(1.0, t + std::max(s.fixedStep[i], safe));

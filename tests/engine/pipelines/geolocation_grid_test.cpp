@@ -137,6 +137,72 @@ TEST(GeolocationGrid, ElementsAreWhereTheirPixelsMeetTheDem) {
   EXPECT_GT(off, 500);  // the DEM covers the middle of the swath only
 }
 
+// The bounded-error mode against the exact arrays, whole raster: the same nodata mask, and
+// every point's ground point seen from within the threshold of its own pixel (projected back
+// through the model, independently of the mode's own check).
+TEST(GeolocationGrid, BoundedErrorModeStaysWithinItsThreshold) {
+  SWATH_REQUIRE_SHARED();
+  const fs::path dir = freshDir("approx");
+  const SensorModel model = SensorModel::fromIsdFile(test::sharedDir() / "isds" / "ctx_isd.json");
+  const fs::path demPath = ctxDem(model, dir, 256, 24.0);
+  GeolocationGridOptions o;
+  o.step = 2;
+  o.dem = demPath;
+  Executor executor({2});
+  writeGeolocationGrid(model, dir / "exact.tif", o, executor);
+  const RasterReader exact(dir / "exact.tif");
+  const std::vector<double> exactLon = band(exact, 1);
+  const DemSurface dem = DemSurface::fromFile(demPath);
+  const SrsTransform toMap(geographicSrsOf(dem.grid().srs), dem.grid().srs);
+  const SrsTransform toBody = SrsTransform::bodyFromMap(dem.grid().srs);
+  for (const double threshold : {0.1, 0.5}) {
+    SCOPED_TRACE(threshold);
+    o.errorThresholdPx = threshold;
+    const GeolocationGridResult r = writeGeolocationGrid(model, dir / "approx.tif", o, executor);
+    EXPECT_EQ(r.errorThresholdPx, threshold);
+    EXPECT_LE(r.largestCheckedErrorPx, 0.5 * threshold);
+    const RasterReader grid(dir / "approx.tif");
+    std::vector<double> x = band(grid, 1), y = band(grid, 2), z = band(grid, 3);
+    std::size_t maskDiffers = 0, valid = 0;
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      maskDiffers += (x[k] == kGeolocationNodata) != (exactLon[k] == kGeolocationNodata);
+      valid += x[k] != kGeolocationNodata;
+    }
+    EXPECT_EQ(maskDiffers, 0u);
+    // Most valid points interpolated, or the test would not test the interpolation.
+    EXPECT_GT(r.interpolated, valid / 2);
+    // The valid points only, with the pixels they stand for.
+    std::vector<double> gx, gy, gz, line, sample;
+    for (int j = 0; j < r.rows; ++j) {
+      for (int i = 0; i < r.columns; ++i) {
+        const std::size_t k = static_cast<std::size_t>(j) * r.columns + i;
+        if (x[k] == kGeolocationNodata) continue;
+        gx.push_back(x[k]);
+        gy.push_back(y[k]);
+        gz.push_back(z[k]);
+        line.push_back((j + 0.5) * o.step);
+        sample.push_back((i + 0.5) * o.step);
+      }
+    }
+    std::vector<PointStatus> st(gx.size());
+    toMap.transform(XyzIn{gx, gy, gz}, XyzOut{gx, gy, gz}, st);
+    toBody.transform(XyzIn{gx, gy, gz}, XyzOut{gx, gy, gz}, st);
+    double worst = 0.0;
+    for (std::size_t k = 0; k < gx.size(); ++k) {
+      const auto back = model.groundToImagePoint(gx[k], gy[k], gz[k]);
+      ASSERT_EQ(back.status, PointStatus::ok) << k;
+      worst = std::max({worst, std::abs(back.line - line[k]), std::abs(back.sample - sample[k])});
+    }
+    EXPECT_LE(worst, threshold);
+    std::printf("at %.2f px: %zu of %zu valid points interpolated, largest checked %.2e px, "
+                "largest over the arrays %.2e px\n",
+                threshold, r.interpolated, valid, r.largestCheckedErrorPx, worst);
+  }
+  o.errorThresholdPx = -1.0;
+  EXPECT_THROW(writeGeolocationGrid(model, dir / "negative.tif", o, executor), Error);
+  EXPECT_FALSE(fs::exists(dir / "negative.tif"));
+}
+
 TEST(GeolocationGrid, EllipsoidHeightWithoutDem) {
   SWATH_REQUIRE_SHARED();
   const fs::path dir = freshDir("ellipsoid");

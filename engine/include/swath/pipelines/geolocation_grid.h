@@ -47,6 +47,12 @@ struct GeolocationGridOptions {
   OutputPart part;
   /// When `out` is already this output, complete: skip it (result.skipped).
   bool skipExisting = false;
+  /// 0: every point's ray intersected (the default). Above 0, with a DEM, the bounded-error
+  /// mode (gdalwarp's -et, in image pixels): exact intersections on a lattice of cells,
+  /// interpolated between, each cell accepted only when exact checks inside it are within
+  /// half this of the interpolation (engine/src/pipelines/geolocation_approx.h). Without a
+  /// DEM every point is exact (the ellipsoid costs one imageToGround a point).
+  double errorThresholdPx = 0.0;
 };
 
 struct GeolocationGridResult {
@@ -59,6 +65,11 @@ struct GeolocationGridResult {
   Srs srs;                     ///< of the longitudes and latitudes
   std::filesystem::path vrt;   ///< "" when no image was given
   std::vector<std::string> warnings;  ///< e.g. DEM radii that are not the ISD's
+  /// The bounded-error mode that ran (0: exact), the points it interpolated and the largest
+  /// error its checks measured in the cells it accepted.
+  double errorThresholdPx = 0.0;
+  std::size_t interpolated = 0;
+  double largestCheckedErrorPx = 0.0;
 };
 
 /// Computes and writes the arrays to `out` (temporary name, renamed when complete; nothing under

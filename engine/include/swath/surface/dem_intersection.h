@@ -42,8 +42,9 @@ struct DemIntersectionOptions {
   /// point, as on other grids.
   bool closedForm = true;
   /// Longer steps where the ray is too far above the terrain to meet it within them (by the
-  /// DEM's steepest slope and the ray's own descent; not on a SAR's circles); false: every
-  /// step is stepPixels.
+  /// DEM's steepest slope and the ray's own descent), and no more steps once the ray is off
+  /// the DEM and moving away from it (neither on a SAR's circles); false: every step is
+  /// stepPixels, to the segment's end.
   bool adaptiveSteps = true;
 };
 
