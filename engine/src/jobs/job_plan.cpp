@@ -36,7 +36,7 @@ const std::map<std::string, std::set<std::string>>& knownColumns() {
       {"threads", {}},
       {"co", {}},
       {"cache", {}},
-      {"error_threshold", {"dem2image", "ortho"}},
+      {"error_threshold", {"dem2image", "ortho", "ortho-grid"}},
       {"type", {"dem2image"}},
       {"nodata", {"dem2image", "ortho"}},
       {"step", {"ortho-grid"}},
