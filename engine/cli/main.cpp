@@ -7,6 +7,9 @@
 #include <swath/version.h>
 
 #include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
 #include <string>
 
 namespace {
@@ -18,6 +21,39 @@ std::string commandName(int argc, char** argv) {
   }
   return {};
 }
+
+/// What `swath --help` says of each command, one line each; `swath COMMAND --help` gives the
+/// whole of its description.
+const std::map<std::string, std::string>& commandSummaries() {
+  static const std::map<std::string, std::string> summaries = {
+      {"dem2image", "DEM-to-image lookup table: the image line and sample of every DEM pixel"},
+      {"ortho-grid", "GDAL geolocation arrays (and a VRT for gdalwarp -geoloc) of an image"},
+      {"ortho", "Orthoimage of an image on a DEM, on the DEM's grid or any SRS and resolution"},
+      {"mosaic", "Join the --tile parts of one raster job into one VRT (GDALBuildVRT)"},
+      {"plan", "Check a CSV table of jobs and print one command line per job and part"},
+      {"synth", "A synthetic scene: DEM, line-scan and frame cameras, their ISDs and images"},
+      {"info", "What an ISD describes, and every warning reading it raised"},
+      {"image2ground", "Image pixels (CSV) to body-fixed ground points at a height"},
+      {"ground2image", "Body-fixed ground points (CSV) to the image pixels that see them"},
+      {"camtest", "Image -> ground -> image round trip over the whole image (cam_test)"},
+      {"check", "Round trips of the seed mathematics, batch engine against scalar"},
+      {"bench", "Throughput of every kernel and pipeline on this machine"},
+  };
+  return summaries;
+}
+
+class CommandListFormatter : public CLI::Formatter {
+ public:
+  std::string make_subcommand(const CLI::App* sub) const override {
+    const auto& summaries = commandSummaries();
+    const auto found = summaries.find(sub->get_name());
+    std::ostringstream out;
+    CLI::detail::format_help(out, sub->get_display_name(true),
+                             found != summaries.end() ? found->second : sub->get_description(),
+                             get_column_width());
+    return out.str();
+  }
+};
 
 }  // namespace
 
@@ -47,6 +83,7 @@ int runCommandLine(int argc, char** argv) {
                "(default: the widest this CPU has).",
                "swath"};
   app.set_version_flag("--version", swath::versionString() + "\nSIMD: " + simd);
+  app.formatter(std::make_shared<CommandListFormatter>());
   app.require_subcommand(0, 1);
   // The raster pipelines first: they are the main job.
   swath::cli::addDem2imageCommand(app);
