@@ -102,6 +102,44 @@ def test_ortho_writes_the_cli_file(options, scene, swath_program, scratch):
     assert summary["valid"] == int(np.isfinite(r["bands"][0]).sum()) > 0
 
 
+@pytest.mark.parametrize("command", ["dem2image", "ortho-grid", "ortho"])
+def test_tile_skip_existing_and_error_threshold_are_the_cli_flags(command, scene, swath_program, scratch):
+    (scratch / "cli").mkdir()
+    (scratch / "py").mkdir()
+    isd, dem, image = scene / "linescan.json", scene / "dem.tif", scene / "linescan_image.tif"
+    # Blocks of 16 rows: ortho-grid's 64 rows make four row bands, two a part; dem2image's and
+    # ortho's tiles take 65,536 pixels at least, the scene's whole grid, a part of one.
+    tile = "1/2" if command == "ortho-grid" else "0/1"
+    flags = ["--tile", tile, "--error-threshold", 0.5, "-co", "BLOCKXSIZE=16", "-co", "BLOCKYSIZE=16",
+             "--quiet"]
+    kwargs = {"tile": tile, "error_threshold": 0.5,
+              "creation_options": {"BLOCKXSIZE": 16, "BLOCKYSIZE": 16}}
+    if command == "dem2image":
+        run_swath(swath_program, command, isd, dem, scratch / "cli" / "out.tif", *flags)
+        call = lambda **k: swath.dem2image(isd, dem, scratch / "py" / "out.tif", **{**kwargs, **k})
+    elif command == "ortho-grid":
+        run_swath(swath_program, command, isd, scratch / "cli" / "out.tif", "--dem", dem, *flags)
+        call = lambda **k: swath.ortho_grid(isd, scratch / "py" / "out.tif", dem=dem, **{**kwargs, **k})
+    else:
+        run_swath(swath_program, command, isd, image, dem, scratch / "cli" / "out.tif", *flags)
+        call = lambda **k: swath.ortho(isd, image, dem, scratch / "py" / "out.tif", **{**kwargs, **k})
+    summary = call()
+    r = assert_same_raster(scratch / "cli" / "out.tif", scratch / "py" / "out.tif")
+    assert summary["part_rows"] == r["size"][1]
+    assert summary["first_row"] == (32 if command == "ortho-grid" else 0)
+    assert summary["error_threshold"] == 0.5 and summary["interpolated"] > 0
+    assert 0.0 < summary["largest_checked_error_px"] <= 0.25
+    assert not summary["skipped"]
+    # Again with skip_existing: the complete part is left alone.
+    before = (scratch / "py" / "out.tif").stat().st_mtime_ns
+    assert call(skip_existing=True)["skipped"]
+    assert (scratch / "py" / "out.tif").stat().st_mtime_ns == before
+    with pytest.raises(swath.Error, match="tile 2/2"):
+        call(tile="2/2")
+    with pytest.raises(ValueError, match="error_threshold"):
+        call(error_threshold=-1.0)
+
+
 def test_progress_is_reported_and_can_cancel(scene, scratch):
     seen = []
     swath.dem2image(scene / "linescan.json", scene / "dem.tif", scratch / "lut.tif",

@@ -43,6 +43,33 @@ std::vector<std::string> creationOptionsArgument(const py::handle& options) {
   return out;
 }
 
+// tile="I/N" (--tile): one part of the output grid; None: the whole.
+OutputPart partArgument(const py::handle& tile) {
+  if (tile.is_none()) return {};
+  if (!py::isinstance<py::str>(tile)) throw py::type_error("tile: expected a string 'I/N' or None");
+  return parseOutputPart(tile.cast<std::string>(), "tile");
+}
+
+// --error-threshold: a finite number of pixels, 0 or more.
+double thresholdArgument(double pixels) {
+  if (!(pixels >= 0.0 && pixels < std::numeric_limits<double>::infinity())) {
+    throw py::value_error("error_threshold: expected a finite number of pixels, 0 or more, got " +
+                          std::to_string(pixels));
+  }
+  return pixels;
+}
+
+// What every pipeline's dict says of --tile, --skip-existing and --error-threshold.
+void addRunResults(py::dict& d, const PartRows& rows, bool skipped, double thresholdPx,
+                   std::size_t interpolated, double largestCheckedErrorPx) {
+  d["first_row"] = rows.firstRow;
+  d["part_rows"] = rows.rows;
+  d["skipped"] = skipped;
+  d["error_threshold"] = thresholdPx;
+  d["interpolated"] = interpolated;
+  d["largest_checked_error_px"] = largestCheckedErrorPx;
+}
+
 py::dict statusCounts(const BatchSummary& s) {
   py::dict counts;
   for (int i = 0; i < kPointStatusCount; ++i) {
@@ -67,7 +94,8 @@ auto runReleased(PythonProgress& progress, Pipeline&& pipeline) {
 
 py::dict dem2image(const py::handle& isd, const py::handle& demArgument,
                    const py::handle& outArgument, int threads, const std::string& type,
-                   double nodata, const py::handle& creationOptions, py::object progressCallback) {
+                   double nodata, const py::handle& creationOptions, double errorThreshold,
+                   const py::handle& tile, bool skipExisting, py::object progressCallback) {
   std::optional<PythonSensorModel> storage;
   const PythonSensorModel& model = PythonSensorModel::of(isd, storage);
   const std::string dem = existingPathArgument(demArgument, "dem");
@@ -79,6 +107,9 @@ py::dict dem2image(const py::handle& isd, const py::handle& demArgument,
   options.type = type == "Float32" ? BandType::float32 : BandType::float64;
   options.nodata = nodata;
   options.creationOptions = creationOptionsArgument(creationOptions);
+  options.errorThresholdPx = thresholdArgument(errorThreshold);
+  options.part = partArgument(tile);
+  options.skipExisting = skipExisting;
   // The ISD's file name in the output's metadata, as the CLI writes it.
   if (model.source != kIsdDictSource) {
     options.isdName = std::filesystem::path(model.source).filename().string();
@@ -93,9 +124,11 @@ py::dict dem2image(const py::handle& isd, const py::handle& demArgument,
   d["valid"] = s.valid;
   d["dem_nodata"] = s.demNodata;
   d["outside_image"] = s.outsideImage;
+  d["outside_skipped"] = s.outsideSkipped;
   d["model_failed"] = s.modelFailed;
   d["model_status"] = statusCounts(s.modelStatus);
   d["separable_grid"] = s.separableGrid;
+  addRunResults(d, s.rows, s.skipped, s.errorThresholdPx, s.interpolated, s.largestCheckedErrorPx);
   d["threads"] = executor.threads();
   d["warnings"] = s.warnings;
   return d;
@@ -103,7 +136,8 @@ py::dict dem2image(const py::handle& isd, const py::handle& demArgument,
 
 py::dict orthoGrid(const py::handle& isd, const py::handle& outArgument, const py::handle& dem,
                    double height, const py::handle& image, const py::handle& vrt, int step,
-                   const py::handle& creationOptions, int threads, py::object progressCallback) {
+                   const py::handle& creationOptions, int threads, double errorThreshold,
+                   const py::handle& tile, bool skipExisting, py::object progressCallback) {
   std::optional<PythonSensorModel> storage;
   const PythonSensorModel& model = PythonSensorModel::of(isd, storage);
   GeolocationGridOptions options;
@@ -118,6 +152,9 @@ py::dict orthoGrid(const py::handle& isd, const py::handle& outArgument, const p
   if (!image.is_none()) options.image = existingPathArgument(image, "image");
   if (!vrt.is_none()) options.vrtPath = pathArgument(vrt, "vrt");
   options.creationOptions = creationOptionsArgument(creationOptions);
+  options.errorThresholdPx = thresholdArgument(errorThreshold);
+  options.part = partArgument(tile);
+  options.skipExisting = skipExisting;
   Executor executor = executorFor(threads);
   PythonProgress progress(std::move(progressCallback));
   const GeolocationGridResult r = runReleased(progress, [&] {
@@ -129,6 +166,8 @@ py::dict orthoGrid(const py::handle& isd, const py::handle& outArgument, const p
   d["points"] = statusCounts(r.points);
   d["srs_wkt"] = r.srs.wkt;
   d["vrt"] = r.vrt.empty() ? py::object(py::none()) : py::object(py::str(r.vrt.string()));
+  addRunResults(d, r.partRows, r.skipped, r.errorThresholdPx, r.interpolated,
+                r.largestCheckedErrorPx);
   d["threads"] = executor.threads();
   d["warnings"] = r.warnings;
   return d;
@@ -138,6 +177,7 @@ py::dict ortho(const py::handle& isd, const py::handle& imageArgument, const py:
                const py::handle& outArgument, std::optional<double> resolution,
                std::optional<std::string> targetSrs, const std::string& resampling,
                std::optional<double> nodata, const py::handle& creationOptions, int threads,
+               double errorThreshold, const py::handle& tile, bool skipExisting,
                py::object progressCallback) {
   std::optional<PythonSensorModel> storage;
   const PythonSensorModel& model = PythonSensorModel::of(isd, storage);
@@ -157,6 +197,9 @@ py::dict ortho(const py::handle& isd, const py::handle& imageArgument, const py:
   options.method = *method;
   options.nodata = nodata;
   options.creationOptions = creationOptionsArgument(creationOptions);
+  options.errorThresholdPx = thresholdArgument(errorThreshold);
+  options.part = partArgument(tile);
+  options.skipExisting = skipExisting;
   options.modelLabel = model.source;  // the CLI names the ISD as given
   Executor executor = executorFor(threads);
   PythonProgress progress(std::move(progressCallback));
@@ -175,7 +218,9 @@ py::dict ortho(const py::handle& isd, const py::handle& imageArgument, const py:
   d["pixels"] = r.pixels;
   d["valid"] = r.valid;
   d["dem_nodata"] = r.demNodata;
+  d["outside_skipped"] = r.outsideSkipped;
   d["ground_to_image"] = statusCounts(r.groundToImage);
+  addRunResults(d, r.rows, r.skipped, r.errorThresholdPx, r.interpolated, r.largestCheckedErrorPx);
   d["seconds"] = r.seconds;
   d["threads"] = executor.threads();
   d["warnings"] = r.warnings;
@@ -188,7 +233,9 @@ void bindPipelines(py::module_& m) {
   m.def("dem2image", &dem2image, py::arg("isd"), py::arg("dem"), py::arg("out"),
         py::kw_only(), py::arg("threads") = 0, py::arg("type") = "Float64",
         py::arg("nodata") = std::numeric_limits<double>::quiet_NaN(),
-        py::arg("creation_options") = py::none(), py::arg("progress") = py::none(), R"doc(
+        py::arg("creation_options") = py::none(), py::arg("error_threshold") = 0.0,
+        py::arg("tile") = py::none(), py::arg("skip_existing") = false,
+        py::arg("progress") = py::none(), R"doc(
 The DEM-to-image lookup table, as `swath dem2image ISD DEM OUT`: for the centre of every DEM
 pixel the image line and sample that see it, a GeoTIFF on the DEM's grid with bands 'line' and
 'sample', nodata where no pixel sees the point.
@@ -197,33 +244,42 @@ isd: a swath.SensorModel, or an ISD path or dict. dem: a GDAL raster with an SRS
 band 1. out: the GeoTIFF to write (under a temporary name, renamed when complete).
 threads: 0 for every core (--threads). type: 'Float64' or 'Float32' (--type). nodata:
 (--nodata, default NaN). creation_options: GDAL GeoTIFF creation options (-co), a dict or
-'KEY=VALUE' strings. progress: None or progress(fraction, message) -> bool | None, called with
-the GIL held; False cancels. Ctrl-C cancels too (KeyboardInterrupt, nothing left under out).
+'KEY=VALUE' strings. error_threshold: image pixels of the bounded-error mode
+(--error-threshold; 0, the default: exact). tile: 'I/N', one part of the output grid (--tile).
+skip_existing: leave a complete output alone (--skip-existing). progress: None or
+progress(fraction, message) -> bool | None, called with the GIL held; False cancels. Ctrl-C
+cancels too (KeyboardInterrupt, nothing left under out).
 
-Returns a dict: pixels, valid, dem_nodata, outside_image, model_failed, model_status (counts
-per swath.Status word), separable_grid, threads, warnings (e.g. the DEM's radii are not the
+Returns a dict: pixels, valid, dem_nodata, outside_image, outside_skipped (of those, not
+solved: blocks the image does not see), model_failed, model_status (counts per swath.Status
+word), separable_grid, first_row and part_rows (the rows written), skipped, error_threshold,
+interpolated, largest_checked_error_px, threads, warnings (e.g. the DEM's radii are not the
 ISD's). Raises swath.Error naming the file for an unreadable DEM, an SRS it cannot use, an
 output it cannot write.
 )doc");
   m.def("ortho_grid", &orthoGrid, py::arg("isd"), py::arg("out"), py::kw_only(),
         py::arg("dem") = py::none(), py::arg("height") = 0.0, py::arg("image") = py::none(),
         py::arg("vrt") = py::none(), py::arg("step") = 1, py::arg("creation_options") = py::none(),
-        py::arg("threads") = 0, py::arg("progress") = py::none(), R"doc(
+        py::arg("threads") = 0, py::arg("error_threshold") = 0.0, py::arg("tile") = py::none(),
+        py::arg("skip_existing") = false, py::arg("progress") = py::none(), R"doc(
 GDAL geolocation arrays of an image, as `swath ortho-grid ISD OUT`: for every step-th pixel the
 longitude, latitude and height where its ray first meets the DEM (dem=) or the ISD's ellipsoid
 at `height` metres; with image=, a VRT of the image with the GEOLOCATION metadata, so that
 `gdalwarp -geoloc` orthorectifies it (vrt= says where; default: out with extension .vrt).
 
-isd, creation_options, threads, progress: as dem2image. dem and height exclude each other.
+isd, creation_options, threads, error_threshold (with dem only), tile, skip_existing, progress:
+as dem2image. dem and height exclude each other; image excludes tile.
 
 Returns a dict: columns, rows, points (counts per swath.Status word), srs_wkt (of the
-longitudes and latitudes), vrt (its path, or None), threads, warnings.
+longitudes and latitudes), vrt (its path, or None), first_row, part_rows, skipped,
+error_threshold, interpolated, largest_checked_error_px, threads, warnings.
 )doc");
   m.def("ortho", &ortho, py::arg("isd"), py::arg("image"), py::arg("dem"), py::arg("out"),
         py::kw_only(), py::arg("tr") = py::none(), py::arg("t_srs") = py::none(),
         py::arg("resampling") = "bilinear", py::arg("nodata") = py::none(),
         py::arg("creation_options") = py::none(), py::arg("threads") = 0,
-        py::arg("progress") = py::none(), R"doc(
+        py::arg("error_threshold") = 0.0, py::arg("tile") = py::none(),
+        py::arg("skip_existing") = false, py::arg("progress") = py::none(), R"doc(
 An orthoimage, as `swath ortho ISD IMAGE DEM OUT`: every output map pixel's ground point on the
 DEM through the sensor model to the image, resampled; one Float32 band.
 
@@ -232,10 +288,12 @@ dem: the DEM (an SRS, heights in band 1). out: the GeoTIFF to write.
 tr: output pixel size in target units (--tr; default the DEM's carried over). t_srs: output SRS,
 anything GDAL's SetFromUserInput takes (--t_srs; default the DEM's). resampling: 'near',
 'bilinear' or 'cubic' (-r). nodata: output nodata (default NaN). creation_options, threads,
-progress: as dem2image.
+error_threshold (on the DEM's own grid), tile, skip_existing, progress: as dem2image.
 
 Returns a dict: width, height, geotransform (GDAL's six terms), srs_wkt, pixels, valid,
-dem_nodata, ground_to_image (counts per swath.Status word), seconds, threads, warnings.
+dem_nodata, outside_skipped, ground_to_image (counts per swath.Status word), first_row,
+part_rows, skipped, error_threshold, interpolated, largest_checked_error_px, seconds,
+threads, warnings.
 )doc");
 }
 

@@ -75,6 +75,9 @@ def dem2image(
     type: str = "Float64",
     nodata: float = ...,
     creation_options: _CreationOptions = None,
+    error_threshold: float = 0.0,
+    tile: Optional[str] = None,
+    skip_existing: bool = False,
     progress: _Progress = None,
 ) -> dict[str, Any]: ...
 def ortho_grid(
@@ -88,6 +91,9 @@ def ortho_grid(
     step: int = 1,
     creation_options: _CreationOptions = None,
     threads: int = 0,
+    error_threshold: float = 0.0,
+    tile: Optional[str] = None,
+    skip_existing: bool = False,
     progress: _Progress = None,
 ) -> dict[str, Any]: ...
 def ortho(
@@ -102,5 +108,8 @@ def ortho(
     nodata: Optional[float] = None,
     creation_options: _CreationOptions = None,
     threads: int = 0,
+    error_threshold: float = 0.0,
+    tile: Optional[str] = None,
+    skip_existing: bool = False,
     progress: _Progress = None,
 ) -> dict[str, Any]: ...
