@@ -233,13 +233,7 @@ DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::pa
       solver.solve(XyzIn(ground), s.noHeight, tile.width, tile.height, pixels, s.status);
     }
     if (skipped > 0) {
-      // As every exact solve would leave them: ok, outside the image.
-      for (std::size_t i = 0; i < n; ++i) {
-        if (s.noHeight[i] != pipelines::kOutsideImage) continue;
-        s.noHeight[i] = 0;
-        s.status[i] = PointStatus::ok;
-        s.line[i] = kNaN;
-      }
+      pipelines::settleMarkedPixels(s.noHeight, s.status, s.line);
       counts.skippedOutside += skipped;
     }
 

@@ -210,12 +210,7 @@ BatchSummary orthoTile(const Plan& p, const Tile& t, Scratch& s, TileCounts& cou
     exactImagePoints(p, t, s);
   }
   if (skipped > 0) {
-    // As every exact solve would leave them: ok, outside the image.
-    for (std::size_t i = 0; i < n; ++i) {
-      if (s.noHeight[i] != pipelines::kOutsideImage) continue;
-      s.status[i] = PointStatus::ok;
-      s.line[i] = kNaN;
-    }
+    pipelines::settleMarkedPixels(s.noHeight, s.status, s.line);
     counts.outsideSkipped += skipped;
   }
 

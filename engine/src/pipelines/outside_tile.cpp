@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 namespace swath::pipelines {
 namespace {
@@ -68,6 +69,16 @@ double distance(ImagePoint a, ImagePoint b) {
 }
 
 }  // namespace
+
+void settleMarkedPixels(std::span<unsigned char> noHeight, std::span<PointStatus> status,
+                        std::span<double> line) {
+  for (std::size_t i = 0; i < noHeight.size(); ++i) {
+    if (noHeight[i] != kOutsideImage) continue;
+    noHeight[i] = 0;
+    status[i] = PointStatus::ok;
+    line[i] = std::numeric_limits<double>::quiet_NaN();
+  }
+}
 
 void tileBoundary(int x0, int y0, int width, int height, int step, std::vector<int>& rows,
                   std::vector<int>& columns) {

@@ -69,6 +69,11 @@ BoundaryVerdict classifyBoundary(LineSampleIn low, std::span<const PointStatus> 
                                  LineSampleIn high, std::span<const PointStatus> highStatus,
                                  double lines, double samples);
 
+/// The pixels markPixelsOutsideImage marked, given what an exact solve would leave them (status
+/// ok, a line outside the image: NaN) and their mark cleared.
+void settleMarkedPixels(std::span<unsigned char> noHeight, std::span<PointStatus> status,
+                        std::span<double> line);
+
 /// Buffers reused from tile to tile.
 struct OutsideTileScratch {
   std::vector<int> rows, columns;
