@@ -220,6 +220,23 @@ DemToImageSummary run(const SensorModel& m, const fs::path& dem, const fs::path&
 
 std::string ctxEllipsoidEqc() { return "+proj=eqc " + radiiText(ctx()) + " +units=m +no_defs"; }
 
+/// Mercury is a sphere in MDIS's ISD: an SRS on its radius.
+std::string mdisSphereEqc() {
+  return "+proj=eqc +R=" + std::to_string(mdis().ellipsoid().semiMajorM) + " +units=m +no_defs";
+}
+
+/// A real ISD with an equirectangular SRS of its body.
+struct IsdCase {
+  const SensorModel* model;
+  std::string srs;
+  const char* name;
+};
+
+/// CTX (a line scanner) and MESSENGER MDIS (a frame camera).
+std::vector<IsdCase> ctxAndMdis() {
+  return {{&ctx(), ctxEllipsoidEqc(), "ctx"}, {&mdis(), mdisSphereEqc(), "mdis"}};
+}
+
 TEST(DemToImage, LineScannerLutProjectsBackWithinAMicropixel) {
   SWATH_REQUIRE_SHARED();
   const fs::path dir = freshDir();
@@ -429,10 +446,7 @@ TEST(DemToImage, Float32OutputRoundsTheFloat64One) {
 TEST(DemToImage, FrameCameraLutProjectsBackWithinAMicropixel) {
   SWATH_REQUIRE_SHARED();
   const fs::path dir = freshDir();
-  // Mercury is a sphere in this ISD; the DEM's SRS is built on its radius.
-  const std::string srs = "+proj=eqc +R=" + std::to_string(mdis().ellipsoid().semiMajorM) +
-                          " +units=m +no_defs";
-  const SyntheticDem dem = demFor(mdis(), srs, 256, 256);
+  const SyntheticDem dem = demFor(mdis(), mdisSphereEqc(), 256, 256);
   writeDem(dir / "dem.tif", dem.grid, withHoles(dem), kDemNodata);
   const DemToImageSummary s = run(mdis(), dir / "dem.tif", dir / "lut.tif", 2);
   EXPECT_TRUE(s.separableGrid);
@@ -476,14 +490,7 @@ double expectWithinThreshold(const Lut& exact, const Lut& approx, double thresho
 TEST(DemToImage, PixelsNoImagePixelSeesAreSkippedWithTheSameOutput) {
   SWATH_REQUIRE_SHARED();
   const fs::path dir = freshDir();
-  const std::string mdisSrs = "+proj=eqc +R=" + std::to_string(mdis().ellipsoid().semiMajorM) +
-                              " +units=m +no_defs";
-  struct Case {
-    const SensorModel* model;
-    std::string srs;
-    const char* name;
-  };
-  for (const Case& c : {Case{&ctx(), ctxEllipsoidEqc(), "ctx"}, Case{&mdis(), mdisSrs, "mdis"}}) {
+  for (const IsdCase& c : ctxAndMdis()) {
     SCOPED_TRACE(c.name);
     const SyntheticDem dem = demFor(*c.model, c.srs, 640, 640, 6.0);
     const fs::path demPath = dir / (std::string(c.name) + "_dem.tif");
@@ -514,14 +521,7 @@ TEST(DemToImage, PixelsNoImagePixelSeesAreSkippedWithTheSameOutput) {
 TEST(DemToImage, BoundedErrorModeStaysWithinItsThresholdOnRealIsds) {
   SWATH_REQUIRE_SHARED();
   const fs::path dir = freshDir();
-  const std::string mdisSrs = "+proj=eqc +R=" + std::to_string(mdis().ellipsoid().semiMajorM) +
-                              " +units=m +no_defs";
-  struct Case {
-    const SensorModel* model;
-    std::string srs;
-    const char* name;
-  };
-  for (const Case& c : {Case{&ctx(), ctxEllipsoidEqc(), "ctx"}, Case{&mdis(), mdisSrs, "mdis"}}) {
+  for (const IsdCase& c : ctxAndMdis()) {
     SCOPED_TRACE(c.name);
     const SyntheticDem dem = demFor(*c.model, c.srs, 300, 280);
     const fs::path demPath = dir / (std::string(c.name) + "_dem.tif");
