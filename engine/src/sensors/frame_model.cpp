@@ -1,6 +1,7 @@
 #include <swath/distortion_models.h>
 #include <swath/ellipsoid.h>
 #include <swath/error.h>
+#include <swath/focal_plane_batch.h>
 #include <swath/jitter.h>
 #include <swath/rotation_matrix.h>
 #include <swath/sensors/frame_model.h>
@@ -103,12 +104,19 @@ void FrameModel::groundChunk(std::size_t offset, std::size_t count, LineSampleIn
   double ux[kChunk];
   double uy[kChunk];
   PointStatus distortionStatus[kChunk];
-  const JitterParams jitter = jitterOf(state_);
-  for (std::size_t k = 0; k < count; ++k) {
-    double line = pixels.line[offset + k];
-    double sample = pixels.sample[offset + k];
-    if (hasJitter_) removeJitterPoint(jitter, line, sample, line, sample);
-    focalFromPixel(affine_, line, sample, fx[k], fy[k]);
+  if (hasJitter_) {
+    const JitterParams jitter = jitterOf(state_);
+    for (std::size_t k = 0; k < count; ++k) {
+      double line = pixels.line[offset + k];
+      double sample = pixels.sample[offset + k];
+      removeJitterPoint(jitter, line, sample, line, sample);
+      focalFromPixel(affine_, line, sample, fx[k], fy[k]);
+    }
+  } else {
+    // The SIMD lanes of the same formula (focal_plane_batch.h, the scalar's bits); their
+    // statuses say nothing the distortion's do not.
+    focalFromPixelBatch(affine_, pixels.subview(offset, count), XyOut{{fx, count}, {fy, count}},
+                        {distortionStatus, count});
   }
   if (count == 1) {
     // One point (the scalar face): the one-point solver, which equals the batch bit for bit
@@ -190,9 +198,27 @@ void FrameModel::imageChunk(std::size_t offset, std::size_t count, XyzIn ground,
                          XyOut{{dx, count}, {dy, count}}, {distortionStatus, count}, solve_);
   }
 
+  // The pixels of every point by the SIMD lanes of pixelFromFocal (the scalar's bits), kept
+  // where the point is seen and distorted.
+  double lines[kChunk];
+  double samples[kChunk];
+  PointStatus laneStatus[kChunk];
+  pixelFromFocalBatch(affine_, XyIn{{dx, count}, {dy, count}},
+                      LineSampleOut{{lines, count}, {samples, count}}, {laneStatus, count});
   const JitterParams jitter = jitterOf(state_);
   distortion_.visit([&](const auto& bound) {
     using Model = typename std::decay_t<decltype(bound)>::ModelType;
+    // Where the distortion was applied iteratively, its closed-form inverse measures how far
+    // the distorted point is from mapping back; otherwise it is exact but for rounding. The
+    // inverse by the SIMD lanes (removeDistortionBatch: the closed form's bits where it says
+    // ok, the one-point closed form elsewhere).
+    constexpr bool kResidual = requires { Model::undistort(bound.params, 0.0, 0.0); };
+    double backX[kResidual ? kChunk : 1];
+    double backY[kResidual ? kChunk : 1];
+    if constexpr (kResidual) {
+      removeDistortionBatch(distortion_, XyIn{{dx, count}, {dy, count}},
+                            XyOut{{backX, count}, {backY, count}}, {laneStatus, count}, solve_);
+    }
     for (std::size_t k = 0; k < count; ++k) {
       const std::size_t i = offset + k;
       PointStatus st = viewStatus[k] != PointStatus::ok ? viewStatus[k] : distortionStatus[k];
@@ -200,13 +226,18 @@ void FrameModel::imageChunk(std::size_t offset, std::size_t count, XyzIn ground,
       double sample = kNaN;
       double precision = kInf;
       if (st == PointStatus::ok) {
-        pixelFromFocal(affine_, dx[k], dy[k], line, sample);
-        // Where the distortion was applied iteratively, its closed-form inverse measures how
-        // far the distorted point is from mapping back; otherwise it is exact but for rounding.
+        line = lines[k];
+        sample = samples[k];
         double residualMm = 0.0;
-        if constexpr (requires { Model::undistort(bound.params, dx[k], dy[k]); }) {
-          const auto back = Model::undistort(bound.params, dx[k], dy[k]);
-          residualMm = std::max(std::abs(back.x - ux[k]), std::abs(back.y - uy[k]));
+        if constexpr (kResidual) {
+          double bx = backX[k];
+          double by = backY[k];
+          if (laneStatus[k] != PointStatus::ok) {
+            const auto back = Model::undistort(bound.params, dx[k], dy[k]);
+            bx = back.x;
+            by = back.y;
+          }
+          residualMm = std::max(std::abs(bx - ux[k]), std::abs(by - uy[k]));
         }
         precision = residualMm * pixelsPerMm_ +
                     4.0 * kEps * (std::abs(line) + std::abs(sample) + 1.0);

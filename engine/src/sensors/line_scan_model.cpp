@@ -1,6 +1,7 @@
 // Construction of the line scanner: state checks, interpolation set-up, and the look-up tables
 // groundToImage starts from.
 #include "line_scan_model_point.h"
+#include "line_scan_projector.h"
 
 #include <swath/error.h>
 #include <swath/sensors/line_scan_model.h>
@@ -9,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -75,6 +77,9 @@ LineScanModel::LineScanModel(LineScanState state)
                    positionGrid_.dt == quatGrid_.dt;
   if (!affine_.focalFromPixelDefined) badState("the focal-plane-to-pixel map is singular");
   buildTables();
+  poseTable_ = std::make_shared<const line_scan::PoseTable>(
+      *this, tables_.lambda0,
+      tables_.lambda0 + tables_.lineStep * static_cast<double>(tables_.nodes.size() - 1));
 }
 
 double LineScanModel::lineTime(double line) const { return line_scan::lineTime(state_, line); }

@@ -2,6 +2,7 @@
 // or per batch) and runs the per-point templates of line_scan_model_point.h, so a batch equals
 // the scalar calls bit for bit.
 #include "line_scan_model_point.h"
+#include "line_scan_projector.h"
 #include "sensors/batch_slices.h"
 
 #include <swath/error.h>
@@ -55,6 +56,26 @@ template <class M>
   return summary;
 }
 
+/// groundToImage of one point. Without an initial line: the projector's Newton on the model's
+/// pose (LineScanProjector::solveExact), which converges from the look-up table's root in one
+/// or two evaluations; the safeguarded secant on the exact residual where it does not settle,
+/// or where it is given a start.
+template <class M>
+inline ImageResult groundToImageAny(const line_scan::LineScanProjector& projector,
+                                    const LineScanModel& m, const typename M::Params& params,
+                                    double x, double y, double z,
+                                    const GroundToImageOptions& o) {
+  if (std::isnan(o.initialLine) && std::isfinite(x) && std::isfinite(y) && std::isfinite(z)) {
+    const double p[3] = {x, y, z};
+    ImageResult r;
+    if (projector.solveExact<M>(params, p, o.maxIterations, r) &&
+        r.achievedPrecisionPx <= o.tolerancePx) {
+      return r;
+    }
+  }
+  return line_scan::groundToImagePoint<M>(m, params, x, y, z, o);
+}
+
 template <class M>
 [[gnu::flatten]] BatchSummary groundToImageLoop(const LineScanModel& m,
                                                 const typename M::Params& params, XyzIn ground,
@@ -64,9 +85,10 @@ template <class M>
                                                 std::span<int> iterations,
                                                 const GroundToImageOptions& o) {
   BatchSummary summary;
+  const line_scan::LineScanProjector projector(m);
   for (std::size_t i = 0; i < ground.size(); ++i) {
     const ImageResult r =
-        line_scan::groundToImagePoint<M>(m, params, ground.x[i], ground.y[i], ground.z[i], o);
+        groundToImageAny<M>(projector, m, params, ground.x[i], ground.y[i], ground.z[i], o);
     pixels.line[i] = r.line;
     pixels.sample[i] = r.sample;
     if (!precision.empty()) precision[i] = r.achievedPrecisionPx;
@@ -90,7 +112,7 @@ template <class M>
                                               const typename M::Params& params, double x,
                                               double y, double z,
                                               const GroundToImageOptions& o) {
-  return line_scan::groundToImagePoint<M>(m, params, x, y, z, o);
+  return groundToImageAny<M>(line_scan::LineScanProjector(m), m, params, x, y, z, o);
 }
 
 constexpr const char* kImageToGround = "LineScanModel::imageToGroundBatch";

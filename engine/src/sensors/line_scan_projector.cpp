@@ -176,10 +176,7 @@ void PoseTable::evaluate(std::size_t i, double line, Pose& out) const {
 }
 
 LineScanProjector::LineScanProjector(const LineScanModel& model)
-    : model_(model),
-      poses_(model, model.tables().lambda0,
-             model.tables().lambda0 +
-                 model.tables().lineStep * static_cast<double>(model.tables().nodes.size() - 1)) {
+    : model_(model), poses_(model.poseTable()) {
   const LineScanState& st = model.state();
   focalScale_ = st.interior.focalLengthMm * st.zDirection;
   const FocalPlaneAffine& a = model.focalPlane();

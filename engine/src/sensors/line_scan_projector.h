@@ -159,16 +159,29 @@ class LineScanProjector {
   ImageResult solve(double x, double y, double z, ProjectorGuess& guess,
                     ProjectorCounters& counters) const;
 
+  /// LineScanModel::groundToImage's cold search (no initial line): from the look-up table's
+  /// root, the same Newton as solve() but on the model's own pose (its Lagrange
+  /// interpolation, poseAt) at every evaluation, the table giving only the derivatives. The
+  /// root is then the model's to the second-order remainder of the last step (at most
+  /// kCurvatureBound kAcceptStepPx^2 = 1e-11 px), not to the table's rounding (up to 6e-9 px).
+  /// False where that search does not converge inside the table within maxEvaluations (a
+  /// root beyond it, the point behind the camera, a singular step): the caller runs the
+  /// model's exact secant.
+  template <class M>
+  bool solveExact(const typename M::Params& params, const double p[3], int maxEvaluations,
+                  ImageResult& out) const;
+
  private:
   enum class Outcome { converged, outside, failed };
 
-  template <class M>
+  /// ExactPose: the model's poseAt replaces the table's value at each evaluation.
+  template <class M, bool ExactPose = false>
   Outcome newton(const typename M::Params& params, const double p[3], double& line,
                  double& sample, std::size_t& piece, int maxEvaluations, bool cold,
                  std::size_t& evaluations, double& lastStep) const;
 
   const LineScanModel& model_;
-  PoseTable poses_;
+  const PoseTable& poses_;  ///< the model's (LineScanModel::poseTable)
   double focalScale_;  ///< f zDirection
   /// d(focal-plane x, y)/d sample along the detector line.
   double detectorDx_, detectorDy_;

@@ -75,7 +75,7 @@ struct DetectorPoint {
 
 }  // namespace projector_detail
 
-template <class M>
+template <class M, bool ExactPose>
 LineScanProjector::Outcome LineScanProjector::newton(const typename M::Params& params,
                                                      const double p[3], double& line,
                                                      double& sample, std::size_t& piece,
@@ -118,6 +118,15 @@ LineScanProjector::Outcome LineScanProjector::newton(const typename M::Params& p
       pose = &poses_.lastPose();
     } else {
       poses_.evaluate(piece, line, evaluated);
+    }
+    if constexpr (ExactPose) {
+      if (pose != &evaluated) evaluated = *pose;
+      Pose exact;
+      poseAt(model_, lineTime(model_.state(), line), exact);
+      std::copy(exact.c, exact.c + 3, evaluated.c);
+      std::copy(exact.q, exact.q + 4, evaluated.q);
+      std::copy(exact.r, exact.r + 9, evaluated.r);
+      pose = &evaluated;
     }
     ++evaluations;
     projector_detail::Projection pr;
@@ -232,6 +241,26 @@ ImageResult LineScanProjector::solve(const typename M::Params& params, double x,
   guess.sample = sample;
   guess.piece = piece;
   return out;
+}
+
+template <class M>
+bool LineScanProjector::solveExact(const typename M::Params& params, const double p[3],
+                                   int maxEvaluations, ImageResult& out) const {
+  double line = 0.0, slope = 0.0;
+  if (!tableRoot(model_, p, line, slope)) return false;
+  double sample = std::numeric_limits<double>::quiet_NaN();
+  std::size_t piece = 0, evaluations = 0;
+  double lastStep = 0.0;
+  const Outcome o = newton<M, true>(params, p, line, sample, piece,
+                                    std::min(maxEvaluations, kMaxColdEvaluations), true,
+                                    evaluations, lastStep);
+  if (o != Outcome::converged) return false;
+  out.line = line;
+  out.sample = sample;
+  out.achievedPrecisionPx = kCurvatureBound * lastStep * lastStep;
+  out.iterations = static_cast<int>(evaluations);
+  out.status = PointStatus::ok;
+  return true;
 }
 
 }  // namespace swath::line_scan

@@ -17,6 +17,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <random>
 #include <string>
 
@@ -200,6 +201,50 @@ TEST_P(Projector, ColdAndWarmSolutionsAreTheModels) {
   EXPECT_LE(worstWarm, 1e-8);
   EXPECT_EQ(cold.fallbacks, 0u);
   EXPECT_EQ(warm.fallbacks, 0u);
+}
+
+// LineScanModel::groundToImage's cold search (solveExact: the projector's Newton on the model's
+// own pose) against the exact secant it replaced, started where that one started (the look-up
+// table's root) and run to 1e-12 px: the same pixel to 1e-10 px, the batch face too.
+TEST_P(Projector, ColdSearchOnTheModelsPoseIsTheExactSecantsRoot) {
+  SWATH_REQUIRE_SHARED();
+  const LineScanModel m = model();
+  const std::vector<GroundPoint> points = groundGrid(m, 60);
+  ASSERT_GT(points.size(), 3000u);
+  std::vector<double> x, y, z;
+  double worst = 0.0, worstPrecision = 0.0;
+  for (const GroundPoint& p : points) {
+    const ImageResult fast = m.groundToImage(p.x[0], p.x[1], p.x[2]);
+    GroundToImageOptions secant;
+    secant.tolerancePx = 1e-12;
+    double slope = 0.0;
+    ASSERT_TRUE(line_scan::tableRoot(m, p.x, secant.initialLine, slope));
+    const ImageResult exact = m.groundToImage(p.x[0], p.x[1], p.x[2], secant);
+    ASSERT_EQ(fast.status, PointStatus::ok);
+    ASSERT_EQ(exact.status, PointStatus::ok);
+    worst = std::max({worst, std::abs(fast.line - exact.line),
+                      std::abs(fast.sample - exact.sample)});
+    worstPrecision = std::max(worstPrecision, fast.achievedPrecisionPx);
+    x.push_back(p.x[0]);
+    y.push_back(p.x[1]);
+    z.push_back(p.x[2]);
+  }
+  std::printf("%s: %zu points, max |cold search - exact secant| %.2e px, achieved precision "
+              "up to %.1e px\n",
+              GetParam().c_str(), points.size(), worst, worstPrecision);
+  EXPECT_LE(worst, 1e-10);
+  EXPECT_LE(worstPrecision, 1e-10);
+  // The batch face: the scalar's bits.
+  const std::size_t n = x.size();
+  std::vector<double> line(n), sample(n), precision(n);
+  std::vector<PointStatus> status(n);
+  m.groundToImageBatch(XyzIn{x, y, z}, LineSampleOut{line, sample}, precision, status);
+  for (std::size_t i = 0; i < n; ++i) {
+    const ImageResult one = m.groundToImage(x[i], y[i], z[i]);
+    ASSERT_EQ(std::memcmp(&one.line, &line[i], sizeof(double)), 0) << i;
+    ASSERT_EQ(std::memcmp(&one.sample, &sample[i], sizeof(double)), 0) << i;
+    ASSERT_EQ(one.status, status[i]) << i;
+  }
 }
 
 TEST_P(Projector, PointsBeyondTheTableAreOutsideTheImage) {

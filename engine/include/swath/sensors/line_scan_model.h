@@ -27,7 +27,8 @@
 /// Work that does not depend on the point is done once, in the constructor: the focal-plane
 /// affine map, the distortion parameters, the Lagrange weight denominators, and the look-up
 /// tables groundToImage starts from (a piecewise-linear copy of the trajectory and attitude
-/// every few lines, and the bend of the detector line that the distortion causes).
+/// every few lines, and the bend of the detector line that the distortion causes), and the
+/// pose as piecewise polynomials of the line, on which groundToImage's Newton search runs.
 
 #include <swath/batch_summary.h>
 #include <swath/distortion_models.h>
@@ -39,12 +40,17 @@
 #include <array>
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <span>
 #include <vector>
 
 namespace swath {
 
 class Executor;
+
+namespace line_scan {
+class PoseTable;
+}
 
 /// How imageToGround intersects.
 struct ImageToGroundOptions {
@@ -210,6 +216,9 @@ class LineScanModel {
   const FocalPlaneAffine& focalPlane() const { return affine_; }
   const DistortionModel& distortion() const { return distortion_; }
   const Tables& tables() const { return tables_; }
+  /// The pose as piecewise polynomials of the line over the look-up table's lines, built once
+  /// (engine/src/sensors/line_scan_projector.h): groundToImage's fast cold search.
+  const line_scan::PoseTable& poseTable() const { return *poseTable_; }
 
  private:
   void buildTables();
@@ -221,6 +230,8 @@ class LineScanModel {
   FocalPlaneAffine affine_;
   DistortionModel distortion_;
   Tables tables_;
+  /// Shared by copies: it depends on the state only, which a model never changes.
+  std::shared_ptr<const line_scan::PoseTable> poseTable_;
 };
 
 }  // namespace swath
