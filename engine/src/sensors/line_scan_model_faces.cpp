@@ -9,6 +9,7 @@
 #include <swath/execution/executor.h>
 #include <swath/sensors/line_scan_model.h>
 
+#include <algorithm>
 #include <string>
 #include <type_traits>
 
@@ -56,6 +57,11 @@ template <class M>
   return summary;
 }
 
+/// Evaluations the cold search may take before the secant takes over: real ISDs need one or two
+/// (LineScanProjector's tests); where more are needed the start was poor, and the secant's
+/// bracket is the safer search.
+constexpr int kMaxFastEvaluations = 4;
+
 /// groundToImage of one point. Without an initial line: the projector's Newton on the model's
 /// pose (LineScanProjector::solveExact), which converges from the look-up table's root in one
 /// or two evaluations; the safeguarded secant on the exact residual where it does not settle,
@@ -68,7 +74,7 @@ inline ImageResult groundToImageAny(const line_scan::LineScanProjector& projecto
   if (std::isnan(o.initialLine) && std::isfinite(x) && std::isfinite(y) && std::isfinite(z)) {
     const double p[3] = {x, y, z};
     ImageResult r;
-    if (projector.solveExact<M>(params, p, o.maxIterations, r) &&
+    if (projector.solveExact<M>(params, p, std::min(o.maxIterations, kMaxFastEvaluations), r) &&
         r.achievedPrecisionPx <= o.tolerancePx) {
       return r;
     }

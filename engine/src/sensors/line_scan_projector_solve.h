@@ -249,7 +249,14 @@ bool LineScanProjector::solveExact(const typename M::Params& params, const doubl
   double line = 0.0, slope = 0.0;
   if (!tableRoot(model_, p, line, slope)) return false;
   double sample = std::numeric_limits<double>::quiet_NaN();
-  std::size_t piece = 0, evaluations = 0;
+  // The piece's search starts where it would be if the pieces were equally long (they nearly
+  // are: one per node interval), not at the table's first.
+  const double span = poses_.lastLine() - poses_.firstLine();
+  const double at = (line - poses_.firstLine()) / span * static_cast<double>(poses_.pieceCount());
+  std::size_t piece = at > 0.0 ? static_cast<std::size_t>(std::min(
+                                     at, static_cast<double>(poses_.pieceCount() - 1)))
+                               : 0;
+  std::size_t evaluations = 0;
   double lastStep = 0.0;
   const Outcome o = newton<M, true>(params, p, line, sample, piece,
                                     std::min(maxEvaluations, kMaxColdEvaluations), true,

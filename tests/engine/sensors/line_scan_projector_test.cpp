@@ -204,22 +204,24 @@ TEST_P(Projector, ColdAndWarmSolutionsAreTheModels) {
 }
 
 // LineScanModel::groundToImage's cold search (solveExact: the projector's Newton on the model's
-// own pose) against the exact secant it replaced, started where that one started (the look-up
-// table's root) and run to 1e-12 px: the same pixel to 1e-10 px, the batch face too.
+// own pose) against the safeguarded secant on the exact residual it replaced (groundToImagePoint,
+// from the same look-up table's root) at its default 1e-10 px: each within 1e-10 px of the root,
+// so within 2e-10 px of each other; the batch face gives the scalar's bits.
 TEST_P(Projector, ColdSearchOnTheModelsPoseIsTheExactSecantsRoot) {
   SWATH_REQUIRE_SHARED();
   const LineScanModel m = model();
+  const LineScanProjector projector(m);
   const std::vector<GroundPoint> points = groundGrid(m, 60);
   ASSERT_GT(points.size(), 3000u);
   std::vector<double> x, y, z;
   double worst = 0.0, worstPrecision = 0.0;
   for (const GroundPoint& p : points) {
     const ImageResult fast = m.groundToImage(p.x[0], p.x[1], p.x[2]);
-    GroundToImageOptions secant;
-    secant.tolerancePx = 1e-12;
-    double slope = 0.0;
-    ASSERT_TRUE(line_scan::tableRoot(m, p.x, secant.initialLine, slope));
-    const ImageResult exact = m.groundToImage(p.x[0], p.x[1], p.x[2], secant);
+    const GroundToImageOptions secant;  // 1e-10 px (below it the secant meets rounding noise)
+    const ImageResult exact = projector.withDistortion([&](auto model, const auto& params) {
+      using M = typename decltype(model)::type;
+      return line_scan::groundToImagePoint<M>(m, params, p.x[0], p.x[1], p.x[2], secant);
+    });
     ASSERT_EQ(fast.status, PointStatus::ok);
     ASSERT_EQ(exact.status, PointStatus::ok);
     worst = std::max({worst, std::abs(fast.line - exact.line),
@@ -232,7 +234,7 @@ TEST_P(Projector, ColdSearchOnTheModelsPoseIsTheExactSecantsRoot) {
   std::printf("%s: %zu points, max |cold search - exact secant| %.2e px, achieved precision "
               "up to %.1e px\n",
               GetParam().c_str(), points.size(), worst, worstPrecision);
-  EXPECT_LE(worst, 1e-10);
+  EXPECT_LE(worst, 2e-10);
   EXPECT_LE(worstPrecision, 1e-10);
   // The batch face: the scalar's bits.
   const std::size_t n = x.size();
