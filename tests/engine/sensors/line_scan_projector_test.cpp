@@ -153,6 +153,7 @@ TEST_P(Projector, ProjectionDerivativeMatchesCentralDifferences) {
 /// +5 km.
 struct GroundPoint {
   double x[3];
+  double line, sample;  ///< the pixel it is the ground point of
 };
 
 std::vector<GroundPoint> groundGrid(const LineScanModel& m, int n) {
@@ -164,7 +165,9 @@ std::vector<GroundPoint> groundGrid(const LineScanModel& m, int n) {
       const double sample = -0.05 * st.samples + 1.1 * st.samples * j / n;
       const double h = -3000.0 + 8000.0 * ((i * 7 + j * 3) % 11) / 10.0;
       const GroundResult g = m.imageToGround(line, sample, h);
-      if (g.status == PointStatus::ok) out.push_back({{g.xyzM[0], g.xyzM[1], g.xyzM[2]}});
+      if (g.status == PointStatus::ok) {
+        out.push_back({{g.xyzM[0], g.xyzM[1], g.xyzM[2]}, line, sample});
+      }
     }
   }
   return out;
@@ -205,8 +208,11 @@ TEST_P(Projector, ColdAndWarmSolutionsAreTheModels) {
 
 // LineScanModel::groundToImage's cold search (solveExact: the projector's Newton on the model's
 // own pose) against the safeguarded secant on the exact residual it replaced (groundToImagePoint,
-// from the same look-up table's root) at its default 1e-10 px: each within 1e-10 px of the root,
-// so within 2e-10 px of each other; the batch face gives the scalar's bits.
+// from the same look-up table's root, at its default 1e-10 px), both measured against the pixel
+// each ground point was made from (itself rounded: imageToGround's ground point carries a few
+// ulps): the cold search is as close to it (to 10 % and 1e-10 px), and the two agree to the
+// secant's own error (the residual's rounding noise: up to 6e-9 px on LRO
+// NAC's half-metre pixels); the batch face gives the scalar's bits.
 TEST_P(Projector, ColdSearchOnTheModelsPoseIsTheExactSecantsRoot) {
   SWATH_REQUIRE_SHARED();
   const LineScanModel m = model();
@@ -214,27 +220,32 @@ TEST_P(Projector, ColdSearchOnTheModelsPoseIsTheExactSecantsRoot) {
   const std::vector<GroundPoint> points = groundGrid(m, 60);
   ASSERT_GT(points.size(), 3000u);
   std::vector<double> x, y, z;
-  double worst = 0.0, worstPrecision = 0.0;
+  double worstApart = 0.0, worstFast = 0.0, worstSecant = 0.0, worstPrecision = 0.0;
   for (const GroundPoint& p : points) {
     const ImageResult fast = m.groundToImage(p.x[0], p.x[1], p.x[2]);
-    const GroundToImageOptions secant;  // 1e-10 px (below it the secant meets rounding noise)
     const ImageResult exact = projector.withDistortion([&](auto model, const auto& params) {
       using M = typename decltype(model)::type;
-      return line_scan::groundToImagePoint<M>(m, params, p.x[0], p.x[1], p.x[2], secant);
+      return line_scan::groundToImagePoint<M>(m, params, p.x[0], p.x[1], p.x[2], {});
     });
     ASSERT_EQ(fast.status, PointStatus::ok);
     ASSERT_EQ(exact.status, PointStatus::ok);
-    worst = std::max({worst, std::abs(fast.line - exact.line),
-                      std::abs(fast.sample - exact.sample)});
+    worstApart = std::max({worstApart, std::abs(fast.line - exact.line),
+                           std::abs(fast.sample - exact.sample)});
+    worstFast = std::max({worstFast, std::abs(fast.line - p.line),
+                          std::abs(fast.sample - p.sample)});
+    worstSecant = std::max({worstSecant, std::abs(exact.line - p.line),
+                            std::abs(exact.sample - p.sample)});
     worstPrecision = std::max(worstPrecision, fast.achievedPrecisionPx);
     x.push_back(p.x[0]);
     y.push_back(p.x[1]);
     z.push_back(p.x[2]);
   }
-  std::printf("%s: %zu points, max |cold search - exact secant| %.2e px, achieved precision "
-              "up to %.1e px\n",
-              GetParam().c_str(), points.size(), worst, worstPrecision);
-  EXPECT_LE(worst, 2e-10);
+  std::printf("%s: %zu points, round trip: cold search %.2e px, exact secant %.2e px; apart "
+              "%.2e px; achieved precision up to %.1e px\n",
+              GetParam().c_str(), points.size(), worstFast, worstSecant, worstApart,
+              worstPrecision);
+  EXPECT_LE(worstFast, 1.1 * worstSecant + 1e-10);
+  EXPECT_LE(worstApart, 1e-8);
   EXPECT_LE(worstPrecision, 1e-10);
   // The batch face: the scalar's bits.
   const std::size_t n = x.size();
