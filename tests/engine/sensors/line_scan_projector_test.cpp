@@ -247,6 +247,24 @@ TEST_P(Projector, ColdSearchOnTheModelsPoseIsTheExactSecantsRoot) {
   EXPECT_LE(worstFast, 1.1 * worstSecant + 1e-10);
   EXPECT_LE(worstApart, 1e-8);
   EXPECT_LE(worstPrecision, 1e-10);
+  // Cost, for the record (no timing is asserted): the cold search against the secant, the
+  // same points one after the other.
+  using Clock = std::chrono::steady_clock;
+  double sink = 0.0;
+  const auto t0 = Clock::now();
+  for (const GroundPoint& p : points) sink += m.groundToImage(p.x[0], p.x[1], p.x[2]).line;
+  const auto t1 = Clock::now();
+  projector.withDistortion([&](auto model, const auto& params) {
+    using M = typename decltype(model)::type;
+    for (const GroundPoint& p : points) {
+      sink += line_scan::groundToImagePoint<M>(m, params, p.x[0], p.x[1], p.x[2], {}).line;
+    }
+  });
+  const auto t2 = Clock::now();
+  const double perPoint = 1.0 / static_cast<double>(points.size());
+  std::printf("%s: cold search %.0f ns a point, exact secant %.0f ns (%g)\n", GetParam().c_str(),
+              std::chrono::duration<double, std::nano>(t1 - t0).count() * perPoint,
+              std::chrono::duration<double, std::nano>(t2 - t1).count() * perPoint, sink);
   // The batch face: the scalar's bits.
   const std::size_t n = x.size();
   std::vector<double> line(n), sample(n), precision(n);
