@@ -2,11 +2,15 @@
 
 #include <swath/error.h>
 #include <swath/interruption.h>
+#include <swath/progress.h>
+
+#include "stale_temporaries.h"
 
 #include <array>
 #include <chrono>
 #include <cerrno>
 #include <cstdio>
+#include <iostream>
 #include <map>
 #include <mutex>
 #include <random>
@@ -46,13 +50,24 @@ void removeQuietly(const std::filesystem::path& temporaryPath) noexcept {
 }  // namespace
 
 std::filesystem::path temporaryPathFor(const std::filesystem::path& finalPath) {
+  // What a killed earlier run of this output left here goes first (said on stderr: swath
+  // removes only files of its own naming, and says so).
+  for (const std::filesystem::path& stale : detail::removeStaleTemporaries(finalPath)) {
+    std::cerr << (terminalBarLineOpen() ? "\n" : "") << "swath: removed " << stale.string()
+              << ", left by an earlier run of this machine that was killed\n";
+  }
   std::random_device device;
   const unsigned long long token = (static_cast<unsigned long long>(device()) << 32) ^ device();
   std::array<char, 17> hex{};
   std::snprintf(hex.data(), hex.size(), "%016llx", token);
   // Appended piece by piece: g++ 12 warns falsely (-Wrestrict) on "." + std::string&&.
   std::string name(".");
-  name.append(finalPath.filename().string()).append(".").append(hex.data()).append(".tmp");
+  name.append(finalPath.filename().string())
+      .append(".")
+      .append(hex.data())
+      .append(".")
+      .append(detail::temporaryOwnerTag())
+      .append(".tmp");
   std::filesystem::path temporary = finalPath.parent_path() / name;
   PendingOutputs& outputs = pending();
   std::lock_guard lock(outputs.mutex);

@@ -3,7 +3,8 @@
 /// name in the target folder and renamed into place once complete. The rename stays within
 /// one folder, so it is atomic on a POSIX file system; a run that fails, is interrupted or is
 /// cancelled leaves nothing under the final name (only, at worst after a crash or SIGKILL, a
-/// hidden ".<name>.<random>.tmp" file).
+/// hidden ".<name>.<random>.<pid>-<pid namespace>@<host>.tmp" file, which the next run that
+/// writes that output on the same machine removes once its writer has ended).
 ///
 /// Every temporary name handed out is remembered until it is moved into place or discarded,
 /// so that a process ending on a signal (swath/interruption.h) removes the temporary files
@@ -17,8 +18,10 @@
 
 namespace swath {
 
-/// ".<file name>.<16 random hex digits>.tmp" in finalPath's folder, remembered as pending
-/// until moveIntoPlace or discardTemporary.
+/// ".<file name>.<16 random hex digits>.<pid>-<pid namespace>@<host>.tmp" in finalPath's
+/// folder, remembered as pending until moveIntoPlace or discardTemporary. First removes the
+/// temporary files of finalPath there that an ended process of this machine left (one line
+/// each on stderr): a run killed by SIGKILL cannot remove its own.
 std::filesystem::path temporaryPathFor(const std::filesystem::path& finalPath);
 
 /// Renames `temporaryPath` to `finalPath`, replacing a file there, and the ".aux.xml" GDAL

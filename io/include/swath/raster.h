@@ -154,9 +154,9 @@ BlockSize blockSizeFor(const RasterSpec& spec);
 class RasterWriter {
  public:
   /// Creates the GeoTIFF described by `spec` under a temporary name in finalPath's folder
-  /// (".<file name>.<random>.tmp"). Throws swath::Error (FILE_WRITE) naming finalPath when
-  /// the folder does not exist or is not writable, when GDAL refuses a creation option, and
-  /// (INVALID_USE) for a non-positive size or no band.
+  /// (".<file name>.<random>.<writer>.tmp", swath/output_file.h). Throws swath::Error
+  /// (FILE_WRITE) naming finalPath when the folder does not exist or is not writable, when
+  /// GDAL refuses a creation option, and (INVALID_USE) for a non-positive size or no band.
   RasterWriter(std::filesystem::path finalPath, RasterSpec spec);
   /// Without commit(): closes and deletes the temporary file; nothing appears under the final
   /// name.

@@ -8,6 +8,14 @@
 # interrupted, the process ended within a second of the signal, no temporary file remains,
 # and the output is absent or identical to the reference run's.
 #
+# The three signals take one path (the waiting thread; only the name and the status differ),
+# so each is sent at the two early moments, which cost little, and the two late ones, which
+# cost half a run and a whole run, take one or two signals between them (SIGTERM, the
+# scheduler's, at the last). The rename moment itself is cli.signal_at_rename's.
+#
+# SIGKILL, which nothing can catch, leaves its temporary file; the next run writing that output
+# (the reference run) must remove it, since its writer has ended, and finish.
+#
 # usage: interrupt_runs.sh SWATH WORKDIR
 set -euo pipefail
 swath=$1
@@ -15,15 +23,15 @@ work=$2
 rm -rf "$work"
 mkdir -p "$work"
 
-# A DEM large enough that one thread takes a few seconds over it (the bar shows after 1 s):
-# the synthetic scene's, resampled to sixteen times its size by GDAL (8192^2: 2048^2 took under
-# a second once dem2image had its writer thread, too short to see the bar at half).
+# A DEM large enough that one thread takes a few seconds over it (the bar shows after 1 s, and
+# must be seen at half): the synthetic scene's, resampled to twelve times its size by GDAL
+# (6144^2, about 4 s on one quiet core; 2048^2 took under a second once dem2image had its
+# writer thread, too short to see the bar at half).
 "$swath" synth "$work/scene" --size 512 --seed 7 --quiet
 isd=$work/scene/linescan.json
 dem=$work/dem.tif
-gdal_translate -q -outsize 1600% 1600% -r bilinear -co TILED=YES -co COMPRESS=DEFLATE \
+gdal_translate -q -outsize 1200% 1200% -r bilinear -co TILED=YES -co COMPRESS=DEFLATE \
   "$work/scene/dem.tif" "$dem"
-"$swath" dem2image "$isd" "$dem" "$work/reference.tif" --threads 1 --quiet
 
 failures=0
 fail() {
@@ -53,9 +61,34 @@ temporary_exists() { compgen -G "$out/.lut.tif.*.tmp" >/dev/null; }
 bar_at_half() { grep -q -- '50' "$err" 2>/dev/null; }
 bar_done() { grep -q -- '- done\.' "$err" 2>/dev/null; }
 
+# SIGKILL once the temporary file exists: it stays. The reference run into that folder
+# removes it (its writer is dead), says so, and leaves only its own output.
+out=$work/killed
+pid=0
+mkdir -p "$out"
+"$swath" dem2image "$isd" "$dem" "$out/lut.tif" --threads 1 --quiet &
+pid=$!
+wait_for temporary_exists || fail "SIGKILL: the run ended before its temporary file appeared"
+kill -s KILL "$pid"
+wait "$pid" || true
+left=$(compgen -G "$out/.lut.tif.*.tmp" || true)
+[ -n "$left" ] || fail "SIGKILL: no temporary file left, so none to sweep"
+"$swath" dem2image "$isd" "$dem" "$out/lut.tif" --threads 2 --quiet 2>"$out/stderr" ||
+  fail "the run after SIGKILL failed: $(tail -n 1 "$out/stderr")"
+for file in $left; do
+  grep -qF "swath: removed $file, left by an earlier run" "$out/stderr" ||
+    fail "the run after SIGKILL did not say it removed $file: $(cat "$out/stderr")"
+done
+if [ "$(ls -A "$out")" != "$(printf 'lut.tif\nstderr')" ]; then
+  fail "after the run that followed SIGKILL: $(ls -A "$out")"
+fi
+mv "$out/lut.tif" "$work/reference.tif"
+
 declare -A number=([INT]=2 [TERM]=15 [HUP]=1)
+declare -A signals=([handlers_installed]="INT TERM HUP" [temporary_exists]="INT TERM HUP"
+                    [bar_at_half]="INT HUP" [bar_done]="TERM")
 for moment in handlers_installed temporary_exists bar_at_half bar_done; do
-  for sig in INT TERM HUP; do
+  for sig in ${signals[$moment]}; do
     out=$work/$moment.$sig
     err=$out/stderr
     mkdir -p "$out"
