@@ -5,8 +5,9 @@
 # (the last compression, the close and the rename). Each moment is recognised, not guessed
 # with a sleep: the process's blocked-signal mask, the temporary file, the progress bar.
 # After every run: the exit status is 128 + the signal, the last line of stderr says what was
-# interrupted, the process ended within a second of the signal, no temporary file remains,
-# and the output is absent or identical to the reference run's.
+# interrupted, the process ended within a second of the signal (stretched by the load beyond
+# the cores: see below), no temporary file remains, and the output is absent or identical to
+# the reference run's.
 #
 # The three signals take one path (the waiting thread; only the name and the status differ),
 # so each is sent at the two early moments, which cost little, and the two late ones, which
@@ -70,7 +71,7 @@ mkdir -p "$out"
 pid=$!
 wait_for temporary_exists || fail "SIGKILL: the run ended before its temporary file appeared"
 kill -s KILL "$pid"
-wait "$pid" || true
+wait "$pid" 2>/dev/null || true
 left=$(compgen -G "$out/.lut.tif.*.tmp" || true)
 [ -n "$left" ] || fail "SIGKILL: no temporary file left, so none to sweep"
 "$swath" dem2image "$isd" "$dem" "$out/lut.tif" --threads 2 --quiet 2>"$out/stderr" ||
@@ -101,6 +102,7 @@ for moment in handlers_installed temporary_exists bar_at_half bar_done; do
     fi
     sent=$(now)
     kill -s "$sig" "$pid"
+    load=$(cut -d ' ' -f 1 /proc/loadavg)
     status=0
     wait "$pid" || status=$?
     seconds=$(awk -v a="$sent" -v b="$(now)" 'BEGIN {printf "%.3f", b - a}')
@@ -113,8 +115,12 @@ for moment in handlers_installed temporary_exists bar_at_half bar_done; do
     if ! [[ "$last" =~ ^swath:\ dem2image\ interrupted\ by\ SIG$sig ]]; then
       fail "$moment SIG$sig: last line '$last'"
     fi
-    if awk -v s="$seconds" 'BEGIN {exit !(s >= 1.0)}'; then
-      fail "$moment SIG$sig: took $seconds s to stop"
+    # A second of this process's time: on a machine with more runnable work than cores (the
+    # load when the signal was sent) a process gets cores / load of one, so the wall-clock
+    # limit stretches by load / cores; never below a second.
+    limit=$(awk -v l="$load" -v c="$(nproc)" 'BEGIN {x = l / c; printf "%.2f", x > 1 ? x : 1}')
+    if awk -v s="$seconds" -v l="$limit" 'BEGIN {exit !(s >= l)}'; then
+      fail "$moment SIG$sig: took $seconds s to stop (limit $limit s at load $load)"
     fi
     if compgen -G "$out/.*.tmp*" >/dev/null; then
       fail "$moment SIG$sig: left $(ls -A "$out")"
