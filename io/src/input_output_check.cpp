@@ -5,6 +5,8 @@
 #include <cpl_string.h>
 #include <gdal_priv.h>
 
+#include <set>
+#include <string>
 #include <system_error>
 
 #include "gdal_support.h"
@@ -15,20 +17,49 @@ namespace {
 
 constexpr const char* kFunction = "refuseOutputsThatAreInputs";
 
+/// The files GDAL lists for the raster at `path` (the file itself among them), or none when
+/// GDAL cannot open it.
+std::vector<std::filesystem::path> gdalFileList(const std::filesystem::path& path) {
+  GDALDatasetH dataset =
+      GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr);
+  if (dataset == nullptr) return {};
+  const CPLStringList list(GDALGetFileList(dataset), TRUE);
+  GDALClose(dataset);
+  std::vector<std::filesystem::path> files;
+  for (int i = 0; i < list.size(); ++i) files.emplace_back(list[i]);
+  return files;
+}
+
+bool isVrt(const std::filesystem::path& path) {
+  GDALDriverH driver = GDALIdentifyDriverEx(path.c_str(), GDAL_OF_RASTER, nullptr, nullptr);
+  return driver != nullptr && std::string(GDALGetDriverShortName(driver)) == "VRT";
+}
+
 /// The files GDAL reads to open `path` (the file itself first), or just `path` when GDAL cannot
-/// open it: the command then says why.
+/// open it: the command then says why. A VRT's sources that are VRTs themselves are followed
+/// (GDAL lists only one level), each once.
 std::vector<std::filesystem::path> filesOfRaster(const std::filesystem::path& path) {
   std::vector<std::filesystem::path> files{path};
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return files;
   detail::ensureGdalRegistered();
   detail::GdalErrorCapture quiet;
-  GDALDatasetH dataset =
-      GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr);
-  if (dataset == nullptr) return files;
-  const CPLStringList list(GDALGetFileList(dataset), TRUE);
-  GDALClose(dataset);
-  for (int i = 0; i < list.size(); ++i) files.emplace_back(list[i]);
+  // Once each (a VRT may name a source many times, or itself through another VRT).
+  std::set<std::filesystem::path> seen{std::filesystem::weakly_canonical(path, ec)};
+  const auto known = [&seen](const std::filesystem::path& file) {
+    std::error_code ignored;
+    return !seen.insert(std::filesystem::weakly_canonical(file, ignored)).second;
+  };
+  std::vector<std::filesystem::path> toOpen{path};
+  while (!toOpen.empty()) {
+    const std::filesystem::path raster = toOpen.back();
+    toOpen.pop_back();
+    for (const std::filesystem::path& file : gdalFileList(raster)) {
+      if (known(file)) continue;
+      files.push_back(file);
+      if (isVrt(file)) toOpen.push_back(file);
+    }
+  }
   return files;
 }
 

@@ -107,6 +107,34 @@ TEST_F(InputOutputCheck, AFileAVrtInputReadsIsRefused) {
   EXPECT_EQ(refusal({{"ISD", dir_ / "mosaic.vrt"}}, {{"OUT", dir_ / "dem.tif"}}), "");
 }
 
+// GDAL lists one level of a VRT's sources; a VRT of VRTs (a mosaic of mosaics) is followed to
+// the end, and one that names itself through another does not loop.
+TEST_F(InputOutputCheck, AFileAVrtOfVrtsReadsIsRefused) {
+  const auto vrtOf = [](const std::string& source) {
+    return "<VRTDataset rasterXSize=\"2\" rasterYSize=\"2\">\n"
+           "  <VRTRasterBand dataType=\"Float32\" band=\"1\">\n"
+           "    <SimpleSource>\n"
+           "      <SourceFilename relativeToVRT=\"1\">" + source + "</SourceFilename>\n"
+           "      <SourceBand>1</SourceBand>\n"
+           "    </SimpleSource>\n"
+           "  </VRTRasterBand>\n"
+           "</VRTDataset>\n";
+  };
+  std::ofstream(dir_ / "outer.vrt") << vrtOf("middle.vrt");
+  std::ofstream(dir_ / "middle.vrt") << vrtOf("inner.vrt");
+  std::ofstream(dir_ / "inner.vrt") << vrtOf("dem.tif");
+  const std::string m = refusal({{"DEM", dir_ / "outer.vrt", true}}, {{"OUT", dir_ / "dem.tif"}});
+  EXPECT_NE(m.find("is " + (dir_ / "dem.tif").string() + ", a file that the input DEM " +
+                   (dir_ / "outer.vrt").string() + " reads"),
+            std::string::npos)
+      << m;
+  EXPECT_NE(refusal({{"DEM", dir_ / "outer.vrt", true}}, {{"OUT", dir_ / "inner.vrt"}}), "");
+  std::ofstream(dir_ / "loop_a.vrt") << vrtOf("loop_b.vrt");
+  std::ofstream(dir_ / "loop_b.vrt") << vrtOf("loop_a.vrt");
+  EXPECT_EQ(refusal({{"DEM", dir_ / "loop_a.vrt", true}}, {{"OUT", dir_ / "dem.tif"}}), "");
+  EXPECT_NE(refusal({{"DEM", dir_ / "loop_a.vrt", true}}, {{"OUT", dir_ / "loop_b.vrt"}}), "");
+}
+
 TEST_F(InputOutputCheck, TwoOutputsThatAreOneFileAreRefused) {
   const std::string m =
       refusal({}, {{"OUT", dir_ / "lut.tif"}, {"--preview", dir_ / "sub" / ".." / "lut.tif"}});
