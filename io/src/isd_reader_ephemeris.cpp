@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "isd_json.h"
@@ -26,8 +27,11 @@ std::vector<double> readTimes(const Node& node, std::size_t minPoints) {
       node.numbers(minPoints, std::numeric_limits<std::size_t>::max(), "ephemeris times (s)");
   for (std::size_t i = 1; i < times.size(); ++i) {
     if (!(times[i] > times[i - 1])) {
-      node.element(i).fail("a time later than the one before it (" +
-                           std::to_string(times[i - 1]) + " s)");
+      // To 17 digits, as the value itself is said: equal times must not look different.
+      std::ostringstream before;
+      before.precision(17);
+      before << times[i - 1];
+      node.element(i).fail("a time later than the one before it (" + before.str() + " s)");
     }
   }
   return times;
