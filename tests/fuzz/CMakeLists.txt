@@ -73,6 +73,7 @@ set_tests_properties(fuzz.isd_reader PROPERTIES LABELS fuzz TIMEOUT 600)
 set(raster_sources ${CMAKE_CURRENT_SOURCE_DIR}/raster_fuzzer.cpp)
 foreach(source io/src/raster_reader.cpp io/src/raster_writer.cpp io/src/gdal_support.cpp io/src/srs.cpp
                io/src/progress.cpp io/src/interruption.cpp io/src/output_file.cpp
+               io/src/stale_temporaries.cpp
                kernels/src/geo_transform.cpp engine/src/surface/dem_surface.cpp
                engine/src/surface/dem_grid.cpp)
   list(APPEND raster_sources ${PROJECT_SOURCE_DIR}/${source})
