@@ -118,7 +118,7 @@ for moment in handlers_installed temporary_exists bar_at_half bar_done; do
     # A second of this process's time: on a machine with more runnable work than cores (the
     # load when the signal was sent) a process gets cores / load of one, so the wall-clock
     # limit stretches by load / cores; never below a second.
-    limit=$(awk -v l="$load" -v c="$(nproc)" 'BEGIN {x = l / c; printf "%.2f", x > 1 ? x : 1}')
+    limit=$(awk -v l="$load" -v c="$(nproc)" 'BEGIN {x = l / c; printf "%.2f", (x > 1 ? x : 1)}')
     if awk -v s="$seconds" -v l="$limit" 'BEGIN {exit !(s >= l)}'; then
       fail "$moment SIG$sig: took $seconds s to stop (limit $limit s at load $load)"
     fi
