@@ -18,7 +18,7 @@ namespace swath {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-// A ray this many pixels outside the DEM, and farther at its next sample, has left it for good.
+// A ray that stays this many pixels outside the DEM to its segment's end never meets it.
 constexpr double kLeavingPx = 2.0;
 constexpr const char* kFunction = "DemIntersector::intersect";
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
@@ -142,8 +142,9 @@ struct Scratch {
   // horizontal travel), and the fastest the ray can close on the terrain (metres a unit of
   // parameter).
   std::vector<double> sNext, fixedStep, closingRate;
-  // How far outside the DEM's pixel rectangle the last trial point was (NaN: on it).
-  std::vector<double> outsidePx;
+  // How far outside the DEM's pixel rectangle the last trial point was (NaN: on it), and its
+  // parameter.
+  std::vector<double> outsidePx, outsideT;
   std::vector<int> side;
   // Points still searching, and their trial points (body-fixed in, map out).
   std::vector<std::size_t> active;
@@ -152,7 +153,7 @@ struct Scratch {
 
   void resize(std::size_t n) {
     for (auto* v : {&ax, &ay, &az, &bx, &by, &bz, &sPrev, &fPrev, &sLo, &fLo, &sHi, &fHi,
-                    &segmentM, &sNext, &fixedStep, &closingRate, &outsidePx}) {
+                    &segmentM, &sNext, &fixedStep, &closingRate, &outsidePx, &outsideT}) {
       v->resize(n);
     }
     statusA.resize(n);
@@ -376,16 +377,22 @@ BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels
         fill(i, PointStatus::noIntersection);
         continue;
       }
-      // Off the DEM and moving away from it: a ray's track in the DEM's pixels is all but
-      // straight, and its distance outside the rectangle convex along it, so it never comes
-      // back (a SAR's circle is not a line). Part of the adaptive steps.
+      // Off the DEM for good: a ray's track in the DEM's pixels is all but straight, and its
+      // distance outside the rectangle convex along it, so beyond t it is at least the line
+      // through its last two values; when that stays outside to the segment's end, the ray
+      // never meets the DEM (a SAR's circle is not a line). Part of the adaptive steps.
       if (std::isnan(f) && sar == nullptr && options.adaptiveSteps) {
         const double outside = outsideDemPx(s.tx[k], s.ty[k]);
-        if (outside > kLeavingPx && s.outsidePx[i] > kLeavingPx && outside > s.outsidePx[i]) {
-          fill(i, PointStatus::noIntersection);
-          continue;
+        const double before = s.outsidePx[i];
+        if (outside > kLeavingPx && before > kLeavingPx && t > s.outsideT[i]) {
+          const double slope = (outside - before) / (t - s.outsideT[i]);
+          if (outside + std::min(0.0, slope) * (1.0 - t) > kLeavingPx) {
+            fill(i, PointStatus::noIntersection);
+            continue;
+          }
         }
         s.outsidePx[i] = outside;
+        s.outsideT[i] = t;
       } else {
         s.outsidePx[i] = kNaN;
       }
