@@ -41,10 +41,10 @@ HWY_FLATTEN void RunModel(const typename M::Params& p, const double* HWY_RESTRIC
   constexpr int N = kVectorsFor<M>;
   using LaneVector = LaneVectorOf<N>;
   const std::size_t lanes = laneCount<N>();
-  HWY_ALIGN double bufferX[kMaxLanes];
-  HWY_ALIGN double bufferY[kMaxLanes];
-  HWY_ALIGN double codes[kMaxLanes];
-  static_assert(kMaxLanes >= N * 8, "room for N vectors of AVX-512 doubles");
+  constexpr std::size_t kBuffer = N * HWY_MAX_BYTES / sizeof(double);  // N widest vectors
+  HWY_ALIGN double bufferX[kBuffer];
+  HWY_ALIGN double bufferY[kBuffer];
+  HWY_ALIGN double codes[kBuffer];
   for (std::size_t i = 0; i < n; i += lanes) {
     const std::size_t count = std::min(lanes, n - i);
     const bool full = count == lanes;

@@ -151,10 +151,18 @@ template <int N>
 inline LaneVectorOf<N> truncOf(LaneVectorOf<N> a) {
   return each<N>([&](int k) { return hn::Trunc(a.v[k]); });
 }
+/// The index holds whole numbers in [0, 2^52): adding 2^52 puts the number in the low bits of
+/// the mantissa, so a bit cast and an integer subtraction convert it (AVX2 has no instruction
+/// for double to int64, which Highway's ConvertTo emulates at several times the cost).
 template <int N>
 inline LaneVectorOf<N> gatherOf(const double* table, LaneVectorOf<N> index) {
   const hn::RebindToSigned<LaneTag> di;
-  return each<N>([&](int k) { return hn::GatherIndex(LaneTag(), table, hn::ConvertTo(di, index.v[k])); });
+  const Vd shift = vec(4503599627370496.0);  // 2^52
+  const auto shiftBits = hn::BitCast(di, shift);
+  return each<N>([&](int k) {
+    const auto i = hn::Sub(hn::BitCast(di, hn::Add(index.v[k], shift)), shiftBits);
+    return hn::GatherIndex(LaneTag(), table, i);
+  });
 }
 
 /// Loads laneCount() doubles (unaligned) / stores them.

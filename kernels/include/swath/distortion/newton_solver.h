@@ -116,8 +116,11 @@ Solution<T> solveNewton2d(const Map& map, const Jacobian& jacobian, const T& tx,
     const T ry = f.y - ty;
     const T det = j.xx * j.yy - j.xy * j.yx;
     const T scale = absOf(j.xx * j.yy) + absOf(j.xy * j.yx);
-    T sx = (j.yy * rx - j.xy * ry) / det;
-    T sy = (j.xx * ry - j.yx * rx) / det;
+    // One division a step: the reciprocal of det, then two products (a few ulps from two
+    // divisions, far inside any tolerance; the one-point face computes the same).
+    const T invDet = 1.0 / det;
+    T sx = (j.yy * rx - j.xy * ry) * invDet;
+    T sy = (j.xx * ry - j.yx * rx) * invDet;
     T length = maxAbs(sx, sy);
     const auto far = length > clamp;
     if (anyOf(far)) {  // the division only where some lane needs it; others keep their bits

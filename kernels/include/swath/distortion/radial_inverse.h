@@ -10,11 +10,15 @@
 /// exists and is unique; beyond g(sMax) there is no solution on this branch (`outOfDomain`:
 /// the reference's fixed points there wander off or return their input, QUIRKS D3, D5, D6).
 ///
-/// Start: a closed-form approximate inverse fitted once per model (makeOddRadialPolynomial), a
-/// cubic Hermite interpolant of g^-1 on kStartIntervals equal intervals of t, from t = 0 to
-/// where g's distortion reaches half its linear term or 95 % of sMax, whichever comes first.
-/// Its error is far below the default precision (1e-6 mm) on real detectors, so that most
-/// points stop after one Newton step; beyond the table the start is t / c0.
+/// Start: a closed-form approximate inverse fitted once per model (makeOddRadialPolynomial).
+/// Near the centre, where real detectors lie, one polynomial: s = t P(t^2), P of degree
+/// kPolynomialDegree interpolating g^-1(t) / t at Chebyshev nodes of t^2, over the widest range
+/// [0, polynomialEnd) (halving from the table's end) on which it is within kPolynomialError of
+/// g^-1 (checked on a fine sample): no table look-up, a few products. Beyond it, a cubic
+/// Hermite interpolant of g^-1 on kStartIntervals equal intervals of t, from t = 0 to where
+/// g's distortion reaches half its linear term or 95 % of sMax, whichever comes first. Either
+/// is far closer than the default precision (1e-6 mm) on real detectors, so that most points
+/// stop after one Newton step; beyond the table the start is t / c0.
 ///
 /// Newton on s with the analytic derivative, kept inside a bracket [lo, hi] that always holds
 /// the root (a step that would leave it bisects instead), so it converges wherever a solution
@@ -28,12 +32,17 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
+#include <utility>
 
 namespace swath::distortion {
 
 /// g, the end of its principal branch and the start table, computed once per model.
 struct OddRadialPolynomial {
   static constexpr int kStartIntervals = 128;
+  static constexpr int kPolynomialDegree = 6;
+  /// The polynomial start's largest error in s (mm): a ten-thousandth of the default precision.
+  static constexpr double kPolynomialError = 1e-10;
 
   double c0 = 1.0;
   double c1 = 0.0;
@@ -45,6 +54,10 @@ struct OddRadialPolynomial {
   double startEnd = 0.0;      ///< the table covers t < startEnd
   /// Per interval i, s = a + u (b + u (c + u d)) with u = t - i startStep.
   std::array<double, kStartIntervals> startA{}, startB{}, startC{}, startD{};
+  double invC0 = 1.0;          ///< 1 / c0, the start beyond the table
+  double polynomialEnd = 0.0;  ///< the polynomial start covers t < polynomialEnd (0: none)
+  /// P(q) = sum_k polynomial[k] q^k, q = t^2.
+  std::array<double, kPolynomialDegree + 1> polynomial{};
 
   template <class T>
   T value(const T& s) const {
@@ -61,6 +74,22 @@ struct OddRadialPolynomial {
   /// The start for g(s) = t, t >= 0 finite: inside [0, sMax].
   template <class T>
   T start(const T& t) const {
+    if (polynomialEnd > 0.0) {
+      const T q = t * t;
+      T p = splat<T>(polynomial[kPolynomialDegree]);
+      for (int k = kPolynomialDegree - 1; k >= 0; --k) p = p * q + polynomial[k];
+      const T s = t * p;
+      const auto inPolynomial = t < polynomialEnd;
+      // The table only where some lane needs it; a lane's start depends on its t alone.
+      if (!anyOf(!inPolynomial)) return s;
+      return select(inPolynomial, s, tableStart(t));
+    }
+    return tableStart(t);
+  }
+
+  /// The table's start (or t / c0 beyond it), clamped to [0, sMax].
+  template <class T>
+  T tableStart(const T& t) const {
     const auto inTable = t < startEnd;
     T index = truncOf(T(select(inTable, t, splat<T>(0.0)) * startInvStep));
     const double last = kStartIntervals - 1;
@@ -69,7 +98,7 @@ struct OddRadialPolynomial {
     const T fitted = gatherOf(startA.data(), index) +
                      u * (gatherOf(startB.data(), index) +
                           u * (gatherOf(startC.data(), index) + u * gatherOf(startD.data(), index)));
-    T s = select(inTable, fitted, T(t / c0));
+    T s = select(inTable, fitted, T(t * invC0));
     s = select(s > sMax, splat<T>(sMax), s);
     return select(s < 0.0, splat<T>(0.0), s);
   }
@@ -97,7 +126,7 @@ inline double invertExactly(const OddRadialPolynomial& g, double t) {
 
 /// Fills g's start table (see the file comment).
 inline void fitStart(OddRadialPolynomial& g) {
-  if (g.c1 == 0.0 && g.c2 == 0.0) return;  // g is linear: t / c0 is exact
+  if (g.c1 == 0.0 && g.c2 == 0.0) return;  // g is linear: t / c0 is the root (to an ulp)
   // Where the distortion reaches half the linear term: |c1 s^2 + c2 s^4| = c0 / 2.
   auto tooFar = [&g](double s) {
     const double q = s * s;
@@ -136,6 +165,75 @@ inline void fitStart(OddRadialPolynomial& g) {
   g.startEnd = n * h;
 }
 
+/// Solves the (d+1) x (d+1) system a x = b in place (Gaussian elimination, partial pivoting).
+template <std::size_t M>
+void solveSmallSystem(std::array<std::array<double, M>, M>& a, std::array<double, M>& b) {
+  for (std::size_t c = 0; c < M; ++c) {
+    std::size_t pivot = c;
+    for (std::size_t r = c + 1; r < M; ++r) {
+      if (std::abs(a[r][c]) > std::abs(a[pivot][c])) pivot = r;
+    }
+    std::swap(a[c], a[pivot]);
+    std::swap(b[c], b[pivot]);
+    for (std::size_t r = c + 1; r < M; ++r) {
+      const double f = a[r][c] / a[c][c];
+      for (std::size_t k = c; k < M; ++k) a[r][k] -= f * a[c][k];
+      b[r] -= f * b[c];
+    }
+  }
+  for (std::size_t c = M; c-- > 0;) {
+    double v = b[c];
+    for (std::size_t k = c + 1; k < M; ++k) v -= a[c][k] * b[k];
+    b[c] = v / a[c][c];
+  }
+}
+
+/// Fits P of the file comment on [0, end): interpolation of g^-1(t) / t at Chebyshev nodes of
+/// z = t^2 / end^2 in [0, 1]; returns its largest error in s on a fine sample of t, or
+/// infinity when the fit failed.
+inline double fitPolynomial(const OddRadialPolynomial& g, double end,
+                            std::array<double, OddRadialPolynomial::kPolynomialDegree + 1>& out) {
+  constexpr std::size_t m = OddRadialPolynomial::kPolynomialDegree + 1;
+  const double qEnd = end * end;
+  std::array<std::array<double, m>, m> a{};
+  std::array<double, m> b{};
+  for (std::size_t j = 0; j < m; ++j) {
+    const double z = 0.5 - 0.5 * std::cos(std::numbers::pi * (j + 0.5) / m);
+    const double t = end * std::sqrt(z);
+    b[j] = invertExactly(g, t) / t;
+    double zk = 1.0;
+    for (std::size_t k = 0; k < m; ++k, zk *= z) a[j][k] = zk;
+  }
+  solveSmallSystem(a, b);
+  double scale = 1.0;
+  for (std::size_t k = 0; k < m; ++k, scale /= qEnd) out[k] = b[k] * scale;
+  constexpr int kSamples = 256;
+  double worst = 0.0;
+  for (int i = 1; i <= kSamples; ++i) {
+    const double t = end * i / kSamples;
+    double p = out[m - 1];
+    for (std::size_t k = m - 1; k-- > 0;) p = p * (t * t) + out[k];
+    const double e = std::abs(t * p - invertExactly(g, t));
+    if (!(e <= worst)) worst = e;  // a NaN error counts as the worst
+  }
+  return worst;
+}
+
+/// The polynomial start over the widest range, halving from the table's end, that meets
+/// kPolynomialError (none when not even 1 / 2^20 of it does).
+inline void fitPolynomialStart(OddRadialPolynomial& g) {
+  if (!(g.startEnd > 0.0)) return;
+  std::array<double, OddRadialPolynomial::kPolynomialDegree + 1> p{};
+  double end = g.startEnd;
+  for (int k = 0; k <= 20; ++k, end *= 0.5) {
+    if (fitPolynomial(g, end, p) <= OddRadialPolynomial::kPolynomialError) {
+      g.polynomial = p;
+      g.polynomialEnd = end;
+      return;
+    }
+  }
+}
+
 }  // namespace detail
 
 /// g with its branch end and start table. c0 <= 0 leaves no principal branch at all
@@ -171,7 +269,9 @@ inline OddRadialPolynomial makeOddRadialPolynomial(double c0, double c1, double 
     g.sMax = std::sqrt(q);
     g.gMax = g.value(g.sMax);
   }
+  g.invC0 = 1.0 / c0;
   detail::fitStart(g);
+  detail::fitPolynomialStart(g);
   return g;
 }
 

@@ -45,10 +45,12 @@ struct RadTan {
     double p2;
     double k3;
     double focalLengthMm;
+    /// 1 / focalLengthMm: a product per coordinate instead of a division (within an ulp).
+    double invFocalLengthMm;
   };
 
   static Params params(std::span<const double> c, double focalLengthMm) {
-    return {c[0], c[1], c[2], c[3], c[4], focalLengthMm};
+    return {c[0], c[1], c[2], c[3], c[4], focalLengthMm, 1.0 / focalLengthMm};
   }
 
   /// The normalised map (unitless in, unitless out): the seed's computeRadTanDistortion.
@@ -75,15 +77,15 @@ struct RadTan {
 
   template <class T>
   static Point2<T> distort(const Params& p, const T& ux, const T& uy) {
-    const T x = ux / p.focalLengthMm;
-    const T y = uy / p.focalLengthMm;
+    const T x = ux * p.invFocalLengthMm;
+    const T y = uy * p.invFocalLengthMm;
     const Point2<T> d = normalizedDistort(p, x, y);
     return {d.x * p.focalLengthMm, d.y * p.focalLengthMm};
   }
 
   template <class T>
   static Jacobian2<T> distortJacobian(const Params& p, const T& ux, const T& uy) {
-    return normalizedJacobian(p, T(ux / p.focalLengthMm), T(uy / p.focalLengthMm));
+    return normalizedJacobian(p, T(ux * p.invFocalLengthMm), T(uy * p.invFocalLengthMm));
   }
 };
 

@@ -48,6 +48,13 @@ struct Transverse {
     return p;
   }
 
+  /// sum + m c, skipping a zero coefficient: m 0 would add a zero, which changes nothing but
+  /// the sign of a zero sum, and most real cameras (MDIS) have half their 20 terms zero.
+  template <class T>
+  static void addTerm(T& sum, const T& m, double c) {
+    if (c != 0.0) sum = sum + m * c;
+  }
+
   template <class T>
   static Point2<T> distort(const Params& p, const T& x, const T& y) {
     const T xx = x * x;
@@ -58,28 +65,41 @@ struct Transverse {
     T dx = splat<T>(0.0);
     T dy = splat<T>(0.0);
     for (std::size_t i = 0; i < 10; ++i) {
-      dx = dx + m[i] * p.cx[i];
-      dy = dy + m[i] * p.cy[i];
+      addTerm(dx, m[i], p.cx[i]);
+      addTerm(dy, m[i], p.cy[i]);
     }
     return {dx, dy};
   }
 
   template <class T>
   static Jacobian2<T> distortJacobian(const Params& p, const T& x, const T& y) {
-    // d m / dx and d m / dy, term by term.
-    const T zero = splat<T>(0.0);
+    // d m / dx and d m / dy, term by term, in the coefficient order; the structural zeros of
+    // the derivatives are left out (they add nothing).
+    const T xx3 = 3.0 * x * x;
+    const T xy2 = 2.0 * x * y;
+    const T yy = y * y;
+    const T xx = x * x;
+    const T yy3 = 3.0 * y * y;
     const T one = splat<T>(1.0);
-    const std::array<T, 10> mx{zero, one, zero, 2.0 * x, y, zero, 3.0 * x * x, 2.0 * x * y,
-                               y * y, zero};
-    const std::array<T, 10> my{zero, zero, one, zero, x, 2.0 * y, zero, x * x, 2.0 * x * y,
-                               3.0 * y * y};
-    Jacobian2<T> j{zero, zero, zero, zero};
-    for (std::size_t i = 0; i < 10; ++i) {
-      j.xx = j.xx + mx[i] * p.cx[i];
-      j.xy = j.xy + my[i] * p.cx[i];
-      j.yx = j.yx + mx[i] * p.cy[i];
-      j.yy = j.yy + my[i] * p.cy[i];
-    }
+    const T x2 = 2.0 * x;
+    const T y2 = 2.0 * y;
+    Jacobian2<T> j{splat<T>(0.0), splat<T>(0.0), splat<T>(0.0), splat<T>(0.0)};
+    auto row = [&](const std::array<double, 10>& c, T& dx, T& dy) {
+      addTerm(dx, one, c[1]);
+      addTerm(dy, one, c[2]);
+      addTerm(dx, x2, c[3]);
+      addTerm(dx, y, c[4]);
+      addTerm(dy, x, c[4]);
+      addTerm(dy, y2, c[5]);
+      addTerm(dx, xx3, c[6]);
+      addTerm(dx, xy2, c[7]);
+      addTerm(dy, xx, c[7]);
+      addTerm(dx, yy, c[8]);
+      addTerm(dy, xy2, c[8]);
+      addTerm(dy, yy3, c[9]);
+    };
+    row(p.cx, j.xx, j.xy);
+    row(p.cy, j.yx, j.yy);
     return j;
   }
 };
