@@ -13,7 +13,7 @@
 /// Start: a closed-form approximate inverse fitted once per model (makeOddRadialPolynomial).
 /// Near the centre, where real detectors lie, one polynomial: s = t P(t^2), P of degree
 /// kPolynomialDegree interpolating g^-1(t) / t at Chebyshev nodes of t^2, over the widest range
-/// [0, polynomialEnd) (halving from the table's end) on which it is within kPolynomialError of
+/// [0, polynomialEnd) (shrinking by 10 % from the table's end) on which it is within kPolynomialError of
 /// g^-1 (checked on a fine sample): no table look-up, a few products. Beyond it, a cubic
 /// Hermite interpolant of g^-1 on kStartIntervals equal intervals of t, from t = 0 to where
 /// g's distortion reaches half its linear term or 95 % of sMax, whichever comes first. Either
@@ -40,9 +40,11 @@ namespace swath::distortion {
 /// g, the end of its principal branch and the start table, computed once per model.
 struct OddRadialPolynomial {
   static constexpr int kStartIntervals = 128;
-  static constexpr int kPolynomialDegree = 6;
-  /// The polynomial start's largest error in s (mm): a ten-thousandth of the default precision.
-  static constexpr double kPolynomialError = 1e-10;
+  static constexpr int kPolynomialDegree = 10;
+  /// The polynomial start's largest error in s (mm): a hundredth of the default precision, so
+  /// that the first Newton step (about that long) proves convergence, and leaves the iterate
+  /// exact to rounding (its error is then about the square of the start's).
+  static constexpr double kPolynomialError = 1e-8;
 
   double c0 = 1.0;
   double c1 = 0.0;
@@ -219,13 +221,13 @@ inline double fitPolynomial(const OddRadialPolynomial& g, double end,
   return worst;
 }
 
-/// The polynomial start over the widest range, halving from the table's end, that meets
-/// kPolynomialError (none when not even 1 / 2^20 of it does).
+/// The polynomial start over the widest range, shrinking by 10 % from the table's end, that
+/// meets kPolynomialError (none when not even 0.9^40, 1.5 %, of it does).
 inline void fitPolynomialStart(OddRadialPolynomial& g) {
   if (!(g.startEnd > 0.0)) return;
   std::array<double, OddRadialPolynomial::kPolynomialDegree + 1> p{};
   double end = g.startEnd;
-  for (int k = 0; k <= 20; ++k, end *= 0.5) {
+  for (int k = 0; k <= 40; ++k, end *= 0.9) {
     if (fitPolynomial(g, end, p) <= OddRadialPolynomial::kPolynomialError) {
       g.polynomial = p;
       g.polynomialEnd = end;
