@@ -15,6 +15,23 @@ void ensureGdalRegistered() {
   std::call_once(once, [] { GDALAllRegister(); });
 }
 
+std::string oneLine(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  bool blank = false;
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte <= 0x20 || byte == 0x7f) {
+      blank = !out.empty();
+      continue;
+    }
+    if (blank) out += ' ';
+    blank = false;
+    out += c;
+  }
+  return out;
+}
+
 GdalErrorCapture::GdalErrorCapture() {
   CPLPushErrorHandlerEx(&GdalErrorCapture::handle, this);
 }
@@ -24,7 +41,7 @@ GdalErrorCapture::~GdalErrorCapture() { CPLPopErrorHandler(); }
 void CPL_STDCALL GdalErrorCapture::handle(CPLErr level, CPLErrorNum, const char* text) {
   auto* self = static_cast<GdalErrorCapture*>(CPLGetErrorHandlerUserData());
   if (self == nullptr) return;
-  const std::string message = text != nullptr ? text : "";
+  const std::string message = oneLine(text != nullptr ? text : "");
   if (level == CE_Failure || level == CE_Fatal) {
     self->failed_ = true;
     self->failure_ = message;
@@ -92,11 +109,13 @@ std::string exported(const OGRSpatialReference& ogr, bool json) {
 }  // namespace
 
 Srs srsFromOgr(const OGRSpatialReference& ogr, const std::string& what) {
+  // PROJ reports a CRS without an ellipsoid on GDAL's error channel; the throw below says it.
+  const GdalErrorCapture quiet;
   Srs srs;
   srs.wkt = exported(ogr, false);
   srs.projjson = exported(ogr, true);
   const char* name = ogr.GetName();
-  srs.name = name != nullptr ? name : "";
+  srs.name = oneLine(name != nullptr ? name : "");
   if (ogr.IsGeographic()) {
     srs.kind = SrsKind::geographic;
   } else if (ogr.IsProjected()) {

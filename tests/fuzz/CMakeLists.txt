@@ -4,7 +4,11 @@
 # own command from the io sources it needs.
 
 find_program(SWATH_FUZZ_CXX NAMES clang++ clang++-14 DOC "clang++ with libFuzzer, for tests/fuzz")
-set(SWATH_FUZZ_SECONDS 30 CACHE STRING "How long the fuzz ctest runs the ISD fuzzer (s)")
+set(SWATH_FUZZ_SECONDS 60 CACHE STRING "The longest each fuzz ctest runs its fuzzer (s)")
+# The ctests replay one seed's sequence of inputs, so that a failure in CI is a failure on every
+# machine and can be run again; SWATH_FUZZ_SEED=0 draws a new seed each run, to explore.
+set(SWATH_FUZZ_SEED 20261217 CACHE STRING "libFuzzer's -seed for the fuzz ctests (0: random)")
+set(SWATH_FUZZ_RUNS 3000 CACHE STRING "How many inputs each fuzz ctest tries at most (-1: no limit)")
 if(NOT SWATH_FUZZ_CXX)
   message(STATUS "ISD fuzzer: no clang++ found, not built")
   return()
@@ -64,6 +68,8 @@ add_test(NAME fuzz.isd_reader
     -DCORPUS=${CMAKE_CURRENT_BINARY_DIR}/corpus
     -DSHARED_DIR=${SWATH_SHARED_DIR}
     -DSECONDS=${SWATH_FUZZ_SECONDS}
+    -DSEED=${SWATH_FUZZ_SEED}
+    -DRUNS=${SWATH_FUZZ_RUNS}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_isd_fuzzer.cmake)
 set_tests_properties(fuzz.isd_reader PROPERTIES LABELS fuzz TIMEOUT 600)
 
@@ -102,5 +108,7 @@ add_test(NAME fuzz.raster_inputs
     -DFUZZER=${raster_fuzzer}
     -DCORPUS=${CMAKE_CURRENT_BINARY_DIR}/raster_corpus
     -DSECONDS=${SWATH_FUZZ_SECONDS}
+    -DSEED=${SWATH_FUZZ_SEED}
+    -DRUNS=${SWATH_FUZZ_RUNS}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_raster_fuzzer.cmake)
 set_tests_properties(fuzz.raster_inputs PROPERTIES LABELS fuzz TIMEOUT 600)

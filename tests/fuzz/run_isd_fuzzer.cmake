@@ -1,5 +1,6 @@
-# Runs the ISD fuzzer for SECONDS on a fresh corpus: the generated ISDs (JSON and MessagePack)
-# and, when SHARED_DIR/isds exists, every real ISD. Fails on any crash, leak or sanitizer report.
+# Runs the ISD fuzzer for RUNS inputs from SEED (at most SECONDS) on a fresh corpus: the
+# generated ISDs (JSON and MessagePack) and, when SHARED_DIR/isds exists, every real ISD. Fails
+# on any crash, leak or sanitizer report.
 
 file(REMOVE_RECURSE ${CORPUS})
 file(MAKE_DIRECTORY ${CORPUS})
@@ -16,7 +17,7 @@ endif()
 # Inputs up to 64 KiB: the large real ISDs are cut there, which still exercises the parser's
 # errors, while whole small ISDs exercise the reader.
 execute_process(
-  COMMAND ${FUZZER} ${CORPUS} -max_total_time=${SECONDS} -max_len=65536 -timeout=20
+  COMMAND ${FUZZER} ${CORPUS} -seed=${SEED} -runs=${RUNS} -max_total_time=${SECONDS} -max_len=65536 -timeout=20
           -artifact_prefix=${CORPUS}/../
           -rss_limit_mb=2048 -print_final_stats=1
   RESULT_VARIABLE fuzz_result)

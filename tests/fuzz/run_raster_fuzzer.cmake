@@ -1,6 +1,6 @@
-# Runs the raster fuzzer for SECONDS on a fresh corpus of its own seeds (small GeoTIFFs and
-# structured VRT descriptions). Fails on any crash, leak, sanitizer report or error that is not
-# one line.
+# Runs the raster fuzzer for RUNS inputs from SEED (at most SECONDS) on a fresh corpus of its
+# own seeds (small GeoTIFFs and structured VRT descriptions). Fails on any crash, leak,
+# sanitizer report or error that is not one line.
 
 file(REMOVE_RECURSE ${CORPUS})
 file(MAKE_DIRECTORY ${CORPUS})
@@ -9,7 +9,7 @@ if(NOT seeds_result EQUAL 0)
   message(FATAL_ERROR "writing the seeds failed: ${seeds_result}")
 endif()
 execute_process(
-  COMMAND ${FUZZER} ${CORPUS} -max_total_time=${SECONDS} -max_len=16384 -timeout=30
+  COMMAND ${FUZZER} ${CORPUS} -seed=${SEED} -runs=${RUNS} -max_total_time=${SECONDS} -max_len=16384 -timeout=30
           -artifact_prefix=${CORPUS}/../raster- -rss_limit_mb=2048 -print_final_stats=1
   RESULT_VARIABLE fuzz_result)
 if(NOT fuzz_result EQUAL 0)

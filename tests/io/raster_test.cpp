@@ -444,5 +444,41 @@ TEST(RasterReader, GdalSeesWhatTheWriterWrote) {
   GDALClose(GDALDataset::ToHandle(ds));
 }
 
+TEST(RasterReader, CorruptSrsNameGivesOneLineErrorAndNoGdalNoise) {
+  // A CRS name from a file is foreign text: a corrupt GeoTIFF citation key or a hand-made VRT
+  // can break it over lines, and PROJ complains on stderr about a CRS without an ellipsoid.
+  const fs::path dir = freshDir();
+  const fs::path vrt = dir / "broken_name.vrt";
+  std::ofstream(vrt) << "<VRTDataset rasterXSize=\"4\" rasterYSize=\"4\">\n"
+                        "  <SRS>LOCAL_CS[\"line one\n\r\tline two\"]</SRS>\n"
+                        "  <GeoTransform>0, 1, 0, 0, 0, -1</GeoTransform>\n"
+                        "  <VRTRasterBand dataType=\"Float32\" band=\"1\"/>\n"
+                        "</VRTDataset>\n";
+  testing::internal::CaptureStderr();
+  try {
+    const RasterReader reader(vrt, SrsRequirement::required);
+    testing::internal::GetCapturedStderr();
+    FAIL() << "a CRS without an ellipsoid was accepted";
+  } catch (const Error& e) {
+    const std::string printed = testing::internal::GetCapturedStderr();
+    EXPECT_EQ(printed, "");
+    EXPECT_EQ(e.getMessage().find_first_of("\n\r\t"), std::string::npos) << e.getMessage();
+    EXPECT_NE(e.getMessage().find(vrt.string()), std::string::npos) << e.getMessage();
+    EXPECT_NE(e.getMessage().find("'line one line two' has no ellipsoid"), std::string::npos)
+        << e.getMessage();
+  }
+}
+
+TEST(Srs, MultiLineDefinitionGivesOneLineError) {
+  try {
+    Srs::fromUserInput("GEOGCS[\"x\",\n  NONSENSE[1]]\n");
+    FAIL() << "nonsense was accepted as an SRS";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.getMessage().find('\n'), std::string::npos) << e.getMessage();
+    EXPECT_NE(e.getMessage().find("'GEOGCS[\"x\", NONSENSE[1]]'"), std::string::npos)
+        << e.getMessage();
+  }
+}
+
 }  // namespace
 }  // namespace swath
