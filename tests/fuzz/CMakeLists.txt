@@ -36,7 +36,8 @@ set(sources ${CMAKE_CURRENT_SOURCE_DIR}/isd_fuzzer.cpp ${io_sources}
             ${PROJECT_SOURCE_DIR}/kernels/src/rotation.cpp)
 file(GLOB headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/io/src/*.h
      ${PROJECT_SOURCE_DIR}/io/include/swath/*.h ${PROJECT_SOURCE_DIR}/kernels/include/swath/*.h
-     ${PROJECT_SOURCE_DIR}/tests/io/isd_test_isds.h)
+     ${PROJECT_SOURCE_DIR}/tests/io/isd_test_isds.h
+     ${CMAKE_CURRENT_SOURCE_DIR}/one_line_error.h)
 # Header-only dependencies, minus the compiler's own /usr/include (an -isystem for it would break
 # the standard library's #include_next).
 set(system_includes)

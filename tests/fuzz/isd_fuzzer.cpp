@@ -1,6 +1,6 @@
 // libFuzzer target: arbitrary bytes through the strict ISD reader and, when they parse, through
-// every seed getter. Anything but a swath::Error escaping, and any crash or sanitizer report, is
-// a failure. `-swath_write_seeds=DIR` (handled before libFuzzer sees the flags) writes the
+// every seed getter. Anything but a swath::Error escaping, an error that is not one printable
+// line, and any crash or sanitizer report, is a failure. `-swath_write_seeds=DIR` (handled before libFuzzer sees the flags) writes the
 // generated seed ISDs, JSON and MessagePack, and exits.
 
 #include <swath/error.h>
@@ -17,6 +17,7 @@
 #include <string_view>
 
 #include "isd_test_isds.h"
+#include "one_line_error.h"
 
 namespace {
 
@@ -111,11 +112,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::span<const std::uint8_t> bytes(data, size);
   try {
     (void)swath::readIsdFromBytes(bytes, "fuzz.isd");
-  } catch (const swath::Error&) {
+  } catch (const swath::Error& e) {
+    swath::fuzz::checkOneLine(e);
   }
   try {
     runGetters(swath::parseIsdBytes(bytes, "fuzz.isd"));
-  } catch (const swath::Error&) {
+  } catch (const swath::Error& e) {
+    swath::fuzz::checkOneLine(e);
   }
   try {
     (void)swath::stateAsJson(std::string(bytes.begin(), bytes.end()));

@@ -12,6 +12,8 @@
 
 #include <fuzzer/FuzzedDataProvider.h>
 
+#include "one_line_error.h"
+
 #include <cpl_conv.h>
 #include <gdal_priv.h>
 #include <ogr_spatialref.h>
@@ -117,15 +119,6 @@ std::string structuredVrt(FuzzedDataProvider& in) {
   return vrt + "</VRTDataset>\n";
 }
 
-/// Fails loudly (a crash libFuzzer reports) when an error is not one line.
-void checkOneLine(const swath::Error& e) {
-  const std::string& m = e.getMessage();
-  if (m.empty() || m.find('\n') != std::string::npos) {
-    std::fprintf(stderr, "swath::Error that is not one line: [%s]\n", m.c_str());
-    std::abort();
-  }
-}
-
 // Reading a DEM whole is refused above this size by DemSurface itself only when the machine has
 // not the memory; the fuzzer, which runs under a 2 GB limit, reads smaller ones.
 constexpr double kMaxPixelsReadWhole = 16e6;
@@ -144,7 +137,7 @@ void exercise() {
     std::vector<float> floats(window.pixelCount());
     reader.read(reader.bandCount(), window, floats);
   } catch (const swath::Error& e) {
-    checkOneLine(e);
+    swath::fuzz::checkOneLine(e);
   }
   try {
     const swath::RasterReader reader(kFile, swath::SrsRequirement::required);
@@ -155,7 +148,7 @@ void exercise() {
                         dem.heightAtPixel(-1.0, 1e300) + dem.minHeightM() + dem.maxHeightM();
     (void)h;
   } catch (const swath::Error& e) {
-    checkOneLine(e);
+    swath::fuzz::checkOneLine(e);
   }
 }
 

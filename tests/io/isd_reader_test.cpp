@@ -354,6 +354,15 @@ void damageEverywhere(const json& complete, const std::set<std::string>& require
   }
 }
 
+TEST(IsdReader, KeysWithControlCharactersGiveOneLineErrors) {
+  // Keys are the document's own text; the error writes their control characters as escapes.
+  json isd = test::completeLineScanIsd();
+  isd["optical_distortion"] = {{"bad\nname\x01", {{"coefficients", {1}}}}};
+  const std::string message = errorOf(isd);
+  EXPECT_NE(message.find("not \"bad\\nname\\u0001\""), std::string::npos) << message;
+  for (const char c : message) EXPECT_GE(static_cast<unsigned char>(c), 0x20) << message;
+}
+
 TEST(IsdReader, CatalogueOfDamagedIsdsNeverCrashes) {
   const std::set<std::string> required{
       "/name_model", "/image_lines", "/image_samples", "/starting_ephemeris_time",
