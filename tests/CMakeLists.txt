@@ -365,13 +365,18 @@ swath_cli_failure(ortho_grid_missing_dem "cannot open ${chain_dir}/no_dem.tif" o
 swath_cli_failure(ortho_grid_dem_and_height "--height excludes --dem|--dem excludes --height"
                   ortho-grid ${chain_scene}/linescan.json ${chain_dir}/never.tif
                   --dem ${chain_scene}/dem.tif --height 10)
-swath_cli_failure(ortho_grid_bad_step "--step: Value 0 not in range" ortho-grid
-                  ${chain_scene}/linescan.json ${chain_dir}/never.tif --step 0)
+swath_cli_failure(ortho_grid_bad_step
+                  "--step: '0' is not a positive number \\(see swath ortho-grid --help\\)"
+                  ortho-grid ${chain_scene}/linescan.json ${chain_dir}/never.tif --step 0)
+swath_cli_failure(ortho_grid_bad_threads
+                  "--threads: 'two' is not a number >= 0 \\(see swath ortho-grid --help\\)"
+                  ortho-grid ${chain_scene}/linescan.json ${chain_dir}/never.tif --threads two)
 swath_cli_failure(ortho_grid_bad_output "cannot write ${chain_dir}/no/such/dir/never.tif" ortho-grid
                   ${chain_scene}/linescan.json ${chain_dir}/no/such/dir/never.tif --step 8)
 swath_cli_failure(ortho_grid_bad_creation_option "COMPRESS=NOPE|NOPE" ortho-grid
                   ${chain_scene}/linescan.json ${chain_dir}/never.tif -co COMPRESS=NOPE)
 set(chain_failures ortho_grid_missing_dem ortho_grid_dem_and_height ortho_grid_bad_step
+    ortho_grid_bad_threads
     ortho_grid_bad_output ortho_grid_bad_creation_option dem2image_negative_threshold)
 if(EXISTS "${SWATH_SHARED_DIR}/isds/ctx_isd.json")
   swath_cli_failure(ortho_grid_image_size

@@ -1,4 +1,5 @@
 #include "commands.h"
+#include "number_checks.h"
 
 #include <swath/error.h>
 #include <swath/workloads/side_by_side.h>
@@ -105,9 +106,9 @@ void addBenchCommand(CLI::App& app) {
       "batch face on one thread and on T threads, and memcpy of the same bytes.\n"
       "Example: swath bench --points 1e6 --threads 2 --json bench.json");
   cmd->add_option("--points", args->points, "Points per kernel (default 1e7; 1e6 for a quick look)")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber());
   cmd->add_option("--threads", args->threads, "Threads for the parallel run (default: every core)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegativeNumber());
   cmd->add_option("--repetitions", args->repetitions, "Timed runs per figure; the median is kept")
       ->check(CLI::Range(1, 100));
   cmd->add_option("--isd-dir", args->isdDir,

@@ -1,6 +1,7 @@
 // swath camtest: the image -> ground -> image round trip over a grid of the whole image, as the
 // reference's cam_test tool, with the error and the time per point.
 #include "commands.h"
+#include "number_checks.h"
 
 #include <swath/sensors/sensor_model.h>
 
@@ -106,12 +107,12 @@ void addCamtestCommand(CLI::App& app) {
       "tolerance).\nExample: swath camtest ctx.json --step 50");
   cmd->add_option("ISD", a->isd, "The ISD of the image")->required();
   cmd->add_option("--step", a->step, "Grid spacing in pixels (default: about 100 x 100 points)")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber());
   cmd->add_option("--height", a->height, "Height above the ellipsoid, metres (default 0)");
   cmd->add_option("--tolerance", a->tolerance, "Largest acceptable round-trip error, px")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber());
   cmd->add_option("--threads", a->threads, "Threads (default: every core)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegativeNumber());
   cmd->callback([a] {
     const int rc = runCamtest(*a);
     if (rc != 0) throw CLI::RuntimeError(rc);

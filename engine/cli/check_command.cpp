@@ -1,4 +1,5 @@
 #include "commands.h"
+#include "number_checks.h"
 
 #include <swath/workloads/self_check.h>
 
@@ -49,7 +50,7 @@ void addCheckCommand(CLI::App& app) {
   cmd->add_option("--grid", args->grid, "Points per side of each check's grid (default 400)")
       ->check(CLI::Range(2, 20000));
   cmd->add_option("--threads", args->threads, "Threads (default: every core)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegativeNumber());
   cmd->callback([args] {
     const int rc = runCheck(*args);
     if (rc != 0) throw CLI::RuntimeError(rc);

@@ -1,5 +1,7 @@
 #include "error_threshold.h"
 
+#include "number_checks.h"
+
 #include <cstdio>
 
 namespace swath::cli {
@@ -10,7 +12,7 @@ void addErrorThresholdOption(CLI::App* cmd, double& thresholdPx) {
                   "by, interpolated on a lattice whose every cell is checked against exact "
                   "solutions inside it (else solved finer or exactly); default 0: every pixel "
                   "exact")
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegativeNumber());
 }
 
 std::string errorModeText(double thresholdPx, std::size_t interpolated, double largestCheckedPx) {

@@ -109,7 +109,10 @@ int runCommandLine(int argc, char** argv) {
   } catch (const CLI::RuntimeError& e) {
     return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
-    std::cerr << "swath: " << e.what() << " (see swath --help)\n";
+    // The help to read is the command's, when the error is in a command's arguments.
+    std::string help = "swath";
+    for (const CLI::App* command : app.get_subcommands()) help += " " + command->get_name();
+    std::cerr << "swath: " << e.what() << " (see " << help << " --help)\n";
     return 2;
   } catch (const swath::Error& e) {
     // The error of work stopped by an interruption is said by the interruption's line.

@@ -3,6 +3,7 @@
 #include "commands.h"
 #include "error_threshold.h"
 #include "raster_options.h"
+#include "number_checks.h"
 
 #include <swath/error.h>
 #include <swath/pipelines/orthoimage.h>

@@ -3,6 +3,7 @@
 #include "commands.h"
 #include "error_threshold.h"
 #include "raster_options.h"
+#include "number_checks.h"
 
 #include <swath/pipelines/geolocation_grid.h>
 
@@ -97,7 +98,7 @@ void addOrthoGridCommand(CLI::App& app) {
                   "Without --dem: height above the ISD's ellipsoid, metres (default 0)")
       ->excludes(dem);
   cmd->add_option("--step", a->step, "Sample every N-th pixel in both directions (default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber());
   cmd->add_option("--image", a->image,
                   "The image (same size as the ISD's): also write a VRT of it with the arrays");
   cmd->add_option("--vrt", a->vrt, "Where the VRT goes (default: OUT with extension .vrt)");

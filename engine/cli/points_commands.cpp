@@ -1,6 +1,7 @@
 // swath image2ground and swath ground2image: CSV points in, CSV points out, through the sensor
 // model an ISD describes, on every core.
 #include "commands.h"
+#include "number_checks.h"
 
 #include <swath/csv_table.h>
 #include <swath/input_output_check.h>
@@ -79,7 +80,7 @@ void addCommon(CLI::App* cmd, PointsArgs& a, const char* inHelp, const char* out
   cmd->add_option("--in", a.in, inHelp)->required();
   cmd->add_option("--out", a.out, outHelp)->required();
   cmd->add_option("--threads", a.threads, "Threads (default: every core)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegativeNumber());
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "raster_options.h"
 
+#include "number_checks.h"
+
 #include <swath/error.h>
 #include <swath/raster.h>
 
@@ -19,7 +21,7 @@ void RasterCommandOptions::writePreviewIfAsked(const std::string& raster, Previe
 
 void addRasterOptions(CLI::App* cmd, RasterCommandOptions& options) {
   cmd->add_option("--threads", options.threads, "Worker threads (default 0: every core)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegativeNumber());
   cmd->add_option("--co", options.creationOptions,
                   "GDAL GeoTIFF creation option KEY=VALUE (also spelt -co, as in GDAL), repeatable; over "
                   "the defaults "
@@ -94,19 +96,6 @@ void refuseDemOfAnotherBody(const std::string& demPath, const SensorModel& model
                   demPath.c_str(), srs.name.c_str(), srs.semiMajorM, isdRadiusM, 100.0 * relative);
     throw Error(Error::INVALID_USE, line, "refuseDemOfAnotherBody");
   }
-}
-
-CLI::Validator positiveNumber() {
-  return CLI::Validator(
-      [](std::string& value) -> std::string {
-        char* end = nullptr;
-        const double x = std::strtod(value.c_str(), &end);
-        if (end == value.c_str() || *end != '\0' || !std::isfinite(x) || x <= 0.0) {
-          return "'" + value + "' is not a positive number";
-        }
-        return {};
-      },
-      "POSITIVE");
 }
 
 std::vector<std::string> gdalStyleArguments(int argc, char** argv) {

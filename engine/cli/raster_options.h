@@ -67,10 +67,6 @@ std::string partNote(const OutputPart& part, const PartRows& rows);
 /// pipeline to report. Throws swath::Error (INVALID_USE) naming the DEM and both radii.
 void refuseDemOfAnotherBody(const std::string& demPath, const SensorModel& model);
 
-/// A validator of a finite number above zero ("'abc' is not a positive number"), clearer than
-/// CLI11's range check.
-CLI::Validator positiveNumber();
-
 /// The command line with GDAL's single-dash multi-letter options ("-co") spelt as CLI11 wants
 /// them ("--co"): CLI11 accepts one-letter short options only.
 std::vector<std::string> gdalStyleArguments(int argc, char** argv);
