@@ -68,7 +68,14 @@ set(cli_scripts ${CMAKE_CURRENT_SOURCE_DIR}/engine/cli)
 add_test(NAME cli.interrupted_runs_leave_nothing
          COMMAND bash ${cli_scripts}/interrupt_runs.sh $<TARGET_FILE:swath>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_interrupt)
-set_tests_properties(cli.interrupted_runs_leave_nothing PROPERTIES LABELS "cli;signals" TIMEOUT 300)
+# Its runs over a 6144^2 DEM take minutes each in a sanitized Debug build, not seconds.
+if(SWATH_SANITIZE)
+  set(interrupt_timeout 3600)
+else()
+  set(interrupt_timeout 300)
+endif()
+set_tests_properties(cli.interrupted_runs_leave_nothing PROPERTIES LABELS "cli;signals"
+                     TIMEOUT ${interrupt_timeout})
 add_test(NAME cli.full_and_read_only_disks
          COMMAND bash ${cli_scripts}/full_disk.sh $<TARGET_FILE:swath>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_full_disk)
