@@ -7,9 +7,12 @@
 #include <swath/focal_plane_batch.h>
 #include <swath/geo_transform_batch.h>
 #include <swath/jitter_batch.h>
+#include <swath/lagrange_batch.h>
+#include <swath/utilities.h>
 #include <swath/simd_target.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "bitwise.h"
@@ -162,6 +165,39 @@ TEST(SimdTarget, JitterBothWaysGivesTheScalarBitsUnderEveryTarget) {
                                   : PointStatus::notConverged;
             },
             -5.0, 8.0);
+      }
+    }
+  });
+}
+
+// Lagrange at every order limit (odd ones lowered), on ephemerides from 2 samples (order 2
+// only) to 40, at times inside, at and beyond both ends (the lower orders near the ends, the
+// last sample read), NaN, infinite and huge: the scalar face's bits and statuses.
+TEST(SimdTarget, LagrangeGivesTheScalarBitsUnderEveryTarget) {
+  test::forEachSimdTarget([&](const std::string&) {
+    for (int count : {2, 3, 5, 9, 40}) {
+      std::vector<double> values;
+      for (int k = 0; k < count; ++k) {
+        const double t = 10.0 + 0.5 * k;
+        values.insert(values.end(), {3.4e6 * std::cos(1e-2 * t), -2e5 * std::sin(3e-2 * t), t * t});
+      }
+      const EquallySpacedSamples samples{values, count, 3, 10.0, 0.5};
+      for (int order : {2, 3, 4, 6, 7, 8, 12}) {
+        SCOPED_TRACE(::testing::Message() << count << " samples, order " << order);
+        for (std::size_t n : {0, 1, 3, 5, 8, 9, 17, 513}) {
+          const auto t = mixedInputs(n, 9.0, 10.0 + 0.5 * count + 1.0, n + 77);
+          std::vector<double> x(n, 7.0), y(n, 7.0), z(n, 7.0);
+          std::vector<PointStatus> st(n, PointStatus::singular);
+          lagrangeInterpBatch(samples, t, order, {x, y, z}, st);
+          for (std::size_t i = 0; i < n; ++i) {
+            double e[3];
+            lagrangeInterp(count, values.data(), 10.0, 0.5, t[i], 3, order, e);
+            ASSERT_TRUE(sameBits(e[0], x[i])) << "point " << i << " of " << n << ", t " << t[i];
+            ASSERT_TRUE(sameBits(e[1], y[i])) << "point " << i << " of " << n;
+            ASSERT_TRUE(sameBits(e[2], z[i])) << "point " << i << " of " << n;
+            ASSERT_EQ(st[i], closedFormStatus(std::isfinite(t[i]), finite3(e[0], e[1], e[2])));
+          }
+        }
       }
     }
   });

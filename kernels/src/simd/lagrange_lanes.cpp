@@ -1,8 +1,12 @@
-// Lagrange interpolation of an equally spaced ephemeris (lagrange.h) as SIMD lanes: each lane
-// finds its stencil from its time's fractional index, builds the weights from tau with the
-// stencil's constant inverse denominators, and gathers its samples. A vector whose lanes do not
-// all use the full order (times within order/2 samples of either end) goes point by point
-// through the scalar face's lagrangeInterpPoint, so every lane gives the scalar face's bits.
+// Lagrange interpolation of an equally spaced ephemeris (lagrange.h) as SIMD lanes, in two
+// passes per vector of times. Across points: each lane's fractional index, interval and tau,
+// and the full order's weights from tau with the order's constant inverse denominators (no
+// division but the fractional index's, as the scalar face). Then point by point: the weighted
+// sum of the stencil's samples, a sample's three components as one vector (loaded from the
+// time-major array: the fourth lane is the next sample's x, computed and discarded), so that
+// there is no gather and each component sums in increasing j, the scalar face's order. A lane
+// of lower order (a time within order/2 samples of either end) takes its stencil from the
+// scalar lagrangeStencil and the same sum: every lane gives the scalar face's bits.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "simd/lagrange_lanes.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
@@ -19,21 +23,83 @@
 HWY_BEFORE_NAMESPACE();
 namespace swath::simd::HWY_NAMESPACE {
 
-void LagrangeInterp3(const EphemerisSamples& e, const double* times, double* x, double* y,
-                     double* z, PointStatus* status, std::size_t n) {
+// A sample's components, (x, y, z, next x): one vector on AVX2 and wider, two on 128 bits.
+using D4 = hn::CappedTag<double, 4>;
+inline constexpr std::size_t kRowLanes = hn::MaxLanes(D4());
+inline constexpr std::size_t kRowParts = 4 / kRowLanes;
+static_assert(kRowParts * kRowLanes == 4);
+
+/// sum_j weight[j] * sample (first + j), in increasing j, for one point's `used` samples.
+HWY_INLINE void CombineOne(const double* weight, std::size_t weightStride, int used,
+                           const double* const* rows, double* result) {
+  const D4 d4;
+  hn::Vec<D4> sum[kRowParts];
+  for (std::size_t k = 0; k < kRowParts; ++k) sum[k] = hn::Zero(d4);
+  for (int j = 0; j < used; ++j) {
+    const auto w = hn::Set(d4, weight[j * weightStride]);
+    for (std::size_t k = 0; k < kRowParts; ++k) {
+      sum[k] = hn::Add(sum[k], hn::Mul(w, hn::LoadU(d4, rows[j] + k * kRowLanes)));
+    }
+  }
+  for (std::size_t k = 0; k < kRowParts; ++k) hn::Store(sum[k], d4, result + k * kRowLanes);
+}
+
+/// The same sums for a whole vector of points of one order, the points interleaved: a point's
+/// sum is a chain of Order dependent additions, so one point at a time waits on their latency.
+/// first[p] points at component 0 of point p's first sample, whose Order samples are
+/// consecutive and none the array's last.
+template <int Order, std::size_t kPoints>
+HWY_INLINE void CombineVector(const double (*weights)[kMaxLanes], const double* const* first,
+                              double (*result)[4]) {
+  const D4 d4;
+  hn::Vec<D4> sum[kPoints][kRowParts];
+  for (std::size_t p = 0; p < kPoints; ++p) {
+    for (std::size_t k = 0; k < kRowParts; ++k) sum[p][k] = hn::Zero(d4);
+  }
+  for (int j = 0; j < Order; ++j) {
+    for (std::size_t p = 0; p < kPoints; ++p) {
+      const auto w = hn::Set(d4, weights[j][p]);
+      for (std::size_t k = 0; k < kRowParts; ++k) {
+        sum[p][k] =
+            hn::Add(sum[p][k], hn::Mul(w, hn::LoadU(d4, first[p] + 3 * j + k * kRowLanes)));
+      }
+    }
+  }
+  for (std::size_t p = 0; p < kPoints; ++p) {
+    for (std::size_t k = 0; k < kRowParts; ++k) {
+      hn::Store(sum[p][k], d4, result[p] + k * kRowLanes);
+    }
+  }
+}
+
+/// The whole batch at one order limit (a template parameter, so that the weights' products
+/// and the sums unroll and stay in registers).
+template <int Order>
+HWY_INLINE void LagrangeAtOrder(const EphemerisSamples& e, const double* HWY_RESTRICT times,
+                                double* HWY_RESTRICT x, double* HWY_RESTRICT y,
+                                double* HWY_RESTRICT z, PointStatus* HWY_RESTRICT status,
+                                std::size_t n) {
   const Dd d;
-  const hn::RebindToSigned<Dd> di;
+  constexpr std::size_t kLanes = hn::MaxLanes(Dd());
+  static_assert(kLanes <= kMaxLanes);
   const std::size_t lanes = hn::Lanes(d);
-  const int order = e.orderLimit;
-  const int half = order / 2;
+  constexpr int order = Order;
+  constexpr int half = order / 2;
   const Vd start = hn::Set(d, e.startTime), spacing = hn::Set(d, e.delTime);
   const Vd lastInterval = hn::Set(d, static_cast<double>(e.count - 2)), zero = hn::Zero(d);
-  // The full order is used where half - 1 <= index < count - half (lagrangeStencil's rule).
-  const Vd lowest = hn::Set(d, static_cast<double>(half - 1));
-  const Vd highest = hn::Set(d, static_cast<double>(e.count - half));
   const double* inverse = kLagrangeInverseDenominators[half - 1];
-  const int firstNode = 1 - half;
-  double* out[3] = {x, y, z};
+  constexpr int firstNode = 1 - half;
+  // The last sample has no next x to fill its fourth lane: read it from a padded copy. A
+  // point left to the one-point path reads zeros in the interleaved sums (then overwritten).
+  HWY_ALIGN double lastSample[4] = {};
+  const double* last = e.values + 3 * static_cast<std::size_t>(e.count - 1);
+  std::copy(last, last + 3, lastSample);
+  HWY_ALIGN double zeros[3 * kLagrangeMaxOrder + 1] = {};
+  HWY_ALIGN double interval[kMaxLanes];
+  HWY_ALIGN double weights[kLagrangeMaxOrder][kMaxLanes];
+  HWY_ALIGN double result[kMaxLanes][4];
+  const double* first[kMaxLanes];
+  bool alone[kMaxLanes];
   for (std::size_t i = 0; i < n; i += lanes) {
     const std::size_t count = std::min(lanes, n - i);
     const Vd t = count == lanes ? hn::LoadU(d, times + i) : LoadPadded(d, times + i, count);
@@ -41,49 +107,65 @@ void LagrangeInterp3(const EphemerisSamples& e, const double* times, double* x, 
     Vd clamped = hn::Trunc(fractionalIndex);
     clamped = hn::IfThenElse(hn::Lt(clamped, lastInterval), clamped, lastInterval);
     clamped = hn::IfThenElse(hn::Gt(clamped, zero), clamped, zero);
-    const bool fullOrder =
-        hn::AllTrue(d, hn::And(hn::Ge(clamped, lowest), hn::Lt(clamped, highest)));
-    if (!fullOrder) {
-      for (std::size_t j = i; j < i + count; ++j) {
-        double v[3];
-        lagrangeInterpPoint(e.count, e.values, e.startTime, e.delTime, times[j], 3, order, v);
-        x[j] = v[0];
-        y[j] = v[1];
-        z[j] = v[2];
-      }
-    } else {
-      const Vd tau = hn::Sub(fractionalIndex, clamped);
-      Vd before[kLagrangeMaxOrder], after[kLagrangeMaxOrder];
-      before[0] = hn::Set(d, 1.0);
-      for (int j = 1; j < order; ++j) {
-        before[j] = hn::Mul(before[j - 1], hn::Sub(tau, hn::Set(d, firstNode + j - 1)));
-      }
-      after[order - 1] = hn::Set(d, 1.0);
-      for (int j = order - 2; j >= 0; --j) {
-        after[j] = hn::Mul(after[j + 1], hn::Sub(tau, hn::Set(d, firstNode + j + 1)));
-      }
-      // Sample index of component 0 of the stencil's first sample: 3 (index - half + 1).
-      const auto first = hn::Add(hn::ConvertTo(di, clamped), hn::Set(di, 1 - half));
-      const auto first3 = hn::Add(hn::Add(first, first), first);
-      Vd sum[3] = {zero, zero, zero};
-      for (int j = 0; j < order; ++j) {
-        const Vd weight = hn::Mul(hn::Mul(before[j], after[j]), hn::Set(d, inverse[j]));
-        for (int c = 0; c < 3; ++c) {
-          const auto index = hn::Add(first3, hn::Set(di, 3 * j + c));
-          sum[c] = hn::Add(sum[c], hn::Mul(weight, hn::GatherIndex(d, e.values, index)));
+    hn::Store(clamped, d, interval);
+    const Vd tau = hn::Sub(fractionalIndex, clamped);
+    Vd before[kLagrangeMaxOrder], after[kLagrangeMaxOrder];
+    before[0] = hn::Set(d, 1.0);
+    for (int j = 1; j < order; ++j) {
+      before[j] = hn::Mul(before[j - 1], hn::Sub(tau, hn::Set(d, firstNode + j - 1)));
+    }
+    after[order - 1] = hn::Set(d, 1.0);
+    for (int j = order - 2; j >= 0; --j) {
+      after[j] = hn::Mul(after[j + 1], hn::Sub(tau, hn::Set(d, firstNode + j + 1)));
+    }
+    for (int j = 0; j < order; ++j) {
+      hn::Store(hn::Mul(hn::Mul(before[j], after[j]), hn::Set(d, inverse[j])), d, weights[j]);
+    }
+    // Read the weights back from memory: one broadcasting load each (a load port), where g++
+    // would otherwise broadcast from registers with a lane permute each (the shuffle port).
+    asm volatile("" : : "r"(&weights[0][0]) : "memory");
+    bool anyAlone = false;
+    for (std::size_t p = 0; p < lanes; ++p) {
+      const int index = static_cast<int>(interval[p]);
+      // The full order where half - 1 <= index < count - half (lagrangeStencil's rule), and
+      // the last sample, index + half, read through its padded copy.
+      alone[p] = index < half - 1 || index + half >= e.count - 1;
+      anyAlone = anyAlone || alone[p];
+      first[p] = alone[p] ? zeros : e.values + 3 * static_cast<std::size_t>(index - half + 1);
+    }
+    CombineVector<Order, kLanes>(weights, first, result);
+    if (anyAlone) {
+      for (std::size_t p = 0; p < count; ++p) {
+        if (!alone[p]) continue;
+        const LagrangeStencil stencil =
+            lagrangeStencil(e.count, e.startTime, e.delTime, times[i + p], order);
+        const double* rows[kLagrangeMaxOrder];
+        for (int j = 0; j < stencil.order; ++j) {
+          const int sample = stencil.first + j;
+          rows[j] = sample == e.count - 1 ? lastSample
+                                          : e.values + 3 * static_cast<std::size_t>(sample);
         }
-      }
-      for (int c = 0; c < 3; ++c) {
-        if (count == lanes) {
-          hn::StoreU(sum[c], d, out[c] + i);
-        } else {
-          StorePartial(d, sum[c], out[c] + i, count);
-        }
+        CombineOne(stencil.weight, 1, stencil.order, rows, result[p]);
       }
     }
-    for (std::size_t j = i; j < i + count; ++j) {
-      status[j] = closedFormStatus(std::isfinite(times[j]), finite3(x[j], y[j], z[j]));
+    for (std::size_t p = 0; p < count; ++p) {
+      x[i + p] = result[p][0];
+      y[i + p] = result[p][1];
+      z[i + p] = result[p][2];
+      status[i + p] = closedFormStatus(std::isfinite(times[i + p]),
+                                       finite3(result[p][0], result[p][1], result[p][2]));
     }
+  }
+}
+
+void LagrangeInterp3(const EphemerisSamples& e, const double* HWY_RESTRICT times,
+                     double* HWY_RESTRICT x, double* HWY_RESTRICT y, double* HWY_RESTRICT z,
+                     PointStatus* HWY_RESTRICT status, std::size_t n) {
+  switch (e.orderLimit) {
+    case 2: LagrangeAtOrder<2>(e, times, x, y, z, status, n); break;
+    case 4: LagrangeAtOrder<4>(e, times, x, y, z, status, n); break;
+    case 6: LagrangeAtOrder<6>(e, times, x, y, z, status, n); break;
+    default: LagrangeAtOrder<8>(e, times, x, y, z, status, n); break;
   }
 }
 
