@@ -148,6 +148,20 @@ HWY_INLINE void LagrangeAtOrder(const EphemerisSamples& e, const double* HWY_RES
         CombineOne(stencil.weight, 1, stencil.order, rows, result[p]);
       }
     }
+    if (count == lanes) {
+      // result holds (x, y, z, -) per point: de-interleaved into one vector per coordinate.
+      Vd vx, vy, vz, unused;
+      hn::LoadInterleaved4(d, &result[0][0], vx, vy, vz, unused);
+      hn::StoreU(vx, d, x + i);
+      hn::StoreU(vy, d, y + i);
+      hn::StoreU(vz, d, z + i);
+      const auto ok = hn::And(hn::And(hn::IsFinite(vx), hn::IsFinite(vy)), hn::IsFinite(vz));
+      if (hn::AllTrue(d, ok)) {
+        static_assert(static_cast<int>(PointStatus::ok) == 0);
+        std::memset(static_cast<void*>(status + i), 0, lanes * sizeof(PointStatus));
+        continue;
+      }
+    }
     for (std::size_t p = 0; p < count; ++p) {
       x[i + p] = result[p][0];
       y[i + p] = result[p][1];
