@@ -86,6 +86,17 @@ inline void twoProduct(double a, double b, double& hi, double& lo) noexcept {
   lo = std::fma(a, b, -hi);
 }
 
+/// hypot(a, b) as sqrt(a^2 + b^2) where neither square can overflow and the larger cannot
+/// underflow (within an ulp or so of std::hypot, which costs several times more and was a
+/// third of a height's time); std::hypot beyond. Used where the result is refined (the
+/// distance from the axis) or only normalises (the foot's normal, to which the height is
+/// stationary), never for the bracket of the root.
+inline double hypotInRange(double a, double b) noexcept {
+  const double larger = std::max(std::abs(a), std::abs(b));
+  if (larger < 1e150 && larger > 1e-150) return std::sqrt(a * a + b * b);
+  return std::hypot(a, b);
+}
+
 /// a + b = hi + lo exactly (Knuth's two-sum).
 inline void twoSum(double a, double b, double& hi, double& lo) noexcept {
   hi = a + b;
@@ -171,7 +182,7 @@ inline EllipseFoot ellipseFoot(double e0, double e0lo, double e1, double e1lo, d
   auto heightAt = [&](double wk, double& n0, double& n1) {
     const double m0 = e0 * wk;
     const double m1 = e1 * (wk + c);
-    const double norm = std::hypot(m0, m1);
+    const double norm = hypotInRange(m0, m1);
     n0 = m0 / norm;
     n1 = m1 / norm;
     return supportDistance(e0, e0lo, e1, e1lo, longAxis, shortAxis, n0, n1);
@@ -247,7 +258,7 @@ inline EllipseFoot meridianFoot(double x, double y, double z, double semiMajor,
   }
   // u = hypot(x, y) as hi + lo: its rounding would otherwise be a height error of up to half
   // a unit in the last place of the radius.
-  const double u = std::hypot(x, y);
+  const double u = hypotInRange(x, y);
   double uLo = 0.0;
   if (u > 0.0) {
     double xx = 0.0, xxLo = 0.0, yy = 0.0, yyLo = 0.0, uu = 0.0, uuLo = 0.0;
