@@ -193,6 +193,36 @@ void RasterWriter::writeAs(int band, const RasterWindow& window, const void* val
   }
 }
 
+void RasterWriter::flushBlocks(const RasterWindow& window) {
+  const std::string target = finalPath_.string();
+  if (dataset_ == nullptr) {
+    fail(Error::INVALID_USE, "cannot write " + target + ": it is already committed",
+         "RasterWriter::flushBlocks");
+  }
+  const int bw = blockSize_.width, bh = blockSize_.height;
+  const auto whole = [](int begin, int end, int size, int extent, int& first, int& last) {
+    first = (begin + size - 1) / size;
+    last = (end == extent ? (end + size - 1) : end) / size;  // one past the last
+  };
+  int bx0 = 0, bx1 = 0, by0 = 0, by1 = 0;
+  whole(window.x0, window.x0 + window.width, bw, spec_.width, bx0, bx1);
+  whole(window.y0, window.y0 + window.height, bh, spec_.height, by0, by1);
+  detail::GdalErrorCapture errors;
+  for (int band = 1; band <= bandCount(); ++band) {
+    GDALRasterBand* b = dataset_->GetRasterBand(band);
+    for (int by = by0; by < by1; ++by) {
+      for (int bx = bx0; bx < bx1; ++bx) {
+        if (b->FlushBlock(bx, by) != CE_None) {
+          fail(Error::FILE_WRITE,
+               "cannot write " + target + ": " +
+                   describeWriteFailure(finalPath_, errors.message("write failed")),
+               "RasterWriter::flushBlocks");
+        }
+      }
+    }
+  }
+}
+
 void RasterWriter::setMetadataItem(const std::string& key, const std::string& value,
                                    const std::string& domain) {
   detail::GdalErrorCapture errors;

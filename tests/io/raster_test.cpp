@@ -167,6 +167,59 @@ TEST(RasterWriter, CompressionThreadsChangeNoPixel) {
   }
 }
 
+TEST(RasterWriter, FlushedBlocksLeaveTheCacheWithTheirValues) {
+  const fs::path dir = freshDir();
+  const fs::path out = dir / "flushed.tif";
+  RasterSpec spec = twoBandSpec(BandType::float64);
+  spec.creationOptions = {"BLOCKXSIZE=64", "BLOCKYSIZE=64"};
+  const GIntBig before = GDALGetCacheUsed64();
+  {
+    RasterWriter writer(out, spec);
+    std::vector<double> buffer;
+    const auto writeWindow = [&](const RasterWindow& w) {
+      for (int band = 1; band <= 2; ++band) {
+        buffer.resize(w.pixelCount());
+        for (int r = 0; r < w.height; ++r) {
+          for (int c = 0; c < w.width; ++c) {
+            buffer[static_cast<std::size_t>(r * w.width + c)] = valueAt(band, w.y0 + r, w.x0 + c);
+          }
+        }
+        writer.write(band, w, buffer);
+      }
+    };
+    // The left half of block (0, 0): not whole, so it stays in the cache.
+    writeWindow(RasterWindow{0, 0, 32, 64});
+    writer.flushBlocks(RasterWindow{0, 0, 32, 64});
+    EXPECT_GT(GDALGetCacheUsed64(), before);
+    // The other half, then the window of the whole block: it leaves the cache.
+    writeWindow(RasterWindow{32, 0, 32, 64});
+    writer.flushBlocks(RasterWindow{0, 0, 64, 64});
+    EXPECT_EQ(GDALGetCacheUsed64(), before);
+    // The rest block by block, the cut blocks at the raster's edges included.
+    for (int y0 = 0; y0 < spec.height; y0 += 64) {
+      for (int x0 = y0 == 0 ? 64 : 0; x0 < spec.width; x0 += 64) {
+        const RasterWindow w{x0, y0, std::min(64, spec.width - x0), std::min(64, spec.height - y0)};
+        writeWindow(w);
+        writer.flushBlocks(w);
+        EXPECT_EQ(GDALGetCacheUsed64(), before) << x0 << ", " << y0;
+      }
+    }
+    writer.commit();
+    EXPECT_THROW(writer.flushBlocks(RasterWindow{0, 0, 64, 64}), Error);
+  }
+  const RasterReader reader(out);
+  std::vector<double> values(static_cast<std::size_t>(spec.width) * spec.height);
+  for (int band = 1; band <= 2; ++band) {
+    reader.read(band, RasterWindow{0, 0, spec.width, spec.height}, values);
+    for (int r = 0; r < spec.height; ++r) {
+      for (int c = 0; c < spec.width; ++c) {
+        ASSERT_EQ(values[static_cast<std::size_t>(r * spec.width + c)], valueAt(band, r, c))
+            << band << ": " << r << ", " << c;
+      }
+    }
+  }
+}
+
 TEST(RasterWriter, ImageWithoutGeoTransformHasNoGeoreferencing) {
   const fs::path dir = freshDir();
   const fs::path out = dir / "image.tif";

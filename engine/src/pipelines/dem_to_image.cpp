@@ -242,8 +242,8 @@ DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::pa
       bool seen = false;
       if (!s.noHeight[i]) {
         const PointStatus st = s.status[i];
-        ++tileStatus.counts[static_cast<std::size_t>(st)];
         if (st != PointStatus::ok) {
+          ++tileStatus.counts[static_cast<std::size_t>(st)];
           ++failed;
           if (tileStatus.firstFailureIndex == BatchSummary::kNoFailure) {
             const std::size_t r = i / static_cast<std::size_t>(tile.width);
@@ -266,6 +266,9 @@ DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::pa
         s.sample[i] = nodataValue;
       }
     }
+    // Counted here rather than in the loop: a counter in memory incremented pixel after pixel
+    // is a chain of dependent loads and stores.
+    tileStatus.counts[static_cast<std::size_t>(PointStatus::ok)] += valid + outside;
     counts.valid += valid;
     counts.demNodata += noHeight;
     counts.outsideImage += outside;

@@ -27,22 +27,42 @@ struct Cell {
 
 /// The image point of a cell's pixel from its corner solutions (line or sample at the low
 /// height: lo[0..3] = (r0, c0), (r0, c1), (r1, c0), (r1, c1); at the high height: hi[0..3]).
+/// Bilinear in the pixel, linear in its height; evaluated a row at a time (row()), so that a
+/// pixel costs a few multiply-adds and no division.
 struct CellBlend {
   std::array<double, 4> loLine{}, loSample{}, hiLine{}, hiSample{};
-  double r0 = 0.0, c0 = 0.0, rowSpan = 1.0, colSpan = 1.0, hLo = 0.0, heightSpan = 0.0;
+  double r0 = 0.0, c0 = 0.0, invRowSpan = 1.0, invColSpan = 1.0, hLo = 0.0, invHeightSpan = 0.0;
+
+  /// One row of the cell: each quantity is start + u * slope, u = (c - c0) / colSpan.
+  struct Row {
+    double c0, invColSpan, hLo, invHeightSpan;
+    double start[4], slope[4];  // low line, low sample, high line, high sample
+
+    void at(int c, double h, double& line, double& sample) const {
+      const double u = (c - c0) * invColSpan;
+      const double w = (h - hLo) * invHeightSpan;
+      const double lLo = start[0] + u * slope[0], sLo = start[1] + u * slope[1];
+      const double lHi = start[2] + u * slope[2], sHi = start[3] + u * slope[3];
+      line = lLo + w * (lHi - lLo);
+      sample = sLo + w * (sHi - sLo);
+    }
+  };
+
+  Row row(int r) const {
+    const double v = (r - r0) * invRowSpan;
+    Row out{c0, invColSpan, hLo, invHeightSpan, {}, {}};
+    const std::array<const std::array<double, 4>*, 4> q{&loLine, &loSample, &hiLine, &hiSample};
+    for (std::size_t k = 0; k < 4; ++k) {
+      const std::array<double, 4>& p = *q[k];
+      const double top = p[1] - p[0], bottom = p[3] - p[2];
+      out.start[k] = p[0] + v * (p[2] - p[0]);
+      out.slope[k] = top + v * (bottom - top);
+    }
+    return out;
+  }
 
   void at(int r, int c, double h, double& line, double& sample) const {
-    const double v = (r - r0) / rowSpan;
-    const double u = (c - c0) / colSpan;
-    const double w = heightSpan > 0.0 ? (h - hLo) / heightSpan : 0.0;
-    const auto blend = [&](const std::array<double, 4>& q) {
-      const double top = q[0] + u * (q[1] - q[0]);
-      const double bottom = q[2] + u * (q[3] - q[2]);
-      return top + v * (bottom - top);
-    };
-    const double lLo = blend(loLine), sLo = blend(loSample);
-    line = lLo + w * (blend(hiLine) - lLo);
-    sample = sLo + w * (blend(hiSample) - sLo);
+    row(r).at(c, h, line, sample);
   }
 };
 
@@ -160,10 +180,10 @@ void approximateTile(const MapToBody& mapToBody, const ExactSolver& solver, int 
       }
       blend.r0 = c.r0;
       blend.c0 = c.c0;
-      blend.rowSpan = c.rows - 1;
-      blend.colSpan = c.cols - 1;
+      blend.invRowSpan = 1.0 / (c.rows - 1);
+      blend.invColSpan = 1.0 / (c.cols - 1);
       blend.hLo = c.hLo;
-      blend.heightSpan = c.hHi - c.hLo;
+      blend.invHeightSpan = c.hHi > c.hLo ? 1.0 / (c.hHi - c.hLo) : 0.0;
       double worst = 0.0;
       for (std::size_t j = kCornerSolves; j < kSolvesPerCell; ++j) {
         double l, sm;
@@ -188,10 +208,11 @@ void approximateTile(const MapToBody& mapToBody, const ExactSolver& solver, int 
       }
       counters.largestCheckedErrorPx = std::max(counters.largestCheckedErrorPx, worst);
       for (int r = c.r0; r < c.r0 + c.rows; ++r) {
+        const CellBlend::Row row = blend.row(r);
         for (int col = c.c0; col < c.c0 + c.cols; ++col) {
           const std::size_t i = static_cast<std::size_t>(r * width + col);
           double l, sm;
-          blend.at(r, col, heightsM[i], l, sm);
+          row.at(col, heightsM[i], l, sm);
           pixels.line[i] = l;
           pixels.sample[i] = sm;
           status[i] = PointStatus::ok;

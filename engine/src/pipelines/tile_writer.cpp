@@ -62,6 +62,11 @@ void TileWriter::run() {
       } else {
         writer_.write(band.band, band.window, std::span<const double>(band.doubles));
       }
+      const std::pair<int, int> key{band.window.x0, band.window.y0};
+      if (++bandsWritten_[key] == writer_.bandCount()) {
+        bandsWritten_.erase(key);
+        writer_.flushBlocks(band.window);
+      }
     } catch (...) {
       lock.lock();
       error_ = std::current_exception();

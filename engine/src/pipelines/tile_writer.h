@@ -6,7 +6,10 @@
 // so memory stays flat however far the workers run ahead of the disk, and its buffers are
 // recycled, so a tile allocates nothing once the pool has filled.
 //
-// Values do not depend on the order tiles arrive in: each block is written once, whole.
+// Values do not depend on the order tiles arrive in: each block is written once, whole. Once
+// every band of a window has been written, its blocks leave GDAL's cache for the file at once
+// (RasterWriter::flushBlocks), on this thread while the workers compute, instead of piling
+// up in the cache until commit() writes them on the caller's.
 
 #include <swath/raster.h>
 
@@ -14,8 +17,10 @@
 #include <cstddef>
 #include <deque>
 #include <exception>
+#include <map>
 #include <mutex>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace swath::pipelines {
@@ -58,6 +63,8 @@ class TileWriter {
   std::deque<Band> queue_;
   std::vector<Band> pool_;
   std::exception_ptr error_;
+  /// Bands written so far of each window (x0, y0) not yet flushed; the writer thread's own.
+  std::map<std::pair<int, int>, int> bandsWritten_;
   bool closing_ = false;
   std::thread thread_;
 };

@@ -178,6 +178,13 @@ class RasterWriter {
   void write(int band, const RasterWindow& window, std::span<const double> values);
   void write(int band, const RasterWindow& window, std::span<const float> values);
 
+  /// Writes out of GDAL's block cache, now, every block of every band that `window` covers
+  /// whole (or to the raster's edge), and frees its room there: a caller that has written all
+  /// the bands of a window need not leave its blocks in the cache until commit(), which then
+  /// has less to write, and memory holds the blocks in flight rather than the raster. Throws
+  /// as write() does.
+  void flushBlocks(const RasterWindow& window);
+
   /// A metadata item of the dataset (domain "" is the default one).
   void setMetadataItem(const std::string& key, const std::string& value,
                        const std::string& domain = "");

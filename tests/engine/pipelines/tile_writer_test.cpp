@@ -1,12 +1,14 @@
 // The pipelines' writer thread (engine/src/pipelines/tile_writer.h): tiles pushed from many
-// threads at once land whole in the file, the queue's bound holds, and a write error reaches
-// the workers and finish() instead of vanishing in the thread.
+// threads at once land whole in the file, the queue's bound holds, a tile whose bands are all
+// written leaves GDAL's block cache before commit(), and a write error reaches the workers and
+// finish() instead of vanishing in the thread.
 
 #include "pipelines/tile_writer.h"
 
 #include <swath/error.h>
 #include <swath/raster.h>
 
+#include <gdal.h>
 #include <gtest/gtest.h>
 
 #include "scratch.h"
@@ -37,6 +39,7 @@ TEST(TileWriter, TilesFromManyThreadsLandWhole) {
   const fs::path dir = test::freshTestDir("pipelines");
   for (const BandType type : {BandType::float64, BandType::float32}) {
     const fs::path out = dir / (type == BandType::float64 ? "f64.tif" : "f32.tif");
+    const GIntBig cached = GDALGetCacheUsed64();
     {
       RasterWriter writer(out, spec(type));
       pipelines::TileWriter tiles(writer, 3);
@@ -71,6 +74,7 @@ TEST(TileWriter, TilesFromManyThreadsLandWhole) {
       }
       for (std::thread& w : workers) w.join();
       tiles.finish();
+      EXPECT_EQ(GDALGetCacheUsed64(), cached);
       writer.commit();
     }
     const RasterReader r(out);
