@@ -124,6 +124,9 @@ struct DemSurface::TileCache {
   };
   std::optional<RasterReader> reader;
   std::array<Slot, kTilesPerThread> slots;
+  /// The slot holding each tile of the DEM (by key), -1 where none: a look-up costs no scan
+  /// of the slots. Made at the first miss; 4 bytes a tile.
+  std::vector<int> slotOfTile;
   int current = -1;  // the slot used last: consecutive points mostly fall in one tile
   std::uint64_t clock = 0;
 };
@@ -135,6 +138,7 @@ struct DemSurface::Tiles {
   int width = 0;
   int height = 0;
   long tilesAcross = 0;
+  long tileCount = 0;
   tbb::enumerable_thread_specific<TileCache> caches;
 
   RasterReader& readerOf(TileCache& cache) const {
@@ -164,17 +168,19 @@ struct DemSurface::Tiles {
       cache.slots[cache.current].lastUse = cache.clock;
       return cache.slots[cache.current];
     }
+    if (cache.slotOfTile.empty()) cache.slotOfTile.assign(static_cast<std::size_t>(tileCount), -1);
+    const int held = cache.slotOfTile[static_cast<std::size_t>(key)];
+    if (held >= 0) {
+      cache.slots[held].lastUse = cache.clock;
+      cache.current = held;
+      return cache.slots[held];
+    }
     int oldest = 0;
-    for (int k = 0; k < kTilesPerThread; ++k) {
-      TileCache::Slot& slot = cache.slots[k];
-      if (slot.key == key) {
-        slot.lastUse = cache.clock;
-        cache.current = k;
-        return slot;
-      }
-      if (slot.lastUse < cache.slots[oldest].lastUse) oldest = k;
+    for (int k = 1; k < kTilesPerThread; ++k) {
+      if (cache.slots[k].lastUse < cache.slots[oldest].lastUse) oldest = k;
     }
     TileCache::Slot& slot = cache.slots[oldest];
+    if (slot.key >= 0) cache.slotOfTile[static_cast<std::size_t>(slot.key)] = -1;
     slot.key = -1;  // until the read succeeds
     slot.x0 = tileX * kTileSize;
     slot.y0 = tileY * kTileSize;
@@ -183,6 +189,7 @@ struct DemSurface::Tiles {
     slot.values.resize(static_cast<std::size_t>(slot.width) * static_cast<std::size_t>(rows));
     read(cache, RasterWindow{slot.x0, slot.y0, slot.width, rows}, slot.values);
     slot.key = key;
+    cache.slotOfTile[static_cast<std::size_t>(key)] = oldest;
     slot.lastUse = cache.clock;
     cache.current = oldest;
     return slot;
@@ -215,6 +222,7 @@ DemSurface DemSurface::fromFile(const std::filesystem::path& path, const Progres
   tiles->width = grid.width;
   tiles->height = grid.height;
   tiles->tilesAcross = (grid.width + kTileSize - 1) / kTileSize;
+  tiles->tileCount = tiles->tilesAcross * ((grid.height + kTileSize - 1) / kTileSize);
 
   // The range of heights and the steepest step, which the ray-DEM intersection brackets and
   // paces its rays with.

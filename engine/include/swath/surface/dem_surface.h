@@ -34,8 +34,10 @@ class DemSurface {
   /// Side of the tiles a file-backed DEM is read in, pixels (each tile holds one more row and
   /// column, its neighbours' first).
   static constexpr int kTileSize = 256;
-  /// Tiles each thread keeps of a file-backed DEM.
-  static constexpr int kTilesPerThread = 16;
+  /// Tiles each thread keeps of a file-backed DEM (264 KB each, 17 MB a thread): enough for
+  /// the tiles that a DEM intersection's chunk of rays steps through together, a strip of the
+  /// DEM across the image's width (with 16 a CTX image's chunks evicted tiles at every step).
+  static constexpr int kTilesPerThread = 64;
 
   /// Opens band 1 of the raster at `path` and reads it through once, by bands of rows, for its
   /// range of heights (which also proves every block readable); heights are then read again,
