@@ -176,39 +176,68 @@ void LineScanModel::buildTables() {
     t.viewSide = vz > 0.0 ? 1.0 : -1.0;
   }
 
-  // The first guess of the table search: the line as an affine function of the ground point,
-  // fitted by least squares to the image's footprint at height 0.
+  // The first guess of the table search: the line as a quadratic function of the ground
+  // point, fitted by least squares to the image's footprint at three heights (the
+  // ellipsoid's and a thousandth of its radius above and below, so that the fit has the
+  // height's direction too). A quadratic follows the orbit's curvature over the image: the
+  // table's Newton then starts within a small fraction of a line (one or two steps) where an
+  // affine fit left several lines on long images.
   std::vector<std::array<double, 3>> ground;
   std::vector<double> groundLine;
-  const int lineStride = std::max(1, nodeCount / 16);
+  const int lineStride = std::max(1, nodeCount / 32);
+  const double heightStep = 1.0e-3 * state_.ellipsoid.semiMajorM;
   for (int j = 0; j < nodeCount; j += lineStride) {
     const double line = t.lambda0 + j * t.lineStep;
-    for (int k = 0; k <= 4; ++k) {
-      const GroundResult g = imageToGround(line, samples * k / 4.0, 0.0);
-      if (g.status != PointStatus::ok) continue;
-      ground.push_back(g.xyzM);
-      groundLine.push_back(line);
+    for (int k = 0; k <= 8; ++k) {
+      for (const double h : {-heightStep, 0.0, heightStep}) {
+        const GroundResult g = imageToGround(line, samples * k / 8.0, h);
+        if (g.status != PointStatus::ok) continue;
+        ground.push_back(g.xyzM);
+        groundLine.push_back(line);
+      }
     }
   }
   t.fitLine0 = 0.5 * lines;
   t.fitGradient = {0.0, 0.0, 0.0};
   t.fitCentre = {0.0, 0.0, 0.0};
+  t.fitScale = 0.0;
+  t.fitQuadratic = {};
   if (ground.size() >= 4) {
     for (const auto& g : ground) {
       for (int i = 0; i < 3; ++i) t.fitCentre[i] += g[i] / static_cast<double>(ground.size());
     }
-    Eigen::MatrixXd a(static_cast<Eigen::Index>(ground.size()), 4);
+    double spread = 0.0;
+    for (const auto& g : ground) {
+      for (int i = 0; i < 3; ++i) spread += (g[i] - t.fitCentre[i]) * (g[i] - t.fitCentre[i]);
+    }
+    spread = std::sqrt(spread / static_cast<double>(ground.size()));
+    const double scale = spread > 0.0 ? 1.0 / spread : 1.0;
+    // Affine terms only where the points are too few for the quadratic's ten.
+    const bool quadratic = ground.size() >= 30;
+    const int columns = quadratic ? 10 : 4;
+    Eigen::MatrixXd a(static_cast<Eigen::Index>(ground.size()), columns);
     Eigen::VectorXd b(static_cast<Eigen::Index>(ground.size()));
     for (std::size_t i = 0; i < ground.size(); ++i) {
       const auto r = static_cast<Eigen::Index>(i);
-      for (int c = 0; c < 3; ++c) a(r, c) = ground[i][c] - t.fitCentre[c];
+      double u[3];
+      for (int c = 0; c < 3; ++c) u[c] = (ground[i][c] - t.fitCentre[c]) * scale;
+      for (int c = 0; c < 3; ++c) a(r, c) = u[c];
       a(r, 3) = 1.0;
+      if (quadratic) {
+        const double m[6] = {u[0] * u[0], u[0] * u[1], u[0] * u[2],
+                             u[1] * u[1], u[1] * u[2], u[2] * u[2]};
+        for (int k = 0; k < 6; ++k) a(r, 4 + k) = m[k];
+      }
       b(r) = groundLine[i];
     }
-    const Eigen::Vector4d sol = a.completeOrthogonalDecomposition().solve(b);
+    const Eigen::VectorXd sol = a.completeOrthogonalDecomposition().solve(b);
     if (sol.allFinite()) {
-      t.fitGradient = {sol(0), sol(1), sol(2)};
+      t.fitGradient = {sol(0) * scale, sol(1) * scale, sol(2) * scale};
       t.fitLine0 = sol(3);
+      t.fitScale = scale;
+      if (quadratic) {
+        for (int k = 0; k < 6; ++k) t.fitQuadratic[static_cast<std::size_t>(k)] = sol(4 + k);
+      }
     }
   }
 }

@@ -74,7 +74,8 @@ inline ImageResult groundToImageAny(const line_scan::LineScanProjector& projecto
   if (std::isnan(o.initialLine) && std::isfinite(x) && std::isfinite(y) && std::isfinite(z)) {
     const double p[3] = {x, y, z};
     ImageResult r;
-    if (projector.solveExact<M>(params, p, std::min(o.maxIterations, kMaxFastEvaluations), r) &&
+    if (projector.solveExact<M>(params, p, std::min(o.maxIterations, kMaxFastEvaluations),
+                                o.tolerancePx, r) &&
         r.achievedPrecisionPx <= o.tolerancePx) {
       return r;
     }

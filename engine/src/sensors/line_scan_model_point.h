@@ -362,15 +362,30 @@ inline TableResidual tableResidual(const LineScanModel& m, const double x[3], do
   return out;
 }
 
+/// The fitted line of ground point x (Tables::fitQuadratic): where the table's Newton starts.
+inline double lineFirstGuess(const LineScanModel::Tables& t, const double x[3]) {
+  const double d[3] = {x[0] - t.fitCentre[0], x[1] - t.fitCentre[1], x[2] - t.fitCentre[2]};
+  const double u[3] = {d[0] * t.fitScale, d[1] * t.fitScale, d[2] * t.fitScale};
+  const auto& q = t.fitQuadratic;
+  const double curved = u[0] * (q[0] * u[0] + q[1] * u[1] + q[2] * u[2]) +
+                        u[1] * (q[3] * u[1] + q[4] * u[2]) + q[5] * u[2] * u[2];
+  return t.fitLine0 + (t.fitGradient[0] * d[0] + t.fitGradient[1] * d[1] +
+                       t.fitGradient[2] * d[2]) + curved;
+}
+
+/// The table's Newton stops after a step of at most this many lines, without evaluating
+/// again: the error a step delta leaves is about K delta^2 (K the residual's relative
+/// curvature, at most 1e-3 per line on real ISDs, line_scan_projector.h), here at most 1e-5
+/// lines, below the table model's own distance from the exact root (1e-4 to 3e-3 lines).
+inline constexpr double kTableAcceptStep = 0.1;
+
 /// The first guess: the root of the table model, by Newton from the fitted line, clamped to
 /// the table. Returns false when the table model gives no usable root.
 inline bool tableRoot(const LineScanModel& m, const double x[3], double& line, double& slope) {
   const LineScanModel::Tables& t = m.tables();
   const double lo = t.lambda0;
   const double hi = t.lambda0 + t.lineStep * static_cast<double>(t.nodes.size() - 1);
-  double l = t.fitLine0 + t.fitGradient[0] * (x[0] - t.fitCentre[0]) +
-             t.fitGradient[1] * (x[1] - t.fitCentre[1]) +
-             t.fitGradient[2] * (x[2] - t.fitCentre[2]);
+  double l = lineFirstGuess(t, x);
   if (!std::isfinite(l)) return false;
   l = std::min(std::max(l, lo), hi);
   constexpr int kMaxTableSteps = 16;
@@ -380,7 +395,7 @@ inline bool tableRoot(const LineScanModel& m, const double x[3], double& line, d
     const double step = -r.value / r.slope;
     const double next = std::min(std::max(l + step, lo), hi);
     slope = r.slope;
-    if (std::abs(next - l) <= 1.0e-7) {
+    if (std::abs(step) <= kTableAcceptStep) {
       line = next;
       return true;
     }

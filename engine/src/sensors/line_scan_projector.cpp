@@ -121,27 +121,28 @@ PoseTable::PoseTable(const LineScanModel& model, double firstLine, double lastLi
       }
     }
   }
+  begins_.reserve(pieces_.size());
+  for (const Piece& piece : pieces_) begins_.push_back(piece.begin);
   evaluate(0, firstLine, firstPose_);
   evaluate(pieces_.size() - 1, lastLine, lastPose_);
 }
 
 std::size_t PoseTable::locate(double line, std::size_t hint) const {
-  const std::size_t n = pieces_.size();
+  const std::size_t n = begins_.size();
   std::size_t i = hint < n ? hint : 0;
   // Usually the hint or a neighbour; a few steps, then a binary search.
   for (int steps = 0; steps < 4; ++steps) {
-    if (line < pieces_[i].begin) {
+    if (line < begins_[i]) {
       if (i == 0) return 0;
       --i;
-    } else if (i + 1 < n && !(line < pieces_[i + 1].begin)) {
+    } else if (i + 1 < n && !(line < begins_[i + 1])) {
       ++i;
     } else {
       return i;
     }
   }
-  const auto it = std::upper_bound(pieces_.begin(), pieces_.end(), line,
-                                   [](double l, const Piece& p) { return l < p.begin; });
-  return it == pieces_.begin() ? 0 : static_cast<std::size_t>(it - pieces_.begin()) - 1;
+  const auto it = std::upper_bound(begins_.begin(), begins_.end(), line);
+  return it == begins_.begin() ? 0 : static_cast<std::size_t>(it - begins_.begin()) - 1;
 }
 
 void PoseTable::evaluate(std::size_t i, double line, Pose& out) const {
@@ -173,6 +174,29 @@ void PoseTable::evaluate(std::size_t i, double line, Pose& out) const {
     out.dq[c] = slope[3 + c];
   }
   matrixFromQuat(out.q, out.r);
+}
+
+void PoseTable::evaluateSlope(std::size_t i, double line, Pose& out) const {
+  const Piece& piece = pieces_[i];
+  const double x = (line - piece.centre) * piece.invHalf;
+  const double x2 = x * x;
+  const double x4 = x2 * x2;
+  const auto& d = piece.slope;
+  alignas(16) double slope[kStride];
+  // evaluate's slope, term for term (the same bits).
+  for (int c = 0; c < kStride; ++c) {
+    const double slopeLow = (d[0][c] + d[1][c] * x) + x2 * (d[2][c] + d[3][c] * x);
+    const double slopeHigh = (d[4][c] + d[5][c] * x) + x2 * d[6][c];
+    slope[c] = slopeLow + x4 * slopeHigh;
+  }
+  for (int c = 0; c < 3; ++c) out.dc[c] = slope[c];
+  for (int c = 0; c < 4; ++c) out.dq[c] = slope[3 + c];
+}
+
+double LineScanProjector::acceptStepFor(double tolerancePx) {
+  const double step = std::sqrt(std::max(tolerancePx, 0.0) / kCurvatureBound);
+  // NaN (a NaN tolerance) compares false: the tight step.
+  return step > kAcceptStepPx ? std::min(step, kMaxAcceptStepPx) : kAcceptStepPx;
 }
 
 LineScanProjector::LineScanProjector(const LineScanModel& model)

@@ -83,9 +83,10 @@ class PoseTable {
   double lastLine() const { return last_; }
   std::size_t pieceCount() const { return pieces_.size(); }
   const Piece& piece(std::size_t i) const { return pieces_[i]; }
+  double pieceBegin(std::size_t i) const { return begins_[i]; }
   /// The first line after piece i (the next piece's begin, or lastLine()).
   double pieceEnd(std::size_t i) const {
-    return i + 1 < pieces_.size() ? pieces_[i + 1].begin : last_;
+    return i + 1 < begins_.size() ? begins_[i + 1] : last_;
   }
 
   /// The piece holding `line` (clamped to the table), searched from `hint` (the previous
@@ -94,6 +95,9 @@ class PoseTable {
 
   /// Evaluates piece `i` at `line` (value, rotation, derivatives).
   void evaluate(std::size_t i, double line, Pose& out) const;
+  /// The derivatives alone (dc, dq of `out`; the rest untouched): all the cold search, which
+  /// takes the value from the model's own pose, needs.
+  void evaluateSlope(std::size_t i, double line, Pose& out) const;
 
   /// The pose at firstLine() and at lastLine(), evaluated once: where every point beyond
   /// the table is classified.
@@ -104,6 +108,8 @@ class PoseTable {
   double first_ = 0.0;
   double last_ = 0.0;
   std::vector<Piece> pieces_;
+  /// pieces_[i].begin, contiguous: locate's search reads one cache line, not one per piece.
+  std::vector<double> begins_;
   Pose firstPose_{};
   Pose lastPose_{};
 };
@@ -129,6 +135,9 @@ class LineScanProjector {
   /// The bound K (per pixel) of the relative curvature of the residual the file comment
   /// assumes: the error left by a last step delta is at most K delta^2.
   static constexpr double kCurvatureBound = 1.0e-3;
+  /// The largest last step accepted at a loose tolerance (acceptStepFor): the curvature
+  /// bound was measured for steps of up to 0.3 lines.
+  static constexpr double kMaxAcceptStepPx = 0.3;
   /// Pose evaluations a warm point may take before the cold search takes over.
   static constexpr int kMaxWarmEvaluations = 6;
   /// Pose evaluations of the cold search before the model's exact groundToImage takes over.
@@ -162,14 +171,21 @@ class LineScanProjector {
   /// LineScanModel::groundToImage's cold search (no initial line): from the look-up table's
   /// root, the same Newton as solve() but on the model's own pose (its Lagrange
   /// interpolation, poseAt) at every evaluation, the table giving only the derivatives. The
-  /// root is then the model's to the second-order remainder of the last step (at most
-  /// kCurvatureBound kAcceptStepPx^2 = 1e-11 px), not to the table's rounding (up to 6e-9 px).
-  /// False where that search does not converge inside the table within maxEvaluations (a
-  /// root beyond it, the point behind the camera, a singular step): the caller runs the
-  /// model's exact secant.
+  /// root is then the model's to the second-order remainder of the last step, not to the
+  /// table's rounding (up to 6e-9 px). The last step is accepted once that remainder,
+  /// kCurvatureBound step^2, is within tolerancePx (acceptStepFor): at most 1e-11 px at the
+  /// default 1e-10 px, as before; at the reference's 0.001 px a step of up to
+  /// kMaxAcceptStepPx, so that most points take one evaluation. False where that search does
+  /// not converge inside the table within maxEvaluations (a root beyond it, the point behind
+  /// the camera, a singular step): the caller runs the model's exact secant.
   template <class M>
   bool solveExact(const typename M::Params& params, const double p[3], int maxEvaluations,
-                  ImageResult& out) const;
+                  double tolerancePx, ImageResult& out) const;
+
+  /// The largest last step whose remainder kCurvatureBound step^2 is within tolerancePx:
+  /// at least kAcceptStepPx, at most kMaxAcceptStepPx (the range of steps over which the
+  /// curvature bound was measured).
+  static double acceptStepFor(double tolerancePx);
 
  private:
   enum class Outcome { converged, outside, failed };
@@ -178,7 +194,7 @@ class LineScanProjector {
   template <class M, bool ExactPose = false>
   Outcome newton(const typename M::Params& params, const double p[3], double& line,
                  double& sample, std::size_t& piece, int maxEvaluations, bool cold,
-                 std::size_t& evaluations, double& lastStep) const;
+                 double acceptStep, std::size_t& evaluations, double& lastStep) const;
 
   const LineScanModel& model_;
   const PoseTable& poses_;  ///< the model's (LineScanModel::poseTable)

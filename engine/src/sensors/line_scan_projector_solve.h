@@ -80,6 +80,7 @@ LineScanProjector::Outcome LineScanProjector::newton(const typename M::Params& p
                                                      const double p[3], double& line,
                                                      double& sample, std::size_t& piece,
                                                      int maxEvaluations, bool cold,
+                                                     double acceptStep,
                                                      std::size_t& evaluations,
                                                      double& lastStep) const {
   const double first = poses_.firstLine();
@@ -112,21 +113,29 @@ LineScanProjector::Outcome LineScanProjector::newton(const typename M::Params& p
     piece = poses_.locate(line, piece);
     PoseTable::Pose evaluated;
     const PoseTable::Pose* pose = &evaluated;
-    if (line == first) {
-      pose = &poses_.firstPose();
-    } else if (line == last) {
-      pose = &poses_.lastPose();
-    } else {
-      poses_.evaluate(piece, line, evaluated);
-    }
     if constexpr (ExactPose) {
-      if (pose != &evaluated) evaluated = *pose;
+      // The value from the model's pose, the derivatives from the table.
+      if (line == first) {
+        evaluated = poses_.firstPose();
+      } else if (line == last) {
+        evaluated = poses_.lastPose();
+      } else {
+        poses_.evaluateSlope(piece, line, evaluated);
+      }
       Pose exact;
       poseAt(model_, lineTime(model_.state(), line), exact);
       std::copy(exact.c, exact.c + 3, evaluated.c);
       std::copy(exact.q, exact.q + 4, evaluated.q);
       std::copy(exact.r, exact.r + 9, evaluated.r);
       pose = &evaluated;
+    } else {
+      if (line == first) {
+        pose = &poses_.firstPose();
+      } else if (line == last) {
+        pose = &poses_.lastPose();
+      } else {
+        poses_.evaluate(piece, line, evaluated);
+      }
     }
     ++evaluations;
     projector_detail::Projection pr;
@@ -184,8 +193,8 @@ LineScanProjector::Outcome LineScanProjector::newton(const typename M::Params& p
         return Outcome::outside;
       }
       next = std::clamp(next, first, last);
-    } else if (std::abs(step) <= kAcceptStepPx && sampleSettled &&
-               next >= poses_.piece(piece).begin &&
+    } else if (std::abs(step) <= acceptStep && sampleSettled &&
+               next >= poses_.pieceBegin(piece) &&
                next <= poses_.pieceEnd(piece)) {
       line = next;
       return Outcome::converged;
@@ -209,15 +218,15 @@ ImageResult LineScanProjector::solve(const typename M::Params& params, double x,
   double lastStep = 0.0;
   Outcome o = Outcome::failed;
   if (std::isfinite(line)) {
-    o = newton<M>(params, p, line, sample, piece, kMaxWarmEvaluations, false, evaluations,
-                  lastStep);
+    o = newton<M>(params, p, line, sample, piece, kMaxWarmEvaluations, false, kAcceptStepPx,
+                  evaluations, lastStep);
   }
   if (o == Outcome::failed) {
     double slope = 0.0;
     if (!tableRoot(model_, p, line, slope)) line = 0.5 * model_.state().lines;
     sample = std::numeric_limits<double>::quiet_NaN();
-    o = newton<M>(params, p, line, sample, piece, kMaxColdEvaluations, true, evaluations,
-                  lastStep);
+    o = newton<M>(params, p, line, sample, piece, kMaxColdEvaluations, true, kAcceptStepPx,
+                  evaluations, lastStep);
   }
   counters.evaluations += evaluations;
   if (o == Outcome::failed) {
@@ -245,7 +254,8 @@ ImageResult LineScanProjector::solve(const typename M::Params& params, double x,
 
 template <class M>
 bool LineScanProjector::solveExact(const typename M::Params& params, const double p[3],
-                                   int maxEvaluations, ImageResult& out) const {
+                                   int maxEvaluations, double tolerancePx,
+                                   ImageResult& out) const {
   double line = 0.0, slope = 0.0;
   if (!tableRoot(model_, p, line, slope)) return false;
   double sample = std::numeric_limits<double>::quiet_NaN();
@@ -260,7 +270,7 @@ bool LineScanProjector::solveExact(const typename M::Params& params, const doubl
   double lastStep = 0.0;
   const Outcome o = newton<M, true>(params, p, line, sample, piece,
                                     std::min(maxEvaluations, kMaxColdEvaluations), true,
-                                    evaluations, lastStep);
+                                    acceptStepFor(tolerancePx), evaluations, lastStep);
   if (o != Outcome::converged) return false;
   out.line = line;
   out.sample = sample;

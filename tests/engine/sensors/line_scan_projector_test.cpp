@@ -278,6 +278,45 @@ TEST_P(Projector, ColdSearchOnTheModelsPoseIsTheExactSecantsRoot) {
   }
 }
 
+// The table search's first guess (Tables::fitQuadratic, a quadratic of the ground point) is
+// within a line of the root over the image at heights from -3 to +5 km, so that the table's
+// Newton takes one or two steps; and at the reference's desiredPrecision (0.001 px) the cold
+// search accepts a longer last step: one evaluation a point, within the tolerance of the tight
+// search's answer, its achieved precision honest (at most the tolerance).
+TEST_P(Projector, FittedFirstGuessAndLooseToleranceTakeOneEvaluation) {
+  SWATH_REQUIRE_SHARED();
+  const LineScanModel m = model();
+  const std::vector<GroundPoint> points = groundGrid(m, 60);
+  ASSERT_GT(points.size(), 3000u);
+  GroundToImageOptions loose;
+  loose.tolerancePx = 1.0e-3;
+  double worstGuess = 0.0, worstApart = 0.0, worstPrecision = 0.0;
+  std::size_t tightEvaluations = 0, looseEvaluations = 0;
+  for (const GroundPoint& p : points) {
+    worstGuess = std::max(worstGuess, std::abs(line_scan::lineFirstGuess(m.tables(), p.x) - p.line));
+    const ImageResult tight = m.groundToImage(p.x[0], p.x[1], p.x[2]);
+    const ImageResult r = m.groundToImage(p.x[0], p.x[1], p.x[2], loose);
+    ASSERT_EQ(tight.status, PointStatus::ok);
+    ASSERT_EQ(r.status, PointStatus::ok);
+    worstApart = std::max({worstApart, std::abs(r.line - tight.line),
+                           std::abs(r.sample - tight.sample)});
+    worstPrecision = std::max(worstPrecision, r.achievedPrecisionPx);
+    tightEvaluations += static_cast<std::size_t>(tight.iterations);
+    looseEvaluations += static_cast<std::size_t>(r.iterations);
+  }
+  const double n = static_cast<double>(points.size());
+  std::printf("%s: first guess within %.3f lines; at 0.001 px within %.1e px of the 1e-10 px "
+              "answer, achieved precision up to %.1e px; evaluations a point %.3f (1e-10 px: "
+              "%.3f)\n",
+              GetParam().c_str(), worstGuess, worstApart, worstPrecision, looseEvaluations / n,
+              tightEvaluations / n);
+  EXPECT_LE(worstGuess, 1.0);
+  EXPECT_LE(worstPrecision, loose.tolerancePx);
+  EXPECT_LE(worstApart, loose.tolerancePx);
+  EXPECT_LE(looseEvaluations / n, 1.05);
+  EXPECT_LE(looseEvaluations, tightEvaluations);
+}
+
 TEST_P(Projector, PointsBeyondTheTableAreOutsideTheImage) {
   SWATH_REQUIRE_SHARED();
   const LineScanModel m = model();

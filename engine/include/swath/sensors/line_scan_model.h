@@ -204,10 +204,15 @@ class LineScanModel {
     /// other side are the imaging line's extension behind the camera, which groundToImage
     /// must not converge to.
     double viewSide = -1.0;
-    /// First guess of the line of a ground point X: fitLine0 + fitGradient . (X - fitCentre).
+    /// First guess of the line of a ground point X, a quadratic in d = X - fitCentre:
+    /// fitLine0 + fitGradient . d + sum_k fitQuadratic[k] m_k(u), u = d * fitScale and m_k the
+    /// six monomials u0^2, u0 u1, u0 u2, u1^2, u1 u2, u2^2 (line_scan_model_point.h,
+    /// lineFirstGuess).
     std::array<double, 3> fitCentre{};
     std::array<double, 3> fitGradient{};
     double fitLine0 = 0.0;
+    double fitScale = 0.0;
+    std::array<double, 6> fitQuadratic{};
   };
 
   const Grid& positionGrid() const { return positionGrid_; }
