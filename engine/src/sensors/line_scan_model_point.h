@@ -373,15 +373,19 @@ inline double lineFirstGuess(const LineScanModel::Tables& t, const double x[3]) 
                        t.fitGradient[2] * d[2]) + curved;
 }
 
-/// The table's Newton stops after a step of at most this many lines, without evaluating
-/// again: the error a step delta leaves is about K delta^2 (K the residual's relative
-/// curvature, at most 1e-3 per line on real ISDs, line_scan_projector.h), here at most 1e-5
-/// lines, below the table model's own distance from the exact root (1e-4 to 3e-3 lines).
+/// The table's Newton stops once a step moves the line by at most 1e-7 lines, or once a step
+/// is at most `stopStep` lines (then without evaluating again). The cold search of
+/// groundToImage passes kTableAcceptStep: the error a step delta leaves is about K delta^2 (K
+/// the residual's relative curvature, at most 1e-3 per line on real ISDs,
+/// line_scan_projector.h), here at most 1e-5 lines, below the table model's own distance from
+/// the exact root (1e-4 to 3e-3 lines) that the exact search removes anyway. The secant and
+/// the pipelines' projector keep the tight root (stopStep 0).
 inline constexpr double kTableAcceptStep = 0.1;
 
 /// The first guess: the root of the table model, by Newton from the fitted line, clamped to
 /// the table. Returns false when the table model gives no usable root.
-inline bool tableRoot(const LineScanModel& m, const double x[3], double& line, double& slope) {
+inline bool tableRoot(const LineScanModel& m, const double x[3], double& line, double& slope,
+                      double stopStep = 0.0) {
   const LineScanModel::Tables& t = m.tables();
   const double lo = t.lambda0;
   const double hi = t.lambda0 + t.lineStep * static_cast<double>(t.nodes.size() - 1);
@@ -395,7 +399,7 @@ inline bool tableRoot(const LineScanModel& m, const double x[3], double& line, d
     const double step = -r.value / r.slope;
     const double next = std::min(std::max(l + step, lo), hi);
     slope = r.slope;
-    if (std::abs(step) <= kTableAcceptStep) {
+    if (std::abs(next - l) <= 1.0e-7 || std::abs(step) <= stopStep) {
       line = next;
       return true;
     }

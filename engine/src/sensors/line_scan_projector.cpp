@@ -194,7 +194,9 @@ void PoseTable::evaluateSlope(std::size_t i, double line, Pose& out) const {
 }
 
 double LineScanProjector::acceptStepFor(double tolerancePx) {
-  const double step = std::sqrt(std::max(tolerancePx, 0.0) / kCurvatureBound);
+  // The remainder within a tenth of the tolerance: a margin for the curvature bound (the
+  // synthetic orbits of USGSCSM's tests curve up to 4e-3 per line).
+  const double step = std::sqrt(0.1 * std::max(tolerancePx, 0.0) / kCurvatureBound);
   // NaN (a NaN tolerance) compares false: the tight step.
   return step > kAcceptStepPx ? std::min(step, kMaxAcceptStepPx) : kAcceptStepPx;
 }

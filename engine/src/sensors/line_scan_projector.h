@@ -173,16 +173,18 @@ class LineScanProjector {
   /// interpolation, poseAt) at every evaluation, the table giving only the derivatives. The
   /// root is then the model's to the second-order remainder of the last step, not to the
   /// table's rounding (up to 6e-9 px). The last step is accepted once that remainder,
-  /// kCurvatureBound step^2, is within tolerancePx (acceptStepFor): at most 1e-11 px at the
-  /// default 1e-10 px, as before; at the reference's 0.001 px a step of up to
-  /// kMaxAcceptStepPx, so that most points take one evaluation. False where that search does
+  /// kCurvatureBound step^2, is within a tenth of tolerancePx (acceptStepFor): a step of
+  /// kAcceptStepPx, a remainder of at most 1e-11 px, at the default 1e-10 px, as before; at
+  /// the reference's 0.001 px a step of up to kMaxAcceptStepPx, so that most points take one
+  /// evaluation. False where that search does
   /// not converge inside the table within maxEvaluations (a root beyond it, the point behind
   /// the camera, a singular step): the caller runs the model's exact secant.
   template <class M>
   bool solveExact(const typename M::Params& params, const double p[3], int maxEvaluations,
                   double tolerancePx, ImageResult& out) const;
 
-  /// The largest last step whose remainder kCurvatureBound step^2 is within tolerancePx:
+  /// The largest last step whose remainder kCurvatureBound step^2 is within a tenth of
+  /// tolerancePx:
   /// at least kAcceptStepPx, at most kMaxAcceptStepPx (the range of steps over which the
   /// curvature bound was measured).
   static double acceptStepFor(double tolerancePx);

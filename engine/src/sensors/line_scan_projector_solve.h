@@ -257,7 +257,7 @@ bool LineScanProjector::solveExact(const typename M::Params& params, const doubl
                                    int maxEvaluations, double tolerancePx,
                                    ImageResult& out) const {
   double line = 0.0, slope = 0.0;
-  if (!tableRoot(model_, p, line, slope)) return false;
+  if (!tableRoot(model_, p, line, slope, kTableAcceptStep)) return false;
   double sample = std::numeric_limits<double>::quiet_NaN();
   // The piece's search starts where it would be if the pieces were equally long (they nearly
   // are: one per node interval), not at the table's first.
