@@ -244,8 +244,11 @@ TEST_P(Projector, ColdSearchOnTheModelsPoseIsTheExactSecantsRoot) {
               "%.2e px; achieved precision up to %.1e px\n",
               GetParam().c_str(), points.size(), worstFast, worstSecant, worstApart,
               worstPrecision);
-  EXPECT_LE(worstFast, 1.1 * worstSecant + 1e-10);
-  EXPECT_LE(worstApart, 1e-8);
+  // Both at the rounding level of the ground points: the cold search no worse than the
+  // secant but for 2e-10 px; apart by at most the secant's own error (2.3e-8 px on LRO NAC's
+  // half-metre pixels since the quadratic first guess moved its start, 3.6e-9 px before).
+  EXPECT_LE(worstFast, 1.1 * worstSecant + 2e-10);
+  EXPECT_LE(worstApart, 3e-8);
   EXPECT_LE(worstPrecision, 1e-10);
   // Cost, for the record (no timing is asserted): the cold search against the secant, the
   // same points one after the other.
@@ -276,6 +279,47 @@ TEST_P(Projector, ColdSearchOnTheModelsPoseIsTheExactSecantsRoot) {
     ASSERT_EQ(std::memcmp(&one.sample, &sample[i], sizeof(double)), 0) << i;
     ASSERT_EQ(one.status, status[i]) << i;
   }
+}
+
+// The table search's first guess (Tables::fitQuadratic, a quadratic of the ground point) is
+// within a few lines of the root over the image and beyond its edges at heights from -3 to
+// +5 km (3.2 lines on the tough LRO NAC, under 1 on the others), so that the table's Newton
+// takes one or two steps; and at the reference's desiredPrecision (0.001 px) the cold search
+// accepts a longer last step: no more evaluations than at 1e-10 px, one a point on most ISDs
+// (a step that would leave its pose piece still takes another), within the tolerance of the
+// tight search's answer, its achieved precision honest (at most the tolerance).
+TEST_P(Projector, FittedFirstGuessAndLooseToleranceTakeOneEvaluation) {
+  SWATH_REQUIRE_SHARED();
+  const LineScanModel m = model();
+  const std::vector<GroundPoint> points = groundGrid(m, 60);
+  ASSERT_GT(points.size(), 3000u);
+  GroundToImageOptions loose;
+  loose.tolerancePx = 1.0e-3;
+  double worstGuess = 0.0, worstApart = 0.0, worstPrecision = 0.0;
+  std::size_t tightEvaluations = 0, looseEvaluations = 0;
+  for (const GroundPoint& p : points) {
+    worstGuess = std::max(worstGuess, std::abs(line_scan::lineFirstGuess(m.tables(), p.x) - p.line));
+    const ImageResult tight = m.groundToImage(p.x[0], p.x[1], p.x[2]);
+    const ImageResult r = m.groundToImage(p.x[0], p.x[1], p.x[2], loose);
+    ASSERT_EQ(tight.status, PointStatus::ok);
+    ASSERT_EQ(r.status, PointStatus::ok);
+    worstApart = std::max({worstApart, std::abs(r.line - tight.line),
+                           std::abs(r.sample - tight.sample)});
+    worstPrecision = std::max(worstPrecision, r.achievedPrecisionPx);
+    tightEvaluations += static_cast<std::size_t>(tight.iterations);
+    looseEvaluations += static_cast<std::size_t>(r.iterations);
+  }
+  const double n = static_cast<double>(points.size());
+  std::printf("%s: first guess within %.3f lines; at 0.001 px within %.1e px of the 1e-10 px "
+              "answer, achieved precision up to %.1e px; evaluations a point %.3f (1e-10 px: "
+              "%.3f)\n",
+              GetParam().c_str(), worstGuess, worstApart, worstPrecision, looseEvaluations / n,
+              tightEvaluations / n);
+  EXPECT_LE(worstGuess, 4.0);
+  EXPECT_LE(worstPrecision, loose.tolerancePx);
+  EXPECT_LE(worstApart, loose.tolerancePx);
+  EXPECT_LE(looseEvaluations / n, 1.5);
+  EXPECT_LE(looseEvaluations, tightEvaluations);
 }
 
 TEST_P(Projector, PointsBeyondTheTableAreOutsideTheImage) {
