@@ -1,7 +1,10 @@
-// Jitter both ways as SIMD lanes (jitter.h): removeJitter gathers each point's exposure time
-// and evaluates both polynomials term for term as jitterPolynomial does; addJitter iterates
-// every lane until it converges, a converged lane keeping its value while the others go on, so
-// each point takes exactly the steps the scalar face takes.
+// Jitter both ways as SIMD lanes (jitter.h). A jitter depends on the line only through its
+// nearest image line, so a batch of at least as many points as the image has lines first
+// tabulates each line's jitter (jitterPolynomial, the scalar face's bits) and then gathers
+// from that table; smaller batches evaluate both polynomials per lane, term for term as
+// jitterPolynomial does. addJitter iterates every lane until it converges, a converged lane
+// keeping its value while the others go on, so each point takes exactly the steps the scalar
+// face takes.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "simd/jitter_lanes.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
@@ -14,24 +17,22 @@
 #include <swath/simd_target.h>
 
 #include <limits>
+#include <vector>
 
 HWY_BEFORE_NAMESPACE();
 namespace swath::simd::HWY_NAMESPACE {
 
-/// lineExposureTime per lane: the time of line round(line) (halves away from zero, as
-/// std::round), clamped to [1, lineTimes.size()]; NaN for a NaN line.
-HWY_INLINE Vd ExposureTime(Dd d, const double* lineTimes, Vd lastLine, Vd line) {
+/// The index of the image line nearest to `line` (halves away from zero, as std::round),
+/// clamped to [0, lines - 1], `lastLine` being lines; 0 for a NaN line.
+HWY_INLINE hn::Vec<hn::RebindToSigned<Dd>> NearestLineIndex(Dd d, Vd lastLine, Vd line) {
   const hn::RebindToSigned<Dd> di;
   const Vd one = hn::Set(d, 1.0);
-  const auto nan = hn::IsNaN(line);
   const Vd whole = hn::Trunc(line);
   // x - trunc(x) is exact, so this rounds halves exactly as std::round does.
   const auto roundAway = hn::Ge(hn::Abs(hn::Sub(line, whole)), hn::Set(d, 0.5));
   Vd nearest = hn::Add(whole, hn::IfThenElseZero(roundAway, hn::CopySign(one, line)));
-  nearest = hn::Min(hn::Max(hn::IfThenElse(nan, one, nearest), one), lastLine);
-  const auto index = hn::Sub(hn::ConvertTo(di, nearest), hn::Set(di, 1));
-  const Vd t = hn::GatherIndex(d, lineTimes, index);
-  return hn::IfThenElse(nan, hn::Set(d, std::numeric_limits<double>::quiet_NaN()), t);
+  nearest = hn::Min(hn::Max(hn::IfThenElse(hn::IsNaN(line), one, nearest), one), lastLine);
+  return hn::Sub(hn::ConvertTo(di, nearest), hn::Set(di, 1));
 }
 
 /// jitterPolynomial per lane: sum of coeffs[size - k] t^k, k = 1..size, in that order.
@@ -45,32 +46,77 @@ HWY_INLINE Vd Polynomial(Dd d, std::span<const double> coeffs, Vd t) {
   return value;
 }
 
-HWY_INLINE void RemoveJitterLanes(Dd d, const JitterParams& p, Vd lastLine, Vd l, Vd s, Vd& rl,
-                                  Vd& rs) {
-  const Vd t = ExposureTime(d, p.lineTimes.data(), lastLine, l);
-  rl = hn::Sub(l, Polynomial(d, p.lineCoeffs, t));
-  rs = hn::Sub(s, Polynomial(d, p.sampleCoeffs, t));
+/// Each lane's jitter from the polynomials at its exposure time (lineExposureTime: NaN for
+/// a NaN line).
+struct PolynomialJitter {
+  const JitterParams& p;
+  Vd lastLine;
+
+  HWY_INLINE void operator()(Dd d, Vd line, Vd& lineJitter, Vd& sampleJitter) const {
+    const Vd time = hn::GatherIndex(d, p.lineTimes.data(), NearestLineIndex(d, lastLine, line));
+    const Vd t = hn::IfThenElse(hn::IsNaN(line),
+                                hn::Set(d, std::numeric_limits<double>::quiet_NaN()), time);
+    lineJitter = Polynomial(d, p.lineCoeffs, t);
+    sampleJitter = Polynomial(d, p.sampleCoeffs, t);
+  }
+};
+
+/// Each lane's jitter from the table of every line's jitter; a NaN line takes the
+/// polynomials' value at a NaN time.
+struct TabledJitter {
+  const JitterTable& table;
+  Vd lastLine;
+
+  HWY_INLINE void operator()(Dd d, Vd line, Vd& lineJitter, Vd& sampleJitter) const {
+    const auto index = NearestLineIndex(d, lastLine, line);
+    const auto nan = hn::IsNaN(line);
+    lineJitter = hn::IfThenElse(nan, hn::Set(d, table.lineAtNaN),
+                                hn::GatherIndex(d, table.line, index));
+    sampleJitter = hn::IfThenElse(nan, hn::Set(d, table.sampleAtNaN),
+                                  hn::GatherIndex(d, table.sample, index));
+  }
+};
+
+template <class Jitter>
+HWY_INLINE void RemoveJitterLanes(Dd d, const Jitter& jitter, Vd l, Vd s, Vd& rl, Vd& rs) {
+  Vd jl, js;
+  jitter(d, l, jl, js);
+  rl = hn::Sub(l, jl);
+  rs = hn::Sub(s, js);
 }
 
-void RemoveJitter(const JitterParams& p, const double* line, const double* sample,
-                  double* outLine, double* outSample, PointStatus* status, std::size_t n) {
+template <class Jitter>
+void RemoveJitterWith(const Jitter& jitter, const double* line, const double* sample,
+                      double* outLine, double* outSample, PointStatus* status, std::size_t n) {
   const Dd d;
-  const Vd lastLine = hn::Set(d, static_cast<double>(p.lineTimes.size()));
   MapTwoToTwo(line, sample, outLine, outSample, status, n, [&](Vd l, Vd s, Vd& rl, Vd& rs) {
-    RemoveJitterLanes(d, p, lastLine, l, s, rl, rs);
+    RemoveJitterLanes(d, jitter, l, s, rl, rs);
   });
 }
 
+void RemoveJitter(const JitterParams& p, const JitterTable* table, const double* line,
+                  const double* sample, double* outLine, double* outSample, PointStatus* status,
+                  std::size_t n) {
+  const Dd d;
+  const Vd lastLine = hn::Set(d, static_cast<double>(p.lineTimes.size()));
+  if (table != nullptr) {
+    RemoveJitterWith(TabledJitter{*table, lastLine}, line, sample, outLine, outSample, status, n);
+  } else {
+    RemoveJitterWith(PolynomialJitter{p, lastLine}, line, sample, outLine, outSample, status, n);
+  }
+}
+
 /// addJitterPoint per lane; `converged` says which lanes reached the tolerance.
-HWY_INLINE void AddJitterLanes(Dd d, const JitterParams& p, Vd lastLine, Vd tolerance, int maxIts,
-                               Vd line, Vd sample, Vd& currentLine, Vd& currentSample,
+template <class Jitter>
+HWY_INLINE void AddJitterLanes(Dd d, const Jitter& jitter, Vd tolerance, int maxIts, Vd line,
+                               Vd sample, Vd& currentLine, Vd& currentSample,
                                hn::Mask<Dd>& converged) {
   currentLine = line;
   currentSample = sample;
   converged = hn::FirstN(d, 0);
   for (int iteration = 0; iteration < maxIts && !hn::AllTrue(d, converged); ++iteration) {
     Vd dl, ds;
-    RemoveJitterLanes(d, p, lastLine, currentLine, currentSample, dl, ds);
+    RemoveJitterLanes(d, jitter, currentLine, currentSample, dl, ds);
     const auto close = hn::And(hn::Lt(hn::Abs(hn::Sub(dl, line)), tolerance),
                                hn::Lt(hn::Abs(hn::Sub(ds, sample)), tolerance));
     converged = hn::Or(converged, close);
@@ -80,12 +126,12 @@ HWY_INLINE void AddJitterLanes(Dd d, const JitterParams& p, Vd lastLine, Vd tole
   }
 }
 
-void AddJitter(const JitterParams& p, const double* line, const double* sample, double tolerance,
-               int maxIts, double* outLine, double* outSample, PointStatus* status,
-               std::size_t n) {
+template <class Jitter>
+void AddJitterWith(const Jitter& jitter, const double* line, const double* sample,
+                   double tolerance, int maxIts, double* outLine, double* outSample,
+                   PointStatus* status, std::size_t n) {
   const Dd d;
   const std::size_t lanes = hn::Lanes(d);
-  const Vd lastLine = hn::Set(d, static_cast<double>(p.lineTimes.size()));
   const Vd tol = hn::Set(d, tolerance);
   const Vd one = hn::Set(d, 1.0);
   HWY_ALIGN double convergedFlags[kMaxLanes];
@@ -96,7 +142,7 @@ void AddJitter(const JitterParams& p, const double* line, const double* sample, 
     const Vd s = full ? hn::LoadU(d, sample + i) : LoadPadded(d, sample + i, count);
     Vd jl, js;
     hn::Mask<Dd> converged;
-    AddJitterLanes(d, p, lastLine, tol, maxIts, l, s, jl, js, converged);
+    AddJitterLanes(d, jitter, tol, maxIts, l, s, jl, js, converged);
     if (full) {
       hn::StoreU(jl, d, outLine + i);
       hn::StoreU(js, d, outSample + i);
@@ -113,6 +159,20 @@ void AddJitter(const JitterParams& p, const double* line, const double* sample, 
   }
 }
 
+void AddJitter(const JitterParams& p, const JitterTable* table, const double* line,
+               const double* sample, double tolerance, int maxIts, double* outLine,
+               double* outSample, PointStatus* status, std::size_t n) {
+  const Dd d;
+  const Vd lastLine = hn::Set(d, static_cast<double>(p.lineTimes.size()));
+  if (table != nullptr) {
+    AddJitterWith(TabledJitter{*table, lastLine}, line, sample, tolerance, maxIts, outLine,
+                  outSample, status, n);
+  } else {
+    AddJitterWith(PolynomialJitter{p, lastLine}, line, sample, tolerance, maxIts, outLine,
+                  outSample, status, n);
+  }
+}
+
 }  // namespace swath::simd::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
@@ -122,18 +182,51 @@ namespace swath::simd {
 HWY_EXPORT(RemoveJitter);
 HWY_EXPORT(AddJitter);
 
+namespace {
+
+/// Every line's jitter, when a batch of `n` points is worth it: tabulating costs one
+/// polynomial per line, each point saves one (remove) or several (add).
+class JitterTableFor {
+ public:
+  JitterTableFor(const JitterParams& p, std::size_t n) {
+    const std::size_t lines = p.lineTimes.size();
+    if (n < lines) return;
+    values_.resize(2 * lines);
+    for (std::size_t i = 0; i < lines; ++i) {
+      values_[i] = jitterPolynomial(p.lineCoeffs, p.lineTimes[i]);
+      values_[lines + i] = jitterPolynomial(p.sampleCoeffs, p.lineTimes[i]);
+    }
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    table_ = JitterTable{values_.data(), values_.data() + lines,
+                         jitterPolynomial(p.lineCoeffs, nan),
+                         jitterPolynomial(p.sampleCoeffs, nan)};
+  }
+
+  /// The table, or nullptr when the batch is too small for one.
+  const JitterTable* get() const { return values_.empty() ? nullptr : &table_; }
+
+ private:
+  std::vector<double> values_;
+  JitterTable table_{};
+};
+
+}  // namespace
+
 void removeJitter(const JitterParams& p, const double* line, const double* sample,
                   double* outLine, double* outSample, PointStatus* status, std::size_t n) {
   applySimdEnvironment();
-  HWY_DYNAMIC_DISPATCH(RemoveJitter)(p, line, sample, outLine, outSample, status, n);
+  const JitterTableFor table(p, n);
+  HWY_DYNAMIC_DISPATCH(RemoveJitter)(p, table.get(), line, sample, outLine, outSample, status,
+                                     n);
 }
 
 void addJitter(const JitterParams& p, const double* line, const double* sample, double tolerance,
                int maxIts, double* outLine, double* outSample, PointStatus* status,
                std::size_t n) {
   applySimdEnvironment();
-  HWY_DYNAMIC_DISPATCH(AddJitter)(p, line, sample, tolerance, maxIts, outLine, outSample, status,
-                                  n);
+  const JitterTableFor table(p, n);
+  HWY_DYNAMIC_DISPATCH(AddJitter)(p, table.get(), line, sample, tolerance, maxIts, outLine,
+                                  outSample, status, n);
 }
 
 }  // namespace swath::simd

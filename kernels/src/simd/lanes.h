@@ -28,6 +28,15 @@ void mapFromPixel(const GeoTransform& gt, const double* line, const double* samp
 void pixelFromMap(const GeoTransformInverse& inv, const double* x, const double* y,
                   double* line, double* sample, PointStatus* status, std::size_t n);
 
+/// Every image line's jitter (jitterPolynomial at its exposure time), and the polynomials'
+/// value at a NaN time, for batches that gather instead of evaluating.
+struct JitterTable {
+  const double* line;    ///< one value per image line
+  const double* sample;  ///< one value per image line
+  double lineAtNaN;
+  double sampleAtNaN;
+};
+
 /// removeJitterPoint per point; p.lineTimes must not be empty.
 void removeJitter(const JitterParams& p, const double* line, const double* sample,
                   double* outLine, double* outSample, PointStatus* status, std::size_t n);
