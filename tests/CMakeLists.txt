@@ -71,11 +71,13 @@ add_test(NAME cli.interrupted_runs_leave_nothing
 # Its runs over a 6144^2 DEM take minutes each in a sanitized Debug build, not seconds.
 if(SWATH_SANITIZE)
   set(interrupt_timeout 3600)
+  set(interrupt_wait 900)
 else()
   set(interrupt_timeout 300)
+  set(interrupt_wait 60)
 endif()
 set_tests_properties(cli.interrupted_runs_leave_nothing PROPERTIES LABELS "cli;signals"
-                     TIMEOUT ${interrupt_timeout})
+                     TIMEOUT ${interrupt_timeout} ENVIRONMENT SWATH_INTERRUPT_WAIT=${interrupt_wait})
 add_test(NAME cli.full_and_read_only_disks
          COMMAND bash ${cli_scripts}/full_disk.sh $<TARGET_FILE:swath>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_full_disk)

@@ -42,12 +42,18 @@ fail() {
 
 now() { date +%s.%N; }
 
-# Waits (up to 60 s) until the command "$@" succeeds; false if it never does or $pid ends.
+# Waits until the command "$@" succeeds; false if $pid ends first or SWATH_INTERRUPT_WAIT
+# seconds pass (60 by default; a sanitized Debug build needs minutes to reach half-way), and
+# $waited says which.
 wait_for() {
-  local deadline=$(($(date +%s) + 60))
+  local deadline=$(($(date +%s) + ${SWATH_INTERRUPT_WAIT:-60}))
+  waited="the run ended before the moment came"
   until "$@"; do
     kill -0 "$pid" 2>/dev/null || return 1
-    [ "$(date +%s)" -lt "$deadline" ] || return 1
+    if [ "$(date +%s)" -ge "$deadline" ]; then
+      waited="the moment did not come within ${SWATH_INTERRUPT_WAIT:-60} s"
+      return 1
+    fi
     sleep 0.01
   done
 }
@@ -69,7 +75,7 @@ pid=0
 mkdir -p "$out"
 "$swath" dem2image "$isd" "$dem" "$out/lut.tif" --threads 1 --quiet &
 pid=$!
-wait_for temporary_exists || fail "SIGKILL: the run ended before its temporary file appeared"
+wait_for temporary_exists || fail "SIGKILL, waiting for the temporary file: $waited"
 kill -s KILL "$pid"
 wait "$pid" 2>/dev/null || true
 left=$(compgen -G "$out/.lut.tif.*.tmp" || true)
@@ -96,8 +102,9 @@ for moment in handlers_installed temporary_exists bar_at_half bar_done; do
     "$swath" dem2image "$isd" "$dem" "$out/lut.tif" --threads 1 2>"$err" &
     pid=$!
     if ! wait_for "$moment"; then
+      kill -s KILL "$pid" 2>/dev/null || true
       wait "$pid" || true
-      fail "$moment $sig: the run ended before the moment came"
+      fail "$moment $sig: $waited"
       continue
     fi
     sent=$(now)
