@@ -3,13 +3,26 @@
 
 #include "simd/lanes.h"
 
+#include <cstdint>
+#include <limits>
+
 namespace swath {
+namespace {
+
+/// The lanes index lines with 32-bit integers: images of fewer than 2^31 lines (all of them).
+bool simdLanesTake(const JitterParams& params) {
+  return !params.lineTimes.empty() &&
+         params.lineTimes.size() <=
+             static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max());
+}
+
+}  // namespace
 
 BatchSummary removeJitterBatch(const JitterParams& params, LineSampleIn jittered,
                                LineSampleOut dejittered, std::span<PointStatus> status) {
   const std::size_t n = status.size();
   checkBatchSizes("removeJitterBatch", n, jittered, dejittered);
-  if (!params.lineTimes.empty()) {  // SIMD lanes (simd/jitter_lanes.cpp)
+  if (simdLanesTake(params)) {  // SIMD lanes (simd/jitter_lanes.cpp)
     simd::removeJitter(params, jittered.line.data(), jittered.sample.data(),
                        dejittered.line.data(), dejittered.sample.data(), status.data(), n);
     return BatchSummary::of(status);
@@ -29,7 +42,7 @@ BatchSummary addJitterBatch(const JitterParams& params, LineSampleIn image, doub
                             int maxIts, LineSampleOut jittered, std::span<PointStatus> status) {
   const std::size_t n = status.size();
   checkBatchSizes("addJitterBatch", n, image, jittered);
-  if (!params.lineTimes.empty()) {  // SIMD lanes, a convergence mask per vector
+  if (simdLanesTake(params)) {  // SIMD lanes, a convergence mask per vector
     simd::addJitter(params, image.line.data(), image.sample.data(), tolerance, maxIts,
                     jittered.line.data(), jittered.sample.data(), status.data(), n);
     return BatchSummary::of(status);

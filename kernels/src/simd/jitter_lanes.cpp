@@ -16,6 +16,8 @@
 
 #include <swath/simd_target.h>
 
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -23,16 +25,19 @@ HWY_BEFORE_NAMESPACE();
 namespace swath::simd::HWY_NAMESPACE {
 
 /// The index of the image line nearest to `line` (halves away from zero, as std::round),
-/// clamped to [0, lines - 1], `lastLine` being lines; 0 for a NaN line.
+/// clamped to [0, lines - 1], `lastLine` being lines (below 2^31); 0 for a NaN line. The
+/// conversion goes through 32-bit integers, which AVX2 converts in one instruction (doubles
+/// to 64-bit integers it does not have).
 HWY_INLINE hn::Vec<hn::RebindToSigned<Dd>> NearestLineIndex(Dd d, Vd lastLine, Vd line) {
   const hn::RebindToSigned<Dd> di;
+  const hn::Rebind<std::int32_t, Dd> di32;
   const Vd one = hn::Set(d, 1.0);
   const Vd whole = hn::Trunc(line);
   // x - trunc(x) is exact, so this rounds halves exactly as std::round does.
   const auto roundAway = hn::Ge(hn::Abs(hn::Sub(line, whole)), hn::Set(d, 0.5));
   Vd nearest = hn::Add(whole, hn::IfThenElseZero(roundAway, hn::CopySign(one, line)));
   nearest = hn::Min(hn::Max(hn::IfThenElse(hn::IsNaN(line), one, nearest), one), lastLine);
-  return hn::Sub(hn::ConvertTo(di, nearest), hn::Set(di, 1));
+  return hn::Sub(hn::PromoteTo(di, hn::DemoteTo(di32, nearest)), hn::Set(di, 1));
 }
 
 /// jitterPolynomial per lane: sum of coeffs[size - k] t^k, k = 1..size, in that order.
@@ -46,16 +51,19 @@ HWY_INLINE Vd Polynomial(Dd d, std::span<const double> coeffs, Vd t) {
   return value;
 }
 
+using Vi = hn::Vec<hn::RebindToSigned<Dd>>;
+
 /// Each lane's jitter from the polynomials at its exposure time (lineExposureTime: NaN for
 /// a NaN line).
 struct PolynomialJitter {
   const JitterParams& p;
   Vd lastLine;
 
-  HWY_INLINE void operator()(Dd d, Vd line, Vd& lineJitter, Vd& sampleJitter) const {
-    const Vd time = hn::GatherIndex(d, p.lineTimes.data(), NearestLineIndex(d, lastLine, line));
-    const Vd t = hn::IfThenElse(hn::IsNaN(line),
-                                hn::Set(d, std::numeric_limits<double>::quiet_NaN()), time);
+  HWY_INLINE Vi Index(Dd d, Vd line) const { return NearestLineIndex(d, lastLine, line); }
+
+  HWY_INLINE void At(Dd d, Vi index, hn::Mask<Dd> nan, Vd& lineJitter, Vd& sampleJitter) const {
+    const Vd time = hn::GatherIndex(d, p.lineTimes.data(), index);
+    const Vd t = hn::IfThenElse(nan, hn::Set(d, std::numeric_limits<double>::quiet_NaN()), time);
     lineJitter = Polynomial(d, p.lineCoeffs, t);
     sampleJitter = Polynomial(d, p.sampleCoeffs, t);
   }
@@ -67,9 +75,9 @@ struct TabledJitter {
   const JitterTable& table;
   Vd lastLine;
 
-  HWY_INLINE void operator()(Dd d, Vd line, Vd& lineJitter, Vd& sampleJitter) const {
-    const auto index = NearestLineIndex(d, lastLine, line);
-    const auto nan = hn::IsNaN(line);
+  HWY_INLINE Vi Index(Dd d, Vd line) const { return NearestLineIndex(d, lastLine, line); }
+
+  HWY_INLINE void At(Dd d, Vi index, hn::Mask<Dd> nan, Vd& lineJitter, Vd& sampleJitter) const {
     lineJitter = hn::IfThenElse(nan, hn::Set(d, table.lineAtNaN),
                                 hn::GatherIndex(d, table.line, index));
     sampleJitter = hn::IfThenElse(nan, hn::Set(d, table.sampleAtNaN),
@@ -80,7 +88,7 @@ struct TabledJitter {
 template <class Jitter>
 HWY_INLINE void RemoveJitterLanes(Dd d, const Jitter& jitter, Vd l, Vd s, Vd& rl, Vd& rs) {
   Vd jl, js;
-  jitter(d, l, jl, js);
+  jitter.At(d, jitter.Index(d, l), hn::IsNaN(l), jl, js);
   rl = hn::Sub(l, jl);
   rs = hn::Sub(s, js);
 }
@@ -106,17 +114,30 @@ void RemoveJitter(const JitterParams& p, const JitterTable* table, const double*
   }
 }
 
-/// addJitterPoint per lane; `converged` says which lanes reached the tolerance.
+/// addJitterPoint per lane; `converged` says which lanes reached the tolerance. An iterate
+/// whose lanes all keep their nearest line (and none is NaN) keeps its jitter: the same
+/// values, without evaluating or gathering them again.
 template <class Jitter>
 HWY_INLINE void AddJitterLanes(Dd d, const Jitter& jitter, Vd tolerance, int maxIts, Vd line,
                                Vd sample, Vd& currentLine, Vd& currentSample,
                                hn::Mask<Dd>& converged) {
+  const hn::RebindToSigned<Dd> di;
   currentLine = line;
   currentSample = sample;
   converged = hn::FirstN(d, 0);
+  Vi heldIndex = hn::Zero(di);
+  bool held = false;  // jl, js are the jitter of heldIndex, no lane NaN
+  Vd jl = hn::Zero(d), js = hn::Zero(d);
   for (int iteration = 0; iteration < maxIts && !hn::AllTrue(d, converged); ++iteration) {
-    Vd dl, ds;
-    RemoveJitterLanes(d, jitter, currentLine, currentSample, dl, ds);
+    const Vi index = jitter.Index(d, currentLine);
+    const auto nan = hn::IsNaN(currentLine);
+    if (!held || !hn::AllTrue(di, hn::Eq(index, heldIndex)) || !hn::AllFalse(d, nan)) {
+      jitter.At(d, index, nan, jl, js);
+      heldIndex = index;
+      held = hn::AllFalse(d, nan);
+    }
+    const Vd dl = hn::Sub(currentLine, jl);
+    const Vd ds = hn::Sub(currentSample, js);
     const auto close = hn::And(hn::Lt(hn::Abs(hn::Sub(dl, line)), tolerance),
                                hn::Lt(hn::Abs(hn::Sub(ds, sample)), tolerance));
     converged = hn::Or(converged, close);
@@ -149,6 +170,12 @@ void AddJitterWith(const Jitter& jitter, const double* line, const double* sampl
     } else {
       StorePartial(d, jl, outLine + i, count);
       StorePartial(d, js, outSample + i, count);
+    }
+    const auto finite = hn::And(hn::IsFinite(l), hn::IsFinite(s));
+    if (full && hn::AllTrue(d, hn::And(converged, finite))) {
+      static_assert(static_cast<int>(PointStatus::ok) == 0);
+      std::memset(static_cast<void*>(status + i), 0, lanes * sizeof(PointStatus));
+      continue;
     }
     hn::Store(hn::IfThenElseZero(converged, one), d, convergedFlags);
     for (std::size_t j = 0; j < count; ++j) {
