@@ -6,8 +6,9 @@
 # with a sleep: the process's blocked-signal mask, the temporary file, the progress bar.
 # After every run: the exit status is 128 + the signal, the last line of stderr says what was
 # interrupted, the process ended within a second of the signal (stretched by the load beyond
-# the cores: see below), no temporary file remains, and the output is absent or identical to
-# the reference run's.
+# the cores: see below), no temporary file remains, and the output is absent or has the
+# reference run's values. A run signalled once the bar said "done" may have finished before
+# the signal came: then it exits 0 with its summary line and its output.
 #
 # The three signals take one path (the waiting thread; only the name and the status differ),
 # so each is sent at the two early moments, which cost little, and the two late ones, which
@@ -41,6 +42,10 @@ fail() {
 }
 
 now() { date +%s.%N; }
+
+# The checksums of every band: the same values give the same lines. (The bytes of two runs'
+# files differ: the writer thread writes the blocks out in the order the tiles finish.)
+checksums() { gdalinfo -checksum "$1" | grep 'Checksum='; }
 
 # Waits until the command "$@" succeeds; false if $pid ends first or SWATH_INTERRUPT_WAIT
 # seconds pass (60 by default; a sanitized Debug build needs minutes to reach half-way), and
@@ -116,11 +121,18 @@ for moment in handlers_installed temporary_exists bar_at_half bar_done; do
     last=$(tail -n 1 "$err")
     expected=$((128 + number[$sig]))
     echo "$moment SIG$sig: exit $status after ${seconds} s: $last"
-    if [ "$status" -ne "$expected" ]; then
-      fail "$moment SIG$sig: exit $status, expected $expected"
-    fi
-    if ! [[ "$last" =~ ^swath:\ dem2image\ interrupted\ by\ SIG$sig ]]; then
-      fail "$moment SIG$sig: last line '$last'"
+    if [ "$moment" = bar_done ] && [ "$status" -eq 0 ] && [ -e "$out/lut.tif" ] &&
+       [[ "$last" =~ ^dem2image:.*wrote\ $out/lut.tif$ ]]; then
+      # The last close and rename take a few milliseconds: a signal that comes after swath's
+      # last look at it finds the work done, the output in place (compared below).
+      echo "$moment SIG$sig: the run had finished; its output is checked"
+    else
+      if [ "$status" -ne "$expected" ]; then
+        fail "$moment SIG$sig: exit $status, expected $expected"
+      fi
+      if ! [[ "$last" =~ ^swath:\ dem2image\ interrupted\ by\ SIG$sig ]]; then
+        fail "$moment SIG$sig: last line '$last'"
+      fi
     fi
     # A second of this process's time: on a machine with more runnable work than cores (the
     # load when the signal was sent) a process gets cores / load of one, so the wall-clock
@@ -132,8 +144,9 @@ for moment in handlers_installed temporary_exists bar_at_half bar_done; do
     if compgen -G "$out/.*.tmp*" >/dev/null; then
       fail "$moment SIG$sig: left $(ls -A "$out")"
     fi
-    if [ -e "$out/lut.tif" ] && ! cmp -s "$out/lut.tif" "$work/reference.tif"; then
-      fail "$moment SIG$sig: lut.tif differs from the reference run's"
+    if [ -e "$out/lut.tif" ] &&
+       [ "$(checksums "$out/lut.tif")" != "$(checksums "$work/reference.tif")" ]; then
+      fail "$moment SIG$sig: lut.tif's values differ from the reference run's"
     fi
   done
 done
