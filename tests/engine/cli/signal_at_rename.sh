@@ -40,14 +40,8 @@ for c in dem2image ortho-grid ortho image2ground synth; do
   "$swath" "${args[@]}" >/dev/null 2>&1
 done
 
-# Byte for byte, but for a VRT's paths to its own folder (ortho-grid's names its arrays' file).
-same() {
-  if [[ "$1" == *.vrt ]]; then
-    cmp -s <(sed "s|$(dirname "$1")|FOLDER|g" "$1") <(sed "s|$(dirname "$2")|FOLDER|g" "$2")
-  else
-    cmp -s "$1" "$2"
-  fi
-}
+# same A B (a GeoTIFF by its values and description, not its bytes).
+source "$(dirname "${BASH_SOURCE[0]}")/same_output.sh"
 
 failures=0
 fail() {

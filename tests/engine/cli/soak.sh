@@ -2,7 +2,7 @@
 # A bounded soak of the swath program: for SECONDS (90 by default), random commands with random
 # options and thread counts, some left to finish and some interrupted (SIGINT, SIGTERM or SIGHUP
 # after a random delay), over a small synthetic scene. After every run: the exit status is 0 or
-# 128 + the signal; every output is complete and identical, byte for byte, to the reference
+# 128 + the signal; every output is complete and the same (same_output.sh) as the reference
 # run's of the same command, or absent; no temporary file remains; the inputs are unchanged;
 # and the peak memory of a command never grows from one run of it to the next.
 #
@@ -47,14 +47,8 @@ for ((k = 0; k < commands; k++)); do
   "$swath" "${args[@]}" --threads 1 --quiet
 done
 
-# Byte for byte, but for a VRT's paths to its own folder (ortho-grid's names the arrays' file).
-same() {
-  if [[ "$1" == *.vrt ]]; then
-    cmp -s <(sed "s|$(dirname "$1")|FOLDER|g" "$1") <(sed "s|$(dirname "$2")|FOLDER|g" "$2")
-  else
-    cmp -s "$1" "$2"
-  fi
-}
+# same A B (a GeoTIFF by its values and description, not its bytes).
+source "$(dirname "${BASH_SOURCE[0]}")/same_output.sh"
 
 # The process swath runs in under /usr/bin/time (time passes no signal on).
 child_of() { cat "/proc/$1/task/$1/children" 2>/dev/null | awk '{print $1}'; }
