@@ -43,9 +43,8 @@ fail() {
 
 now() { date +%s.%N; }
 
-# The checksums of every band: the same values give the same lines. (The bytes of two runs'
-# files differ: the writer thread writes the blocks out in the order the tiles finish.)
-checksums() { gdalinfo -checksum "$1" | grep 'Checksum='; }
+# same A B: the same raster (its values and description; see same_output.sh).
+source "$(dirname "${BASH_SOURCE[0]}")/same_output.sh"
 
 # Waits until the command "$@" succeeds; false if $pid ends first or SWATH_INTERRUPT_WAIT
 # seconds pass (60 by default; a sanitized Debug build needs minutes to reach half-way), and
@@ -144,8 +143,7 @@ for moment in handlers_installed temporary_exists bar_at_half bar_done; do
     if compgen -G "$out/.*.tmp*" >/dev/null; then
       fail "$moment SIG$sig: left $(ls -A "$out")"
     fi
-    if [ -e "$out/lut.tif" ] &&
-       [ "$(checksums "$out/lut.tif")" != "$(checksums "$work/reference.tif")" ]; then
+    if [ -e "$out/lut.tif" ] && ! same "$out/lut.tif" "$work/reference.tif"; then
       fail "$moment SIG$sig: lut.tif's values differ from the reference run's"
     fi
   done
