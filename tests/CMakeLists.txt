@@ -29,6 +29,8 @@ foreach(layer kernels io engine workloads)
 endforeach()
 # The engine's tests reach its private headers (the line-scan projector) by their part's name.
 target_include_directories(swath_engine_tests PRIVATE ${CMAKE_SOURCE_DIR}/engine/src)
+# The io tests reach its private helpers (error_text.h) the same way.
+target_include_directories(swath_io_tests PRIVATE ${CMAKE_SOURCE_DIR}/io/src)
 # In-process soaks (memory across repeated runs): their own executable, the label `soak`.
 file(GLOB_RECURSE soak_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/engine/*_soak_test.cpp")
 add_executable(swath_soak_tests ${soak_tests})

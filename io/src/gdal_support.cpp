@@ -15,23 +15,6 @@ void ensureGdalRegistered() {
   std::call_once(once, [] { GDALAllRegister(); });
 }
 
-std::string oneLine(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  bool blank = false;
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (byte <= 0x20 || byte == 0x7f) {
-      blank = !out.empty();
-      continue;
-    }
-    if (blank) out += ' ';
-    blank = false;
-    out += c;
-  }
-  return out;
-}
-
 GdalErrorCapture::GdalErrorCapture() {
   CPLPushErrorHandlerEx(&GdalErrorCapture::handle, this);
 }

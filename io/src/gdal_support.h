@@ -5,6 +5,8 @@
 
 #include <swath/srs.h>
 
+#include "error_text.h"
+
 #include <cpl_error.h>
 #include <ogr_spatialref.h>
 
@@ -16,11 +18,6 @@ namespace swath::detail {
 
 /// GDALAllRegister(), once per process.
 void ensureGdalRegistered();
-
-/// `text` from a file or from GDAL made fit for a one-line message: every run of control
-/// characters and blanks (a CRS name from a corrupt GeoTIFF key, a multi-line WKT, GDAL's own
-/// wrapped messages) becomes one space, and the ends are trimmed.
-std::string oneLine(std::string_view text);
 
 /// While alive, GDAL's errors and warnings on this thread go to this object, not to stderr (GDAL's
 /// error handler stack is per thread). message() is the last failure's text, or the last

@@ -10,6 +10,7 @@
 #include <iterator>
 #include <string>
 
+#include "error_text.h"
 #include "isd_json.h"
 #include "isd_reader_parts.h"
 
@@ -262,6 +263,11 @@ void readJitter(const Node& root, Isd& isd) {
   isd.jitter.lineTimesS = jitter->at("lineExposureTimes").numbers(1, kAny, "line times (s)");
 }
 
+/// A path as errors show it: a file name may hold any byte but '/' and NUL.
+std::string shown(const std::filesystem::path& path) {
+  return detail::escapedControls(path.string());
+}
+
 }  // namespace
 
 Isd readIsd(const nlohmann::json& document, std::string_view sourceName) {
@@ -293,12 +299,12 @@ Isd readIsdFromBytes(std::span<const std::uint8_t> bytes, std::string_view sourc
 std::vector<std::uint8_t> readIsdFileBytes(const std::filesystem::path& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
-    throw Error(Error::FILE_READ, path.string() + ": is a directory, not an ISD file.",
+    throw Error(Error::FILE_READ, shown(path) + ": is a directory, not an ISD file.",
                 "swath::readIsd");
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    throw Error(Error::FILE_READ, path.string() + ": cannot open the ISD file.",
+    throw Error(Error::FILE_READ, shown(path) + ": cannot open the ISD file.",
                 "swath::readIsd");
   }
   const std::uintmax_t openedBytes = std::filesystem::file_size(path, ec);
@@ -306,14 +312,14 @@ std::vector<std::uint8_t> readIsdFileBytes(const std::filesystem::path& path) {
   std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
                                   std::istreambuf_iterator<char>());
   if (in.bad()) {
-    throw Error(Error::FILE_READ, path.string() + ": cannot read the ISD file.",
+    throw Error(Error::FILE_READ, shown(path) + ": cannot read the ISD file.",
                 "swath::readIsd");
   }
   // Another job rewriting the ISD, or a file system losing it, would otherwise read as a
   // JSON syntax error somewhere in the middle of the file.
   if (sized && bytes.size() != openedBytes) {
     throw Error(Error::FILE_READ,
-                path.string() + ": the ISD file changed while it was read (" +
+                shown(path) + ": the ISD file changed while it was read (" +
                     std::to_string(openedBytes) + " bytes when opened, " +
                     std::to_string(bytes.size()) + " read)",
                 "swath::readIsd");

@@ -2,6 +2,8 @@
 
 #include <swath/error.h>
 
+#include "error_text.h"
+
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -23,30 +25,6 @@ std::string countRange(std::size_t minCount, std::size_t maxCount, std::string_v
   }
   out << ' ' << what;
   return out.str();
-}
-
-/// `text` with its control characters written as JSON escapes: an ISD's keys are the
-/// document's own text, and an error stays one line whatever they hold.
-std::string escapedControls(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (byte >= 0x20 && byte != 0x7f) {
-      out += c;
-    } else if (c == '\n') {
-      out += "\\n";
-    } else if (c == '\t') {
-      out += "\\t";
-    } else if (c == '\r') {
-      out += "\\r";
-    } else {
-      char escape[8];
-      std::snprintf(escape, sizeof escape, "\\u%04x", byte);
-      out += escape;
-    }
-  }
-  return out;
 }
 
 }  // namespace
@@ -107,7 +85,7 @@ void Node::fail(std::string_view expected) const {
   const std::string where = pointer_.empty() ? std::string("the document root") : pointer_;
   const std::string found = value_ == nullptr ? "nothing (the key is missing)" : describe(*value_);
   throw Error(Error::ISD_NOT_SUPPORTED,
-              escapedControls(*source_ + ": " + where + ": expected " + std::string(expected) +
+              detail::escapedControls(*source_ + ": " + where + ": expected " + std::string(expected) +
                               ", got " + found + "."),
               "swath::readIsd");
 }

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "error_text.h"
+
 namespace swath {
 namespace {
 
@@ -95,7 +97,8 @@ class BoundedDomBuilder {
 nlohmann::json parseIsdBytes(std::span<const std::uint8_t> bytes, std::string_view sourceName) {
   const std::string source(sourceName);
   if (bytes.empty()) {
-    throw Error(Error::ISD_NOT_SUPPORTED, source + ": the ISD file is empty.", "swath::readIsd");
+    throw Error(Error::ISD_NOT_SUPPORTED, detail::escapedControls(source + ": the ISD file is empty."),
+                "swath::readIsd");
   }
   const bool messagePack = isMessagePackMap(bytes.front());
   BoundedDomBuilder builder;
@@ -109,16 +112,19 @@ nlohmann::json parseIsdBytes(std::span<const std::uint8_t> bytes, std::string_vi
     ok = false;
     if (builder.message().empty()) {
       throw Error(Error::ISD_NOT_SUPPORTED,
-                  source + ": not a valid " + (messagePack ? "MessagePack" : "JSON") +
-                      " document (" + error.what() + ").",
+                  detail::escapedControls(source + ": not a valid " +
+                                          (messagePack ? "MessagePack" : "JSON") + " document (" +
+                                          error.what() + ")."),
                   "swath::readIsd");
     }
   }
   if (!ok) {
     const std::string why = builder.message().empty() ? "unreadable" : builder.message();
+    // nlohmann quotes the bytes it last read, escaping C0 controls but not DEL.
     throw Error(Error::ISD_NOT_SUPPORTED,
-                source + ": not a valid " + (messagePack ? "MessagePack" : "JSON") +
-                    " document: " + why + ".",
+                detail::escapedControls(source + ": not a valid " +
+                                        (messagePack ? "MessagePack" : "JSON") + " document: " +
+                                        why + "."),
                 "swath::readIsd");
   }
   return std::move(builder.result());

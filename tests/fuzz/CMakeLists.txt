@@ -5,8 +5,11 @@
 
 find_program(SWATH_FUZZ_CXX NAMES clang++ clang++-14 DOC "clang++ with libFuzzer, for tests/fuzz")
 set(SWATH_FUZZ_SECONDS 60 CACHE STRING "The longest each fuzz ctest runs its fuzzer (s)")
-# The ctests replay one seed's sequence of inputs, so that a failure in CI is a failure on every
-# machine and can be run again; SWATH_FUZZ_SEED=0 draws a new seed each run, to explore.
+# The seed fixes libFuzzer's own choices, not the whole run: the values its comparison tracing
+# feeds back include pointers, which address randomisation moves, so two runs of one seed try
+# different inputs after the first few hundred. What reproduces a failure is its input: each
+# one found goes into regressions/, whose files every run tries first. SWATH_FUZZ_SEED=0 draws
+# a new seed each run, to explore.
 set(SWATH_FUZZ_SEED 20261217 CACHE STRING "libFuzzer's -seed for the fuzz ctests (0: random)")
 set(SWATH_FUZZ_RUNS 3000 CACHE STRING "How many inputs each fuzz ctest tries at most (-1: no limit)")
 if(NOT SWATH_FUZZ_CXX)
@@ -31,7 +34,7 @@ message(STATUS "ISD fuzzer: built with ${SWATH_FUZZ_CXX}")
 # The reader, the getters and the text helpers, and the kernels files they use.
 file(GLOB io_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/io/src/isd_*.cpp)
 set(sources ${CMAKE_CURRENT_SOURCE_DIR}/isd_fuzzer.cpp ${io_sources}
-            ${PROJECT_SOURCE_DIR}/io/src/text.cpp
+            ${PROJECT_SOURCE_DIR}/io/src/text.cpp ${PROJECT_SOURCE_DIR}/io/src/error_text.cpp
             ${PROJECT_SOURCE_DIR}/kernels/src/distortion_catalog.cpp
             ${PROJECT_SOURCE_DIR}/kernels/src/rotation.cpp)
 file(GLOB headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/io/src/*.h
@@ -67,6 +70,7 @@ add_test(NAME fuzz.isd_reader
   COMMAND ${CMAKE_COMMAND}
     -DFUZZER=${fuzzer}
     -DCORPUS=${CMAKE_CURRENT_BINARY_DIR}/corpus
+    -DREGRESSIONS=${CMAKE_CURRENT_SOURCE_DIR}/regressions/isd
     -DSHARED_DIR=${SWATH_SHARED_DIR}
     -DSECONDS=${SWATH_FUZZ_SECONDS}
     -DSEED=${SWATH_FUZZ_SEED}
@@ -78,7 +82,8 @@ set_tests_properties(fuzz.isd_reader PROPERTIES LABELS fuzz TIMEOUT 600)
 # behind every raster command), compiled with their io, kernels and surface sources and linked
 # to the system's GDAL and oneTBB (DemSurface keeps its tiles per thread).
 set(raster_sources ${CMAKE_CURRENT_SOURCE_DIR}/raster_fuzzer.cpp)
-foreach(source io/src/raster_reader.cpp io/src/raster_writer.cpp io/src/gdal_support.cpp io/src/srs.cpp
+foreach(source io/src/raster_reader.cpp io/src/raster_writer.cpp io/src/gdal_support.cpp
+               io/src/error_text.cpp io/src/srs.cpp
                io/src/progress.cpp io/src/interruption.cpp io/src/output_file.cpp
                io/src/stale_temporaries.cpp
                kernels/src/geo_transform.cpp engine/src/surface/dem_surface.cpp

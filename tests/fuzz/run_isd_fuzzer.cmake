@@ -1,12 +1,17 @@
 # Runs the ISD fuzzer for RUNS inputs from SEED (at most SECONDS) on a fresh corpus: the
-# generated ISDs (JSON and MessagePack) and, when SHARED_DIR/isds exists, every real ISD. Fails
-# on any crash, leak or sanitizer report.
+# generated ISDs (JSON and MessagePack), every input that once failed (REGRESSIONS) and, when
+# SHARED_DIR/isds exists, every real ISD. Fails on any crash, leak, sanitizer report or error
+# that is not one printable line.
 
 file(REMOVE_RECURSE ${CORPUS})
 file(MAKE_DIRECTORY ${CORPUS})
 execute_process(COMMAND ${FUZZER} -swath_write_seeds=${CORPUS} RESULT_VARIABLE seeds_result)
 if(NOT seeds_result EQUAL 0)
   message(FATAL_ERROR "writing the generated seeds failed: ${seeds_result}")
+endif()
+file(GLOB regressions ${REGRESSIONS}/*)
+if(regressions)
+  file(COPY ${regressions} DESTINATION ${CORPUS})
 endif()
 if(EXISTS ${SHARED_DIR}/isds)
   file(GLOB isds ${SHARED_DIR}/isds/*.json)

@@ -6,6 +6,7 @@
 #include <swath/isd.h>
 #include <swath/isd_reader.h>
 
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <set>
@@ -361,6 +362,34 @@ TEST(IsdReader, KeysWithControlCharactersGiveOneLineErrors) {
   const std::string message = errorOf(isd);
   EXPECT_NE(message.find("not \"bad\\nname\\u0001\""), std::string::npos) << message;
   for (const char c : message) EXPECT_GE(static_cast<unsigned char>(c), 0x20) << message;
+}
+
+TEST(IsdReader, SyntaxErrorsQuotingControlBytesGiveOneLineErrors) {
+  // nlohmann quotes the bytes it last read: it escapes C0 controls itself, but not DEL (0x7f),
+  // which a terminal would act on. Found by the ISD fuzzer.
+  for (const std::string& text : {std::string("{\"name_model\": \"x\x7fy"), std::string("\x7f"),
+                                  std::string("{\"a\": 1}\x7f\n\x01")}) {
+    const std::string message = errorOfBytes(bytesOf(text));
+    EXPECT_NE(message.find("not a valid JSON document"), std::string::npos) << message;
+    EXPECT_NE(message.find("\\u007f"), std::string::npos) << message;
+    for (const char c : message) {
+      const auto byte = static_cast<unsigned char>(c);
+      EXPECT_TRUE(byte >= 0x20 && byte != 0x7f) << message;
+    }
+  }
+}
+
+TEST(IsdReader, FileNamesWithControlCharactersGiveOneLineErrors) {
+  const std::filesystem::path missing =
+      std::filesystem::path(::testing::TempDir()) / "no\nsuch\x7f.json";
+  try {
+    readIsd(missing);
+    FAIL() << "read a missing file";
+  } catch (const Error& e) {
+    const std::string& message = e.getMessage();
+    EXPECT_NE(message.find("no\\nsuch\\u007f.json: cannot open the ISD file."), std::string::npos)
+        << message;
+  }
 }
 
 TEST(IsdReader, CatalogueOfDamagedIsdsNeverCrashes) {
