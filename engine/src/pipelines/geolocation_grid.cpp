@@ -1,6 +1,7 @@
 #include <swath/pipelines/geolocation_grid.h>
 
 #include "pipelines/geolocation_approx.h"
+#include "pipelines/parallel_transform.h"
 #include "pipelines/part_output.h"
 #include "pipelines/tile_writer.h"
 
@@ -36,7 +37,7 @@ Srs srsOfEllipsoid(const EllipsoidRadii& r) {
 /// One band of rows of the arrays: the pixels they sample and where those see the ground.
 struct RowBand {
   std::vector<double> line, sample, x, y, z, mapX, mapY, height;
-  std::vector<PointStatus> status;
+  std::vector<PointStatus> status, transformStatus;
 
   void resize(std::size_t n) {
     for (auto* v : {&line, &sample, &x, &y, &z, &mapX, &mapY, &height}) v->resize(n);
@@ -147,7 +148,7 @@ GeolocationGridResult writeGeolocationGrid(const SensorModel& model, const std::
 
   std::optional<DemSurface> dem;
   std::unique_ptr<DemIntersector> intersector;
-  std::optional<SrsTransform> toGeographic;
+  std::optional<pipelines::ParallelTransform> toGeographic;
   const EllipsoidRadii radii = model.ellipsoid();
   if (options.dem) {
     dem = DemSurface::fromFile(*options.dem, progress.scaled(0.0, 0.05));
@@ -157,7 +158,7 @@ GeolocationGridResult writeGeolocationGrid(const SensorModel& model, const std::
     intersector = std::make_unique<DemIntersector>(model, *dem);
     result.srs = geographicSrsOf(dem->grid().srs);
     if (dem->grid().srs.kind != SrsKind::geographic) {
-      toGeographic.emplace(dem->grid().srs, result.srs);
+      toGeographic.emplace(SrsTransform(dem->grid().srs, result.srs));
     }
   } else {
     result.srs = srsOfEllipsoid(radii);
@@ -199,8 +200,10 @@ GeolocationGridResult writeGeolocationGrid(const SensorModel& model, const std::
         s = intersector->intersect(executor, {band.line, band.sample}, hits, band.status);
       }
       if (toGeographic) {
-        std::vector<PointStatus> st(n);
-        toGeographic->transform(XyIn{band.mapX, band.mapY}, XyOut{band.mapX, band.mapY}, st);
+        // A point the transformation fails on is NaN, written as nodata below.
+        band.transformStatus.resize(n);
+        toGeographic->transform(executor, XyIn{band.mapX, band.mapY},
+                                XyOut{band.mapX, band.mapY}, band.transformStatus);
       }
     } else {
       const double h[1] = {options.heightM};
