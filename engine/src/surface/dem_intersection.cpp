@@ -142,9 +142,15 @@ struct Scratch {
   // horizontal travel), and the fastest the ray can close on the terrain (metres a unit of
   // parameter).
   std::vector<double> sNext, fixedStep, closingRate;
+  // The two parts of the closing rate: the ray's own descent, and its horizontal travel (both
+  // metres a unit of parameter), for a rate from the DEM's slope near the ray.
+  std::vector<double> descentRate, travelRate;
   // How far outside the DEM's pixel rectangle the last trial point was (NaN: on it), and its
   // parameter.
   std::vector<double> outsidePx, outsideT;
+  // Where a step from above the terrain found no height (off the DEM, or nodata), while the
+  // march halves its way back towards the last height; NaN otherwise.
+  std::vector<double> edgeT;
   std::vector<int> side;
   // Points still searching, and their trial points (body-fixed in, map out).
   std::vector<std::size_t> active;
@@ -153,7 +159,8 @@ struct Scratch {
 
   void resize(std::size_t n) {
     for (auto* v : {&ax, &ay, &az, &bx, &by, &bz, &sPrev, &fPrev, &sLo, &fLo, &sHi, &fHi,
-                    &segmentM, &sNext, &fixedStep, &closingRate, &outsidePx, &outsideT}) {
+                    &segmentM, &sNext, &fixedStep, &closingRate, &descentRate, &travelRate,
+                    &outsidePx, &outsideT, &edgeT}) {
       v->resize(n);
     }
     statusA.resize(n);
@@ -178,6 +185,7 @@ struct DemIntersector::Impl {
   double stepM = kNaN;
   double radiiGapM = 0.0;
   double slopeBound = kNaN;  // of the bilinear DEM surface, metres a metre
+  double groundPixelM = kNaN;  // the smallest, on the ground
   GeoTransformInverse toPixel;  // the DEM's map -> pixel
   SrsTransform prototype;
   std::mutex cloning;  // clone() reads the prototype's OGR object, which is not thread-safe
@@ -209,21 +217,39 @@ struct DemIntersector::Impl {
     const double margin = 1.0 + 1.01 * radiiGapM + 1e-3 * (dem.maxHeightM() - dem.minHeightM());
     topHeightM = dem.maxHeightM() + margin;
     bottomHeightM = dem.minHeightM() - margin;
-    const double groundPixelM = smallestGroundPixelM(dem.grid());
+    groundPixelM = smallestGroundPixelM(dem.grid());
     stepM = options.stepPixels * groundPixelM;
-    // Bilinear between pixel centres, each partial derivative is a blend of neighbour
-    // differences: the gradient is at most sqrt(2) times the steepest step over the pixel.
-    slopeBound = std::sqrt(2.0) * dem.largestNeighbourStepM() / groundPixelM;
+    slopeBound = slopeOf(dem.largestNeighbourStepM());
   }
 
-  /// How fast, per unit of the segment's parameter, ray i can at most close on the terrain:
+  /// Bilinear between pixel centres, each partial derivative is a blend of neighbour
+  /// differences: the gradient is at most sqrt(2) times the steepest step over the pixel.
+  double slopeOf(double neighbourStepM) const {
+    return std::sqrt(2.0) * neighbourStepM / groundPixelM;
+  }
+
+  /// How fast, per unit of the segment's parameter, a ray can at most close on the terrain:
   /// its own descent (the segment's drop, bent by the body's curvature over its length) plus
-  /// the steepest DEM slope times its horizontal travel, with a quarter to spare. Where the
-  /// ray is f metres above the terrain, no crossing lies within f / rate of the parameter.
-  double closingRate(double lengthM, double acrossM, double radiusM) const {
-    const double bend = lengthM * lengthM / radiusM;
-    const double descent = (topHeightM - bottomHeightM) + bend + radiiGapM * lengthM / radiusM;
-    return 1.25 * (descent + slopeBound * (acrossM + bend));
+  /// the DEM's slope times its horizontal travel, with a quarter to spare. Where the ray is f
+  /// metres above the terrain, no crossing lies within f / rate of the parameter.
+  static double closingRate(double descentRate, double travelRate, double slope) {
+    return 1.25 * (descentRate + slope * travelRate);
+  }
+
+  /// How far (in the parameter) ray i can step from its trial point in slot k, f metres above
+  /// the terrain, without passing a crossing: the farther of the steepest slope's bound and
+  /// the slope near the point's, which holds while the ray stays within half a bound block of
+  /// it (and so within the pixels DemSurface::neighbourStepNearM counts).
+  double safeStep(const Scratch& s, std::size_t i, std::size_t k, double f) const {
+    const double global = f / s.closingRate[i];
+    double line, sample;
+    pixelFromMap(toPixel, s.tx[k], s.ty[k], line, sample);
+    const double near = dem.neighbourStepNearM(line, sample);
+    if (!(near < dem.largestNeighbourStepM())) return global;
+    const double reach = 0.5 * DemSurface::kStepBlockSize * groundPixelM / s.travelRate[i];
+    const double local =
+        std::min(reach, f / closingRate(s.descentRate[i], s.travelRate[i], slopeOf(near)));
+    return std::max(global, local);
   }
 
   /// How far map point (x, y) lies outside the DEM's pixel rectangle, in pixels along the
@@ -331,12 +357,17 @@ BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels
     s.segmentM[i] = std::sqrt(lengthSquared);
     const long steps = std::clamp(static_cast<long>(std::ceil(across / stepM)), 1L, kMaxSteps);
     s.fixedStep[i] = 1.0 / static_cast<double>(steps);
+    const double bend = s.segmentM[i] * s.segmentM[i] / r;
+    s.descentRate[i] = (topHeightM - bottomHeightM) + bend + radiiGapM * s.segmentM[i] / r;
+    s.travelRate[i] = across + bend;
     // A SAR's locus is a circle, not the straight segment the closing rate is derived for.
-    s.closingRate[i] =
-        options.adaptiveSteps && sar == nullptr ? closingRate(s.segmentM[i], across, r) : 0.0;
+    s.closingRate[i] = options.adaptiveSteps && sar == nullptr
+                           ? closingRate(s.descentRate[i], s.travelRate[i], slopeBound)
+                           : 0.0;
     s.sNext[i] = 0.0;
     s.fPrev[i] = kNaN;
     s.outsidePx[i] = kNaN;
+    s.edgeT[i] = kNaN;
     s.active.push_back(i);
   }
 
@@ -371,8 +402,19 @@ BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels
         bracketed.push_back(i);
         continue;
       }
+      // A step from above the terrain onto no height may have passed a crossing just before
+      // the edge: halve the step back towards the last height until the gap is an eighth of
+      // the fixed step (a sixteenth of a pixel of travel), then step onto the edge.
+      const double edgeGap = 0.125 * s.fixedStep[i];
+      if (std::isnan(f) && s.fPrev[i] > 0.0 && t - s.sPrev[i] > edgeGap) {
+        s.edgeT[i] = t;
+        s.sNext[i] = 0.5 * (s.sPrev[i] + t);
+        active[kept++] = i;
+        continue;
+      }
       s.sPrev[i] = t;
       s.fPrev[i] = f;
+      if (std::isnan(f)) s.edgeT[i] = kNaN;
       if (t >= 1.0) {
         fill(i, PointStatus::noIntersection);
         continue;
@@ -396,8 +438,12 @@ BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels
       } else {
         s.outsidePx[i] = kNaN;
       }
-      const double safe = f > 0.0 && s.closingRate[i] > 0.0 ? f / s.closingRate[i] : 0.0;
+      const double safe = f > 0.0 && s.closingRate[i] > 0.0 ? safeStep(s, i, k, f) : 0.0;
       s.sNext[i] = std::min(1.0, t + std::max(s.fixedStep[i], safe));
+      if (s.edgeT[i] > t) {
+        const double gap = s.edgeT[i] - t;
+        s.sNext[i] = std::min(s.sNext[i], gap > edgeGap ? t + 0.5 * gap : s.edgeT[i]);
+      }
       active[kept++] = i;
     }
     active.resize(kept);

@@ -81,36 +81,81 @@ void checkWindow(const DemGrid& grid, const RasterWindow& w, std::size_t outSize
   }
 }
 
+}  // namespace
+
 /// The range of heights and the largest height difference between neighbouring pixels (across
-/// or down, both finite), gathered a band of rows at a time.
-struct HeightStatistics {
+/// or down, both finite), over the whole DEM and per block, gathered a band of rows at a time.
+struct DemSurface::HeightStatistics {
+  int width;
+  int blocksAcross;
+  int blocksDown;
+  int row = 0;  // of the raster, the next to come
   double lowest = std::numeric_limits<double>::infinity();
   double highest = -std::numeric_limits<double>::infinity();
   double largestStep = 0.0;
+  std::vector<float> blockSteps;  // a step counts for the blocks of both its pixels
   std::vector<float> previousRow;
 
-  void add(std::span<const float> rows, int width) {
+  HeightStatistics(int w, int h)
+      : width(w),
+        blocksAcross((w + kStepBlockSize - 1) / kStepBlockSize),
+        blocksDown((h + kStepBlockSize - 1) / kStepBlockSize),
+        blockSteps(static_cast<std::size_t>(blocksAcross) * static_cast<std::size_t>(blocksDown),
+                   0.0f) {}
+
+  void step(int blockRow, std::size_t column, double d) {
+    largestStep = std::max(largestStep, d);
+    float& b = blockSteps[static_cast<std::size_t>(blockRow) * static_cast<std::size_t>(blocksAcross) +
+                          column / kStepBlockSize];
+    // Rounded up to a float, so that the block's figure is never below the step.
+    b = std::max(b, std::nextafter(static_cast<float>(d), std::numeric_limits<float>::infinity()));
+  }
+
+  void add(std::span<const float> rows) {
     const auto w = static_cast<std::size_t>(width);
-    for (std::size_t start = 0; start < rows.size(); start += w) {
-      const std::span<const float> row = rows.subspan(start, w);
+    for (std::size_t start = 0; start < rows.size(); start += w, ++row) {
+      const std::span<const float> here = rows.subspan(start, w);
+      const int block = row / kStepBlockSize;
+      const int blockAbove = (row - 1) / kStepBlockSize;
       for (std::size_t i = 0; i < w; ++i) {
-        const float h = row[i];
+        const float h = here[i];
         if (std::isnan(h)) continue;
         lowest = std::min(lowest, static_cast<double>(h));
         highest = std::max(highest, static_cast<double>(h));
         // A NaN neighbour fails the comparison and counts for nothing.
-        if (i > 0) largestStep = std::max(largestStep, std::abs(static_cast<double>(h) - row[i - 1]));
-        if (!previousRow.empty()) {
-          largestStep = std::max(largestStep, std::abs(static_cast<double>(h) - previousRow[i]));
+        if (i > 0 && !std::isnan(here[i - 1])) {
+          const double d = std::abs(static_cast<double>(h) - here[i - 1]);
+          step(block, i, d);
+          step(block, i - 1, d);
+        }
+        if (!previousRow.empty() && !std::isnan(previousRow[i])) {
+          const double d = std::abs(static_cast<double>(h) - previousRow[i]);
+          step(block, i, d);
+          step(blockAbove, i, d);
         }
       }
-      previousRow.assign(row.begin(), row.end());
+      previousRow.assign(here.begin(), here.end());
     }
   }
   bool any() const { return lowest <= highest; }
-};
 
-}  // namespace
+  /// Each block's figure becomes the largest of its own and its eight neighbours'.
+  std::vector<float> dilated() const {
+    std::vector<float> out(blockSteps.size(), 0.0f);
+    for (int by = 0; by < blocksDown; ++by) {
+      for (int bx = 0; bx < blocksAcross; ++bx) {
+        float m = 0.0f;
+        for (int y = std::max(0, by - 1); y <= std::min(blocksDown - 1, by + 1); ++y) {
+          for (int x = std::max(0, bx - 1); x <= std::min(blocksAcross - 1, bx + 1); ++x) {
+            m = std::max(m, blockSteps[static_cast<std::size_t>(y) * blocksAcross + x]);
+          }
+        }
+        out[static_cast<std::size_t>(by) * blocksAcross + bx] = m;
+      }
+    }
+    return out;
+  }
+};
 
 /// One thread's tiles of a file-backed DEM, and its own handle on the file.
 struct DemSurface::TileCache {
@@ -229,20 +274,19 @@ DemSurface DemSurface::fromFile(const std::filesystem::path& path, const Progres
   const int rowsPerRead = static_cast<int>(std::clamp<std::size_t>(
       kPixelsPerRead / static_cast<std::size_t>(grid.width), 1, kRowsPerRead));
   std::vector<float> rows;
-  HeightStatistics statistics;
+  HeightStatistics statistics(grid.width, grid.height);
   for (int y0 = 0; y0 < grid.height; y0 += rowsPerRead) {
     const RasterWindow window{0, y0, grid.width, std::min(rowsPerRead, grid.height - y0)};
     rows.resize(window.pixelCount());
     reader.read(1, window, std::span<float>(rows));
     nodataToNaN(rows, tiles->nodata);
-    statistics.add(rows, grid.width);
+    statistics.add(rows);
     if (!progress(static_cast<double>(window.y0 + window.height) / grid.height, "reading DEM")) {
       throw Error(Error::FILE_READ, "reading DEM " + name + " was cancelled", kFunction);
     }
   }
   DemSurface dem(std::move(grid), path, std::move(tiles));
-  dem.takeStatistics(statistics.any(), statistics.lowest, statistics.highest,
-                     statistics.largestStep);
+  dem.takeStatistics(statistics);
   return dem;
 }
 
@@ -252,10 +296,25 @@ DemSurface::DemSurface(DemGrid grid, std::filesystem::path source, std::unique_p
       tiles_(std::move(tiles)),
       inverse_(invertGeoTransform(grid_.geoTransform)) {}
 
-void DemSurface::takeStatistics(bool any, double lowest, double highest, double largestStep) {
-  minHeightM_ = any ? lowest : kNaN;
-  maxHeightM_ = any ? highest : kNaN;
-  largestNeighbourStepM_ = largestStep;
+void DemSurface::takeStatistics(HeightStatistics& statistics) {
+  const bool any = statistics.any();
+  minHeightM_ = any ? statistics.lowest : kNaN;
+  maxHeightM_ = any ? statistics.highest : kNaN;
+  largestNeighbourStepM_ = statistics.largestStep;
+  nearSteps_ = statistics.dilated();
+  stepBlocksAcross_ = statistics.blocksAcross;
+  stepBlocksDown_ = statistics.blocksDown;
+}
+
+double DemSurface::neighbourStepNearM(double line, double sample) const {
+  if (!(line >= 0.0 && line < grid_.height && sample >= 0.0 && sample < grid_.width)) {
+    return largestNeighbourStepM_;
+  }
+  const auto bx = static_cast<std::size_t>(sample) / kStepBlockSize;
+  const auto by = static_cast<std::size_t>(line) / kStepBlockSize;
+  // The float rounded up may pass the double figure by an ulp.
+  return std::min(largestNeighbourStepM_,
+                  static_cast<double>(nearSteps_[by * static_cast<std::size_t>(stepBlocksAcross_) + bx]));
 }
 
 DemSurface::DemSurface(DemGrid grid, std::vector<float> heightsM, std::filesystem::path source)
@@ -274,10 +333,9 @@ DemSurface::DemSurface(DemGrid grid, std::vector<float> heightsM, std::filesyste
   }
   inverse_ = invertGeoTransform(grid_.geoTransform);
   nodataToNaN(heights_, std::nullopt);
-  HeightStatistics statistics;
-  statistics.add(heights_, grid_.width);
-  takeStatistics(statistics.any(), statistics.lowest, statistics.highest,
-                 statistics.largestStep);
+  HeightStatistics statistics(grid_.width, grid_.height);
+  statistics.add(heights_);
+  takeStatistics(statistics);
 }
 
 DemSurface::~DemSurface() = default;

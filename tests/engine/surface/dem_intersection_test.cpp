@@ -205,6 +205,46 @@ TEST(DemIntersector, AdaptiveStepsMeetTheSameCrossingsAsTheFixedMarch) {
   }
 }
 
+TEST(DemIntersector, AWallInTheDemKeepsTheFirstCrossingsOfTheFixedMarch) {
+  SWATH_REQUIRE_SHARED();
+  // A wall 1.5 km high and two pixels thick across the middle of the DEM (10 km square, under
+  // part of the footprint): the march paced by the slope near each ray (not the wall's
+  // everywhere) still meets the first crossings of the fixed half-pixel march, the wall's face
+  // among them.
+  Scene s = sceneFor("ctx_isd.json", 512, 20.0);
+  const DemGrid grid = s.dem.grid();
+  std::vector<float> heights(grid.pixelCount());
+  s.dem.readHeights(RasterWindow{0, 0, grid.width, grid.height}, heights);
+  for (int j = 0; j < grid.height; ++j) {
+    for (int i = grid.width / 2; i < grid.width / 2 + 2; ++i) {
+      heights[static_cast<std::size_t>(j) * grid.width + i] += 1500.0f;
+    }
+  }
+  const Scene w{std::move(s.model), DemSurface(grid, std::move(heights))};
+  EXPECT_GT(w.dem.largestNeighbourStepM(), 1000.0);
+  const Pixels p = gridOfPixels(w.model, 60);
+  Hits adaptive(p.line.size()), fixed(p.line.size());
+  DemIntersectionOptions everyHalfPixel;
+  everyHalfPixel.adaptiveSteps = false;
+  DemIntersector(w.model, w.dem).intersect({p.line, p.sample}, adaptive.out(), adaptive.status);
+  DemIntersector(w.model, w.dem, everyHalfPixel).intersect({p.line, p.sample}, fixed.out(), fixed.status);
+  // (Before the march halved its steps back from the DEM's edge, one ray here, crossing the
+  // terrain within a pixel of the edge, had a hit in one march and none in the other.)
+  EXPECT_EQ(adaptive.status, fixed.status);
+  int ok = 0, onWall = 0;
+  for (std::size_t k = 0; k < p.line.size(); ++k) {
+    if (adaptive.status[k] != PointStatus::ok || fixed.status[k] != PointStatus::ok) continue;
+    ++ok;
+    EXPECT_NEAR(adaptive.x[k], fixed.x[k], 1e-5) << k;
+    EXPECT_NEAR(adaptive.y[k], fixed.y[k], 1e-5) << k;
+    EXPECT_NEAR(adaptive.z[k], fixed.z[k], 1e-5) << k;
+    if (adaptive.h[k] > w.dem.minHeightM() + 1000.0) ++onWall;
+  }
+  EXPECT_GT(ok, 1200);
+  EXPECT_GT(onWall, 10);
+  EXPECT_GT(checkHits(w, p, adaptive), 1200);
+}
+
 TEST(DemIntersector, PolarStereographicDemTakesOgrAndStillMeetsItsHeights) {
   SWATH_REQUIRE_SHARED();
   // The same heights on a polar stereographic grid over the same ground: not affine in

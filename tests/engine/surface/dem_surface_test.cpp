@@ -205,6 +205,65 @@ TEST(DemSurface, AFileReadByTilesGivesTheHeightsOfTheWholeDemInMemory) {
   }
 }
 
+TEST(DemSurface, TheStepNearAPositionBoundsEveryStepWithinABlockOfIt) {
+  // Gentle heights with NaN pixels and one cliff of 900 m: near the cliff the bound is the
+  // cliff's; farther than two blocks it is the gentle slope's, from the file as in memory.
+  const TiledDem d = writeTiledDem("steps.tif", 2 * DemSurface::kTileSize + 9,
+                                   DemSurface::kTileSize + 2);
+  std::vector<float> heights = d.heights;
+  const int cliffLine = 70, cliffSample = 200;
+  heights[static_cast<std::size_t>(cliffLine) * d.grid.width + cliffSample] += 900.0f;
+  const DemSurface dem(d.grid, heights);
+  const auto at = [&](int j, int i) {
+    return static_cast<double>(heights[static_cast<std::size_t>(j) * d.grid.width + i]);
+  };
+  // Every step of a pair with a pixel within kStepBlockSize pixels of (line, sample).
+  const auto bruteForce = [&](double line, double sample) {
+    const int b = DemSurface::kStepBlockSize;
+    const int j0 = std::max(0, static_cast<int>(line) - b), j1 = std::min(d.grid.height - 1, static_cast<int>(line) + b);
+    const int i0 = std::max(0, static_cast<int>(sample) - b), i1 = std::min(d.grid.width - 1, static_cast<int>(sample) + b);
+    double largest = 0.0;
+    for (int j = j0; j <= j1; ++j) {
+      for (int i = i0; i <= i1; ++i) {
+        for (const auto& [nj, ni] : {std::pair{j, i - 1}, {j, i + 1}, {j - 1, i}, {j + 1, i}}) {
+          if (nj < 0 || ni < 0 || nj >= d.grid.height || ni >= d.grid.width) continue;
+          const double step = std::abs(at(j, i) - at(nj, ni));
+          if (std::isfinite(step)) largest = std::max(largest, step);
+        }
+      }
+    }
+    return largest;
+  };
+  EXPECT_GT(dem.largestNeighbourStepM(), 890.0);
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> line(0.0, d.grid.height), sample(0.0, d.grid.width);
+  int far = 0;
+  for (int k = 0; k < 400; ++k) {
+    const double l = line(random), s = sample(random);
+    const double near = dem.neighbourStepNearM(l, s);
+    EXPECT_GE(near, bruteForce(l, s)) << l << " " << s;
+    EXPECT_LE(near, dem.largestNeighbourStepM());
+    if (std::abs(l - cliffLine) > 2.5 * DemSurface::kStepBlockSize ||
+        std::abs(s - cliffSample) > 2.5 * DemSurface::kStepBlockSize) {
+      ++far;
+      EXPECT_LT(near, 50.0) << l << " " << s;
+    }
+  }
+  EXPECT_GT(far, 100);
+  EXPECT_GE(dem.neighbourStepNearM(cliffLine + 0.5, cliffSample + 0.5), 900.0 - 60.0);
+  // Off the raster and for NaN: the whole DEM's figure.
+  for (const auto& [l, s] : {std::pair{-1.0, 10.0}, {10.0, 1e9}, {NAN, 3.0}}) {
+    EXPECT_EQ(dem.neighbourStepNearM(l, s), dem.largestNeighbourStepM());
+  }
+  // The file read by tiles gathers the same figures in its first pass.
+  const DemSurface file = DemSurface::fromFile(d.path);
+  const DemSurface memory(d.grid, d.heights);
+  for (int k = 0; k < 200; ++k) {
+    const double l = line(random), s = sample(random);
+    EXPECT_EQ(file.neighbourStepNearM(l, s), memory.neighbourStepNearM(l, s)) << l << " " << s;
+  }
+}
+
 TEST(DemSurface, ThreadsReadingAFileAtOnceSeeTheSameHeights) {
   const TiledDem d = writeTiledDem("threads.tif", 2 * DemSurface::kTileSize + 9, 5 * DemSurface::kTileSize);
   const DemSurface file = DemSurface::fromFile(d.path);

@@ -38,6 +38,8 @@ class DemSurface {
   /// the tiles that a DEM intersection's chunk of rays steps through together, a strip of the
   /// DEM across the image's width (with 16 a CTX image's chunks evicted tiles at every step).
   static constexpr int kTilesPerThread = 64;
+  /// Side of the blocks whose steepest neighbour step is kept (neighbourStepNearM), pixels.
+  static constexpr int kStepBlockSize = 64;
 
   /// Opens band 1 of the raster at `path` and reads it through once, by bands of rows, for its
   /// range of heights (which also proves every block readable); heights are then read again,
@@ -82,6 +84,11 @@ class DemSurface {
   /// The largest height difference between two finite neighbouring pixels, across or down
   /// (metres; 0 for a flat DEM): with the pixel size, a bound on the bilinear surface's slope.
   double largestNeighbourStepM() const { return largestNeighbourStepM_; }
+  /// The same bound near raster position (line, sample): the largest step between finite
+  /// neighbours of which one lies within kStepBlockSize pixels of it (across or down), never
+  /// more than largestNeighbourStepM. That figure itself off the raster or for NaN. One cliff
+  /// in a DEM then slows only the rays that pass near it.
+  double neighbourStepNearM(double line, double sample) const;
 
   class Sampler;
   /// The calling thread's handle on the heights, for loops over many points: the same values
@@ -92,7 +99,8 @@ class DemSurface {
   struct Tiles;
   struct TileCache;
   DemSurface(DemGrid grid, std::filesystem::path source, std::unique_ptr<Tiles> tiles);
-  void takeStatistics(bool any, double lowest, double highest, double largestStep);
+  struct HeightStatistics;
+  void takeStatistics(HeightStatistics& statistics);
 
   DemGrid grid_;
   std::vector<float> heights_;  // in memory only
@@ -102,6 +110,11 @@ class DemSurface {
   double minHeightM_ = std::numeric_limits<double>::quiet_NaN();
   double maxHeightM_ = std::numeric_limits<double>::quiet_NaN();
   double largestNeighbourStepM_ = 0.0;
+  // Per block of kStepBlockSize pixels, row-major: the largest step of any pair with a pixel
+  // in the block or in one of its eight neighbours.
+  std::vector<float> nearSteps_;
+  int stepBlocksAcross_ = 0;
+  int stepBlocksDown_ = 0;
 };
 
 class DemSurface::Sampler {
