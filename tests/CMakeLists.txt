@@ -29,8 +29,6 @@ foreach(layer kernels io engine workloads)
 endforeach()
 # The engine's tests reach its private headers (the line-scan projector) by their part's name.
 target_include_directories(swath_engine_tests PRIVATE ${CMAKE_SOURCE_DIR}/engine/src)
-# The io tests reach its private helpers (error_text.h) the same way.
-target_include_directories(swath_io_tests PRIVATE ${CMAKE_SOURCE_DIR}/io/src)
 # In-process soaks (memory across repeated runs): their own executable, the label `soak`.
 file(GLOB_RECURSE soak_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/engine/*_soak_test.cpp")
 add_executable(swath_soak_tests ${soak_tests})
@@ -125,6 +123,12 @@ function(swath_cli_failure name regex)
   set_tests_properties(cli.${name} PROPERTIES LABELS cli)
 endfunction()
 swath_cli_test(help "Subcommands:.*info.*check.*bench" --help)
+# Errors quoting arguments that hold newlines, DEL or escape bytes are still one line.
+add_test(NAME cli.errors_are_one_line
+         COMMAND bash ${cli_scripts}/errors_are_one_line.sh $<TARGET_FILE:swath>
+                 ${CMAKE_CURRENT_BINARY_DIR}/errors_are_one_line)
+set_tests_properties(cli.errors_are_one_line PROPERTIES LABELS cli
+                     PASS_REGULAR_EXPRESSION "every error was one printable line")
 swath_cli_test(check "every check passed" check --grid 50 --threads 2)
 swath_cli_test(bench_json "focal_from_pixel" bench --points 2000 --repetitions 1 --filter focal
                --json ${CMAKE_CURRENT_BINARY_DIR}/bench_cli.json)

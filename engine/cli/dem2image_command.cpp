@@ -5,6 +5,7 @@
 #include "raster_options.h"
 
 #include <swath/error.h>
+#include <swath/error_text.h>
 #include <swath/pipelines/dem_to_image.h>
 
 #include <chrono>
@@ -50,7 +51,7 @@ void run(const Dem2imageArgs& a) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // Warnings are printed even under --quiet: they change what the numbers mean.
-  for (const std::string& w : s.warnings) std::cerr << "swath: warning: " << w << "\n";
+  for (const std::string& w : s.warnings) std::cerr << "swath: warning: " << escapedControls(w) << "\n";
   if (s.skipped) {
     saySkipped("dem2image", a.out, part, s.existing);
     return;

@@ -2,6 +2,7 @@
 #include "raster_options.h"
 
 #include <swath/error.h>
+#include <swath/error_text.h>
 #include <swath/interruption.h>
 #include <swath/simd_target.h>
 #include <swath/version.h>
@@ -74,7 +75,7 @@ int runCommandLine(int argc, char** argv) {
   try {
     simd = swath::simdTargetName();
   } catch (const swath::Error& e) {
-    std::cerr << "swath: error: " << e.getMessage() << "\n";
+    std::cerr << "swath: error: " << swath::escapedControls(e.getMessage()) << "\n";
     return 1;
   }
   CLI::App app{"swath: planetary camera geometry at raster scale.\n"
@@ -112,16 +113,17 @@ int runCommandLine(int argc, char** argv) {
     // The help to read is the command's, when the error is in a command's arguments.
     std::string help = "swath";
     for (const CLI::App* command : app.get_subcommands()) help += " " + command->get_name();
-    std::cerr << "swath: " << e.what() << " (see " << help << " --help)\n";
+    // Every message is one line, whatever the arguments it quotes hold.
+    std::cerr << "swath: " << swath::escapedControls(e.what()) << " (see " << help << " --help)\n";
     return 2;
   } catch (const swath::Error& e) {
     // The error of work stopped by an interruption is said by the interruption's line.
     if (swath::interruptionSignal() != 0) swath::exitInterrupted();
-    std::cerr << "swath: error: " << e.getMessage() << "\n";
+    std::cerr << "swath: error: " << swath::escapedControls(e.getMessage()) << "\n";
     return 1;
   } catch (const std::exception& e) {
     if (swath::interruptionSignal() != 0) swath::exitInterrupted();
-    std::cerr << "swath: error: " << e.what() << "\n";
+    std::cerr << "swath: error: " << swath::escapedControls(e.what()) << "\n";
     return 1;
   }
   if (app.get_subcommands().empty()) {

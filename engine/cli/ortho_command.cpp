@@ -6,6 +6,7 @@
 #include "number_checks.h"
 
 #include <swath/error.h>
+#include <swath/error_text.h>
 #include <swath/pipelines/orthoimage.h>
 
 #include <chrono>
@@ -67,7 +68,7 @@ void run(const OrthoArgs& a) {
     throw Error(e.getError(), (a.targetSrs.empty() ? "--tr: " : "--t_srs: ") + e.getMessage(),
                 "ortho");
   }
-  for (const std::string& w : r.warnings) std::cerr << "swath: warning: " << w << "\n";
+  for (const std::string& w : r.warnings) std::cerr << "swath: warning: " << escapedControls(w) << "\n";
   if (r.skipped) {
     saySkipped("ortho", a.out, part, r.existing);
     return;

@@ -5,6 +5,7 @@
 #include "raster_options.h"
 #include "number_checks.h"
 
+#include <swath/error_text.h>
 #include <swath/pipelines/geolocation_grid.h>
 
 #include <chrono>
@@ -54,7 +55,7 @@ void run(const OrthoGridArgs& a) {
   Executor executor = a.raster.executor();
   const Progress progress = a.raster.progress();
   const GeolocationGridResult r = writeGeolocationGrid(model, a.out, options, executor, progress);
-  for (const std::string& w : r.warnings) std::cerr << "swath: warning: " << w << "\n";
+  for (const std::string& w : r.warnings) std::cerr << "swath: warning: " << escapedControls(w) << "\n";
   if (r.skipped) {
     saySkipped("ortho-grid", a.out, part, r.existing);
     return;

@@ -2,6 +2,7 @@
 // parallel or a Slurm job array (swath/jobs/job_plan.h has the columns and the checks).
 #include "commands.h"
 
+#include <swath/error_text.h>
 #include <swath/jobs/job_plan.h>
 
 #include <filesystem>
@@ -34,7 +35,7 @@ int run(const PlanArgs& a) {
   options.skipExisting = !a.noSkipExisting;
   const JobPlan plan = planJobs(a.csv, options);
   // Every problem first, and then nothing on stdout: a half plan must not reach a scheduler.
-  for (const std::string& e : plan.errors) std::cerr << "swath: error: " << e << "\n";
+  for (const std::string& e : plan.errors) std::cerr << "swath: error: " << escapedControls(e) << "\n";
   if (!plan.errors.empty()) return 1;
   for (const std::string& line : a.mosaics ? plan.mosaicLines : plan.partLines) {
     std::cout << line << "\n";

@@ -1,8 +1,8 @@
-#include "error_text.h"
+#include <swath/error_text.h>
 
 #include <cstdio>
 
-namespace swath::detail {
+namespace swath {
 
 namespace {
 
@@ -49,4 +49,4 @@ std::string escapedControls(std::string_view text) {
   return out;
 }
 
-}  // namespace swath::detail
+}  // namespace swath

@@ -3,9 +3,8 @@
 // error messages instead of letting them print, and OGR objects built from a swath::Srs with
 // the axis order swath promises (longitude or easting first).
 
+#include <swath/error_text.h>
 #include <swath/srs.h>
-
-#include "error_text.h"
 
 #include <cpl_error.h>
 #include <ogr_spatialref.h>

@@ -2,6 +2,7 @@
 // is read, so that the first thing wrong in an ISD is the error a user sees.
 
 #include <swath/error.h>
+#include <swath/error_text.h>
 #include <swath/isd_reader.h>
 
 #include <algorithm>
@@ -10,7 +11,6 @@
 #include <iterator>
 #include <string>
 
-#include "error_text.h"
 #include "isd_json.h"
 #include "isd_reader_parts.h"
 
@@ -265,7 +265,7 @@ void readJitter(const Node& root, Isd& isd) {
 
 /// A path as errors show it: a file name may hold any byte but '/' and NUL.
 std::string shown(const std::filesystem::path& path) {
-  return detail::escapedControls(path.string());
+  return escapedControls(path.string());
 }
 
 }  // namespace

@@ -1,8 +1,7 @@
 #include "isd_reader_node.h"
 
 #include <swath/error.h>
-
-#include "error_text.h"
+#include <swath/error_text.h>
 
 #include <cmath>
 #include <cstdint>
@@ -85,7 +84,7 @@ void Node::fail(std::string_view expected) const {
   const std::string where = pointer_.empty() ? std::string("the document root") : pointer_;
   const std::string found = value_ == nullptr ? "nothing (the key is missing)" : describe(*value_);
   throw Error(Error::ISD_NOT_SUPPORTED,
-              detail::escapedControls(*source_ + ": " + where + ": expected " + std::string(expected) +
+              escapedControls(*source_ + ": " + where + ": expected " + std::string(expected) +
                               ", got " + found + "."),
               "swath::readIsd");
 }

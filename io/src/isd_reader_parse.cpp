@@ -3,12 +3,11 @@
 // of nested arrays would otherwise exhaust the stack).
 
 #include <swath/error.h>
+#include <swath/error_text.h>
 #include <swath/isd_reader.h>
 
 #include <string>
 #include <vector>
-
-#include "error_text.h"
 
 namespace swath {
 namespace {
@@ -97,7 +96,7 @@ class BoundedDomBuilder {
 nlohmann::json parseIsdBytes(std::span<const std::uint8_t> bytes, std::string_view sourceName) {
   const std::string source(sourceName);
   if (bytes.empty()) {
-    throw Error(Error::ISD_NOT_SUPPORTED, detail::escapedControls(source + ": the ISD file is empty."),
+    throw Error(Error::ISD_NOT_SUPPORTED, escapedControls(source + ": the ISD file is empty."),
                 "swath::readIsd");
   }
   const bool messagePack = isMessagePackMap(bytes.front());
@@ -112,7 +111,7 @@ nlohmann::json parseIsdBytes(std::span<const std::uint8_t> bytes, std::string_vi
     ok = false;
     if (builder.message().empty()) {
       throw Error(Error::ISD_NOT_SUPPORTED,
-                  detail::escapedControls(source + ": not a valid " +
+                  escapedControls(source + ": not a valid " +
                                           (messagePack ? "MessagePack" : "JSON") + " document (" +
                                           error.what() + ")."),
                   "swath::readIsd");
@@ -122,7 +121,7 @@ nlohmann::json parseIsdBytes(std::span<const std::uint8_t> bytes, std::string_vi
     const std::string why = builder.message().empty() ? "unreadable" : builder.message();
     // nlohmann quotes the bytes it last read, escaping C0 controls but not DEL.
     throw Error(Error::ISD_NOT_SUPPORTED,
-                detail::escapedControls(source + ": not a valid " +
+                escapedControls(source + ": not a valid " +
                                         (messagePack ? "MessagePack" : "JSON") + " document: " +
                                         why + "."),
                 "swath::readIsd");

@@ -96,7 +96,7 @@ Part openPart(const std::filesystem::path& path) {
     p.srsWkt = wkt ? wkt : "";
     CPLFree(wkt);
   }
-  if (const char* v = ds.GetMetadataItem("SWATH_PART")) p.partOf = detail::oneLine(v);
+  if (const char* v = ds.GetMetadataItem("SWATH_PART")) p.partOf = oneLine(v);
   p.firstRow = metadataNumber(ds, "SWATH_PART_FIRST_ROW");
   p.wholeHeight = metadataNumber(ds, "SWATH_WHOLE_HEIGHT");
   return p;

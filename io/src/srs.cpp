@@ -9,7 +9,7 @@ namespace swath {
 Srs Srs::fromUserInput(std::string_view definition) {
   detail::ensureGdalRegistered();
   const std::string text(definition);
-  const std::string shown = "'" + detail::oneLine(text).append("'");
+  const std::string shown = "'" + oneLine(text).append("'");
   OGRSpatialReference ogr;
   detail::GdalErrorCapture errors;
   if (text.empty() || ogr.SetFromUserInput(text.c_str()) != OGRERR_NONE) {

@@ -3,9 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include "error_text.h"
+#include <swath/error_text.h>
 
-namespace swath::detail {
+namespace swath {
 namespace {
 
 TEST(ErrorText, OneLineFoldsEveryRunOfControlsAndBlanksToOneSpace) {
@@ -24,4 +24,4 @@ TEST(ErrorText, EscapedControlsWritesJsonEscapesAndKeepsTheRest) {
 }
 
 }  // namespace
-}  // namespace swath::detail
+}  // namespace swath

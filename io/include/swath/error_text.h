@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-namespace swath::detail {
+namespace swath {
 
 /// `text` from a file or from GDAL with every run of control characters and blanks (a CRS name
 /// from a corrupt GeoTIFF key, a multi-line WKT, GDAL's own wrapped messages) folded to one
@@ -17,4 +17,4 @@ std::string oneLine(std::string_view text);
 /// must stay legible.
 std::string escapedControls(std::string_view text);
 
-}  // namespace swath::detail
+}  // namespace swath
