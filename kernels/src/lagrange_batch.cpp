@@ -45,7 +45,8 @@ BatchSummary lagrangeInterpBatch(const EquallySpacedSamples& samples, std::span<
   const int limit = checkSamples(samples, 3, order, "lagrangeInterpBatch");
   const std::size_t n = status.size();
   checkBatchSizes("lagrangeInterpBatch", n, out, XyViewT<const double>{times, times});
-  // SIMD lanes (simd/lagrange_lanes.cpp), the scalar face's bits.
+  // SIMD lanes (simd/lagrange_lanes.cpp): the scalar face's polynomial in powers of tau, to
+  // 1e-12 relative; its bits outside the data.
   simd::lagrangeInterp3({samples.count, samples.values.data(), samples.startTime,
                          samples.delTime, limit},
                         times.data(), out.x.data(), out.y.data(), out.z.data(), status.data(), n);

@@ -1,8 +1,12 @@
 #include <gtest/gtest.h>
+#include <swath/lagrange.h>
 #include <swath/lagrange_batch.h>
 #include <swath/utilities.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <span>
 
 #include "bitwise.h"
 
@@ -19,24 +23,113 @@ std::vector<double> orbitSamples(int count, double t0, double dt) {
   return v;
 }
 
-TEST(LagrangeBatch, EqualsTheSeedFunctionBitForBitInsideAtAndBeyondBothEnds) {
+// Inside the data the batch evaluates each interval's polynomial in powers of tau
+// (kernels/src/lagrange_power_form.h) rather than the seed's Lagrange form: the same
+// polynomial in another basis, so not the same bits but within 1e-12 relative (the issue's
+// rule for SIMD faces; measured: under 1e-15). Beyond both ends (extrapolation) it takes the
+// seed's form: the same bits.
+TEST(LagrangeBatch, AgreesWithTheSeedFunctionInsideAndBitForBitBeyondBothEnds) {
   const int count = 40;
-  const double t0 = 100.0, dt = 2.5;
+  const double t0 = 100.0, dt = 2.5, end = t0 + (count - 1) * dt;
   const auto values = orbitSamples(count, t0, dt);
-  const auto times = test::uniform(3000, t0 - 20.0, t0 + count * dt + 20.0, 12);
+  auto times = test::uniform(3000, t0 - 20.0, end + 20.0, 12);
+  times.insert(times.end(), {t0, end, t0 + 3 * dt, end - 3 * dt, std::nextafter(end, 0.0)});
   std::vector<double> x(times.size()), y(times.size()), z(times.size());
   std::vector<PointStatus> st(times.size());
   const EquallySpacedSamples samples{values, count, 3, t0, dt};
+  double largest = 0.0;
   for (int order : {2, 5, 8}) {
     EXPECT_TRUE(lagrangeInterpBatch(samples, times, order, {x, y, z}, st).allOk());
     for (std::size_t i = 0; i < times.size(); ++i) {
       double e[3];
       lagrangeInterp(count, values.data(), t0, dt, times[i], 3, order, e);
-      ASSERT_TRUE(test::sameBits(e[0], x[i])) << order << " " << times[i];
-      ASSERT_TRUE(test::sameBits(e[1], y[i]));
-      ASSERT_TRUE(test::sameBits(e[2], z[i]));
+      const double got[3] = {x[i], y[i], z[i]};
+      for (int c = 0; c < 3; ++c) {
+        if (times[i] >= t0 && times[i] <= end) {
+          const double relative = std::abs(got[c] - e[c]) / std::abs(e[c]);
+          ASSERT_LE(relative, 1e-12) << order << " " << times[i] << " component " << c;
+          largest = std::max(largest, relative);
+        } else {
+          ASSERT_TRUE(test::sameBits(e[c], got[c])) << order << " " << times[i];
+        }
+      }
     }
   }
+  EXPECT_LT(largest, 1e-15);
+}
+
+// The power forms are tabulated per batch (all intervals, those the times fall in, or each
+// point's own for a batch smaller than its intervals): the same function each time, so a
+// point's bits do not depend on how a batch is sliced (and so on the thread count).
+TEST(LagrangeBatch, SlicingDoesNotChangeTheBits) {
+  const int count = 300;
+  const double t0 = 0.0, dt = 1.0;
+  const auto values = orbitSamples(count, t0, dt);
+  const EquallySpacedSamples samples{values, count, 3, t0, dt};
+  auto times = test::uniform(1000, t0, t0 + (count - 1) * dt, 5);
+  std::sort(times.begin(), times.begin() + 500);  // narrow slices: a table of a few intervals
+  const std::size_t n = times.size();
+  std::vector<double> x(n), y(n), z(n);
+  std::vector<PointStatus> st(n);
+  lagrangeInterpBatch(samples, times, 8, {x, y, z}, st);
+  for (std::size_t slice : {1, 7, 64, 299, 500}) {
+    std::vector<double> sx(n), sy(n), sz(n);
+    std::vector<PointStatus> sst(n);
+    for (std::size_t b = 0; b < n; b += slice) {
+      const std::size_t e = std::min(n, b + slice);
+      const auto cut = [&](std::vector<double>& v) { return std::span(v).subspan(b, e - b); };
+      lagrangeInterpBatch(samples, std::span<const double>(times).subspan(b, e - b), 8,
+                          {cut(sx), cut(sy), cut(sz)}, std::span(sst).subspan(b, e - b));
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      ASSERT_TRUE(test::sameBits(x[i], sx[i])) << "slice " << slice << ", point " << i;
+      ASSERT_TRUE(test::sameBits(y[i], sy[i])) << "slice " << slice << ", point " << i;
+      ASSERT_TRUE(test::sameBits(z[i], sz[i])) << "slice " << slice << ", point " << i;
+      ASSERT_EQ(st[i], sst[i]);
+    }
+  }
+}
+
+// Where a stencil holds a non-finite or huge sample the power form is refused and the seed's
+// Lagrange form decides: its NaNs, infinities and statuses, bit for bit; elsewhere 1e-12.
+TEST(LagrangeBatch, NonFiniteAndHugeSamplesKeepTheSeedResults) {
+  const int count = 30;
+  const double t0 = 100.0, dt = 1.0;
+  auto values = orbitSamples(count, t0, dt);
+  values[3 * 6 + 0] = std::numeric_limits<double>::quiet_NaN();
+  values[3 * 15 + 1] = std::numeric_limits<double>::infinity();
+  values[3 * 22 + 2] = 1.5e300;
+  values[3 * 23 + 2] = -1.7e300;
+  const EquallySpacedSamples samples{values, count, 3, t0, dt};
+  const auto times = test::uniform(2000, t0, t0 + (count - 1) * dt, 9);
+  const std::size_t n = times.size();
+  std::vector<double> x(n), y(n), z(n);
+  std::vector<PointStatus> st(n);
+  lagrangeInterpBatch(samples, times, 8, {x, y, z}, st);
+  std::size_t nonFinite = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    double e[3];
+    lagrangeInterp(count, values.data(), t0, dt, times[i], 3, 8, e);
+    const LagrangeStencil s = lagrangeStencil(count, t0, dt, times[i], 8);
+    bool refused = false;
+    for (int k = 3 * s.first; k < 3 * (s.first + s.order); ++k) {
+      refused = refused || !(std::abs(values[k]) <= 1e290);
+    }
+    const double got[3] = {x[i], y[i], z[i]};
+    for (int c = 0; c < 3; ++c) {
+      if (refused) {
+        ASSERT_TRUE(test::sameBits(e[c], got[c])) << times[i] << " component " << c;
+      } else {
+        ASSERT_LE(std::abs(got[c] - e[c]), 1e-12 * std::abs(e[c])) << times[i];
+      }
+    }
+    ASSERT_EQ(st[i], std::isfinite(e[0]) && std::isfinite(e[1]) && std::isfinite(e[2])
+                         ? PointStatus::ok
+                         : PointStatus::outOfDomain)
+        << times[i];
+    nonFinite += st[i] != PointStatus::ok;
+  }
+  EXPECT_GT(nonFinite, 100u);
 }
 
 TEST(LagrangeBatch, QuaternionsComeOutUnitAndAgreeWithTheSeedDirection) {

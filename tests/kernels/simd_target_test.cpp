@@ -173,8 +173,15 @@ TEST(SimdTarget, JitterBothWaysGivesTheScalarBitsUnderEveryTarget) {
 // Lagrange at every order limit (odd ones lowered), on ephemerides from 2 samples (order 2
 // only) to 40, at times inside, at and beyond both ends (the lower orders near the ends, the
 // last sample read), NaN, infinite and huge: the scalar face's bits and statuses.
-TEST(SimdTarget, LagrangeGivesTheScalarBitsUnderEveryTarget) {
-  test::forEachSimdTarget([&](const std::string&) {
+// Inside the data the batch evaluates each interval's polynomial in powers of tau
+// (lagrange_power_form.h), not the scalar face's Lagrange form: the same polynomial, so within
+// 1e-12 relative of the scalar face (the rule; measured: a few ulps), and the same
+// bits under every target. Beyond the data, and for non-finite times, the scalar face's bits.
+TEST(SimdTarget, LagrangeAgreesWithTheScalarFaceUnderEveryTarget) {
+  std::vector<std::vector<double>> firstTarget;
+  bool first = true;
+  test::forEachSimdTarget([&](const std::string& target) {
+    std::size_t run = 0;
     for (int count : {2, 3, 5, 9, 40}) {
       std::vector<double> values;
       for (int k = 0; k < count; ++k) {
@@ -182,24 +189,44 @@ TEST(SimdTarget, LagrangeGivesTheScalarBitsUnderEveryTarget) {
         values.insert(values.end(), {3.4e6 * std::cos(1e-2 * t), -2e5 * std::sin(3e-2 * t), t * t});
       }
       const EquallySpacedSamples samples{values, count, 3, 10.0, 0.5};
+      const double end = 10.0 + 0.5 * (count - 1);
       for (int order : {2, 3, 4, 6, 7, 8, 12}) {
-        SCOPED_TRACE(::testing::Message() << count << " samples, order " << order);
+        SCOPED_TRACE(::testing::Message() << target << ", " << count << " samples, order " << order);
         for (std::size_t n : {0, 1, 3, 5, 8, 9, 17, 513}) {
-          const auto t = mixedInputs(n, 9.0, 10.0 + 0.5 * count + 1.0, n + 77);
+          const auto t = mixedInputs(n, 9.0, end + 1.0, n + 77);
           std::vector<double> x(n, 7.0), y(n, 7.0), z(n, 7.0);
           std::vector<PointStatus> st(n, PointStatus::singular);
           lagrangeInterpBatch(samples, t, order, {x, y, z}, st);
           for (std::size_t i = 0; i < n; ++i) {
             double e[3];
             lagrangeInterp(count, values.data(), 10.0, 0.5, t[i], 3, order, e);
-            ASSERT_TRUE(sameBits(e[0], x[i])) << "point " << i << " of " << n << ", t " << t[i];
-            ASSERT_TRUE(sameBits(e[1], y[i])) << "point " << i << " of " << n;
-            ASSERT_TRUE(sameBits(e[2], z[i])) << "point " << i << " of " << n;
+            const double got[3] = {x[i], y[i], z[i]};
+            const bool inside = t[i] >= 10.0 && t[i] <= end;
+            for (int c = 0; c < 3; ++c) {
+              if (inside) {
+                ASSERT_LE(std::abs(got[c] - e[c]), 1e-12 * std::abs(e[c]))
+                    << "point " << i << " of " << n << ", t " << t[i] << ", component " << c;
+              } else {
+                ASSERT_TRUE(sameBits(e[c], got[c])) << "point " << i << " of " << n << ", t " << t[i];
+              }
+            }
             ASSERT_EQ(st[i], closedFormStatus(std::isfinite(t[i]), finite3(e[0], e[1], e[2])));
+          }
+          for (const auto* v : {&x, &y, &z}) {
+            if (first) {
+              firstTarget.push_back(*v);
+            } else {
+              const auto& expected = firstTarget[run];
+              for (std::size_t i = 0; i < n; ++i) {
+                ASSERT_TRUE(sameBits(expected[i], (*v)[i])) << "point " << i << " of " << n;
+              }
+            }
+            ++run;
           }
         }
       }
     }
+    first = false;
   });
 }
 

@@ -156,7 +156,10 @@ CheckResult lagrangeOnAnOrbit(Executor& ex, int side) {
   for (std::size_t i = 0; i < n; ++i) {
     double v[3];
     lagrangeInterp(count, samples.data(), 0.0, dt, t[i], 3, 8, v);
-    if (st[i] != PointStatus::ok || !sameBits(v[0], x[i])) ++r.failedPoints;
+    // The batch evaluates the same polynomial in powers of tau: the seed's values to 1e-12.
+    if (st[i] != PointStatus::ok || !(std::abs(v[0] - x[i]) <= 1e-12 * std::abs(v[0]))) {
+      ++r.failedPoints;
+    }
     r.maxError = std::max({r.maxError, std::abs(x[i] - radius * std::cos(omega * t[i])),
                            std::abs(y[i] - radius * std::sin(omega * t[i]))});
   }

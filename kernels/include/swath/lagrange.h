@@ -49,6 +49,20 @@ constexpr int lagrangeOrderLimit(int requestedOrder) noexcept {
   return even > kLagrangeMaxOrder ? kLagrangeMaxOrder : even;
 }
 
+/// The order used on interval `index` (0 <= index <= numTime - 2): the largest of 8, 6, 4, 2
+/// whose samples index - n/2 + 1 ... index + n/2 all exist, then lowered to orderLimit.
+constexpr int lagrangeOrderAt(int numTime, int index, int orderLimit) noexcept {
+  int order = 2;
+  if (index >= 3 && index < numTime - 4) {
+    order = 8;
+  } else if (index >= 2 && index < numTime - 3) {
+    order = 6;
+  } else if (index >= 1 && index < numTime - 2) {
+    order = 4;
+  }
+  return order < orderLimit ? order : orderLimit;
+}
+
 /// The stencil for `time`, for numTime >= 2 samples, delTime != 0 and orderLimit one of 2, 4, 6,
 /// 8 (from lagrangeOrderLimit). A NaN time gives NaN weights.
 inline LagrangeStencil lagrangeStencil(int numTime, double startTime, double delTime, double time,
@@ -63,15 +77,7 @@ inline LagrangeStencil lagrangeStencil(int numTime, double startTime, double del
   const int index = static_cast<int>(clamped);
   const double tau = fractionalIndex - clamped;
 
-  int order = 2;
-  if (index >= 3 && index < numTime - 4) {
-    order = 8;
-  } else if (index >= 2 && index < numTime - 3) {
-    order = 6;
-  } else if (index >= 1 && index < numTime - 2) {
-    order = 4;
-  }
-  order = std::min(order, orderLimit);
+  const int order = lagrangeOrderAt(numTime, index, orderLimit);
 
   LagrangeStencil s;
   s.order = order;

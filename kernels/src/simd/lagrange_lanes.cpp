@@ -1,12 +1,13 @@
-// Lagrange interpolation of an equally spaced ephemeris (lagrange.h) as SIMD lanes, in two
-// passes per vector of times. Across points: each lane's fractional index, interval and tau,
-// and the full order's weights from tau with the order's constant inverse denominators (no
-// division but the fractional index's, as the scalar face). Then point by point: the weighted
-// sum of the stencil's samples, a sample's three components as one vector (loaded from the
-// time-major array: the fourth lane is the next sample's x, computed and discarded), so that
-// there is no gather and each component sums in increasing j, the scalar face's order. A lane
-// of lower order (a time within order/2 samples of either end) takes its stencil from the
-// scalar lagrangeStencil and the same sum: every lane gives the scalar face's bits.
+// Lagrange interpolation of an equally spaced ephemeris (lagrange.h) as SIMD lanes. Each
+// interval's polynomial is rewritten once per batch in powers of tau (lagrange_power_form.h:
+// a table of the intervals the batch's times fall in, or each point's own for a batch with
+// fewer points than intervals); then per vector of times: each lane's fractional index,
+// interval and tau across points, and point by point the polynomial by Estrin's scheme, a row
+// of coefficients (x, y, z, 0) as one vector. Not the scalar face's bits: the same polynomial
+// in another basis, within a few ulps of the samples' magnitude (1e-12 relative, the issue's
+// rule; tests/kernels/lagrange_batch_test.cpp). A time outside the data (extrapolation), NaN
+// or infinite, and an interval whose samples the power form refuses (non-finite, huge) take
+// the scalar face's Lagrange form in their lane alone: its bits, as before.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "simd/lagrange_lanes.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
@@ -19,6 +20,15 @@
 #include <swath/batch_status.h>
 #include <swath/lagrange.h>
 #include <swath/simd_target.h>
+
+#include "lagrange_power_form.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <vector>
 
 HWY_BEFORE_NAMESPACE();
 namespace swath::simd::HWY_NAMESPACE {
@@ -44,36 +54,112 @@ HWY_INLINE void CombineOne(const double* weight, std::size_t weightStride, int u
   for (std::size_t k = 0; k < kRowParts; ++k) hn::Store(sum[k], d4, result + k * kRowLanes);
 }
 
-/// The same sums for a whole vector of points of one order, the points interleaved: a point's
-/// sum is a chain of Order dependent additions, so one point at a time waits on their latency.
-/// first[p] points at component 0 of point p's first sample, whose Order samples are
-/// consecutive and none the array's last.
+/// Each point's interval polynomial at its tau, by Estrin's scheme (pairs c_2q + c_2q+1 tau,
+/// then powers tau^2 and tau^4: three dependent products and sums, not Order). form[p] is
+/// point p's coefficients (lagrange_power_form.h; c_m loaded as (x, y, z, c_m+1's x), the
+/// fourth lane discarded); power[0..2][p] its tau, tau^2 and tau^4.
 template <int Order, std::size_t kPoints>
-HWY_INLINE void CombineVector(const double (*weights)[kMaxLanes], const double* const* first,
-                              double (*result)[4]) {
+HWY_INLINE void EvaluateVector(const double* const* form,
+                               const double (*power)[kMaxLanes], double (*result)[4]) {
   const D4 d4;
-  hn::Vec<D4> sum[kPoints][kRowParts];
+  constexpr int kPairs = Order / 2;
   for (std::size_t p = 0; p < kPoints; ++p) {
-    for (std::size_t k = 0; k < kRowParts; ++k) sum[p][k] = hn::Zero(d4);
-  }
-  for (int j = 0; j < Order; ++j) {
-    for (std::size_t p = 0; p < kPoints; ++p) {
-      const auto w = hn::Set(d4, weights[j][p]);
-      for (std::size_t k = 0; k < kRowParts; ++k) {
-        sum[p][k] =
-            hn::Add(sum[p][k], hn::Mul(w, hn::LoadU(d4, first[p] + 3 * j + k * kRowLanes)));
-      }
-    }
-  }
-  for (std::size_t p = 0; p < kPoints; ++p) {
+    const auto t = hn::Set(d4, power[0][p]);
+    const auto t2 = hn::Set(d4, power[1][p]);
+    const auto t4 = hn::Set(d4, power[2][p]);
     for (std::size_t k = 0; k < kRowParts; ++k) {
-      hn::Store(sum[p][k], d4, result[p] + k * kRowLanes);
+      const double* row = form[p] + k * kRowLanes;
+      hn::Vec<D4> pair[kPairs];
+      for (int q = 0; q < kPairs; ++q) {
+        pair[q] = hn::Add(hn::LoadU(d4, row + 6 * q), hn::Mul(hn::LoadU(d4, row + 6 * q + 3), t));
+      }
+      hn::Vec<D4> sum = pair[0];
+      if constexpr (kPairs >= 2) sum = hn::Add(sum, hn::Mul(pair[1], t2));
+      if constexpr (kPairs == 3) sum = hn::Add(sum, hn::Mul(pair[2], t4));
+      if constexpr (kPairs == 4) {
+        sum = hn::Add(sum, hn::Mul(hn::Add(pair[2], hn::Mul(pair[3], t2)), t4));
+      }
+      hn::Store(sum, d4, result[p] + k * kRowLanes);
     }
   }
 }
 
-/// The whole batch at one order limit (a template parameter, so that the weights' products
-/// and the sums unroll and stay in registers).
+/// The power forms of the intervals a batch's times fall in: a table of the intervals
+/// [first, first + count) when the batch has at least as many points, else each point's own,
+/// computed as it comes (the same function either way, so the same bits whatever the slicing).
+class PowerForms {
+ public:
+  PowerForms(const EphemerisSamples& e, int first, int count, std::size_t points)
+      : e_(e), first_(first) {
+    if (count <= 0 || static_cast<std::size_t>(count) > points) return;
+    // One double more: the last coefficient's vector reads it as its discarded fourth lane.
+    forms_.assign(static_cast<std::size_t>(count) * kLagrangePowerFormSize + 1, 0.0);
+    usable_.resize(static_cast<std::size_t>(count));
+    allUsable_ = true;
+    for (int k = 0; k < count; ++k) {
+      usable_[k] = lagrangePowerForm(e.count, e.values, first + k, e.orderLimit,
+                                     forms_.data() + k * kLagrangePowerFormSize);
+      allUsable_ = allUsable_ && usable_[k];
+    }
+  }
+
+  /// A table of every interval, each usable: a time inside the data finds its form at
+  /// table() + 24 interval, and its value is finite (lagrangePowerForm).
+  bool whole() const {
+    return allUsable_ && first_ == 0 &&
+           usable_.size() == static_cast<std::size_t>(e_.count - 1);
+  }
+  const double* table() const { return forms_.data(); }
+
+  /// Interval `index`'s power form, or nullptr where lagrangePowerForm refuses it; `scratch`
+  /// holds it when there is no table.
+  const double* at(int index, double* scratch) const {
+    if (forms_.empty()) {
+      return lagrangePowerForm(e_.count, e_.values, index, e_.orderLimit, scratch) ? scratch
+                                                                                    : nullptr;
+    }
+    const std::size_t k = static_cast<std::size_t>(index - first_);
+    return usable_[k] ? forms_.data() + k * kLagrangePowerFormSize : nullptr;
+  }
+
+ private:
+  const EphemerisSamples& e_;
+  int first_;
+  std::vector<double> forms_;
+  std::vector<char> usable_;
+  bool allUsable_ = false;
+};
+
+/// The intervals [first, last] that the batch's finite times fall in (first > last if none).
+HWY_INLINE void IntervalRange(const EphemerisSamples& e, const double* times, std::size_t n,
+                              int& first, int& last) {
+  const Dd d;
+  const std::size_t lanes = hn::Lanes(d);
+  const double inf = std::numeric_limits<double>::infinity();
+  Vd lowest = hn::Set(d, inf), highest = hn::Set(d, -inf);
+  for (std::size_t i = 0; i < n; i += lanes) {
+    const std::size_t count = std::min(lanes, n - i);
+    const Vd t = count == lanes ? hn::LoadU(d, times + i) : LoadPadded(d, times + i, count);
+    const auto finite = hn::IsFinite(t);
+    lowest = hn::Min(lowest, hn::IfThenElse(finite, t, hn::Set(d, inf)));
+    highest = hn::Max(highest, hn::IfThenElse(finite, t, hn::Set(d, -inf)));
+  }
+  first = 1;
+  last = 0;
+  const double low = hn::GetLane(hn::MinOfLanes(d, lowest));
+  const double high = hn::GetLane(hn::MaxOfLanes(d, highest));
+  if (!(low <= high)) return;
+  // The interval lagrangeStencil takes, monotone in the time (decreasing for delTime < 0).
+  const auto interval = [&](double time) {
+    const double clamped = std::trunc((time - e.startTime) / e.delTime);
+    return static_cast<int>(std::clamp(clamped, 0.0, static_cast<double>(e.count - 2)));
+  };
+  first = std::min(interval(low), interval(high));
+  last = std::max(interval(low), interval(high));
+}
+
+/// The whole batch at one order limit (a template parameter, so that the polynomials unroll
+/// and stay in registers).
 template <int Order>
 HWY_INLINE void LagrangeAtOrder(const EphemerisSamples& e, const double* HWY_RESTRICT times,
                                 double* HWY_RESTRICT x, double* HWY_RESTRICT y,
@@ -83,23 +169,41 @@ HWY_INLINE void LagrangeAtOrder(const EphemerisSamples& e, const double* HWY_RES
   constexpr std::size_t kLanes = hn::MaxLanes(Dd());
   static_assert(kLanes <= kMaxLanes);
   const std::size_t lanes = hn::Lanes(d);
-  constexpr int order = Order;
-  constexpr int half = order / 2;
   const Vd start = hn::Set(d, e.startTime), spacing = hn::Set(d, e.delTime);
   const Vd lastInterval = hn::Set(d, static_cast<double>(e.count - 2)), zero = hn::Zero(d);
-  const double* inverse = kLagrangeInverseDenominators[half - 1];
-  constexpr int firstNode = 1 - half;
-  // The last sample has no next x to fill its fourth lane: read it from a padded copy. A
-  // point left to the one-point path reads zeros in the interleaved sums (then overwritten).
+  const double lastIndex = static_cast<double>(e.count - 1);
+  // A batch of at least as many points as intervals tabulates them all; a smaller one only
+  // those its times fall in (or none, computing each point's form: cheaper than a table of
+  // more intervals than points).
+  int firstInterval = 0, lastIntervalUsed = e.count - 2;
+  if (n < static_cast<std::size_t>(e.count - 1)) {
+    IntervalRange(e, times, n, firstInterval, lastIntervalUsed);
+  }
+  const PowerForms forms(e, firstInterval, lastIntervalUsed - firstInterval + 1, n);
+  // The last sample has no next x to fill its fourth lane: read it from a padded copy.
   HWY_ALIGN double lastSample[4] = {};
   const double* last = e.values + 3 * static_cast<std::size_t>(e.count - 1);
   std::copy(last, last + 3, lastSample);
-  HWY_ALIGN double zeros[3 * kLagrangeMaxOrder + 1] = {};
+  // A point left to the one-point path evaluates zeros in the vector pass (then overwritten).
+  static const double kZeroForm[kLagrangePowerFormSize + 1] = {};
   HWY_ALIGN double interval[kMaxLanes];
-  HWY_ALIGN double weights[kLagrangeMaxOrder][kMaxLanes];
+  HWY_ALIGN double fraction[kMaxLanes];
+  HWY_ALIGN double power[3][kMaxLanes];
   HWY_ALIGN double result[kMaxLanes][4];
-  const double* first[kMaxLanes];
+  double scratch[kMaxLanes][kLagrangePowerFormSize + 1] = {};
+  const double* form[kMaxLanes];
   bool alone[kMaxLanes];
+  // The fast path's form addresses: table + 192 interval (bytes), from the bits of the
+  // interval plus 2^52, which are 2^52's plus the interval (a whole number below 2^52 sits in
+  // the low bits of the mantissa), in unsigned arithmetic modulo 2^64.
+  const hn::RebindToUnsigned<Dd> du;
+  static_assert(kLagrangePowerFormSize * sizeof(double) == 192);
+  const bool whole = forms.whole();
+  const Vd twoTo52 = hn::Set(d, 0x1p52);
+  const auto formOffset = hn::Set(du, reinterpret_cast<std::uint64_t>(forms.table()) -
+                                          std::uint64_t{0x4330000000000000} * 192);
+  const Vd lastIndexV = hn::Set(d, lastIndex);
+  HWY_ALIGN std::uint64_t formAddress[kMaxLanes];
   for (std::size_t i = 0; i < n; i += lanes) {
     const std::size_t count = std::min(lanes, n - i);
     const Vd t = count == lanes ? hn::LoadU(d, times + i) : LoadPadded(d, times + i, count);
@@ -108,37 +212,49 @@ HWY_INLINE void LagrangeAtOrder(const EphemerisSamples& e, const double* HWY_RES
     clamped = hn::IfThenElse(hn::Lt(clamped, lastInterval), clamped, lastInterval);
     clamped = hn::IfThenElse(hn::Gt(clamped, zero), clamped, zero);
     hn::Store(clamped, d, interval);
+    hn::Store(fractionalIndex, d, fraction);
     const Vd tau = hn::Sub(fractionalIndex, clamped);
-    Vd before[kLagrangeMaxOrder], after[kLagrangeMaxOrder];
-    before[0] = hn::Set(d, 1.0);
-    for (int j = 1; j < order; ++j) {
-      before[j] = hn::Mul(before[j - 1], hn::Sub(tau, hn::Set(d, firstNode + j - 1)));
-    }
-    after[order - 1] = hn::Set(d, 1.0);
-    for (int j = order - 2; j >= 0; --j) {
-      after[j] = hn::Mul(after[j + 1], hn::Sub(tau, hn::Set(d, firstNode + j + 1)));
-    }
-    for (int j = 0; j < order; ++j) {
-      hn::Store(hn::Mul(hn::Mul(before[j], after[j]), hn::Set(d, inverse[j])), d, weights[j]);
-    }
-    // Read the weights back from memory: one broadcasting load each (a load port), where g++
+    const Vd tau2 = hn::Mul(tau, tau);
+    hn::Store(tau, d, power[0]);
+    hn::Store(tau2, d, power[1]);
+    hn::Store(hn::Mul(tau2, tau2), d, power[2]);
+    // Read the powers back from memory: one broadcasting load each (a load port), where g++
     // would otherwise broadcast from registers with a lane permute each (the shuffle port).
-    asm volatile("" : : "r"(&weights[0][0]) : "memory");
+    asm volatile("" : : "r"(&power[0][0]) : "memory");
+    if (whole && count == lanes &&
+        hn::AllTrue(d, hn::And(hn::Ge(fractionalIndex, zero), hn::Le(fractionalIndex, lastIndexV)))) {
+      const auto bits = hn::BitCast(du, hn::Add(clamped, twoTo52));
+      hn::Store(hn::Add(hn::Add(hn::ShiftLeft<7>(bits), hn::ShiftLeft<6>(bits)), formOffset),
+                du, formAddress);
+      for (std::size_t p = 0; p < lanes; ++p) {
+        form[p] = reinterpret_cast<const double*>(formAddress[p]);
+      }
+      EvaluateVector<Order, kLanes>(form, power, result);
+      Vd vx, vy, vz, unused;
+      hn::LoadInterleaved4(d, &result[0][0], vx, vy, vz, unused);
+      hn::StoreU(vx, d, x + i);
+      hn::StoreU(vy, d, y + i);
+      hn::StoreU(vz, d, z + i);
+      static_assert(static_cast<int>(PointStatus::ok) == 0);
+      std::memset(static_cast<void*>(status + i), 0, lanes * sizeof(PointStatus));
+      continue;
+    }
     bool anyAlone = false;
     for (std::size_t p = 0; p < lanes; ++p) {
-      const int index = static_cast<int>(interval[p]);
-      // The full order where half - 1 <= index < count - half (lagrangeStencil's rule), and
-      // the last sample, index + half, read through its padded copy.
-      alone[p] = index < half - 1 || index + half >= e.count - 1;
+      // Inside the data (0 <= tau <= 1) the power form; beyond it, extrapolating, and for
+      // samples it refuses, the Lagrange form of the scalar face.
+      const bool inside = fraction[p] >= 0.0 && fraction[p] <= lastIndex;
+      form[p] = inside ? forms.at(static_cast<int>(interval[p]), scratch[p]) : nullptr;
+      alone[p] = form[p] == nullptr;
       anyAlone = anyAlone || alone[p];
-      first[p] = alone[p] ? zeros : e.values + 3 * static_cast<std::size_t>(index - half + 1);
+      if (alone[p]) form[p] = kZeroForm;
     }
-    CombineVector<Order, kLanes>(weights, first, result);
+    EvaluateVector<Order, kLanes>(form, power, result);
     if (anyAlone) {
       for (std::size_t p = 0; p < count; ++p) {
         if (!alone[p]) continue;
         const LagrangeStencil stencil =
-            lagrangeStencil(e.count, e.startTime, e.delTime, times[i + p], order);
+            lagrangeStencil(e.count, e.startTime, e.delTime, times[i + p], Order);
         const double* rows[kLagrangeMaxOrder];
         for (int j = 0; j < stencil.order; ++j) {
           const int sample = stencil.first + j;

@@ -6,7 +6,9 @@
 ///
 /// Every lane loop computes the same operations in the same order as the per-point function
 /// of the scalar face, without FMA (-ffp-contract=off, and no MulAdd), so every target gives
-/// the scalar face's bits.
+/// the scalar face's bits; but for Lagrange inside the data, which evaluates the same
+/// polynomial in powers of tau (lagrange_lanes.cpp): the same bits under every target, the
+/// scalar face's values to 1e-12 relative.
 
 #include <swath/distortion/newton_solver.h>
 #include <swath/distortion_models.h>
@@ -53,7 +55,8 @@ struct EphemerisSamples {
   int orderLimit;        ///< lagrangeOrderLimit of the requested order: 2, 4, 6 or 8
 };
 
-/// lagrangeInterpPoint (vectorLength 3) per time, with its closed-form status.
+/// lagrangeInterpPoint (vectorLength 3) per time, to 1e-12 relative, with its closed-form
+/// status.
 void lagrangeInterp3(const EphemerisSamples& e, const double* times, double* x, double* y,
                      double* z, PointStatus* status, std::size_t n);
 
