@@ -152,7 +152,7 @@ TEST(SimdTarget, JitterBothWaysGivesTheScalarBitsUnderEveryTarget) {
         },
         -5.0, 1030.0);
     for (const JitterParams* params : {&p, &q}) {
-      for (int maxIts : {0, 1, 3, 30}) {
+      for (int maxIts : {0, 1, 2, 3, 30}) {
         SCOPED_TRACE(maxIts);
         expectScalarBits(
             [&](auto& a, auto& b, auto& r0, auto& r1, auto& st) {

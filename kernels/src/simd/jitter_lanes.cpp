@@ -4,7 +4,8 @@
 // from that table; smaller batches evaluate both polynomials per lane, term for term as
 // jitterPolynomial does. addJitter iterates every lane until it converges, a converged lane
 // keeping its value while the others go on, so each point takes exactly the steps the scalar
-// face takes.
+// face takes; the first two steps run without asking whether the vector is done, four
+// vectors side by side.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "simd/jitter_lanes.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
@@ -16,6 +17,7 @@
 
 #include <swath/simd_target.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -69,8 +71,10 @@ struct PolynomialJitter {
   }
 };
 
-/// Each lane's jitter from the table of every line's jitter; a NaN line takes the
-/// polynomials' value at a NaN time.
+/// Each lane's jitter from the table of every line's jitter (a line's two values side by
+/// side: one cache line for both gathers); a NaN line takes the polynomials' value at a NaN
+/// time. (Regrouping 16-byte loads of the pairs by shuffles instead of gathering measured
+/// the same on AVX2.)
 struct TabledJitter {
   const JitterTable& table;
   Vd lastLine;
@@ -78,10 +82,11 @@ struct TabledJitter {
   HWY_INLINE Vi Index(Dd d, Vd line) const { return NearestLineIndex(d, lastLine, line); }
 
   HWY_INLINE void At(Dd d, Vi index, hn::Mask<Dd> nan, Vd& lineJitter, Vd& sampleJitter) const {
+    const Vi twice = hn::Add(index, index);
     lineJitter = hn::IfThenElse(nan, hn::Set(d, table.lineAtNaN),
-                                hn::GatherIndex(d, table.line, index));
+                                hn::GatherIndex(d, table.lineSample, twice));
     sampleJitter = hn::IfThenElse(nan, hn::Set(d, table.sampleAtNaN),
-                                  hn::GatherIndex(d, table.sample, index));
+                                  hn::GatherIndex(d, table.lineSample + 1, twice));
   }
 };
 
@@ -114,38 +119,74 @@ void RemoveJitter(const JitterParams& p, const JitterTable* table, const double*
   }
 }
 
-/// addJitterPoint per lane; `converged` says which lanes reached the tolerance. An iterate
-/// whose lanes all keep their nearest line (and none is NaN) keeps its jitter: the same
-/// values, without evaluating or gathering them again.
-template <class Jitter>
-HWY_INLINE void AddJitterLanes(Dd d, const Jitter& jitter, Vd tolerance, int maxIts, Vd line,
-                               Vd sample, Vd& currentLine, Vd& currentSample,
-                               hn::Mask<Dd>& converged) {
+/// One step of addJitterPoint per lane, given the current iterate's jitter: the test, then
+/// the next iterate where the lane has not converged (a converged lane keeps its iterate).
+HWY_INLINE void AddJitterStep(Vd tolerance, Vd line, Vd sample, Vd jl, Vd js, Vd& currentLine,
+                              Vd& currentSample, hn::Mask<Dd>& converged) {
+  const Vd dl = hn::Sub(currentLine, jl);
+  const Vd ds = hn::Sub(currentSample, js);
+  const auto close = hn::And(hn::Lt(hn::Abs(hn::Sub(dl, line)), tolerance),
+                             hn::Lt(hn::Abs(hn::Sub(ds, sample)), tolerance));
+  converged = hn::Or(converged, close);
+  currentLine = hn::IfThenElse(converged, currentLine, hn::Sub(hn::Add(line, currentLine), dl));
+  currentSample =
+      hn::IfThenElse(converged, currentSample, hn::Sub(hn::Add(sample, currentSample), ds));
+}
+
+/// Steps taken before asking whether every lane has converged. A point's jitter depends on
+/// its nearest line only, so it converges at the second test unless its first step crossed a
+/// half line (about as often as the jitter's size in lines: a quarter of the points on the
+/// bench's image), then at the third unless the second crossed one again (the jitter changes
+/// by about 1e-3 line from one line to the next). Steps past a lane's convergence leave it as
+/// it is, so the count changes no value, only the work: measured on AVX2, two (then the
+/// checked loop for the vectors with a point that changed line) beat three and one.
+inline constexpr int kUncheckedSteps = 2;
+
+/// addJitterPoint per lane for K vectors at once; converged[k] says which lanes reached the
+/// tolerance. The unchecked steps run the K vectors' chains side by side (each step waits on
+/// the previous one's nearest line and look-up: one vector alone is latency-bound); then each
+/// vector goes on alone, where an iterate whose lanes all keep their nearest line (and none
+/// is NaN) keeps its jitter: the same values, without looking them up again.
+template <std::size_t K, class Jitter>
+HWY_INLINE void AddJitterLanes(Dd d, const Jitter& jitter, Vd tolerance, int maxIts,
+                               const Vd* line, const Vd* sample, Vd* currentLine,
+                               Vd* currentSample, hn::Mask<Dd>* converged) {
   const hn::RebindToSigned<Dd> di;
-  currentLine = line;
-  currentSample = sample;
-  converged = hn::FirstN(d, 0);
-  Vi heldIndex = hn::Zero(di);
-  bool held = false;  // jl, js are the jitter of heldIndex, no lane NaN
-  Vd jl = hn::Zero(d), js = hn::Zero(d);
-  for (int iteration = 0; iteration < maxIts && !hn::AllTrue(d, converged); ++iteration) {
-    const Vi index = jitter.Index(d, currentLine);
-    const auto nan = hn::IsNaN(currentLine);
-    if (!held || !hn::AllTrue(di, hn::Eq(index, heldIndex)) || !hn::AllFalse(d, nan)) {
-      jitter.At(d, index, nan, jl, js);
-      heldIndex = index;
-      held = hn::AllFalse(d, nan);
+  Vd jl[K], js[K];
+  for (std::size_t k = 0; k < K; ++k) {
+    jl[k] = js[k] = hn::Zero(d);
+    currentLine[k] = line[k];
+    currentSample[k] = sample[k];
+    converged[k] = hn::FirstN(d, 0);
+  }
+  const int unchecked = std::min(maxIts, kUncheckedSteps);
+  for (int iteration = 0; iteration < unchecked; ++iteration) {
+    for (std::size_t k = 0; k < K; ++k) {
+      jitter.At(d, jitter.Index(d, currentLine[k]), hn::IsNaN(currentLine[k]), jl[k], js[k]);
+      AddJitterStep(tolerance, line[k], sample[k], jl[k], js[k], currentLine[k],
+                    currentSample[k], converged[k]);
     }
-    const Vd dl = hn::Sub(currentLine, jl);
-    const Vd ds = hn::Sub(currentSample, js);
-    const auto close = hn::And(hn::Lt(hn::Abs(hn::Sub(dl, line)), tolerance),
-                               hn::Lt(hn::Abs(hn::Sub(ds, sample)), tolerance));
-    converged = hn::Or(converged, close);
-    currentLine = hn::IfThenElse(converged, currentLine, hn::Sub(hn::Add(line, currentLine), dl));
-    currentSample =
-        hn::IfThenElse(converged, currentSample, hn::Sub(hn::Add(sample, currentSample), ds));
+  }
+  for (std::size_t k = 0; k < K; ++k) {
+    Vi heldIndex = hn::Zero(di);
+    bool held = false;  // jl, js are the jitter of heldIndex, no lane NaN
+    for (int iteration = unchecked; iteration < maxIts && !hn::AllTrue(d, converged[k]);
+         ++iteration) {
+      const Vi index = jitter.Index(d, currentLine[k]);
+      const auto nan = hn::IsNaN(currentLine[k]);
+      if (!held || !hn::AllTrue(di, hn::Eq(index, heldIndex)) || !hn::AllFalse(d, nan)) {
+        jitter.At(d, index, nan, jl[k], js[k]);
+        heldIndex = index;
+        held = hn::AllFalse(d, nan);
+      }
+      AddJitterStep(tolerance, line[k], sample[k], jl[k], js[k], currentLine[k],
+                    currentSample[k], converged[k]);
+    }
   }
 }
+
+/// Vectors whose chains run side by side (AddJitterLanes).
+inline constexpr std::size_t kInterleavedVectors = 4;
 
 template <class Jitter>
 void AddJitterWith(const Jitter& jitter, const double* line, const double* sample,
@@ -156,14 +197,10 @@ void AddJitterWith(const Jitter& jitter, const double* line, const double* sampl
   const Vd tol = hn::Set(d, tolerance);
   const Vd one = hn::Set(d, 1.0);
   HWY_ALIGN double convergedFlags[kMaxLanes];
-  for (std::size_t i = 0; i < n; i += lanes) {
-    const std::size_t count = std::min(lanes, n - i);
+  // Stores the vector of points [i, i + count) and their statuses.
+  const auto finish = [&](std::size_t i, std::size_t count, Vd l, Vd s, Vd jl, Vd js,
+                          hn::Mask<Dd> converged) {
     const bool full = count == lanes;
-    const Vd l = full ? hn::LoadU(d, line + i) : LoadPadded(d, line + i, count);
-    const Vd s = full ? hn::LoadU(d, sample + i) : LoadPadded(d, sample + i, count);
-    Vd jl, js;
-    hn::Mask<Dd> converged;
-    AddJitterLanes(d, jitter, tol, maxIts, l, s, jl, js, converged);
     if (full) {
       hn::StoreU(jl, d, outLine + i);
       hn::StoreU(js, d, outSample + i);
@@ -175,7 +212,7 @@ void AddJitterWith(const Jitter& jitter, const double* line, const double* sampl
     if (full && hn::AllTrue(d, hn::And(converged, finite))) {
       static_assert(static_cast<int>(PointStatus::ok) == 0);
       std::memset(static_cast<void*>(status + i), 0, lanes * sizeof(PointStatus));
-      continue;
+      return;
     }
     hn::Store(hn::IfThenElseZero(converged, one), d, convergedFlags);
     for (std::size_t j = 0; j < count; ++j) {
@@ -183,6 +220,29 @@ void AddJitterWith(const Jitter& jitter, const double* line, const double* sampl
                       : convergedFlags[j] != 0.0         ? PointStatus::ok
                                                          : PointStatus::notConverged;
     }
+  };
+  constexpr std::size_t K = kInterleavedVectors;
+  std::size_t i = 0;
+  for (; i + K * lanes <= n; i += K * lanes) {
+    Vd l[K], s[K], jl[K], js[K];
+    hn::Mask<Dd> converged[K];
+    for (std::size_t k = 0; k < K; ++k) {
+      l[k] = hn::LoadU(d, line + i + k * lanes);
+      s[k] = hn::LoadU(d, sample + i + k * lanes);
+    }
+    AddJitterLanes<K>(d, jitter, tol, maxIts, l, s, jl, js, converged);
+    for (std::size_t k = 0; k < K; ++k) {
+      finish(i + k * lanes, lanes, l[k], s[k], jl[k], js[k], converged[k]);
+    }
+  }
+  for (; i < n; i += lanes) {
+    const std::size_t count = std::min(lanes, n - i);
+    const Vd l = count == lanes ? hn::LoadU(d, line + i) : LoadPadded(d, line + i, count);
+    const Vd s = count == lanes ? hn::LoadU(d, sample + i) : LoadPadded(d, sample + i, count);
+    Vd jl, js;
+    hn::Mask<Dd> converged;
+    AddJitterLanes<1>(d, jitter, tol, maxIts, &l, &s, &jl, &js, &converged);
+    finish(i, count, l, s, jl, js, converged);
   }
 }
 
@@ -220,12 +280,11 @@ class JitterTableFor {
     if (n < lines) return;
     values_.resize(2 * lines);
     for (std::size_t i = 0; i < lines; ++i) {
-      values_[i] = jitterPolynomial(p.lineCoeffs, p.lineTimes[i]);
-      values_[lines + i] = jitterPolynomial(p.sampleCoeffs, p.lineTimes[i]);
+      values_[2 * i] = jitterPolynomial(p.lineCoeffs, p.lineTimes[i]);
+      values_[2 * i + 1] = jitterPolynomial(p.sampleCoeffs, p.lineTimes[i]);
     }
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    table_ = JitterTable{values_.data(), values_.data() + lines,
-                         jitterPolynomial(p.lineCoeffs, nan),
+    table_ = JitterTable{values_.data(), jitterPolynomial(p.lineCoeffs, nan),
                          jitterPolynomial(p.sampleCoeffs, nan)};
   }
 

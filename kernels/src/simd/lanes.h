@@ -31,10 +31,10 @@ void pixelFromMap(const GeoTransformInverse& inv, const double* x, const double*
                   double* line, double* sample, PointStatus* status, std::size_t n);
 
 /// Every image line's jitter (jitterPolynomial at its exposure time), and the polynomials'
-/// value at a NaN time, for batches that gather instead of evaluating.
+/// value at a NaN time, for batches that look them up instead of evaluating.
 struct JitterTable {
-  const double* line;    ///< one value per image line
-  const double* sample;  ///< one value per image line
+  /// line k's line jitter at [2 k], its sample jitter at [2 k + 1]
+  const double* lineSample;
   double lineAtNaN;
   double sampleAtNaN;
 };
