@@ -71,10 +71,10 @@ struct PolynomialJitter {
   }
 };
 
-/// Each lane's jitter from the table of every line's jitter (a line's two values side by
-/// side: one cache line for both gathers); a NaN line takes the polynomials' value at a NaN
-/// time. (Regrouping 16-byte loads of the pairs by shuffles instead of gathering measured
-/// the same on AVX2.)
+/// Each lane's jitter from the table of every line's jitter; a NaN line takes the
+/// polynomials' value at a NaN time. (A line's two values side by side in one array, and
+/// 16-byte loads of such pairs regrouped by shuffles instead of gathers, measured no better
+/// on AVX2.)
 struct TabledJitter {
   const JitterTable& table;
   Vd lastLine;
@@ -82,11 +82,10 @@ struct TabledJitter {
   HWY_INLINE Vi Index(Dd d, Vd line) const { return NearestLineIndex(d, lastLine, line); }
 
   HWY_INLINE void At(Dd d, Vi index, hn::Mask<Dd> nan, Vd& lineJitter, Vd& sampleJitter) const {
-    const Vi twice = hn::Add(index, index);
     lineJitter = hn::IfThenElse(nan, hn::Set(d, table.lineAtNaN),
-                                hn::GatherIndex(d, table.lineSample, twice));
+                                hn::GatherIndex(d, table.line, index));
     sampleJitter = hn::IfThenElse(nan, hn::Set(d, table.sampleAtNaN),
-                                  hn::GatherIndex(d, table.lineSample + 1, twice));
+                                  hn::GatherIndex(d, table.sample, index));
   }
 };
 
@@ -280,11 +279,12 @@ class JitterTableFor {
     if (n < lines) return;
     values_.resize(2 * lines);
     for (std::size_t i = 0; i < lines; ++i) {
-      values_[2 * i] = jitterPolynomial(p.lineCoeffs, p.lineTimes[i]);
-      values_[2 * i + 1] = jitterPolynomial(p.sampleCoeffs, p.lineTimes[i]);
+      values_[i] = jitterPolynomial(p.lineCoeffs, p.lineTimes[i]);
+      values_[lines + i] = jitterPolynomial(p.sampleCoeffs, p.lineTimes[i]);
     }
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    table_ = JitterTable{values_.data(), jitterPolynomial(p.lineCoeffs, nan),
+    table_ = JitterTable{values_.data(), values_.data() + lines,
+                         jitterPolynomial(p.lineCoeffs, nan),
                          jitterPolynomial(p.sampleCoeffs, nan)};
   }
 

@@ -33,8 +33,8 @@ void pixelFromMap(const GeoTransformInverse& inv, const double* x, const double*
 /// Every image line's jitter (jitterPolynomial at its exposure time), and the polynomials'
 /// value at a NaN time, for batches that look them up instead of evaluating.
 struct JitterTable {
-  /// line k's line jitter at [2 k], its sample jitter at [2 k + 1]
-  const double* lineSample;
+  const double* line;    ///< one value per image line
+  const double* sample;  ///< one value per image line
   double lineAtNaN;
   double sampleAtNaN;
 };
