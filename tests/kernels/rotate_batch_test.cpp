@@ -1,10 +1,13 @@
 #include <gtest/gtest.h>
+#include <swath/batch_status.h>
 #include <swath/rotate_batch.h>
 #include <swath/utilities.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "bitwise.h"
+#include "simd_targets.h"
 
 namespace swath {
 namespace {
@@ -38,6 +41,39 @@ TEST(RotateBatch, ZeroQuaternionGivesNaNAndOutOfDomain) {
   rotateVectorsByQuatBatch({0.0, 0.0, 0.0, 0.0}, {x, y, z}, {x, y, z}, st);
   EXPECT_EQ(st[0], PointStatus::outOfDomain);
   EXPECT_TRUE(std::isnan(x[0]));
+}
+
+TEST(RotateBatch, GivesTheScalarBitsAndStatusesUnderEveryTarget) {
+  const std::array<double, 9> r = {0.36, 0.48, -0.8, -0.8, 0.6, 0.0, 0.48, 0.64, 0.6};
+  const double specials[] = {std::nan(""), INFINITY, -INFINITY, 1e308, -0.0};
+  test::forEachSimdTarget([&](const std::string&) {
+    for (std::size_t n : {0, 1, 2, 3, 5, 8, 9, 17, 513, 1500}) {
+      SCOPED_TRACE(n);
+      auto x = test::uniform(n, -3e6, 3e6, n + 1), y = test::uniform(n, -3e6, 3e6, n + 2),
+           z = test::uniform(n, -3e6, 3e6, n + 3);
+      for (std::size_t i = 0; i < n; i += 5) (i % 3 == 0 ? x : i % 3 == 1 ? y : z)[i] = specials[(i / 5) % 5];
+      for (bool inPlace : {false, true}) {
+        std::vector<double> ox = x, oy = y, oz = z;
+        std::vector<PointStatus> st(n, PointStatus::singular);
+        if (inPlace) {
+          rotateVectorsBatch(r, {ox, oy, oz}, {ox, oy, oz}, st);
+        } else {
+          std::fill(ox.begin(), ox.end(), 7.0);
+          rotateVectorsBatch(r, {x, y, z}, {ox, oy, oz}, st);
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+          const double ex = r[0] * x[i] + r[1] * y[i] + r[2] * z[i];
+          const double ey = r[3] * x[i] + r[4] * y[i] + r[5] * z[i];
+          const double ez = r[6] * x[i] + r[7] * y[i] + r[8] * z[i];
+          ASSERT_TRUE(test::sameBits(ex, ox[i])) << "vector " << i;
+          ASSERT_TRUE(test::sameBits(ey, oy[i])) << "vector " << i;
+          ASSERT_TRUE(test::sameBits(ez, oz[i])) << "vector " << i;
+          ASSERT_EQ(closedFormStatus(finite3(x[i], y[i], z[i]), finite3(ex, ey, ez)), st[i])
+              << "vector " << i << (inPlace ? " in place" : "");
+        }
+      }
+    }
+  });
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <swath/error.h>
 #include <swath/focal_plane_batch.h>
 #include <swath/jitter.h>
+#include <swath/ray_intersection_batch.h>
+#include <swath/rotate_batch.h>
 #include <swath/rotation_matrix.h>
 #include <swath/sensors/frame_model.h>
 #include <swath/sensors/sensor_state_builder.h>
@@ -83,6 +85,9 @@ FrameModel::FrameModel(FrameState state)
                 state_.imageId + ": the sensor quaternion has no direction", kFunction);
   }
   rotationMatrixFromQuatXyzw(q, cameraToBody_.data());
+  for (int row = 0; row < 3; ++row) {
+    for (int col = 0; col < 3; ++col) bodyToCamera_[3 * row + col] = cameraToBody_[3 * col + row];
+  }
 
   solve_.precision = kDistortionPrecisionMm;
   surface_ = makeRaySurface(state_.ellipsoid.semiMajorM, state_.ellipsoid.semiMinorM,
@@ -130,33 +135,36 @@ void FrameModel::groundChunk(std::size_t offset, std::size_t count, LineSampleIn
                           XyOut{{ux, count}, {uy, count}}, {distortionStatus, count}, solve_);
   }
 
-  const double* m = cameraToBody_.data();
-  const double f = state_.interior.focalLengthMm;
-  const double* c = state_.positionM.data();
-  const bool oneHeight = heightsM.size() == 1;
-  const InflatedSurface common = inflatedSurface(surface_, heightsM[0]);
+  // The frame camera looks along +z: the ray of (x, y) is M (x, y, f). Rotation and
+  // intersection by their SIMD batch kernels (the one-point formulas' bits), for every point;
+  // a point whose distortion removal failed keeps that status and no ray.
+  double fz[kChunk];
+  std::fill(fz, fz + count, state_.interior.focalLengthMm);
+  double rayX[kChunk];
+  double rayY[kChunk];
+  double rayZ[kChunk];
+  PointStatus rayStatus[kChunk];
+  rotateVectorsBatch(cameraToBody_, XyzIn{{ux, count}, {uy, count}, {fz, count}},
+                     XyzOut{{rayX, count}, {rayY, count}, {rayZ, count}}, {rayStatus, count});
+  const std::span<double> precision =
+      precisionM.empty() ? precisionM : precisionM.subspan(offset, count);
+  intersectAtHeightBatch(surface_, state_.positionM.data(),
+                         XyzIn{{rayX, count}, {rayY, count}, {rayZ, count}},
+                         heightsM.size() == 1 ? heightsM : heightsM.subspan(offset, count),
+                         ground.subview(offset, count), precision, status.subspan(offset, count));
   for (std::size_t k = 0; k < count; ++k) {
     const std::size_t i = offset + k;
     const PointStatus ds = distortionStatus[k];
-    RayHit hit;
-    if (ds == PointStatus::ok || ds == PointStatus::singular) {
-      // The frame camera looks along +z: the ray of (x, y) is M (x, y, f).
-      const double d[3] = {m[0] * ux[k] + m[1] * uy[k] + m[2] * f,
-                           m[3] * ux[k] + m[4] * uy[k] + m[5] * f,
-                           m[6] * ux[k] + m[7] * uy[k] + m[8] * f};
-      hit = intersectAtHeight(surface_,
-                              oneHeight ? common : inflatedSurface(surface_, heightsM[i]), c, d);
-      if (ds == PointStatus::singular && hit.status == PointStatus::ok) {
-        hit.status = PointStatus::singular;
-      }
-    } else {
-      hit.status = ds;
+    if (ds == PointStatus::ok) continue;
+    if (ds == PointStatus::singular) {
+      if (status[i] == PointStatus::ok) status[i] = PointStatus::singular;
+      continue;
     }
-    ground.x[i] = hit.x;
-    ground.y[i] = hit.y;
-    ground.z[i] = hit.z;
-    if (!precisionM.empty()) precisionM[i] = hit.achievedPrecisionM;
-    status[i] = hit.status;
+    ground.x[i] = kNaN;
+    ground.y[i] = kNaN;
+    ground.z[i] = kNaN;
+    if (!precision.empty()) precision[k] = kInf;
+    status[i] = ds;
   }
 }
 
@@ -169,24 +177,31 @@ void FrameModel::imageChunk(std::size_t offset, std::size_t count, XyzIn ground,
   double dy[kChunk];
   PointStatus distortionStatus[kChunk];
   PointStatus viewStatus[kChunk];
-  const double* m = cameraToBody_.data();
   const double f = state_.interior.focalLengthMm;
   const double* c = state_.positionM.data();
+  // v = M^T (X - C), the point in camera coordinates, by the rotation's SIMD lanes (the
+  // transposed matrix's rows summed in the same order: the scalar formula's bits).
+  double px[kChunk];
+  double py[kChunk];
+  double pz[kChunk];
   for (std::size_t k = 0; k < count; ++k) {
-    const std::size_t i = offset + k;
-    const double px = ground.x[i] - c[0];
-    const double py = ground.y[i] - c[1];
-    const double pz = ground.z[i] - c[2];
-    // v = M^T (X - C), the point in camera coordinates.
-    const double vx = m[0] * px + m[3] * py + m[6] * pz;
-    const double vy = m[1] * px + m[4] * py + m[7] * pz;
-    const double vz = m[2] * px + m[5] * py + m[8] * pz;
-    const bool finite = std::isfinite(px) && std::isfinite(py) && std::isfinite(pz);
+    px[k] = ground.x[offset + k] - c[0];
+    py[k] = ground.y[offset + k] - c[1];
+    pz[k] = ground.z[offset + k] - c[2];
+  }
+  double vx[kChunk];
+  double vy[kChunk];
+  double vz[kChunk];
+  rotateVectorsBatch(bodyToCamera_, XyzIn{{px, count}, {py, count}, {pz, count}},
+                     XyzOut{{vx, count}, {vy, count}, {vz, count}}, {viewStatus, count});
+  for (std::size_t k = 0; k < count; ++k) {
+    const bool finite = std::isfinite(px[k]) && std::isfinite(py[k]) && std::isfinite(pz[k]);
     // Only a point in front of the camera (v_z > 0) is seen by a pixel.
+    const bool seen = finite && vz[k] > 0.0;
     viewStatus[k] = !finite ? PointStatus::invalidInput
-                            : (vz > 0.0 ? PointStatus::ok : PointStatus::outOfDomain);
-    ux[k] = viewStatus[k] == PointStatus::ok ? f * vx / vz : 0.0;
-    uy[k] = viewStatus[k] == PointStatus::ok ? f * vy / vz : 0.0;
+                            : (seen ? PointStatus::ok : PointStatus::outOfDomain);
+    ux[k] = seen ? f * vx[k] / vz[k] : 0.0;
+    uy[k] = seen ? f * vy[k] / vz[k] : 0.0;
   }
   if (count == 1) {
     const DistortionPoint p = applyDistortionPoint(distortion_, ux[0], uy[0], solve_);

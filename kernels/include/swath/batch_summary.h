@@ -5,8 +5,11 @@
 
 #include <swath/point_status.h>
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <span>
 
@@ -46,13 +49,30 @@ struct BatchSummary {
 
   /// The summary of `statuses`, whose first element is point `offset` of the whole batch.
   static BatchSummary of(std::span<const PointStatus> statuses, std::size_t offset = 0) {
+    static_assert(sizeof(PointStatus) == 1 && static_cast<int>(PointStatus::ok) == 0);
     BatchSummary s;
-    for (std::size_t i = 0; i < statuses.size(); ++i) {
-      const PointStatus st = statuses[i];
-      ++s.counts[static_cast<std::size_t>(st)];
-      if (st != PointStatus::ok && s.firstFailureIndex == kNoFailure) {
-        s.firstFailureIndex = offset + i;
-        s.firstFailureStatus = st;
+    const std::size_t n = statuses.size();
+    std::size_t i = 0;
+    while (i < n) {
+      // Eight ok points are a zero word: counted at once, since a count per point is a chain
+      // of increments of one counter through memory, several cycles a point.
+      if (i + 8 <= n) {
+        std::uint64_t word;
+        std::memcpy(&word, statuses.data() + i, sizeof word);
+        if (word == 0) {
+          s.counts[0] += 8;
+          i += 8;
+          continue;
+        }
+      }
+      const std::size_t end = std::min(n, i + 8);
+      for (; i < end; ++i) {
+        const PointStatus st = statuses[i];
+        ++s.counts[static_cast<std::size_t>(st)];
+        if (st != PointStatus::ok && s.firstFailureIndex == kNoFailure) {
+          s.firstFailureIndex = offset + i;
+          s.firstFailureStatus = st;
+        }
       }
     }
     return s;

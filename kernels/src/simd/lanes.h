@@ -14,6 +14,7 @@
 #include <swath/geo_transform.h>
 #include <swath/jitter.h>
 #include <swath/point_status.h>
+#include <swath/ray_intersection.h>
 
 #include <cstddef>
 
@@ -27,6 +28,19 @@ void mapFromPixel(const GeoTransform& gt, const double* line, const double* samp
                   double* y, PointStatus* status, std::size_t n);
 void pixelFromMap(const GeoTransformInverse& inv, const double* x, const double* y,
                   double* line, double* sample, PointStatus* status, std::size_t n);
+
+/// out = R in per vector (R row-major), with its closed-form status (batch_status.h).
+void rotateVectors(const double* rowMajor, const double* inX, const double* inY,
+                   const double* inZ, double* outX, double* outY, double* outZ,
+                   PointStatus* status, std::size_t n);
+
+/// intersectAtHeight per ray for one height whose inflated ellipsoid is the surface itself
+/// (`inflated.exact` and `inflated.valid`: h = 0 or a sphere), from the sensor at c.
+/// `precision` may be null.
+void intersectExactHeight(const RaySurface& surface, const InflatedSurface& inflated,
+                          const double c[3], const double* dx, const double* dy,
+                          const double* dz, double* x, double* y, double* z, double* precision,
+                          PointStatus* status, std::size_t n);
 
 /// Every image line's jitter (jitterPolynomial at its exposure time), and the polynomials'
 /// value at a NaN time, for batches that gather instead of evaluating.

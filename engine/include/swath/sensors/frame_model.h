@@ -105,6 +105,7 @@ class FrameModel {
   FocalPlaneAffine affine_;
   SolveOptions solve_;
   std::array<double, 9> cameraToBody_{};  ///< row-major, from the normalised quaternion
+  std::array<double, 9> bodyToCamera_{};  ///< its transpose
   RaySurface surface_;
   /// Pixels per focal-plane mm (max norm): turns a focal-plane residual into pixels.
   double pixelsPerMm_ = 0.0;

@@ -1,0 +1,23 @@
+#pragma once
+/// Many rays from one sensor meeting the surface at a height (ray_intersection.h), as one
+/// batch: the frame camera's imageToGround, whose rays share their origin.
+
+#include <swath/batch_summary.h>
+#include <swath/ray_intersection.h>
+#include <swath/soa_views.h>
+
+#include <span>
+
+namespace swath {
+
+/// intersectAtHeight(surface, c, d_i, h_i) per ray d_i: points, their achieved precision (m;
+/// `precisionM` may be empty) and statuses, each the one-ray face's bits. `heightsM` holds
+/// one height for every ray or one per ray. At one height that is closed form (h = 0 or a
+/// sphere) the rays run as SIMD lanes; other heights take Newton along each ray, one ray at a
+/// time.
+BatchSummary intersectAtHeightBatch(const RaySurface& surface, const double c[3],
+                                    XyzIn directions, std::span<const double> heightsM,
+                                    XyzOut points, std::span<double> precisionM,
+                                    std::span<PointStatus> status);
+
+}  // namespace swath
