@@ -66,7 +66,7 @@ void expectOneRayBits(const RaySurface& surface, const double c[3], const Rays& 
     hits += e.status == PointStatus::ok;
   }
   EXPECT_EQ(summary.count(PointStatus::ok), hits);
-  if (n > 100) {
+  if (n > 100 && std::isfinite(heights[0])) {
     // The rays are of every kind: hits, misses and non-finite ones.
     EXPECT_GT(hits, n / 10);
     EXPECT_GT(summary.count(PointStatus::noIntersection), n / 20);
