@@ -5,17 +5,32 @@
 ///
 ///     remove (closed form):  r = |d|,  ux = dx + (a0 + a1 r + a2 r^2 + a3 r^3) + bx,
 ///                                     uy = dy + (b0 + b1 r + b2 r^2 + b3 r^3) + by
-///     apply:                 Newton on the 2-D map (newton_solver.h).
+///     apply:                 Newton on the 2-D map (newton_solver.h), from the closed-form
+///                            approximate inverse below (distortStart).
 ///
 /// Coefficients: 10, [bx, a0, a1, a2, a3, by, b0, b1, b2, b3] (boresight bx, by and a0, b0 in
 /// mm; a1, b1 unitless; a2, b2 in mm^-1; a3, b3 in mm^-2). Coordinates in mm; the focal length
 /// is not used. The a1 r term makes the map a cone at the origin: there the Jacobian takes the
 /// radial derivative as 0 (its one-sided value along no direction in particular).
+///
+/// The apply start. With w = u - (a0 + bx, b0 + by) and B(r) = (a1 + a2 r + a3 r^2,
+/// b1 + b2 r + b3 r^2), the map is u = d + (a0 + bx, b0 + by) + r B(r), r = |d|, so the
+/// distorted point is d = w - r B(r) once r is known, and r solves the scalar equation
+/// h(r) = |w - r B(r)|^2 - r^2 = 0. The start takes r0 = |w| - w . B(|w|) (first order in B),
+/// one Newton step on h (no square root: h and h' are polynomials in r), and d = w - r1 B(r1).
+/// d's error is the error of r1 times |B + r B'|, small itself: on Kaguya TC's detector below
+/// 1e-10 mm, so that the 2-D Newton that follows stops after its first step. No data-dependent
+/// branch, one square root and one division, against a map evaluation (a square root) per
+/// fixed-point step of newton_solver.h's generic start. It is used where
+/// kappa(|w|) = |B| + |w| |B'| (max over x and y) is at most kStartSlope, found once per model
+/// (startRadiusMm); other points take the generic start.
 
 #include <swath/distortion.h>
 #include <swath/distortion/lanes.h>
 #include <swath/distortion/model_support.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <span>
 #include <string_view>
@@ -34,13 +49,74 @@ struct KaguyaLism {
 
   static constexpr bool acceptsCount(std::size_t n) { return n == 10; }
 
+  /// The largest kappa (file comment) at which distortStart is used: there the start's error
+  /// is below 1e-8 mm (1e-10 mm on the detector, 4e-9 mm at the corners of the bench's 22 mm
+  /// square where kappa reaches 0.009; 4e-6 mm at kappa = 0.017).
+  static constexpr double kStartSlope = 0.01;
+
   struct Params {
     double bx, a0, a1, a2, a3;
     double by, b0, b1, b2, b3;
+    /// distortStart covers |u - (a0 + bx, b0 + by)| < startRadiusMm.
+    double startRadiusMm;
   };
 
   static Params params(std::span<const double> c, double /*focalLengthMm*/) {
-    return {c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8], c[9]};
+    Params p{c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8], c[9], 0.0};
+    p.startRadiusMm = startRadius(p);
+    return p;
+  }
+
+  /// kappa of the file comment at radius r.
+  static double startSlope(const Params& p, double r) {
+    const double bx = std::abs(p.a1 + r * (p.a2 + r * p.a3));
+    const double by = std::abs(p.b1 + r * (p.b2 + r * p.b3));
+    const double slopeX = std::abs(p.a2 + 2.0 * p.a3 * r);
+    const double slopeY = std::abs(p.b2 + 2.0 * p.b3 * r);
+    return std::max(bx, by) + r * std::max(slopeX, slopeY);
+  }
+
+  /// The first radius at which kappa exceeds kStartSlope (0 when it does at the centre), found
+  /// on radii 1 % apart from 1e-3 mm to 1e5 mm (a focal plane far larger than any detector),
+  /// then by bisection to 1e-6 of the radius.
+  static double startRadius(const Params& p) {
+    if (!(startSlope(p, 0.0) <= kStartSlope)) return 0.0;
+    double inside = 0.0;
+    for (double r = 1e-3; r <= 1e5; r *= 1.01) {
+      if (!(startSlope(p, r) <= kStartSlope)) {
+        double outside = r;
+        while (outside - inside > 1e-6 * outside) {
+          const double mid = 0.5 * (inside + outside);
+          (startSlope(p, mid) <= kStartSlope ? inside : outside) = mid;
+        }
+        return inside;
+      }
+      inside = r;
+    }
+    return inside;
+  }
+
+  /// The apply start of the file comment in (x, y); returns the lanes it covers.
+  template <class T>
+  static MaskOf<T> distortStart(const Params& p, const T& ux, const T& uy, T& x, T& y) {
+    const T wx = ux - (p.a0 + p.bx);
+    const T wy = uy - (p.b0 + p.by);
+    const T rho = sqrtOf(T(wx * wx + wy * wy));
+    const T r0 = rho - (wx * (p.a1 + rho * (p.a2 + rho * p.a3)) +
+                        wy * (p.b1 + rho * (p.b2 + rho * p.b3)));
+    const T bx0 = p.a1 + r0 * (p.a2 + r0 * p.a3);
+    const T by0 = p.b1 + r0 * (p.b2 + r0 * p.b3);
+    const T vx = wx - r0 * bx0;
+    const T vy = wy - r0 * by0;
+    const T h = vx * vx + vy * vy - r0 * r0;
+    const T slope = -2.0 * (vx * (bx0 + r0 * (p.a2 + 2.0 * p.a3 * r0)) +
+                            vy * (by0 + r0 * (p.b2 + 2.0 * p.b3 * r0))) -
+                    2.0 * r0;
+    // h' = -2 r (1 + O(kappa)) < 0 but at the centre, where r0 = 0 is already the root.
+    const T r1 = select(slope < 0.0, T(r0 - h / slope), r0);
+    x = wx - r1 * (p.a1 + r1 * (p.a2 + r1 * p.a3));
+    y = wy - r1 * (p.b1 + r1 * (p.b2 + r1 * p.b3));
+    return rho < p.startRadiusMm;
   }
 
   template <class T>
