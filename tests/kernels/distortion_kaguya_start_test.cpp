@@ -52,7 +52,8 @@ TEST(KaguyaLismStart, IsWithinATenthOfANanometreOnTheDetector) {
   RecordProperty("worst_start_error_mm", std::to_string(worst));
 }
 
-// The bench's square (distortion_bench_sets.cpp) reaches 31 mm from the centre at its corners.
+// The bench's square (distortion_bench_sets.cpp) reaches 31.2 mm from the start's centre at
+// its corners.
 TEST(KaguyaLismStart, IsWithin1e8MmOverTheBenchSquare) {
   const DistortionModel model = test::cameraModel<KaguyaLism>();
   const double worst = worstStartError(model, 22.0, 61);
@@ -64,7 +65,7 @@ TEST(KaguyaLismStart, IsWithin1e8MmOverTheBenchSquare) {
 // the edge.
 TEST(KaguyaLismStart, RadiusIsWhereTheSlopeBoundIsFirstReached) {
   const KaguyaLism::Params p = paramsOf(test::cameraModel<KaguyaLism>());
-  ASSERT_GT(p.startRadiusMm, 31.0);
+  ASSERT_GT(p.startRadiusMm, 31.2);
   for (int k = 0; k <= 1000; ++k) {
     const double r = p.startRadiusMm * k / 1000.0;
     EXPECT_LE(KaguyaLism::startSlope(p, r), KaguyaLism::kStartSlope) << r;

@@ -49,10 +49,11 @@ struct KaguyaLism {
 
   static constexpr bool acceptsCount(std::size_t n) { return n == 10; }
 
-  /// The largest kappa (file comment) at which distortStart is used: there the start's error
-  /// is below 1e-8 mm (1e-10 mm on the detector, 4e-9 mm at the corners of the bench's 22 mm
-  /// square where kappa reaches 0.009; 4e-6 mm at kappa = 0.017).
-  static constexpr double kStartSlope = 0.01;
+  /// The largest kappa (file comment) at which distortStart is used. For Kaguya TC the start's
+  /// error is 2e-11 mm on the detector, 4.5e-9 mm at 31 mm (the corners of the bench's 22 mm
+  /// square, kappa 0.018), 1.3e-8 mm at kappa 0.021, 3.2e-7 mm at kappa 0.037: below the
+  /// default precision (1e-6 mm), so that Newton stops after one step, up to this bound.
+  static constexpr double kStartSlope = 0.02;
 
   struct Params {
     double bx, a0, a1, a2, a3;
