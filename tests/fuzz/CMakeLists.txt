@@ -113,6 +113,7 @@ add_test(NAME fuzz.raster_inputs
   COMMAND ${CMAKE_COMMAND}
     -DFUZZER=${raster_fuzzer}
     -DCORPUS=${CMAKE_CURRENT_BINARY_DIR}/raster_corpus
+    -DREGRESSIONS=${CMAKE_CURRENT_SOURCE_DIR}/regressions/raster
     -DSECONDS=${SWATH_FUZZ_SECONDS}
     -DSEED=${SWATH_FUZZ_SEED}
     -DRUNS=${SWATH_FUZZ_RUNS}
