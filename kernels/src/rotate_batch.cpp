@@ -1,6 +1,5 @@
 #include "simd/lanes.h"
 
-#include <swath/batch_status.h>
 #include <swath/rotate_batch.h>
 #include <swath/rotation_matrix.h>
 

@@ -179,27 +179,36 @@ TEST(DemIntersector, ClosedFormOnAnEquirectangularDemMeetsTheSamePointsAsOgr) {
   EXPECT_GT(ok, 200);
 }
 
+/// The adaptive march's hits beside the fixed half-pixel march's: the same statuses, and the
+/// same points (1e-5 m) where both hit. Returns the adaptive hits; `ok` counts both hitting.
+Hits expectTheFixedMarchsCrossings(const Scene& s, const Pixels& p, const std::string& what,
+                                   int& ok) {
+  Hits adaptive(p.line.size()), fixed(p.line.size());
+  DemIntersectionOptions everyHalfPixel;
+  everyHalfPixel.adaptiveSteps = false;
+  DemIntersector(s.model, s.dem).intersect({p.line, p.sample}, adaptive.out(), adaptive.status);
+  DemIntersector(s.model, s.dem, everyHalfPixel)
+      .intersect({p.line, p.sample}, fixed.out(), fixed.status);
+  EXPECT_EQ(adaptive.status, fixed.status) << what;
+  ok = 0;
+  for (std::size_t k = 0; k < p.line.size(); ++k) {
+    if (adaptive.status[k] != PointStatus::ok || fixed.status[k] != PointStatus::ok) continue;
+    ++ok;
+    EXPECT_NEAR(adaptive.x[k], fixed.x[k], 1e-5) << what << " " << k;
+    EXPECT_NEAR(adaptive.y[k], fixed.y[k], 1e-5) << what << " " << k;
+    EXPECT_NEAR(adaptive.z[k], fixed.z[k], 1e-5) << what << " " << k;
+  }
+  return adaptive;
+}
+
 TEST(DemIntersector, AdaptiveStepsMeetTheSameCrossingsAsTheFixedMarch) {
   SWATH_REQUIRE_SHARED();
   // Rough relief, twice the synthetic DEM's usual, under a line scanner and a frame camera.
   for (const auto& [isd, pixelM] : {std::pair{"ctx_isd.json", 20.0}, {"messmdis_isd.json", 400.0}}) {
     const Scene s = sceneFor(isd, 256, pixelM, 2.0);
     const Pixels p = gridOfPixels(s.model, 40);
-    Hits adaptive(p.line.size()), fixed(p.line.size());
-    DemIntersectionOptions everyHalfPixel;
-    everyHalfPixel.adaptiveSteps = false;
-    DemIntersector(s.model, s.dem).intersect({p.line, p.sample}, adaptive.out(), adaptive.status);
-    DemIntersector(s.model, s.dem, everyHalfPixel)
-        .intersect({p.line, p.sample}, fixed.out(), fixed.status);
-    EXPECT_EQ(adaptive.status, fixed.status) << isd;
     int ok = 0;
-    for (std::size_t k = 0; k < p.line.size(); ++k) {
-      if (adaptive.status[k] != PointStatus::ok || fixed.status[k] != PointStatus::ok) continue;
-      ++ok;
-      EXPECT_NEAR(adaptive.x[k], fixed.x[k], 1e-5) << isd << " " << k;
-      EXPECT_NEAR(adaptive.y[k], fixed.y[k], 1e-5) << isd << " " << k;
-      EXPECT_NEAR(adaptive.z[k], fixed.z[k], 1e-5) << isd << " " << k;
-    }
+    const Hits adaptive = expectTheFixedMarchsCrossings(s, p, isd, ok);
     EXPECT_GT(ok, 300) << isd;
     EXPECT_GT(checkHits(s, p, adaptive), 300) << isd;
   }
@@ -223,22 +232,15 @@ TEST(DemIntersector, AWallInTheDemKeepsTheFirstCrossingsOfTheFixedMarch) {
   const Scene w{std::move(s.model), DemSurface(grid, std::move(heights))};
   EXPECT_GT(w.dem.largestNeighbourStepM(), 1000.0);
   const Pixels p = gridOfPixels(w.model, 60);
-  Hits adaptive(p.line.size()), fixed(p.line.size());
-  DemIntersectionOptions everyHalfPixel;
-  everyHalfPixel.adaptiveSteps = false;
-  DemIntersector(w.model, w.dem).intersect({p.line, p.sample}, adaptive.out(), adaptive.status);
-  DemIntersector(w.model, w.dem, everyHalfPixel).intersect({p.line, p.sample}, fixed.out(), fixed.status);
   // (Before the march halved its steps back from the DEM's edge, one ray here, crossing the
   // terrain within a pixel of the edge, had a hit in one march and none in the other.)
-  EXPECT_EQ(adaptive.status, fixed.status);
-  int ok = 0, onWall = 0;
+  int ok = 0;
+  const Hits adaptive = expectTheFixedMarchsCrossings(w, p, "walled", ok);
+  int onWall = 0;
   for (std::size_t k = 0; k < p.line.size(); ++k) {
-    if (adaptive.status[k] != PointStatus::ok || fixed.status[k] != PointStatus::ok) continue;
-    ++ok;
-    EXPECT_NEAR(adaptive.x[k], fixed.x[k], 1e-5) << k;
-    EXPECT_NEAR(adaptive.y[k], fixed.y[k], 1e-5) << k;
-    EXPECT_NEAR(adaptive.z[k], fixed.z[k], 1e-5) << k;
-    if (adaptive.h[k] > w.dem.minHeightM() + 1000.0) ++onWall;
+    if (adaptive.status[k] == PointStatus::ok && adaptive.h[k] > w.dem.minHeightM() + 1000.0) {
+      ++onWall;
+    }
   }
   EXPECT_GT(ok, 1200);
   EXPECT_GT(onWall, 10);
