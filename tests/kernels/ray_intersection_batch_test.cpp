@@ -111,6 +111,73 @@ TEST(RayIntersectionBatch, GivesTheOneRayBitsUnderEveryTarget) {
   });
 }
 
+/// Lines from their own origins (intersectLinesAtHeightBatch) against placeSensor and
+/// intersectLineAtHeight line by line: bits, precisions and statuses.
+void expectOneLineBits(const RaySurface& surface, const Rays& origins, const Rays& lines,
+                       const std::vector<double>& heights) {
+  const std::size_t n = lines.x.size();
+  std::vector<double> x(n, 7.0), y(n, 7.0), z(n, 7.0), precision(n, 7.0);
+  std::vector<PointStatus> status(n, PointStatus::singular);
+  const BatchSummary summary =
+      intersectLinesAtHeightBatch(surface, {origins.x, origins.y, origins.z},
+                                  {lines.x, lines.y, lines.z}, heights, {x, y, z}, precision,
+                                  status);
+  std::size_t hits = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double c[3] = {origins.x[i], origins.y[i], origins.z[i]};
+    const double d[3] = {lines.x[i], lines.y[i], lines.z[i]};
+    const InflatedSurface inflated =
+        inflatedSurface(surface, heights.size() == 1 ? heights[0] : heights[i]);
+    RaySurface placed = surface;
+    placeSensor(placed, c, !inflated.exact);
+    const RayHit e = intersectLineAtHeight(placed, inflated, c, d);
+    ASSERT_EQ(e.status, status[i]) << "line " << i;
+    ASSERT_TRUE(sameBits(e.x, x[i])) << "line " << i;
+    ASSERT_TRUE(sameBits(e.y, y[i])) << "line " << i;
+    ASSERT_TRUE(sameBits(e.z, z[i])) << "line " << i;
+    ASSERT_TRUE(sameBits(e.achievedPrecisionM, precision[i])) << "line " << i;
+    hits += e.status == PointStatus::ok;
+  }
+  EXPECT_EQ(summary.count(PointStatus::ok), hits);
+  if (n > 100 && std::isfinite(heights[0])) {
+    EXPECT_GT(hits, n / 10);
+    EXPECT_GT(summary.count(PointStatus::noIntersection), n / 20);
+    EXPECT_GT(summary.count(PointStatus::invalidInput), n / 20);
+  }
+}
+
+TEST(RayIntersectionBatch, LinesFromTheirOwnOriginsGiveTheOneLineBitsUnderEveryTarget) {
+  const double a = 2439.4e3;
+  test::forEachSimdTarget([&](const std::string&) {
+    for (double b : {0.98 * a, a}) {
+      SCOPED_TRACE(b);
+      const double centre[3] = {3.1e6, -1.2e6, 0.9e6};
+      for (std::size_t n : {0, 1, 3, 5, 9, 17, 1500}) {
+        SCOPED_TRACE(n);
+        // Origins along an orbit-like box, every seventh inside the body (no crossing on the
+        // side it sees); lines of both orientations towards the body and away from it.
+        Rays origins{test::uniform(n, 2.6e6, 3.6e6, n + 1), test::uniform(n, -1.5e6, 1.5e6, n + 2),
+                     test::uniform(n, -1.0e6, 1.0e6, n + 3)};
+        for (std::size_t i = 0; i < n; i += 7) {
+          origins.x[i] *= 0.1;
+          origins.y[i] *= 0.1;
+          origins.z[i] *= 0.1;
+        }
+        const Rays lines = raysFrom(centre, a, n, n + 17);
+        const RaySurface surface = makeRaySurface(a, b, centre);
+        for (double h : {0.0, 2000.0}) {
+          SCOPED_TRACE(h);
+          expectOneLineBits(surface, origins, lines, {h});
+        }
+        expectOneLineBits(surface, origins, lines, {kNaN});
+        auto heights = test::uniform(n, -2000.0, 4000.0, n + 5);
+        for (std::size_t i = 0; i < n; i += 3) heights[i] = 0.0;
+        expectOneLineBits(surface, origins, lines, heights);
+      }
+    }
+  });
+}
+
 TEST(RayIntersectionBatch, WrongSizesAreRefusedByName) {
   const double c[3] = {3e6, 0.0, 0.0};
   const RaySurface surface = makeRaySurface(2e6, 2e6, c);

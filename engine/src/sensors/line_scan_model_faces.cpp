@@ -1,11 +1,16 @@
-// The line scanner's scalar and batch faces. Each resolves the distortion model once (per call
-// or per batch) and runs the per-point templates of line_scan_model_point.h, so a batch equals
-// the scalar calls bit for bit.
+// The line scanner's scalar and batch faces. The scalar faces and groundToImageBatch resolve
+// the distortion model once (per call or per batch) and run the per-point templates of
+// line_scan_model_point.h; imageToGroundBatch runs SoA passes over the SIMD kernels of the
+// same per-point formulas. Either way a batch equals the scalar calls bit for bit.
 #include "line_scan_model_point.h"
 #include "line_scan_projector.h"
 #include "sensors/batch_slices.h"
 
+#include <swath/distortion_batch.h>
 #include <swath/error.h>
+#include <swath/focal_plane_batch.h>
+#include <swath/pose_batch.h>
+#include <swath/ray_intersection_batch.h>
 #include <swath/execution/executor.h>
 #include <swath/sensors/line_scan_model.h>
 
@@ -32,29 +37,85 @@ void count(BatchSummary& s, std::size_t i, PointStatus st) {
   }
 }
 
-// [[gnu::flatten]]: the whole per-point chain (Lagrange, matrix, distortion, intersection)
-// inlined into the loop.
-template <class M>
-[[gnu::flatten]] BatchSummary imageToGroundLoop(const LineScanModel& m,
-                                                const typename M::Params& params,
-                                                LineSampleIn pixels,
-                                                std::span<const double> heights, XyzOut ground,
-                                                std::span<double> precision,
-                                                std::span<PointStatus> status,
-                                                const ImageToGroundOptions& o) {
-  BatchSummary summary;
-  const bool oneHeight = heights.size() == 1;
-  for (std::size_t i = 0; i < pixels.size(); ++i) {
-    const GroundResult g = line_scan::imageToGroundPoint<M>(
-        m, params, pixels.line[i], pixels.sample[i], heights[oneHeight ? 0 : i], o);
-    ground.x[i] = g.xyzM[0];
-    ground.y[i] = g.xyzM[1];
-    ground.z[i] = g.xyzM[2];
-    if (!precision.empty()) precision[i] = g.achievedPrecisionM;
-    status[i] = g.status;
-    count(summary, i, g.status);
+/// Points imageToGroundBatch stages at a time: the chunk's twenty SoA arrays (pose, focal
+/// plane, look) stay in L1, and each kernel still gets whole lane groups.
+constexpr std::size_t kChunk = 128;
+
+/// imageToGround of points [first, first + count) as SoA passes over SIMD kernels, each the
+/// scalar face's per-point operations (the same bits): line times, the pose at each time, the
+/// focal plane, the distortion's removal, the look through each pose, the line's crossing.
+void imageToGroundChunk(const LineScanModel& m, const RaySurface& surface, std::size_t first,
+                        std::size_t count, LineSampleIn pixels, std::span<const double> heights,
+                        XyzOut ground, std::span<double> precision,
+                        std::span<PointStatus> status) {
+  static constexpr double kZeros[kChunk] = {};
+  const LineScanState& st = m.state();
+  double times[kChunk];
+  for (std::size_t k = 0; k < count; ++k) {
+    times[k] = line_scan::lineTime(st, pixels.line[first + k]);
   }
-  return summary;
+  double c[3][kChunk];
+  double r[9][kChunk];
+  interpolatePosesBatch(m.poseEphemeris(), {times, count},
+                        PosesOut{{c[0], c[1], c[2]},
+                                 {r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8]}});
+  double fx[kChunk];
+  double fy[kChunk];
+  PointStatus distortionStatus[kChunk];
+  focalFromPixelBatch(m.focalPlane(),
+                      LineSampleIn{{kZeros, count}, pixels.sample.subspan(first, count)},
+                      XyOut{{fx, count}, {fy, count}}, {distortionStatus, count});
+  double ux[kChunk];
+  double uy[kChunk];
+  removeDistortionBatch(m.distortion(), XyIn{{fx, count}, {fy, count}},
+                        XyOut{{ux, count}, {uy, count}}, {distortionStatus, count},
+                        line_scan::distortionSolveOptions());
+  double dir[3][kChunk];
+  const double* const rows[9] = {r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8]};
+  bodyLooksBatch(st.zDirection, st.interior.focalLengthMm, {ux, count}, {uy, count}, rows,
+                 dir[0], dir[1], dir[2]);
+  const bool oneHeight = heights.size() == 1;
+  const std::span<double> chunkPrecision =
+      precision.empty() ? precision : precision.subspan(first, count);
+  intersectLinesAtHeightBatch(
+      surface, XyzIn{{c[0], count}, {c[1], count}, {c[2], count}},
+      XyzIn{{dir[0], count}, {dir[1], count}, {dir[2], count}},
+      oneHeight ? heights : heights.subspan(first, count), ground.subview(first, count),
+      chunkPrecision, status.subspan(first, count));
+  // The scalar face's answers where it stops before the intersection.
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t i = first + k;
+    PointStatus failed = PointStatus::ok;
+    if (!(std::isfinite(pixels.line[i]) && std::isfinite(pixels.sample[i]) &&
+          std::isfinite(heights[oneHeight ? 0 : i]))) {
+      failed = PointStatus::invalidInput;
+    } else if (distortionStatus[k] != PointStatus::ok) {
+      failed = PointStatus::outOfDomain;
+    }
+    if (failed == PointStatus::ok) continue;
+    ground.x[i] = line_scan::kNaN;
+    ground.y[i] = line_scan::kNaN;
+    ground.z[i] = line_scan::kNaN;
+    if (!chunkPrecision.empty()) chunkPrecision[k] = line_scan::kNaN;
+    status[i] = failed;
+  }
+}
+
+BatchSummary imageToGroundChunks(const LineScanModel& m, LineSampleIn pixels,
+                                 std::span<const double> heights, XyzOut ground,
+                                 std::span<double> precision, std::span<PointStatus> status,
+                                 const ImageToGroundOptions& o) {
+  RaySurface surface;
+  surface.semiMajorM = m.state().ellipsoid.semiMajorM;
+  surface.semiMinorM = m.state().ellipsoid.semiMinorM;
+  surface.desiredPrecisionM = o.precisionM;
+  surface.maxIterations = o.maxIterations;
+  const std::size_t n = status.size();
+  for (std::size_t first = 0; first < n; first += kChunk) {
+    imageToGroundChunk(m, surface, first, std::min(kChunk, n - first), pixels, heights, ground,
+                       precision, status);
+  }
+  return BatchSummary::of(status);
 }
 
 /// Evaluations the cold search may take before the secant takes over: real ISDs need one or two
@@ -184,11 +245,7 @@ BatchSummary LineScanModel::imageToGroundBatch(LineSampleIn pixels,
                                                const ImageToGroundOptions& options) const {
   batch_slices::checkImageToGround(kImageToGround, status.size(), pixels, heightsM, ground,
                                    precisionM);
-  return withModel(*this, [&](auto model, const auto& params) {
-    using M = typename decltype(model)::type;
-    return imageToGroundLoop<M>(*this, params, pixels, heightsM, ground, precisionM, status,
-                                options);
-  });
+  return imageToGroundChunks(*this, pixels, heightsM, ground, precisionM, status, options);
 }
 
 BatchSummary LineScanModel::groundToImageBatch(XyzIn ground, LineSampleOut pixels,

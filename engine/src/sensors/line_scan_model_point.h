@@ -7,6 +7,7 @@
 #include <swath/distortion/newton_solver.h>
 #include <swath/ellipsoid.h>
 #include <swath/focal_plane.h>
+#include <swath/pose_batch.h>
 #include <swath/ray_intersection.h>
 #include <swath/sensors/line_scan_model.h>
 
@@ -29,124 +30,6 @@ inline distortion::SolveOptions distortionSolveOptions() {
   return o;
 }
 
-/// 1 / prod_{i != j} (j - i) for the Lagrange orders 2, 4, 6, 8 (index order / 2 - 1): the
-/// reference divides by these integers; multiplying by their reciprocals changes a weight by
-/// at most an ulp and saves eight divisions per interpolation.
-struct LagrangeReciprocals {
-  double value[4][8] = {};
-  constexpr LagrangeReciprocals() {
-    for (int o = 0; o < 4; ++o) {
-      const int order = 2 * (o + 1);
-      for (int j = 0; j < order; ++j) {
-        double den = 1.0;
-        for (int i = 0; i < order; ++i) {
-          if (i != j) den *= static_cast<double>(j - i);
-        }
-        value[o][j] = 1.0 / den;
-      }
-    }
-  }
-};
-inline constexpr LagrangeReciprocals kLagrangeReciprocals{};
-
-/// Which nodes to combine, and with which weights: the reference's rule (lagrange.h): interval
-/// k = clamp(trunc(f), 0, n - 2), order 8, 6, 4 or 2 as the nodes exist, capped by the grid's
-/// limit; a one-node grid is constant.
-/// clamp(trunc(f), 0, last) for last >= 0, without a libm call (the baseline x86-64 target
-/// has no rounding instruction): clamped first, then converted, which truncates; on [0, last]
-/// truncation and floor agree. A NaN lands on `last` (its weights stay NaN).
-inline int clampedIndex(double f, int last) {
-  const double top = static_cast<double>(last);
-  double c = f < top ? f : top;
-  c = c > 0.0 ? c : 0.0;
-  return static_cast<int>(c);
-}
-
-struct Stencil {
-  int first = 0;
-  int order = 1;
-  double weight[8] = {1.0};
-};
-
-/// The weights of order O at tau, nodes 1 - O/2 ... O/2: products of (tau - m_i) before and
-/// after j, times the reciprocal denominators. O a compile-time constant, so the loops unroll.
-template <int O>
-inline void lagrangeWeights(double tau, double* weight) {
-  constexpr int kFirstNode = 1 - O / 2;
-  double before[O];
-  double after[O];
-  before[0] = 1.0;
-  for (int j = 1; j < O; ++j) before[j] = before[j - 1] * (tau - (kFirstNode + (j - 1)));
-  after[O - 1] = 1.0;
-  for (int j = O - 2; j >= 0; --j) after[j] = after[j + 1] * (tau - (kFirstNode + (j + 1)));
-  const double* reciprocal = kLagrangeReciprocals.value[O / 2 - 1];
-  for (int j = 0; j < O; ++j) weight[j] = before[j] * after[j] * reciprocal[j];
-}
-
-inline Stencil stencilAt(const LineScanModel::Grid& g, double time) {
-  Stencil s;
-  if (g.nodes < 2) return s;
-  const double f = (time - g.t0) / g.dt;
-  const int index = clampedIndex(f, g.nodes - 2);
-  const double tau = f - index;
-  int order = 2;
-  if (index >= 3 && index < g.nodes - 4) {
-    order = 8;
-  } else if (index >= 2 && index < g.nodes - 3) {
-    order = 6;
-  } else if (index >= 1 && index < g.nodes - 2) {
-    order = 4;
-  }
-  order = std::min(order, g.orderLimit);
-  s.order = order;
-  s.first = index - order / 2 + 1;
-  switch (order) {
-    case 8: lagrangeWeights<8>(tau, s.weight); break;
-    case 6: lagrangeWeights<6>(tau, s.weight); break;
-    case 4: lagrangeWeights<4>(tau, s.weight); break;
-    default: lagrangeWeights<2>(tau, s.weight); break;
-  }
-  return s;
-}
-
-template <int O, int N>
-inline void combineOrder(const Stencil& s, const double* values, double out[N]) {
-  const double* node = values + static_cast<long>(s.first) * N;
-  for (int c = 0; c < N; ++c) out[c] = s.weight[0] * node[c];
-  for (int j = 1; j < O; ++j) {
-    for (int c = 0; c < N; ++c) out[c] += s.weight[j] * node[j * N + c];
-  }
-}
-
-/// out = sum_j weight_j * node_{first + j}, N components per node, in increasing j.
-template <int N>
-inline void combine(const Stencil& s, const double* values, double out[N]) {
-  switch (s.order) {
-    case 8: combineOrder<8, N>(s, values, out); break;
-    case 6: combineOrder<6, N>(s, values, out); break;
-    case 4: combineOrder<4, N>(s, values, out); break;
-    case 2: combineOrder<2, N>(s, values, out); break;
-    default: combineOrder<1, N>(s, values, out); break;
-  }
-}
-
-/// Row-major body-from-sensor matrix of quaternion q = (x, y, z, w), any non-zero length: the
-/// homogeneous form (rotation_matrix.h) divided by |q|^2, which is the matrix of q / |q|.
-inline void matrixFromQuat(const double q[4], double r[9]) {
-  const double x = q[0], y = q[1], z = q[2], w = q[3];
-  const double inv = 1.0 / (x * x + y * y + z * z + w * w);
-  const double xx = x * x, yy = y * y, zz = z * z, ww = w * w;
-  r[0] = (xx - yy - zz + ww) * inv;
-  r[1] = 2.0 * (x * y - z * w) * inv;
-  r[2] = 2.0 * (x * z + y * w) * inv;
-  r[3] = 2.0 * (x * y + z * w) * inv;
-  r[4] = (-xx + yy - zz + ww) * inv;
-  r[5] = 2.0 * (y * z - x * w) * inv;
-  r[6] = 2.0 * (x * z - y * w) * inv;
-  r[7] = 2.0 * (y * z + x * w) * inv;
-  r[8] = (-xx - yy + zz + ww) * inv;
-}
-
 /// Time of image line `line`, relative to the centre time (notes §2.2: +0.5).
 inline double lineTime(const LineScanState& st, double line) {
   const auto& rate = st.lineScanRate;
@@ -164,16 +47,7 @@ struct Pose {
 };
 
 inline void poseAt(const LineScanModel& m, double time, Pose& p) {
-  const LineScanState& st = m.state();
-  const Stencil sp = stencilAt(m.positionGrid(), time);
-  combine<3>(sp, st.positionsM.data(), p.c);
-  if (m.sharedStencil()) {
-    combine<4>(sp, st.quatsXyzw.data(), p.q);
-  } else {
-    const Stencil sq = stencilAt(m.quatGrid(), time);
-    combine<4>(sq, st.quatsXyzw.data(), p.q);
-  }
-  matrixFromQuat(p.q, p.r);
+  interpolatePose(m.poseEphemeris(), time, p.c, p.q, p.r);
 }
 
 template <class M>
@@ -224,14 +98,7 @@ inline GroundResult intersectAtHeight(const double c[3], const double lineDir[3]
 /// rotated by the pose's matrix. Shared with the push frame.
 inline void bodyLookOf(const LineScanState& st, const Pose& pose, double ux, double uy,
                        double dir[3]) {
-  const double zd = st.zDirection;
-  const double lx = -ux * zd, ly = -uy * zd, lz = -st.interior.focalLengthMm;
-  const double inv = 1.0 / std::sqrt(lx * lx + ly * ly + lz * lz);
-  const double look[3] = {lx * inv, ly * inv, lz * inv};
-  const double* r = pose.r;
-  dir[0] = r[0] * look[0] + r[1] * look[1] + r[2] * look[2];
-  dir[1] = r[3] * look[0] + r[4] * look[1] + r[5] * look[2];
-  dir[2] = r[6] * look[0] + r[7] * look[1] + r[8] * look[2];
+  bodyLook(st.zDirection, st.interior.focalLengthMm, ux, uy, pose.r, dir);
 }
 
 /// The ray of pixel (line, sample): origin in pose.c, unit direction in dir. False where the

@@ -1,6 +1,7 @@
 #pragma once
-/// Many rays from one sensor meeting the surface at a height (ray_intersection.h), as one
-/// batch: the frame camera's imageToGround, whose rays share their origin.
+/// Many rays meeting the surface at a height (ray_intersection.h), as one batch: from one
+/// sensor (the frame camera's imageToGround, whose rays share their origin), or lines each
+/// from its own origin (the line scanner's).
 
 #include <swath/batch_summary.h>
 #include <swath/ray_intersection.h>
@@ -19,5 +20,14 @@ BatchSummary intersectAtHeightBatch(const RaySurface& surface, const double c[3]
                                     XyzIn directions, std::span<const double> heightsM,
                                     XyzOut points, std::span<double> precisionM,
                                     std::span<PointStatus> status);
+
+/// intersectLineAtHeight per line c_i + s d_i, each with its own origin (the line scanner's
+/// convention and sensor at each point's pose): each origin placed as placeSensor places it,
+/// the one-line face's bits, precisions and statuses. At one closed-form height the lines run
+/// as SIMD lanes; other heights take the one-line face, line by line.
+BatchSummary intersectLinesAtHeightBatch(const RaySurface& surface, XyzIn origins,
+                                         XyzIn directions, std::span<const double> heightsM,
+                                         XyzOut points, std::span<double> precisionM,
+                                         std::span<PointStatus> status);
 
 }  // namespace swath

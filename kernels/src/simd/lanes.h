@@ -16,6 +16,7 @@
 #include <swath/geo_transform.h>
 #include <swath/jitter.h>
 #include <swath/point_status.h>
+#include <swath/pose_batch.h>
 #include <swath/ray_intersection.h>
 
 #include <cstddef>
@@ -82,5 +83,22 @@ void removeDistortion(const DistortionModel& model, const double* inX, const dou
 void applyDistortion(const DistortionModel& model, const double* inX, const double* inY,
                      double* outX, double* outY, PointStatus* status, std::size_t n,
                      const distortion::SolveOptions& options);
+
+/// interpolatePose per time (the quaternions not kept); a vector of times with a lane off the
+/// grid's order-8 interior runs the scalar face for each of its points.
+void interpolatePoses(const PoseEphemeris& e, const double* times, const PosesOut& out,
+                      std::size_t n);
+/// bodyLook per point, through the matrix r[0..8][k] of point k.
+void bodyLooks(double zDirection, double focalLengthMm, const double* ux, const double* uy,
+               const double* const* r, double* dirX, double* dirY, double* dirZ, std::size_t n);
+
+/// intersectLineAtHeight per line (origin c_k, direction d_k) at one height whose inflated
+/// ellipsoid is the surface itself (`inflated.exact` and `inflated.valid`), with the
+/// rounding placeSensor gives each origin. `precision` may be null.
+void intersectLinesExactHeight(const RaySurface& surface, const InflatedSurface& inflated,
+                               const double* cx, const double* cy, const double* cz,
+                               const double* dx, const double* dy, const double* dz, double* x,
+                               double* y, double* z, double* precision, PointStatus* status,
+                               std::size_t n);
 
 }  // namespace swath::simd

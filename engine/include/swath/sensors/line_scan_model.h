@@ -34,6 +34,7 @@
 #include <swath/distortion_models.h>
 #include <swath/focal_plane.h>
 #include <swath/point_status.h>
+#include <swath/pose_interpolation.h>
 #include <swath/sensors/sensor_state.h>
 #include <swath/soa_views.h>
 
@@ -173,12 +174,7 @@ class LineScanModel {
 
   /// Implementation data, public so that the per-point code (a template on the distortion
   /// model, in the source files) can read it; not part of the API.
-  struct Grid {
-    int nodes = 0;  ///< vectors in the state's array
-    double t0 = 0.0;
-    double dt = 1.0;
-    int orderLimit = 8;
-  };
+  using Grid = LagrangeGrid;
   /// One node of groundToImage's look-up table: sensor position and the transposed attitude
   /// matrix (sensor from body) at table line lambda0 + j * lineStep.
   struct TableNode {
@@ -218,6 +214,11 @@ class LineScanModel {
   const Grid& positionGrid() const { return positionGrid_; }
   const Grid& quatGrid() const { return quatGrid_; }
   bool sharedStencil() const { return sharedStencil_; }
+  /// The positions and attitudes with their grids, as the pose kernels read them.
+  PoseEphemeris poseEphemeris() const {
+    return {positionGrid_, state_.positionsM.data(), quatGrid_, state_.quatsXyzw.data(),
+            sharedStencil_};
+  }
   const FocalPlaneAffine& focalPlane() const { return affine_; }
   const DistortionModel& distortion() const { return distortion_; }
   const Tables& tables() const { return tables_; }

@@ -1,0 +1,189 @@
+// The pose of pose_interpolation.h as SIMD lanes across points: the order-8 Lagrange stencil
+// of each lane's time (weights from the same products in the same order, the nodes by
+// gathers), the quaternion's matrix, and the look of a focal-plane point through each lane's
+// matrix. No FMA (as every lane file), so every target gives the scalar face's bits. A vector
+// with a lane near an end of its grid (a lower order there) or a NaN time runs the scalar
+// face for each of its points.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "simd/pose_lanes.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+
+#include <hwy/highway.h>
+
+#include "simd/lane_loops-inl.h"
+#include "simd/lanes.h"
+
+#include <swath/pose_batch.h>
+#include <swath/simd_target.h>
+
+HWY_BEFORE_NAMESPACE();
+namespace swath::simd::HWY_NAMESPACE {
+
+/// An order-8 stencil per lane: its first node and the eight weights.
+struct Stencil8 {
+  Vd firstNode;
+  Vd weight[8];
+};
+
+/// stencilAt's order-8 case on every lane; false when a lane needs another order (near an
+/// end of the grid, a capped order, a NaN time).
+HWY_INLINE bool Stencil8At(Dd d, const LagrangeGrid& g, Vd time, Stencil8& s) {
+  if (g.nodes < 8 || g.orderLimit < 8) return false;
+  const Vd f = hn::Div(hn::Sub(time, hn::Set(d, g.t0)), hn::Set(d, g.dt));
+  // clampedIndex: clamped, then truncated; a NaN lands on the last interval.
+  const Vd top = hn::Set(d, static_cast<double>(g.nodes - 2));
+  Vd clamped = hn::IfThenElse(hn::Lt(f, top), f, top);
+  const Vd zero = hn::Zero(d);
+  clamped = hn::IfThenElse(hn::Gt(clamped, zero), clamped, zero);
+  const Vd index = hn::Trunc(clamped);
+  const auto interior = hn::And(hn::Ge(index, hn::Set(d, 3.0)),
+                                hn::Lt(index, hn::Set(d, static_cast<double>(g.nodes - 4))));
+  if (!hn::AllTrue(d, interior)) return false;
+  const Vd tau = hn::Sub(f, index);
+  // lagrangeWeights<8>: nodes -3 ... 4.
+  Vd before[8];
+  Vd after[8];
+  before[0] = hn::Set(d, 1.0);
+  for (int j = 1; j < 8; ++j) {
+    before[j] = hn::Mul(before[j - 1], hn::Sub(tau, hn::Set(d, static_cast<double>(j - 4))));
+  }
+  after[7] = hn::Set(d, 1.0);
+  for (int j = 6; j >= 0; --j) {
+    after[j] = hn::Mul(after[j + 1], hn::Sub(tau, hn::Set(d, static_cast<double>(j - 2))));
+  }
+  const double* reciprocal = kLagrangeReciprocals.value[3];
+  for (int j = 0; j < 8; ++j) {
+    s.weight[j] = hn::Mul(hn::Mul(before[j], after[j]), hn::Set(d, reciprocal[j]));
+  }
+  s.firstNode = hn::Sub(index, hn::Set(d, 3.0));
+  return true;
+}
+
+/// The values at whole-number offsets (below 2^52) by a bit cast (as lane_vector-inl.h's
+/// gatherOf).
+HWY_INLINE Vd GatherAt(Dd d, const double* values, Vd offset) {
+  const hn::RebindToSigned<Dd> di;
+  const Vd shift = hn::Set(d, 4503599627370496.0);  // 2^52
+  const auto index = hn::Sub(hn::BitCast(di, hn::Add(offset, shift)), hn::BitCast(di, shift));
+  return hn::GatherIndex(d, values, index);
+}
+
+/// combine<N>: out[c] = sum_j weight_j value_{first + j, c}, in increasing j.
+template <int N>
+HWY_INLINE void Combine8(Dd d, const Stencil8& s, const double* values, Vd out[N]) {
+  const Vd first = hn::Mul(s.firstNode, hn::Set(d, static_cast<double>(N)));
+  for (int c = 0; c < N; ++c) out[c] = hn::Mul(s.weight[0], GatherAt(d, values + c, first));
+  for (int j = 1; j < 8; ++j) {
+    const Vd offset = hn::Add(first, hn::Set(d, static_cast<double>(j * N)));
+    for (int c = 0; c < N; ++c) {
+      out[c] = hn::Add(out[c], hn::Mul(s.weight[j], GatherAt(d, values + c, offset)));
+    }
+  }
+}
+
+/// matrixFromQuat, term for term.
+HWY_INLINE void MatrixFromQuat(Dd d, const Vd q[4], Vd r[9]) {
+  const Vd x = q[0], y = q[1], z = q[2], w = q[3];
+  const Vd xx = hn::Mul(x, x), yy = hn::Mul(y, y), zz = hn::Mul(z, z), ww = hn::Mul(w, w);
+  const Vd inv = hn::Div(hn::Set(d, 1.0), hn::Add(hn::Add(hn::Add(xx, yy), zz), ww));
+  const Vd two = hn::Set(d, 2.0);
+  const auto twice = [&](Vd v) { return hn::Mul(hn::Mul(two, v), inv); };
+  r[0] = hn::Mul(hn::Add(hn::Sub(hn::Sub(xx, yy), zz), ww), inv);
+  r[1] = twice(hn::Sub(hn::Mul(x, y), hn::Mul(z, w)));
+  r[2] = twice(hn::Add(hn::Mul(x, z), hn::Mul(y, w)));
+  r[3] = twice(hn::Add(hn::Mul(x, y), hn::Mul(z, w)));
+  r[4] = hn::Mul(hn::Add(hn::Sub(hn::Add(hn::Neg(xx), yy), zz), ww), inv);
+  r[5] = twice(hn::Sub(hn::Mul(y, z), hn::Mul(x, w)));
+  r[6] = twice(hn::Sub(hn::Mul(x, z), hn::Mul(y, w)));
+  r[7] = twice(hn::Add(hn::Mul(y, z), hn::Mul(x, w)));
+  r[8] = hn::Mul(hn::Add(hn::Add(hn::Sub(hn::Neg(xx), yy), zz), ww), inv);
+}
+
+void InterpolatePoses(const PoseEphemeris& e, const double* HWY_RESTRICT times,
+                      const PosesOut& out, std::size_t n) {
+  const Dd d;
+  const std::size_t lanes = hn::Lanes(d);
+  auto scalarAt = [&](std::size_t k) {
+    double c[3], q[4], r[9];
+    interpolatePose(e, times[k], c, q, r);
+    for (int i = 0; i < 3; ++i) out.c[i][k] = c[i];
+    for (int j = 0; j < 9; ++j) out.r[j][k] = r[j];
+  };
+  std::size_t i = 0;
+  for (; i + lanes <= n; i += lanes) {
+    const Vd t = hn::LoadU(d, times + i);
+    Stencil8 sp, sq;
+    const bool vectorised =
+        Stencil8At(d, e.positionGrid, t, sp) &&
+        (e.sharedStencil ? (sq = sp, true) : Stencil8At(d, e.quatGrid, t, sq));
+    if (!vectorised) {
+      for (std::size_t k = i; k < i + lanes; ++k) scalarAt(k);
+      continue;
+    }
+    Vd c[3], q[4], r[9];
+    Combine8<3>(d, sp, e.positions, c);
+    Combine8<4>(d, sq, e.quats, q);
+    MatrixFromQuat(d, q, r);
+    for (int k = 0; k < 3; ++k) hn::StoreU(c[k], d, out.c[k] + i);
+    for (int j = 0; j < 9; ++j) hn::StoreU(r[j], d, out.r[j] + i);
+  }
+  for (; i < n; ++i) scalarAt(i);
+}
+
+void BodyLooks(double zDirection, double focalLengthMm, const double* HWY_RESTRICT ux,
+               const double* HWY_RESTRICT uy, const double* const* r, double* HWY_RESTRICT dirX,
+               double* HWY_RESTRICT dirY, double* HWY_RESTRICT dirZ, std::size_t n) {
+  const Dd d;
+  const std::size_t lanes = hn::Lanes(d);
+  const Vd zd = hn::Set(d, zDirection);
+  const Vd lz = hn::Set(d, -focalLengthMm);
+  const Vd one = hn::Set(d, 1.0);
+  for (std::size_t i = 0; i < n; i += lanes) {
+    const std::size_t count = std::min(lanes, n - i);
+    const bool full = count == lanes;
+    const auto load = [&](const double* from) {
+      return full ? hn::LoadU(d, from + i) : LoadPadded(d, from + i, count);
+    };
+    const Vd lx = hn::Mul(hn::Neg(load(ux)), zd);
+    const Vd ly = hn::Mul(hn::Neg(load(uy)), zd);
+    const Vd inv = hn::Div(
+        one, hn::Sqrt(hn::Add(hn::Add(hn::Mul(lx, lx), hn::Mul(ly, ly)), hn::Mul(lz, lz))));
+    const Vd look[3] = {hn::Mul(lx, inv), hn::Mul(ly, inv), hn::Mul(lz, inv)};
+    double* const dir[3] = {dirX, dirY, dirZ};
+    for (int row = 0; row < 3; ++row) {
+      const Vd v = hn::Add(hn::Add(hn::Mul(load(r[3 * row]), look[0]),
+                                   hn::Mul(load(r[3 * row + 1]), look[1])),
+                           hn::Mul(load(r[3 * row + 2]), look[2]));
+      if (full) {
+        hn::StoreU(v, d, dir[row] + i);
+      } else {
+        StorePartial(d, v, dir[row] + i, count);
+      }
+    }
+  }
+}
+
+}  // namespace swath::simd::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace swath::simd {
+
+HWY_EXPORT(InterpolatePoses);
+HWY_EXPORT(BodyLooks);
+
+void interpolatePoses(const PoseEphemeris& e, const double* times, const PosesOut& out,
+                      std::size_t n) {
+  applySimdEnvironment();
+  HWY_DYNAMIC_DISPATCH(InterpolatePoses)(e, times, out, n);
+}
+
+void bodyLooks(double zDirection, double focalLengthMm, const double* ux, const double* uy,
+               const double* const* r, double* dirX, double* dirY, double* dirZ,
+               std::size_t n) {
+  applySimdEnvironment();
+  HWY_DYNAMIC_DISPATCH(BodyLooks)(zDirection, focalLengthMm, ux, uy, r, dirX, dirY, dirZ, n);
+}
+
+}  // namespace swath::simd
+#endif  // HWY_ONCE

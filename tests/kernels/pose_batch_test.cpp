@@ -1,0 +1,119 @@
+// The pose kernels (pose_batch.h) under every SIMD target: the scalar face's bits
+// (pose_interpolation.h) for times inside the grid, near its ends (lower orders), outside it
+// and NaN, with a shared stencil and with separate grids for positions and attitudes.
+#include <gtest/gtest.h>
+#include <swath/pose_batch.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "bitwise.h"
+#include "simd_targets.h"
+
+namespace swath {
+namespace {
+
+using test::sameBits;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// Node values of a smooth curve: an orbit-like circle for positions, a slowly turning,
+/// not normalised quaternion for attitudes.
+std::vector<double> nodeValues(const LagrangeGrid& g, int components) {
+  std::vector<double> v;
+  for (int k = 0; k < g.nodes; ++k) {
+    const double t = g.t0 + k * g.dt;
+    if (components == 3) {
+      v.insert(v.end(), {3.4e6 * std::cos(1e-3 * t), 3.4e6 * std::sin(1e-3 * t), 2e4 * t});
+    } else {
+      v.insert(v.end(), {0.3 + 1e-3 * t, -0.2 + 2e-4 * t * t, 0.5 - 3e-3 * t,
+                         1.1 * std::cos(2e-3 * t)});
+    }
+  }
+  return v;
+}
+
+void expectScalarBits(const PoseEphemeris& e, const std::vector<double>& times) {
+  const std::size_t n = times.size();
+  std::vector<std::vector<double>> c(3, std::vector<double>(n, 7.0));
+  std::vector<std::vector<double>> r(9, std::vector<double>(n, 7.0));
+  interpolatePosesBatch(e, times,
+                        PosesOut{{c[0].data(), c[1].data(), c[2].data()},
+                                 {r[0].data(), r[1].data(), r[2].data(), r[3].data(), r[4].data(),
+                                  r[5].data(), r[6].data(), r[7].data(), r[8].data()}});
+  for (std::size_t k = 0; k < n; ++k) {
+    double ec[3], eq[4], er[9];
+    interpolatePose(e, times[k], ec, eq, er);
+    for (int i = 0; i < 3; ++i) ASSERT_TRUE(sameBits(ec[i], c[i][k])) << "point " << k;
+    for (int j = 0; j < 9; ++j) ASSERT_TRUE(sameBits(er[j], r[j][k])) << "point " << k;
+  }
+}
+
+TEST(PoseBatch, InterpolatePosesGivesTheScalarBitsUnderEveryTarget) {
+  struct Case {
+    const char* name;
+    LagrangeGrid positions;
+    LagrangeGrid quats;
+    bool shared;
+  };
+  const Case cases[] = {
+      {"shared stencil", {40, -12.0, 0.7, 8}, {40, -12.0, 0.7, 8}, true},
+      {"separate grids", {40, -12.0, 0.7, 8}, {25, -11.0, 1.1, 8}, false},
+      {"order capped at 4", {40, -12.0, 0.7, 4}, {40, -12.0, 0.7, 4}, true},
+      {"few nodes", {6, -2.0, 0.9, 8}, {3, -1.0, 2.0, 8}, false},
+  };
+  test::forEachSimdTarget([&](const std::string&) {
+    for (const Case& k : cases) {
+      SCOPED_TRACE(k.name);
+      const std::vector<double> positions = nodeValues(k.positions, 3);
+      const std::vector<double> quats = nodeValues(k.quats, 4);
+      const PoseEphemeris e{k.positions, positions.data(), k.quats, quats.data(), k.shared};
+      const double span = k.positions.dt * k.positions.nodes;
+      for (std::size_t n : {0, 1, 3, 4, 5, 8, 9, 17, 1500}) {
+        SCOPED_TRACE(n);
+        // Mostly inside the grid, some beyond either end, a NaN every few points.
+        auto times = test::uniform(n, k.positions.t0 - 0.1 * span, k.positions.t0 + 1.1 * span,
+                                   n + 3);
+        for (std::size_t i = 5; i < n; i += 37) times[i] = kNaN;
+        expectScalarBits(e, times);
+        // Whole vectors inside the interior, the vector path everywhere.
+        auto inside = test::uniform(n, k.positions.t0 + 4 * k.positions.dt,
+                                    k.positions.t0 + (k.positions.nodes - 5) * k.positions.dt,
+                                    n + 4);
+        expectScalarBits(e, inside);
+      }
+    }
+  });
+}
+
+TEST(PoseBatch, BodyLooksGiveTheScalarBitsUnderEveryTarget) {
+  test::forEachSimdTarget([&](const std::string&) {
+    for (std::size_t n : {0, 1, 3, 5, 8, 9, 17, 1500}) {
+      SCOPED_TRACE(n);
+      auto ux = test::uniform(n, -30.0, 30.0, n + 1);
+      const auto uy = test::uniform(n, -0.5, 0.5, n + 2);
+      if (n > 3) ux[3] = kNaN;
+      std::vector<std::vector<double>> r(9);
+      for (int j = 0; j < 9; ++j) r[j] = test::uniform(n, -1.0, 1.0, n + 10 + j);
+      const double* const rows[9] = {r[0].data(), r[1].data(), r[2].data(),
+                                     r[3].data(), r[4].data(), r[5].data(),
+                                     r[6].data(), r[7].data(), r[8].data()};
+      for (double zd : {1.0, -1.0}) {
+        std::vector<double> dx(n, 7.0), dy(n, 7.0), dz(n, 7.0);
+        bodyLooksBatch(zd, 352.9, ux, uy, rows, dx.data(), dy.data(), dz.data());
+        for (std::size_t k = 0; k < n; ++k) {
+          double m[9], dir[3];
+          for (int j = 0; j < 9; ++j) m[j] = r[j][k];
+          bodyLook(zd, 352.9, ux[k], uy[k], m, dir);
+          ASSERT_TRUE(sameBits(dir[0], dx[k])) << "point " << k;
+          ASSERT_TRUE(sameBits(dir[1], dy[k])) << "point " << k;
+          ASSERT_TRUE(sameBits(dir[2], dz[k])) << "point " << k;
+        }
+      }
+    }
+  });
+}
+
+}  // namespace
+}  // namespace swath
