@@ -84,8 +84,8 @@ void applyDistortion(const DistortionModel& model, const double* inX, const doub
                      double* outX, double* outY, PointStatus* status, std::size_t n,
                      const distortion::SolveOptions& options);
 
-/// interpolatePose per time (the quaternions not kept); a vector of times with a lane off the
-/// grid's order-8 interior runs the scalar face for each of its points.
+/// interpolatePose per time (the quaternions not kept); a lane off the grid's order-8
+/// interior (a lower order, a NaN time) runs the scalar face.
 void interpolatePoses(const PoseEphemeris& e, const double* times, const PosesOut& out,
                       std::size_t n);
 /// bodyLook per point, through the matrix r[0..8][k] of point k.

@@ -1,9 +1,8 @@
 // The pose of pose_interpolation.h as SIMD lanes across points: the order-8 Lagrange stencil
 // of each lane's time (weights from the same products in the same order, the nodes by
 // gathers), the quaternion's matrix, and the look of a focal-plane point through each lane's
-// matrix. No FMA (as every lane file), so every target gives the scalar face's bits. A vector
-// with a lane near an end of its grid (a lower order there) or a NaN time runs the scalar
-// face for each of its points.
+// matrix. No FMA (as every lane file), so every target gives the scalar face's bits. A lane
+// near an end of its grid (a lower order there) or with a NaN time runs the scalar face.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "simd/pose_lanes.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
@@ -25,9 +24,12 @@ struct Stencil8 {
   Vd weight[8];
 };
 
-/// stencilAt's order-8 case on every lane; false when a lane needs another order (near an
-/// end of the grid, a capped order, a NaN time).
-HWY_INLINE bool Stencil8At(Dd d, const LagrangeGrid& g, Vd time, Stencil8& s) {
+/// stencilAt's order-8 case on every lane; `interior` says which lanes it is theirs (the others,
+/// near an end of the grid or with a NaN time, need another order: their stencil is clamped
+/// into the grid, so that the gathers stay inside it, and their results are not used). False
+/// when the grid has no order-8 stencil at all.
+HWY_INLINE bool Stencil8At(Dd d, const LagrangeGrid& g, Vd time, Stencil8& s,
+                           hn::Mask<Dd>& interior) {
   if (g.nodes < 8 || g.orderLimit < 8) return false;
   const Vd f = hn::Div(hn::Sub(time, hn::Set(d, g.t0)), hn::Set(d, g.dt));
   // clampedIndex: clamped, then truncated; a NaN lands on the last interval.
@@ -36,9 +38,9 @@ HWY_INLINE bool Stencil8At(Dd d, const LagrangeGrid& g, Vd time, Stencil8& s) {
   const Vd zero = hn::Zero(d);
   clamped = hn::IfThenElse(hn::Gt(clamped, zero), clamped, zero);
   const Vd index = hn::Trunc(clamped);
-  const auto interior = hn::And(hn::Ge(index, hn::Set(d, 3.0)),
-                                hn::Lt(index, hn::Set(d, static_cast<double>(g.nodes - 4))));
-  if (!hn::AllTrue(d, interior)) return false;
+  const Vd lowest = hn::Set(d, 3.0);
+  const Vd highest = hn::Set(d, static_cast<double>(g.nodes - 5));
+  interior = hn::And(hn::Ge(index, lowest), hn::Le(index, highest));
   const Vd tau = hn::Sub(f, index);
   // lagrangeWeights<8>: nodes -3 ... 4.
   Vd before[8];
@@ -55,7 +57,7 @@ HWY_INLINE bool Stencil8At(Dd d, const LagrangeGrid& g, Vd time, Stencil8& s) {
   for (int j = 0; j < 8; ++j) {
     s.weight[j] = hn::Mul(hn::Mul(before[j], after[j]), hn::Set(d, reciprocal[j]));
   }
-  s.firstNode = hn::Sub(index, hn::Set(d, 3.0));
+  s.firstNode = hn::Sub(hn::Min(hn::Max(index, lowest), highest), lowest);
   return true;
 }
 
@@ -109,13 +111,16 @@ void InterpolatePoses(const PoseEphemeris& e, const double* HWY_RESTRICT times,
     for (int i = 0; i < 3; ++i) out.c[i][k] = c[i];
     for (int j = 0; j < 9; ++j) out.r[j][k] = r[j];
   };
+  HWY_ALIGN double interiorFlags[kMaxLanes];
   std::size_t i = 0;
   for (; i + lanes <= n; i += lanes) {
     const Vd t = hn::LoadU(d, times + i);
     Stencil8 sp, sq;
+    hn::Mask<Dd> positionsInterior, quatsInterior;
     const bool vectorised =
-        Stencil8At(d, e.positionGrid, t, sp) &&
-        (e.sharedStencil ? (sq = sp, true) : Stencil8At(d, e.quatGrid, t, sq));
+        Stencil8At(d, e.positionGrid, t, sp, positionsInterior) &&
+        (e.sharedStencil ? (sq = sp, quatsInterior = positionsInterior, true)
+                         : Stencil8At(d, e.quatGrid, t, sq, quatsInterior));
     if (!vectorised) {
       for (std::size_t k = i; k < i + lanes; ++k) scalarAt(k);
       continue;
@@ -126,6 +131,13 @@ void InterpolatePoses(const PoseEphemeris& e, const double* HWY_RESTRICT times,
     MatrixFromQuat(d, q, r);
     for (int k = 0; k < 3; ++k) hn::StoreU(c[k], d, out.c[k] + i);
     for (int j = 0; j < 9; ++j) hn::StoreU(r[j], d, out.r[j] + i);
+    const auto interior = hn::And(positionsInterior, quatsInterior);
+    if (hn::AllTrue(d, interior)) continue;
+    // Lanes of a lower order (or a NaN time): the scalar face, point by point.
+    hn::Store(hn::IfThenElseZero(interior, hn::Set(d, 1.0)), d, interiorFlags);
+    for (std::size_t k = 0; k < lanes; ++k) {
+      if (interiorFlags[k] == 0.0) scalarAt(i + k);
+    }
   }
   for (; i < n; ++i) scalarAt(i);
 }
