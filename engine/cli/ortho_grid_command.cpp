@@ -69,12 +69,19 @@ void run(const OrthoGridArgs& a) {
   if (!a.raster.quiet) {
     const std::string mode =
         errorModeText(r.errorThresholdPx, r.interpolated, r.largestCheckedErrorPx);
+    char search[96] = "";
+    if (r.search.rays > 0) {
+      std::snprintf(search, sizeof search, "; %.1f DEM samples a ray, %.0f%% of rays warm-started",
+                    static_cast<double>(r.search.evaluations) / static_cast<double>(r.search.rays),
+                    100.0 * static_cast<double>(r.search.warmStarted) /
+                        static_cast<double>(r.search.rays));
+    }
     std::fprintf(stderr,
-                 "ortho-grid: %d x %d points (every %d pixels), %zu on the %s, %zu without; "
+                 "ortho-grid: %d x %d points (every %d pixels), %zu on the %s, %zu without%s; "
                  "%s; %.2f s; wrote %s%s%s%s\n",
                  r.columns, r.partRows.rows, a.step, r.points.count(PointStatus::ok),
-                 a.dem.empty() ? "ellipsoid" : "DEM", r.points.failures(), mode.c_str(), seconds,
-                 a.out.c_str(),
+                 a.dem.empty() ? "ellipsoid" : "DEM", r.points.failures(), search, mode.c_str(),
+                 seconds, a.out.c_str(),
                  r.vrt.empty() ? "" : " and ", r.vrt.c_str(), partNote(part, r.partRows).c_str());
   }
   a.raster.writePreviewIfAsked(a.out, PreviewStyle::falseColour);

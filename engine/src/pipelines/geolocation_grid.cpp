@@ -199,7 +199,9 @@ GeolocationGridResult writeGeolocationGrid(const SensorModel& model, const std::
       } else {
         s = intersector->intersect(executor, {band.line, band.sample}, hits, band.status);
       }
-      if (toGeographic) {
+      // On an equirectangular DEM the longitudes and latitudes come in closed form, as the
+      // search itself found them; elsewhere by OGR.
+      if (toGeographic && !intersector->geographicFromMap(band.mapX, band.mapY)) {
         // A point the transformation fails on is NaN, written as nodata below.
         band.transformStatus.resize(n);
         toGeographic->transform(executor, XyIn{band.mapX, band.mapY},
@@ -261,6 +263,7 @@ GeolocationGridResult writeGeolocationGrid(const SensorModel& model, const std::
     throw;
   }
   progress(1.0, "ortho-grid");
+  if (intersector) result.search = intersector->counts();
   if (approximate) {
     result.errorThresholdPx = options.errorThresholdPx;
     result.interpolated = approx.interpolated;

@@ -5,11 +5,13 @@
 #include <swath/srs_transform.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <mutex>
 #include <numbers>
 #include <optional>
+#include <string>
 #include <oneapi/tbb/enumerable_thread_specific.h>
 #include <vector>
 
@@ -26,6 +28,13 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 constexpr std::size_t kChunk = 4096;
 // No ray is searched in more steps than this (a ray grazing a vast DEM).
 constexpr long kMaxSteps = 1 << 20;
+// Every kWarmSpacing-th ray of a chunk (and its last) marches from the top; the rays between
+// start from where those two met the DEM. kChunk is a multiple, so that chunks, and with them
+// which rays march, are the same whatever the slicing over threads.
+constexpr std::size_t kWarmSpacing = 8;
+static_assert(kChunk % kWarmSpacing == 0);
+// A warm-started ray that has not found a bracket in this many evaluations marches instead.
+constexpr int kMaxWarmEvaluations = 6;
 
 /// The smallest ground distance (m) between neighbouring pixel centres at the DEM's centre and
 /// corners: the search's step, whatever the SRS's units.
@@ -102,6 +111,16 @@ struct AffineGeodeticGrid {
     z = g.heightM;
     return g.heightM - heights.heightAtPixel(line, sample);
   }
+
+  /// Longitude and latitude (degrees, -180..180) of map point (x, y), in place: the inverse
+  /// of heightAboveDem's steps from them to the map.
+  void geographicFromMap(const GeoTransformInverse& toPixel, double& x, double& y) const {
+    double line, sample;
+    pixelFromMap(toPixel, x, y, line, sample);
+    const double lonDeg = lon0Deg + (sample - 0.5) * lonStepDeg;
+    x = lonDeg - 360.0 * std::round(lonDeg / 360.0);
+    y = lat0Deg + (line - 0.5) * latStepDeg;
+  }
 };
 
 /// The grid's affine longitudes and latitudes, when every column's and row's centre holds to
@@ -151,22 +170,37 @@ struct Scratch {
   // Where a step from above the terrain found no height (off the DEM, or nodata), while the
   // march halves its way back towards the last height; NaN otherwise.
   std::vector<double> edgeT;
-  std::vector<int> side;
+  // Where the search met the DEM (NaN: it did not), and the slope there of the height above
+  // the DEM in the parameter (the last bracket's secant): the warm start's guesses.
+  std::vector<double> tHit, slopeHit;
+  // A warm-started ray: its guessed slope, and the least rate at which its height above the
+  // DEM falls along the segment (proven; metres a unit of parameter).
+  std::vector<double> slopeGuess, leastFallRate;
+  std::vector<int> side, evaluations;
+  // This chunk's tallies (DemSearchCounts).
+  long rays = 0, samples = 0, warmStarted = 0;
   // Points still searching, and their trial points (body-fixed in, map out).
   std::vector<std::size_t> active;
+  // Rays that march, that start warm, that left the warm start, and that hold a bracket.
+  std::vector<std::size_t> marching, warm, fallback, bracketed;
   std::vector<double> tx, ty, tz, ts;
   std::vector<PointStatus> tstatus;
 
   void resize(std::size_t n) {
     for (auto* v : {&ax, &ay, &az, &bx, &by, &bz, &sPrev, &fPrev, &sLo, &fLo, &sHi, &fHi,
                     &segmentM, &sNext, &fixedStep, &closingRate, &descentRate, &travelRate,
-                    &outsidePx, &outsideT, &edgeT}) {
+                    &outsidePx, &outsideT, &edgeT, &tHit, &slopeHit, &slopeGuess,
+                    &leastFallRate}) {
       v->resize(n);
     }
     statusA.resize(n);
     statusB.resize(n);
     side.resize(n);
-    active.reserve(n);
+    evaluations.resize(n);
+    for (auto* v : {&active, &marching, &warm, &fallback, &bracketed}) {
+      v->clear();
+      v->reserve(n);
+    }
     for (auto* v : {&tx, &ty, &tz, &ts}) v->resize(n);
     tstatus.resize(n);
   }
@@ -191,6 +225,7 @@ struct DemIntersector::Impl {
   std::mutex cloning;  // clone() reads the prototype's OGR object, which is not thread-safe
   tbb::enumerable_thread_specific<SrsTransform> transforms;
   tbb::enumerable_thread_specific<Scratch> scratch;
+  std::atomic<long> rays{0}, evaluations{0}, warmStarted{0};
 
   Impl(const SensorModel& m, const DemSurface& d, DemIntersectionOptions o)
       : model(m),
@@ -265,6 +300,7 @@ struct DemIntersector::Impl {
   /// first `count` active points (turned into map x, y, height in place); NaN off the DEM.
   void evaluate(Scratch& s, std::size_t count, SrsTransform& toMap,
                 DemSurface::Sampler& heights) const {
+    s.samples += static_cast<long>(count);
     if (affine) {
       const double precisionM = 1e-3 * options.toleranceM;
       for (std::size_t k = 0; k < count; ++k) {
@@ -306,78 +342,65 @@ struct DemIntersector::Impl {
     s.tz[slot] = p[2];
   }
 
+  static void miss(DemHitsOut hits, std::span<PointStatus> status, std::size_t i,
+                   PointStatus st);
+  void hit(const Scratch& s, LineSampleIn pixels, std::size_t i, std::size_t k, double t,
+           DemHitsOut hits, std::span<PointStatus> status, PointStatus st) const;
+  static void startMarch(Scratch& s, std::size_t i);
+  double leastFallRate(const Scratch& s, std::size_t i, std::size_t k) const;
+  void march(Scratch& s, LineSampleIn pixels, DemHitsOut hits, std::span<PointStatus> status,
+             SrsTransform& toMap, DemSurface::Sampler& heights) const;
+  void warmSearch(Scratch& s, LineSampleIn pixels, DemHitsOut hits,
+                  std::span<PointStatus> status, SrsTransform& toMap,
+                  DemSurface::Sampler& heights) const;
+  void refine(Scratch& s, LineSampleIn pixels, DemHitsOut hits, std::span<PointStatus> status,
+              SrsTransform& toMap, DemSurface::Sampler& heights) const;
   BatchSummary chunk(std::size_t offset, LineSampleIn pixels, DemHitsOut hits,
                      std::span<PointStatus> status);
 };
 
-BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels, DemHitsOut hits,
-                                         std::span<PointStatus> status) {
-  const std::size_t n = status.size();
-  const auto fill = [&](std::size_t i, PointStatus st) {
-    hits.bodyM.x[i] = hits.bodyM.y[i] = hits.bodyM.z[i] = kNaN;
-    hits.mapX[i] = hits.mapY[i] = hits.heightM[i] = kNaN;
-    status[i] = st;
-  };
-  if (std::isnan(topHeightM)) {
-    for (std::size_t i = 0; i < n; ++i) fill(i, PointStatus::noIntersection);
-    return BatchSummary::of(status, offset);
-  }
-  Scratch& s = scratch.local();
-  SrsTransform& toMap = transforms.local();
-  DemSurface::Sampler heights = dem.sampler();
-  s.resize(n);
-  const double top[1] = {topHeightM};
-  const double bottom[1] = {bottomHeightM};
-  const auto first = [n](std::vector<double>& v) { return std::span(v.data(), n); };
-  model.imageToGround(pixels, top, XyzOut{first(s.ax), first(s.ay), first(s.az)}, {},
-                      std::span(s.statusA.data(), n));
-  model.imageToGround(pixels, bottom, XyzOut{first(s.bx), first(s.by), first(s.bz)}, {},
-                      std::span(s.statusB.data(), n));
+/// A ray's miss: no point, every output NaN.
+void DemIntersector::Impl::miss(DemHitsOut hits, std::span<PointStatus> status, std::size_t i,
+                                PointStatus st) {
+  hits.bodyM.x[i] = hits.bodyM.y[i] = hits.bodyM.z[i] = kNaN;
+  hits.mapX[i] = hits.mapY[i] = hits.heightM[i] = kNaN;
+  status[i] = st;
+}
 
-  // Every ray starts its search at its top point; the step count keeps the horizontal travel of
-  // a step within stepM (the travel across the radial direction at the top point).
-  s.active.clear();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (s.statusA[i] != PointStatus::ok) {
-      fill(i, s.statusA[i]);
-      continue;
-    }
-    if (s.statusB[i] != PointStatus::ok) {
-      // The ray meets the top shell but not the bottom one: it grazes the body near the limb.
-      fill(i, s.statusB[i]);
-      continue;
-    }
-    const double dx = s.bx[i] - s.ax[i], dy = s.by[i] - s.ay[i], dz = s.bz[i] - s.az[i];
-    // Plain square roots: glibc's three-argument hypot is an order of magnitude slower, and
-    // these lengths are far from overflow.
-    const double r = std::sqrt(s.ax[i] * s.ax[i] + s.ay[i] * s.ay[i] + s.az[i] * s.az[i]);
-    const double radial = (dx * s.ax[i] + dy * s.ay[i] + dz * s.az[i]) / r;
-    const double lengthSquared = dx * dx + dy * dy + dz * dz;
-    const double across = std::sqrt(std::max(0.0, lengthSquared - radial * radial));
-    s.segmentM[i] = std::sqrt(lengthSquared);
-    const long steps = std::clamp(static_cast<long>(std::ceil(across / stepM)), 1L, kMaxSteps);
-    s.fixedStep[i] = 1.0 / static_cast<double>(steps);
-    const double bend = s.segmentM[i] * s.segmentM[i] / r;
-    s.descentRate[i] = (topHeightM - bottomHeightM) + bend + radiiGapM * s.segmentM[i] / r;
-    s.travelRate[i] = across + bend;
-    // A SAR's locus is a circle, not the straight segment the closing rate is derived for.
-    s.closingRate[i] = options.adaptiveSteps && sar == nullptr
-                           ? closingRate(s.descentRate[i], s.travelRate[i], slopeBound)
-                           : 0.0;
-    s.sNext[i] = 0.0;
-    s.fPrev[i] = kNaN;
-    s.outsidePx[i] = kNaN;
-    s.edgeT[i] = kNaN;
-    s.active.push_back(i);
-  }
+/// Ray i's point at parameter t, whose map point and height are in trial slot k.
+void DemIntersector::Impl::hit(const Scratch& s, LineSampleIn pixels, std::size_t i,
+                               std::size_t k, double t, DemHitsOut hits,
+                               std::span<PointStatus> status, PointStatus st) const {
+  double p[3];
+  pointAt(s, pixels, i, t, p);
+  hits.bodyM.x[i] = p[0];
+  hits.bodyM.y[i] = p[1];
+  hits.bodyM.z[i] = p[2];
+  hits.mapX[i] = s.tx[k];
+  hits.mapY[i] = s.ty[k];
+  hits.heightM[i] = s.tz[k];
+  status[i] = st;
+}
 
-  // March from the top: a sign change from above (f > 0) to on or below the DEM brackets the
-  // first crossing; a value off the DEM breaks the chain of comparisons. Steps are the fixed
-  // half pixel of travel, or longer where the ray is so far above the terrain that it cannot
-  // reach it sooner (closingRate): the same crossings, in a few samples instead of dozens.
+void DemIntersector::Impl::startMarch(Scratch& s, std::size_t i) {
+  s.sNext[i] = 0.0;
+  s.fPrev[i] = kNaN;
+  s.outsidePx[i] = kNaN;
+  s.edgeT[i] = kNaN;
+  s.evaluations[i] = 0;
+  s.marching.push_back(i);
+}
+
+// March from the top: a sign change from above (f > 0) to on or below the DEM brackets the
+// first crossing; a value off the DEM breaks the chain of comparisons. Steps are the fixed
+// half pixel of travel, or longer where the ray is so far above the terrain that it cannot
+// reach it sooner (closingRate): the same crossings, in a few samples instead of dozens.
+void DemIntersector::Impl::march(Scratch& s, LineSampleIn pixels, DemHitsOut hits,
+                                 std::span<PointStatus> status, SrsTransform& toMap,
+                                 DemSurface::Sampler& heights) const {
   std::vector<std::size_t>& active = s.active;
-  std::vector<std::size_t> bracketed;
-  bracketed.reserve(n);
+  active.swap(s.marching);
+  s.marching.clear();
   while (!active.empty()) {
     for (std::size_t k = 0; k < active.size(); ++k) {
       const std::size_t i = active[k];
@@ -399,7 +422,7 @@ BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels
           s.sLo[i] = t;
           s.fLo[i] = 0.0;
         }
-        bracketed.push_back(i);
+        s.bracketed.push_back(i);
         continue;
       }
       // A step from above the terrain onto no height may have passed a crossing just before
@@ -416,7 +439,7 @@ BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels
       s.fPrev[i] = f;
       if (std::isnan(f)) s.edgeT[i] = kNaN;
       if (t >= 1.0) {
-        fill(i, PointStatus::noIntersection);
+        miss(hits, status, i, PointStatus::noIntersection);
         continue;
       }
       // Off the DEM for good: a ray's track in the DEM's pixels is all but straight, and its
@@ -429,7 +452,7 @@ BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels
         if (outside > kLeavingPx && before > kLeavingPx && t > s.outsideT[i]) {
           const double slope = (outside - before) / (t - s.outsideT[i]);
           if (outside + std::min(0.0, slope) * (1.0 - t) > kLeavingPx) {
-            fill(i, PointStatus::noIntersection);
+            miss(hits, status, i, PointStatus::noIntersection);
             continue;
           }
         }
@@ -448,12 +471,125 @@ BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels
     }
     active.resize(kept);
   }
+}
 
-  // Refine each bracket [lo, hi] (f(lo) > 0 >= f(hi)) by the Illinois method: regula falsi
-  // that halves the value kept at an end which survived two steps running.
-  std::vector<int> iterations(n, 0);
+/// The least rate at which ray i's height above the DEM falls along its segment, from trial
+/// slot k (its first, just evaluated); 0 where no fall can be proven. The height above the
+/// DEM's ellipsoid is a convex function of the parameter (the signed distance to a convex
+/// body), so it falls along the segment at least as fast as at the lower end b: -n . (b - a),
+/// n the normal of b's foot. The gradient of the ellipsoid's quadratic form at b stands in for
+/// n, less the most the two can differ by at b's height. The terrain rises at most by its slope
+/// times the ray's travel, by the slope bound near the point, which covers the whole segment
+/// when the segment's travel is within half a bound block; and nodata nearby could hide a
+/// second crossing behind a hole.
+double DemIntersector::Impl::leastFallRate(const Scratch& s, std::size_t i,
+                                           std::size_t k) const {
+  const double reachM = 0.5 * DemSurface::kStepBlockSize * groundPixelM;
+  if (!(s.travelRate[i] <= reachM)) return 0.0;
+  double line, sample;
+  pixelFromMap(toPixel, s.tx[k], s.ty[k], line, sample);
+  // Within half a block plus a pixel of the edges, the track may leave the raster or (on a
+  // whole-turn geographic DEM) wrap to its other side.
+  const double margin = 0.5 * DemSurface::kStepBlockSize + 1.0;
+  const DemGrid& g = dem.grid();
+  if (!(line >= margin && line <= g.height - margin && sample >= margin &&
+        sample <= g.width - margin) ||
+      dem.nodataNear(line, sample)) {
+    return 0.0;
+  }
+  const double a2 = g.srs.semiMajorM * g.srs.semiMajorM;
+  const double b2 = g.srs.semiMinorM * g.srs.semiMinorM;
+  const double gx = s.bx[i] / a2, gy = s.by[i] / a2, gz = s.bz[i] / b2;
+  const double norm = std::sqrt(gx * gx + gy * gy + gz * gz);
+  const double descent = -(gx * (s.bx[i] - s.ax[i]) + gy * (s.by[i] - s.ay[i]) +
+                           gz * (s.bz[i] - s.az[i])) / norm;
+  // The angle between that gradient and the foot's normal, at height h: at most
+  // |h| |a^2 - b^2| / (a b^2) to first order; twice that, over the shortest axis cubed.
+  const double shortest = std::min(g.srs.semiMajorM, g.srs.semiMinorM);
+  const double heightM = std::abs(bottomHeightM) + radiiGapM;
+  const double angle = 2.0 * heightM * std::abs(a2 - b2) / (shortest * shortest * shortest);
+  // A tenth to spare on the descent, a quarter on the rise (as the closing rate has).
+  const double rate = 0.9 * (descent - angle * s.segmentM[i]) -
+                      1.25 * slopeOf(dem.neighbourStepNearM(line, sample)) * s.travelRate[i];
+  return rate > 0.0 ? rate : 0.0;
+}
+
+/// The rays of s.warm, each from its guess: secant steps on the height above the DEM, each
+/// kept short of the crossing's proven far bound (the fall rate: from f metres above, the
+/// crossing is at most f / rate further on; from below, at most that far back), so that a
+/// bracket forms within a step or two. A ray that meets no height, cannot be shown to cross
+/// once, or finds no bracket in kMaxWarmEvaluations goes to s.fallback to march.
+void DemIntersector::Impl::warmSearch(Scratch& s, LineSampleIn pixels, DemHitsOut hits,
+                                      std::span<PointStatus> status, SrsTransform& toMap,
+                                      DemSurface::Sampler& heights) const {
+  std::vector<std::size_t>& active = s.active;
+  active.swap(s.warm);
+  s.warm.clear();
+  while (!active.empty()) {
+    for (std::size_t k = 0; k < active.size(); ++k) {
+      const std::size_t i = active[k];
+      pointOnRay(s, pixels, i, s.sNext[i], k);
+    }
+    evaluate(s, active.size(), toMap, heights);
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < active.size(); ++k) {
+      const std::size_t i = active[k];
+      const double t = s.sNext[i];
+      const double f = s.ts[k];
+      if (s.evaluations[i]++ == 0) s.leastFallRate[i] = leastFallRate(s, i, k);
+      const double rate = s.leastFallRate[i];
+      if (std::isnan(f) || !(rate > 0.0) || s.evaluations[i] > kMaxWarmEvaluations) {
+        s.fallback.push_back(i);
+        continue;
+      }
+      if (std::abs(f) <= options.toleranceM) {
+        hit(s, pixels, i, k, t, hits, status, PointStatus::ok);
+        continue;
+      }
+      if (f > 0.0) {
+        s.sLo[i] = t;
+        s.fLo[i] = f;
+      } else {
+        s.sHi[i] = t;
+        s.fHi[i] = f;
+      }
+      if (!std::isnan(s.sLo[i]) && !std::isnan(s.sHi[i])) {
+        s.side[i] = 0;
+        s.bracketed.push_back(i);
+        continue;
+      }
+      double slope = s.slopeGuess[i];
+      if (!std::isnan(s.sPrev[i])) {
+        const double secant = (f - s.fPrev[i]) / (t - s.sPrev[i]);
+        if (secant < 0.0) slope = secant;
+      }
+      if (!(slope < 0.0)) slope = -rate;
+      double next = t - f / slope;
+      if (f > 0.0) {
+        const double far = std::min(1.0, t + f / rate);
+        if (!(next > t && next < far)) next = far;
+      } else {
+        const double far = std::max(0.0, t + f / rate);
+        if (!(next < t && next > far)) next = far;
+      }
+      s.sPrev[i] = t;
+      s.fPrev[i] = f;
+      s.sNext[i] = next;
+      active[kept++] = i;
+    }
+    active.resize(kept);
+  }
+}
+
+// Refine each bracket [lo, hi] (f(lo) > 0 >= f(hi)) by the Illinois method: regula falsi that
+// halves the value kept at an end which survived two steps running.
+void DemIntersector::Impl::refine(Scratch& s, LineSampleIn pixels, DemHitsOut hits,
+                                  std::span<PointStatus> status, SrsTransform& toMap,
+                                  DemSurface::Sampler& heights) const {
+  std::vector<std::size_t>& active = s.active;
+  active.swap(s.bracketed);
+  s.bracketed.clear();
   // (A march that landed on the surface exactly has lo = hi there; f(hi) = 0 re-evaluates it.)
-  active.assign(bracketed.begin(), bracketed.end());
   while (!active.empty()) {
     for (std::size_t k = 0; k < active.size(); ++k) {
       const std::size_t i = active[k];
@@ -471,24 +607,21 @@ BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels
       const std::size_t i = active[k];
       const double t = s.sPrev[i];
       const double f = s.ts[k];
-      ++iterations[i];
+      ++s.evaluations[i];
       const bool converged = std::abs(f) <= options.toleranceM ||
                              (s.sHi[i] - s.sLo[i]) * s.segmentM[i] <= 1e-3 * options.toleranceM;
       if (std::isnan(f)) {
         // Between two heights on the DEM the ray passed over nodata: no surface to meet.
-        fill(i, PointStatus::noIntersection);
+        miss(hits, status, i, PointStatus::noIntersection);
         continue;
       }
-      if (converged || iterations[i] >= options.maxIterations) {
-        double p[3];
-        pointAt(s, pixels, i, t, p);
-        hits.bodyM.x[i] = p[0];
-        hits.bodyM.y[i] = p[1];
-        hits.bodyM.z[i] = p[2];
-        hits.mapX[i] = s.tx[k];
-        hits.mapY[i] = s.ty[k];
-        hits.heightM[i] = s.tz[k];
-        status[i] = converged ? PointStatus::ok : PointStatus::notConverged;
+      if (converged || s.evaluations[i] >= options.maxIterations) {
+        hit(s, pixels, i, k, t, hits, status,
+            converged ? PointStatus::ok : PointStatus::notConverged);
+        if (converged) {
+          s.tHit[i] = t;
+          s.slopeHit[i] = (s.fHi[i] - s.fLo[i]) / (s.sHi[i] - s.sLo[i]);
+        }
         continue;
       }
       if (f > 0.0) {
@@ -506,6 +639,103 @@ BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels
     }
     active.resize(kept);
   }
+}
+
+BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels, DemHitsOut hits,
+                                         std::span<PointStatus> status) {
+  const std::size_t n = status.size();
+  if (std::isnan(topHeightM)) {
+    for (std::size_t i = 0; i < n; ++i) miss(hits, status, i, PointStatus::noIntersection);
+    return BatchSummary::of(status, offset);
+  }
+  Scratch& s = scratch.local();
+  SrsTransform& toMap = transforms.local();
+  DemSurface::Sampler heights = dem.sampler();
+  s.resize(n);
+  s.rays = s.samples = s.warmStarted = 0;
+  const double top[1] = {topHeightM};
+  const double bottom[1] = {bottomHeightM};
+  const auto first = [n](std::vector<double>& v) { return std::span(v.data(), n); };
+  model.imageToGround(pixels, top, XyzOut{first(s.ax), first(s.ay), first(s.az)}, {},
+                      std::span(s.statusA.data(), n));
+  model.imageToGround(pixels, bottom, XyzOut{first(s.bx), first(s.by), first(s.bz)}, {},
+                      std::span(s.statusB.data(), n));
+
+  // Every ray starts its search at its top point; the step count keeps the horizontal travel of
+  // a step within stepM (the travel across the radial direction at the top point).
+  const bool warmStart = options.warmStart && options.adaptiveSteps && sar == nullptr;
+  for (std::size_t i = 0; i < n; ++i) {
+    s.tHit[i] = kNaN;
+    if (s.statusA[i] != PointStatus::ok) {
+      miss(hits, status, i, s.statusA[i]);
+      continue;
+    }
+    if (s.statusB[i] != PointStatus::ok) {
+      // The ray meets the top shell but not the bottom one: it grazes the body near the limb.
+      miss(hits, status, i, s.statusB[i]);
+      continue;
+    }
+    const double dx = s.bx[i] - s.ax[i], dy = s.by[i] - s.ay[i], dz = s.bz[i] - s.az[i];
+    // Plain square roots: glibc's three-argument hypot is an order of magnitude slower, and
+    // these lengths are far from overflow.
+    const double r = std::sqrt(s.ax[i] * s.ax[i] + s.ay[i] * s.ay[i] + s.az[i] * s.az[i]);
+    const double radial = (dx * s.ax[i] + dy * s.ay[i] + dz * s.az[i]) / r;
+    const double lengthSquared = dx * dx + dy * dy + dz * dz;
+    const double across = std::sqrt(std::max(0.0, lengthSquared - radial * radial));
+    s.segmentM[i] = std::sqrt(lengthSquared);
+    const long steps = std::clamp(static_cast<long>(std::ceil(across / stepM)), 1L, kMaxSteps);
+    s.fixedStep[i] = 1.0 / static_cast<double>(steps);
+    const double bend = s.segmentM[i] * s.segmentM[i] / r;
+    s.descentRate[i] = (topHeightM - bottomHeightM) + bend + radiiGapM * s.segmentM[i] / r;
+    s.travelRate[i] = across + bend;
+    // A SAR's locus is a circle, not the straight segment the closing rate is derived for.
+    s.closingRate[i] = options.adaptiveSteps && sar == nullptr
+                           ? closingRate(s.descentRate[i], s.travelRate[i], slopeBound)
+                           : 0.0;
+    ++s.rays;
+    if (warmStart && i % kWarmSpacing != 0 && i + 1 != n) {
+      s.warm.push_back(i);
+    } else {
+      startMarch(s, i);
+    }
+  }
+  march(s, pixels, hits, status, toMap, heights);
+  refine(s, pixels, hits, status, toMap, heights);
+
+  // The warm rays' guesses: between the marched rays on either side, where both met the DEM;
+  // the nearer one's where only one did. Rays with neither march.
+  std::size_t kept = 0;
+  for (const std::size_t i : s.warm) {
+    const std::size_t before = i - i % kWarmSpacing;
+    const std::size_t after = std::min(before + kWarmSpacing, n - 1);
+    const bool hasBefore = !std::isnan(s.tHit[before]);
+    const bool hasAfter = !std::isnan(s.tHit[after]);
+    if (!hasBefore && !hasAfter) {
+      startMarch(s, i);
+      continue;
+    }
+    const double w = static_cast<double>(i - before) / static_cast<double>(after - before);
+    const std::size_t only = hasBefore ? before : after;
+    s.sNext[i] = hasBefore && hasAfter ? s.tHit[before] + w * (s.tHit[after] - s.tHit[before])
+                                       : s.tHit[only];
+    s.slopeGuess[i] = hasBefore && hasAfter
+                          ? s.slopeHit[before] + w * (s.slopeHit[after] - s.slopeHit[before])
+                          : s.slopeHit[only];
+    s.sPrev[i] = s.fPrev[i] = kNaN;
+    s.sLo[i] = s.sHi[i] = kNaN;
+    s.evaluations[i] = 0;
+    s.warm[kept++] = i;
+  }
+  s.warm.resize(kept);
+  warmSearch(s, pixels, hits, status, toMap, heights);
+  s.warmStarted = static_cast<long>(kept - s.fallback.size());
+  for (const std::size_t i : s.fallback) startMarch(s, i);
+  s.fallback.clear();
+  march(s, pixels, hits, status, toMap, heights);
+  refine(s, pixels, hits, status, toMap, heights);
+  rays += s.rays;
+  evaluations += s.samples;
+  warmStarted += s.warmStarted;
   return BatchSummary::of(status, offset);
 }
 
@@ -531,13 +761,35 @@ BatchSummary DemIntersector::intersect(LineSampleIn pixels, DemHitsOut hits,
   return total;
 }
 
+DemSearchCounts DemIntersector::counts() const {
+  return DemSearchCounts{impl_->rays.load(), impl_->evaluations.load(), impl_->warmStarted.load()};
+}
+
+bool DemIntersector::geographicFromMap(std::span<double> x, std::span<double> y) const {
+  if (x.size() != y.size()) {
+    throw Error(Error::INVALID_USE,
+                "x and y have " + std::to_string(x.size()) + " and " + std::to_string(y.size()) +
+                    " values",
+                "DemIntersector::geographicFromMap");
+  }
+  if (!impl_->affine) return false;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    impl_->affine->geographicFromMap(impl_->toPixel, x[k], y[k]);
+  }
+  return true;
+}
+
 BatchSummary DemIntersector::intersect(Executor& executor, LineSampleIn pixels, DemHitsOut hits,
                                        std::span<PointStatus> status) const {
   const std::size_t n = status.size();
   checkBatchSizes(kFunction, n, pixels, hits.bodyM, XyOut{hits.mapX, hits.mapY},
                   XyOut{hits.heightM, hits.heightM});
-  return executor.summarise(n, kChunk, [&](std::size_t begin, std::size_t end) {
-    const std::size_t count = end - begin;
+  // Whole chunks to each slice: the serial call's chunks, so that the rays that march (and
+  // with them every result) do not depend on the slicing.
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  return executor.summarise(chunks, 1, [&](std::size_t firstChunk, std::size_t endChunk) {
+    const std::size_t begin = firstChunk * kChunk;
+    const std::size_t count = std::min(n, endChunk * kChunk) - begin;
     const DemHitsOut part{hits.bodyM.subview(begin, count), hits.mapX.subspan(begin, count),
                           hits.mapY.subspan(begin, count), hits.heightM.subspan(begin, count)};
     return intersect(pixels.subview(begin, count), part, status.subspan(begin, count))

@@ -94,6 +94,7 @@ struct DemSurface::HeightStatistics {
   double highest = -std::numeric_limits<double>::infinity();
   double largestStep = 0.0;
   std::vector<float> blockSteps;  // a step counts for the blocks of both its pixels
+  std::vector<std::uint8_t> blockHasNodata;
   std::vector<float> previousRow;
 
   HeightStatistics(int w, int h)
@@ -101,7 +102,8 @@ struct DemSurface::HeightStatistics {
         blocksAcross((w + kStepBlockSize - 1) / kStepBlockSize),
         blocksDown((h + kStepBlockSize - 1) / kStepBlockSize),
         blockSteps(static_cast<std::size_t>(blocksAcross) * static_cast<std::size_t>(blocksDown),
-                   0.0f) {}
+                   0.0f),
+        blockHasNodata(blockSteps.size(), 0) {}
 
   void step(int blockRow, std::size_t column, double d) {
     largestStep = std::max(largestStep, d);
@@ -119,7 +121,11 @@ struct DemSurface::HeightStatistics {
       const int blockAbove = (row - 1) / kStepBlockSize;
       for (std::size_t i = 0; i < w; ++i) {
         const float h = here[i];
-        if (std::isnan(h)) continue;
+        if (std::isnan(h)) {
+          blockHasNodata[static_cast<std::size_t>(block) * static_cast<std::size_t>(blocksAcross) +
+                         i / kStepBlockSize] = 1;
+          continue;
+        }
         lowest = std::min(lowest, static_cast<double>(h));
         highest = std::max(highest, static_cast<double>(h));
         // A NaN neighbour fails the comparison and counts for nothing.
@@ -140,14 +146,15 @@ struct DemSurface::HeightStatistics {
   bool any() const { return lowest <= highest; }
 
   /// Each block's figure becomes the largest of its own and its eight neighbours'.
-  std::vector<float> dilated() const {
-    std::vector<float> out(blockSteps.size(), 0.0f);
+  template <class T>
+  std::vector<T> dilated(const std::vector<T>& perBlock) const {
+    std::vector<T> out(perBlock.size(), T{0});
     for (int by = 0; by < blocksDown; ++by) {
       for (int bx = 0; bx < blocksAcross; ++bx) {
-        float m = 0.0f;
+        T m{0};
         for (int y = std::max(0, by - 1); y <= std::min(blocksDown - 1, by + 1); ++y) {
           for (int x = std::max(0, bx - 1); x <= std::min(blocksAcross - 1, bx + 1); ++x) {
-            m = std::max(m, blockSteps[static_cast<std::size_t>(y) * blocksAcross + x]);
+            m = std::max(m, perBlock[static_cast<std::size_t>(y) * blocksAcross + x]);
           }
         }
         out[static_cast<std::size_t>(by) * blocksAcross + bx] = m;
@@ -301,7 +308,8 @@ void DemSurface::takeStatistics(HeightStatistics& statistics) {
   minHeightM_ = any ? statistics.lowest : kNaN;
   maxHeightM_ = any ? statistics.highest : kNaN;
   largestNeighbourStepM_ = statistics.largestStep;
-  nearSteps_ = statistics.dilated();
+  nearSteps_ = statistics.dilated(statistics.blockSteps);
+  nodataNear_ = statistics.dilated(statistics.blockHasNodata);
   stepBlocksAcross_ = statistics.blocksAcross;
   stepBlocksDown_ = statistics.blocksDown;
 }
@@ -315,6 +323,15 @@ double DemSurface::neighbourStepNearM(double line, double sample) const {
   // The float rounded up may pass the double figure by an ulp.
   return std::min(largestNeighbourStepM_,
                   static_cast<double>(nearSteps_[by * static_cast<std::size_t>(stepBlocksAcross_) + bx]));
+}
+
+bool DemSurface::nodataNear(double line, double sample) const {
+  if (!(line >= 0.0 && line < grid_.height && sample >= 0.0 && sample < grid_.width)) {
+    return true;
+  }
+  const auto bx = static_cast<std::size_t>(sample) / kStepBlockSize;
+  const auto by = static_cast<std::size_t>(line) / kStepBlockSize;
+  return nodataNear_[by * static_cast<std::size_t>(stepBlocksAcross_) + bx] != 0;
 }
 
 DemSurface::DemSurface(DemGrid grid, std::vector<float> heightsM, std::filesystem::path source)

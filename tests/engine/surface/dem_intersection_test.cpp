@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -66,6 +67,21 @@ Pixels gridOfPixels(const SensorModel& m, int across) {
     for (int i = 0; i < across; ++i) {
       p.line.push_back((j + 0.5) * m.lines() / across);
       p.sample.push_back((i + 0.5) * m.samples() / across);
+    }
+  }
+  return p;
+}
+
+/// Every pixel of a window `rows` x `columns` about the image's centre: rays side by side, as
+/// ortho-grid's rows give them.
+Pixels windowOfPixels(const SensorModel& m, int rows, int columns) {
+  Pixels p;
+  const double line0 = std::floor(m.lines() / 2.0 - rows / 2.0);
+  const double sample0 = std::floor(m.samples() / 2.0 - columns / 2.0);
+  for (int j = 0; j < rows; ++j) {
+    for (int i = 0; i < columns; ++i) {
+      p.line.push_back(line0 + j + 0.5);
+      p.sample.push_back(sample0 + i + 0.5);
     }
   }
   return p;
@@ -247,6 +263,89 @@ TEST(DemIntersector, AWallInTheDemKeepsTheFirstCrossingsOfTheFixedMarch) {
   EXPECT_GT(checkHits(w, p, adaptive), 1200);
 }
 
+TEST(DemIntersector, WarmStartedRaysMeetTheCrossingsOfTheirOwnMarch) {
+  SWATH_REQUIRE_SHARED();
+  // Rays side by side over rough relief, under a line scanner and a frame camera: most start
+  // from their neighbours' crossings, in fewer DEM samples, and meet the crossings that
+  // marching each from the top meets.
+  for (const auto& [isd, pixelM] : {std::pair{"ctx_isd.json", 20.0}, {"messmdis_isd.json", 400.0}}) {
+    const Scene s = sceneFor(isd, 384, pixelM, 2.0);
+    const Pixels p = windowOfPixels(s.model, 24, 160);
+    Hits warm(p.line.size()), cold(p.line.size());
+    DemIntersectionOptions fromTheTop;
+    fromTheTop.warmStart = false;
+    const DemIntersector warmIntersector(s.model, s.dem);
+    const DemIntersector coldIntersector(s.model, s.dem, fromTheTop);
+    warmIntersector.intersect({p.line, p.sample}, warm.out(), warm.status);
+    coldIntersector.intersect({p.line, p.sample}, cold.out(), cold.status);
+    EXPECT_EQ(warm.status, cold.status) << isd;
+    int ok = 0;
+    for (std::size_t k = 0; k < p.line.size(); ++k) {
+      if (warm.status[k] != PointStatus::ok) continue;
+      ++ok;
+      EXPECT_NEAR(warm.x[k], cold.x[k], 1e-5) << isd << " " << k;
+      EXPECT_NEAR(warm.y[k], cold.y[k], 1e-5) << isd << " " << k;
+      EXPECT_NEAR(warm.z[k], cold.z[k], 1e-5) << isd << " " << k;
+    }
+    EXPECT_GT(ok, 3000) << isd;
+    const DemSearchCounts w = warmIntersector.counts(), c = coldIntersector.counts();
+    EXPECT_EQ(w.rays, c.rays) << isd;
+    EXPECT_EQ(c.warmStarted, 0) << isd;
+    EXPECT_GT(w.warmStarted, w.rays / 2) << isd;
+    EXPECT_LT(static_cast<double>(w.evaluations), 0.8 * static_cast<double>(c.evaluations)) << isd;
+    EXPECT_GT(checkHits(s, p, warm), 3000) << isd;
+  }
+}
+
+TEST(DemIntersector, RaysNearNodataKeepTheFirstCrossingsOfTheFixedMarch) {
+  SWATH_REQUIRE_SHARED();
+  // Holes of nodata under rays side by side: a ray that could pass over one and meet terrain
+  // beyond is not warm-started, so every ray keeps the fixed half-pixel march's crossing.
+  Scene s = sceneFor("ctx_isd.json", 384, 20.0, 2.0);
+  const DemGrid grid = s.dem.grid();
+  std::vector<float> heights(grid.pixelCount());
+  s.dem.readHeights(RasterWindow{0, 0, grid.width, grid.height}, heights);
+  for (int j = 150; j < 230; ++j) {
+    for (int i = 100; i < 300; i += 40) {
+      for (int k = i; k < i + 12; ++k) heights[static_cast<std::size_t>(j) * grid.width + k] = NAN;
+    }
+  }
+  const Scene holed{std::move(s.model), DemSurface(grid, std::move(heights))};
+  const Pixels p = windowOfPixels(holed.model, 16, 240);
+  int ok = 0;
+  const Hits hits = expectTheFixedMarchsCrossings(holed, p, "holed", ok);
+  EXPECT_GT(ok, 2000);
+  EXPECT_GT(std::count(hits.status.begin(), hits.status.end(), PointStatus::noIntersection), 10);
+}
+
+TEST(DemIntersector, EquirectangularMapPointsTurnGeographicInClosedForm) {
+  SWATH_REQUIRE_SHARED();
+  const Scene s = sceneFor("ctx_isd.json", 256, 20.0);
+  const Pixels p = gridOfPixels(s.model, 24);
+  Hits hits(p.line.size());
+  const DemIntersector intersector(s.model, s.dem);
+  intersector.intersect({p.line, p.sample}, hits.out(), hits.status);
+  std::vector<double> lon = hits.mx, lat = hits.my;
+  ASSERT_TRUE(intersector.geographicFromMap(lon, lat));
+  std::vector<double> ogrLon = hits.mx, ogrLat = hits.my;
+  std::vector<PointStatus> st(ogrLon.size());
+  SrsTransform(s.dem.grid().srs, geographicSrsOf(s.dem.grid().srs))
+      .transform(XyIn{ogrLon, ogrLat}, XyOut{ogrLon, ogrLat}, st);
+  int ok = 0;
+  for (std::size_t k = 0; k < lon.size(); ++k) {
+    if (hits.status[k] != PointStatus::ok) {
+      EXPECT_TRUE(std::isnan(lon[k]) && std::isnan(lat[k])) << k;
+      continue;
+    }
+    ++ok;
+    EXPECT_NEAR(lon[k], ogrLon[k], 1e-11) << k;
+    EXPECT_NEAR(lat[k], ogrLat[k], 1e-11) << k;
+  }
+  EXPECT_GT(ok, 100);
+  std::vector<double> x{1.0}, y{2.0};
+  EXPECT_THROW(intersector.geographicFromMap(x, std::span<double>{}), Error);
+}
+
 TEST(DemIntersector, PolarStereographicDemTakesOgrAndStillMeetsItsHeights) {
   SWATH_REQUIRE_SHARED();
   // The same heights on a polar stereographic grid over the same ground: not affine in
@@ -271,8 +370,14 @@ TEST(DemIntersector, PolarStereographicDemTakesOgrAndStillMeetsItsHeights) {
                 DemSurface(polarGrid, std::move(heights))};
   const Pixels p = gridOfPixels(s.model, 24);
   Hits hits(p.line.size());
-  DemIntersector(s.model, s.dem).intersect({p.line, p.sample}, hits.out(), hits.status);
+  const DemIntersector intersector(s.model, s.dem);
+  intersector.intersect({p.line, p.sample}, hits.out(), hits.status);
   EXPECT_GT(checkHits(s, p, hits), 50);
+  std::vector<double> mapX = hits.mx, mapY = hits.my;
+  EXPECT_FALSE(intersector.geographicFromMap(mapX, mapY));
+  for (std::size_t k = 0; k < mapX.size(); ++k) {
+    EXPECT_TRUE(std::isnan(hits.mx[k]) ? std::isnan(mapX[k]) : mapX[k] == hits.mx[k]) << k;
+  }
 }
 
 TEST(DemIntersector, FlatDemGivesImageToGroundAtItsHeight) {
@@ -299,18 +404,25 @@ TEST(DemIntersector, FlatDemGivesImageToGroundAtItsHeight) {
 TEST(DemIntersector, NodataDemHasNoHitsAndThreadsGiveIdenticalResults) {
   SWATH_REQUIRE_SHARED();
   Scene s = sceneFor("ctx_isd.json", 256, 20.0);
-  const Pixels p = gridOfPixels(s.model, 64);
-  Hits one(p.line.size()), two(p.line.size());
+  // Rays side by side (warm-started) in more than two of the serial call's chunks of rays, on
+  // slices of any size.
+  const Pixels p = windowOfPixels(s.model, 80, 128);
+  Hits serial(p.line.size()), one(p.line.size()), two(p.line.size());
   const DemIntersector intersector(s.model, s.dem);
   Executor e1({1}), e2({2, 256, Partitioner::automatic});
+  intersector.intersect({p.line, p.sample}, serial.out(), serial.status);
   intersector.intersect(e1, {p.line, p.sample}, one.out(), one.status);
   intersector.intersect(e2, {p.line, p.sample}, two.out(), two.status);
   EXPECT_EQ(one.status, two.status);
+  EXPECT_EQ(serial.status, two.status);
+  // Three calls of p.line.size() rays each: most of them warm-started.
+  EXPECT_GT(intersector.counts().warmStarted, 3 * static_cast<long>(p.line.size()) / 2);
   for (std::size_t k = 0; k < p.line.size(); ++k) {
     if (one.status[k] != PointStatus::ok) continue;
     EXPECT_EQ(one.x[k], two.x[k]);
     EXPECT_EQ(one.z[k], two.z[k]);
     EXPECT_EQ(one.h[k], two.h[k]);
+    EXPECT_EQ(serial.x[k], two.x[k]);
   }
   const DemSurface empty(s.dem.grid(), std::vector<float>(s.dem.heights().size(), NAN));
   Hits none(p.line.size());

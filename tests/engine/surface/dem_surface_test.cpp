@@ -264,6 +264,35 @@ TEST(DemSurface, TheStepNearAPositionBoundsEveryStepWithinABlockOfIt) {
   }
 }
 
+TEST(DemSurface, NodataNearAPositionIsSeenWithinABlockOfIt) {
+  // One nodata pixel in a DEM held in memory: every position within kStepBlockSize pixels of
+  // it is told, positions three blocks away are not, and off the raster counts as nodata; the
+  // file's first pass finds its own nodata pixels likewise.
+  const int b = DemSurface::kStepBlockSize;
+  const TiledDem d = writeTiledDem("nodata_near.tif", 2 * DemSurface::kTileSize + 9, 5 * b);
+  std::vector<float> heights = d.heights;
+  for (float& h : heights) {
+    if (std::isnan(h)) h = 1.0f;
+  }
+  const int holeLine = 2 * b + 10, holeSample = 3 * b + 50;
+  heights[static_cast<std::size_t>(holeLine) * d.grid.width + holeSample] = NAN;
+  const DemSurface dem(d.grid, heights);
+  for (const auto& [dl, ds] : {std::pair{0, 0}, {b - 1, 0}, {0, -b + 1}, {-b + 1, b - 1}}) {
+    const double l = holeLine + 0.5 + dl, s = holeSample + 0.5 + ds;
+    if (l < 0.0 || s < 0.0 || l >= d.grid.height || s >= d.grid.width) continue;
+    EXPECT_TRUE(dem.nodataNear(l, s)) << dl << " " << ds;
+  }
+  EXPECT_FALSE(dem.nodataNear(holeLine + 0.5, holeSample - 3.0 * b));
+  EXPECT_FALSE(dem.nodataNear(0.5, 0.5));
+  for (const auto& [l, s] : {std::pair{-1.0, 10.0}, {10.0, 1e9}, {NAN, 3.0}}) {
+    EXPECT_TRUE(dem.nodataNear(l, s)) << l << " " << s;
+  }
+  // The file holds nodata at the pixels writeTiledDem gave it (one is (3, 5)).
+  const DemSurface file = DemSurface::fromFile(d.path);
+  EXPECT_TRUE(file.nodataNear(3.5, 5.5 + b));
+  EXPECT_FALSE(file.nodataNear(3.5, 5.5 + 3.0 * b));
+}
+
 TEST(DemSurface, ThreadsReadingAFileAtOnceSeeTheSameHeights) {
   const TiledDem d = writeTiledDem("threads.tif", 2 * DemSurface::kTileSize + 9, 5 * DemSurface::kTileSize);
   const DemSurface file = DemSurface::fromFile(d.path);

@@ -19,6 +19,7 @@
 #include <swath/progress.h>
 #include <swath/sensors/sensor_model.h>
 #include <swath/srs.h>
+#include <swath/surface/dem_intersection.h>
 
 #include <filesystem>
 #include <optional>
@@ -70,6 +71,8 @@ struct GeolocationGridResult {
   double errorThresholdPx = 0.0;
   std::size_t interpolated = 0;
   double largestCheckedErrorPx = 0.0;
+  /// With a DEM: what its searches cost (DEM samples per ray, rays warm-started).
+  DemSearchCounts search;
 };
 
 /// Computes and writes the arrays to `out` (temporary name, renamed when complete; nothing under

@@ -11,6 +11,12 @@
 /// terrain that the DEM's steepest slope cannot bring it down within the step (such a step
 /// skips no crossing, and a few of them bring a ray from the top to the terrain); the crossing
 /// is then refined by the Illinois variant of regula falsi. Every step runs on whole batches.
+/// Warm start: a ray whose height above the DEM can be shown to fall all along its segment
+/// (its own descent, at least the descent at its lower end since height is convex along a
+/// line, outruns the steepest rise of the terrain near it, and no nodata lies near it) meets
+/// the terrain once, so that any bracket holds its first crossing. Such a ray, between two
+/// solved neighbours of its batch, starts where they met the DEM and takes secant steps,
+/// never beyond where that fall rate proves the crossing lies; other rays march.
 /// From the body-fixed frame to the DEM's pixels: in closed form on a grid affine in geodetic
 /// longitude and latitude (geographic and equirectangular DEMs: geodeticFromBody, then the
 /// grid's steps); on any other, one OGR transformation of the batch's points per step.
@@ -46,6 +52,11 @@ struct DemIntersectionOptions {
   /// the DEM and moving away from it (neither on a SAR's circles); false: every step is
   /// stepPixels, to the segment's end.
   bool adaptiveSteps = true;
+  /// Rays between every eighth ray of a batch start their search where their two
+  /// solved neighbours met the DEM, where it can be proven that such a ray crosses the
+  /// terrain once (see the method); false: every ray marches from the top. Part of the
+  /// adaptive steps.
+  bool warmStart = true;
 };
 
 /// Where the rays met the DEM: body-fixed point, its map coordinates in the DEM's SRS, and its
@@ -55,6 +66,13 @@ struct DemHitsOut {
   std::span<double> mapX;
   std::span<double> mapY;
   std::span<double> heightM;
+};
+
+/// What the searches of an intersector have cost so far, over every call and thread.
+struct DemSearchCounts {
+  long rays = 0;         ///< with a segment to search (the others miss before any sample)
+  long evaluations = 0;  ///< heights of the DEM sampled
+  long warmStarted = 0;  ///< rays that started from their neighbours' crossings and kept to it
 };
 
 class DemIntersector {
@@ -73,6 +91,14 @@ class DemIntersector {
   /// The same sliced over `executor`'s threads; identical results for any thread count.
   BatchSummary intersect(Executor& executor, LineSampleIn pixels, DemHitsOut hits,
                          std::span<PointStatus> status) const;
+
+  /// Geodetic longitude and latitude (degrees, on the DEM's ellipsoid; longitudes in -180..180)
+  /// of points in the DEM's map coordinates, in place, by the closed form the search used, on
+  /// a grid affine in them (geographic and equirectangular DEMs): no OGR transformation.
+  /// Returns false, touching nothing, on any other grid. NaN stays NaN.
+  bool geographicFromMap(std::span<double> x, std::span<double> y) const;
+
+  DemSearchCounts counts() const;
 
  private:
   struct Impl;

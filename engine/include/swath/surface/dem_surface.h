@@ -21,6 +21,7 @@
 #include <swath/raster.h>
 #include <swath/surface/dem_grid.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <limits>
 #include <memory>
@@ -89,6 +90,10 @@ class DemSurface {
   /// more than largestNeighbourStepM. That figure itself off the raster or for NaN. One cliff
   /// in a DEM then slows only the rays that pass near it.
   double neighbourStepNearM(double line, double sample) const;
+  /// Whether a pixel within kStepBlockSize pixels of raster position (line, sample), on the
+  /// raster, is nodata; true off the raster. The neighbourhood's part beyond the raster's edge
+  /// is not looked at: whether it is reached is the caller's to check.
+  bool nodataNear(double line, double sample) const;
 
   class Sampler;
   /// The calling thread's handle on the heights, for loops over many points: the same values
@@ -113,6 +118,8 @@ class DemSurface {
   // Per block of kStepBlockSize pixels, row-major: the largest step of any pair with a pixel
   // in the block or in one of its eight neighbours.
   std::vector<float> nearSteps_;
+  // Per block, the same neighbourhood: 1 where one of its pixels is nodata.
+  std::vector<std::uint8_t> nodataNear_;
   int stepBlocksAcross_ = 0;
   int stepBlocksDown_ = 0;
 };
