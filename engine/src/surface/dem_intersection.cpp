@@ -13,6 +13,8 @@
 #include <optional>
 #include <string>
 #include <oneapi/tbb/enumerable_thread_specific.h>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace swath {
@@ -70,6 +72,35 @@ double smallestGroundPixelM(const DemGrid& grid) {
   return smallest;
 }
 
+/// Angles of directions near a reference direction: a chunk's trial points lie within a small
+/// angle of its first ray's, in longitude and in latitude, and the arctangent of a small
+/// angle's tangent is a short series, where libm's atan2 is a long computation (a quarter of
+/// the search's time once, two calls at every sample).
+struct NearbyAngle {
+  double angle = 0.0;  // of the reference direction (cos, sin)
+  double cos = 1.0;
+  double sin = 0.0;
+
+  /// The reference direction (across, up), unit or not.
+  static NearbyAngle towards(double across, double up) {
+    const double length = std::sqrt(across * across + up * up);
+    if (!(length > 0.0)) return NearbyAngle{};
+    return NearbyAngle{std::atan2(up, across), across / length, up / length};
+  }
+
+  /// atan2(up, across), from the reference: reference angle + atan(tan of the angle between).
+  /// Within 1/64 of the reference's tangent (0.9 degrees) the series to the ninth power errs by
+  /// at most t^11 / 11 < 1e-21 rad; farther, atan2 itself.
+  double angleOf(double up, double across) const {
+    const double along = across * cos + up * sin;
+    const double normal = up * cos - across * sin;
+    if (!(std::abs(normal) <= along * (1.0 / 64.0))) return std::atan2(up, across);
+    const double t = normal / along;
+    const double t2 = t * t;
+    return angle + t * (1.0 - t2 * (1.0 / 3.0 - t2 * (1.0 / 5.0 - t2 * (1.0 / 7.0 - t2 / 9.0))));
+  }
+};
+
 /// A DEM whose pixel centres are affine in geodetic longitude and latitude (geographic and
 /// equirectangular grids, north-up): body-fixed points reach its pixels in closed form, with
 /// no OGR transformation per point.
@@ -83,33 +114,49 @@ struct AffineGeodeticGrid {
   double centreLonDeg = 0.0;
   GeoTransform geoTransform;
 
+  /// Longitude and (geocentric) latitude directions of body-fixed point p: the references of
+  /// heightAboveDem's angles for points near it.
+  static std::pair<NearbyAngle, NearbyAngle> referencesAt(const double p[3]) {
+    return {NearbyAngle::towards(p[0], p[1]),
+            NearbyAngle::towards(std::sqrt(p[0] * p[0] + p[1] * p[1]), p[2])};
+  }
+
   /// Map x, y (the DEM SRS's) and height above its ellipsoid of body-fixed (x, y, z), in
-  /// place, and the DEM's height there from `heights`.
+  /// place, and the DEM's height there from `heights`. Latitude and longitude as
+  /// geodeticFromBody's, their arctangents taken from directions near `lon` and `lat`.
   double heightAboveDem(double& x, double& y, double& z, DemSurface::Sampler& heights,
-                        double precisionM) const {
-    GeodeticPoint g;
+                        double precisionM, const NearbyAngle& lon, const NearbyAngle& lat) const {
+    double latitudeRad = 0.0, heightM = 0.0;
     if (semiMajorM == semiMinorM) {
       // A sphere: the normal is the radius; no iteration, no three-argument hypot.
       const double horizontal = std::sqrt(x * x + y * y);
-      g.latitudeRad = std::atan2(z, horizontal);
-      g.longitudeRad = std::atan2(y, x);
-      g.heightM = std::sqrt(horizontal * horizontal + z * z) - semiMajorM;
-      g.status = std::isfinite(g.heightM) ? PointStatus::ok : PointStatus::invalidInput;
+      latitudeRad = lat.angleOf(z, horizontal);
+      heightM = std::sqrt(horizontal * horizontal + z * z) - semiMajorM;
+      if (!std::isfinite(heightM)) {
+        x = y = z = kNaN;
+        return kNaN;
+      }
     } else {
-      g = geodeticFromBody(x, y, z, semiMajorM, semiMinorM, precisionM);
+      double normalU = 0.0, normalZ = 0.0;
+      const detail::EllipseFoot foot = detail::meridianFoot(
+          x, y, z, semiMajorM, semiMinorM, precisionM, kEllipsoidMaxIterations, normalU, normalZ);
+      if (foot.status == PointStatus::invalidInput) {
+        x = y = z = kNaN;
+        return kNaN;
+      }
+      latitudeRad = lat.angleOf(normalZ, normalU);
+      heightM = foot.height;
     }
-    if (g.status == PointStatus::invalidInput) {
-      x = y = z = kNaN;
-      return kNaN;
-    }
-    double lonDeg = g.longitudeRad * kDegPerRad;
-    // The turn of longitudes the DEM's columns use (-180..180, 0..360, ...).
-    lonDeg += 360.0 * std::round((centreLonDeg - lonDeg) / 360.0);
+    double lonDeg = lon.angleOf(y, x) * kDegPerRad;
+    // The turn of longitudes the DEM's columns use (-180..180, 0..360, ...); round() is a libm
+    // call on the baseline target, and nearly every point is in the DEM's turn already.
+    const double turns = (centreLonDeg - lonDeg) / 360.0;
+    if (std::abs(turns) >= 0.5) lonDeg += 360.0 * std::round(turns);
     const double sample = (lonDeg - lon0Deg) / lonStepDeg + 0.5;
-    const double line = (g.latitudeRad * kDegPerRad - lat0Deg) / latStepDeg + 0.5;
+    const double line = (latitudeRad * kDegPerRad - lat0Deg) / latStepDeg + 0.5;
     mapFromPixel(geoTransform, line, sample, x, y);
-    z = g.heightM;
-    return g.heightM - heights.heightAtPixel(line, sample);
+    z = heightM;
+    return heightM - heights.heightAtPixel(line, sample);
   }
 
   /// Longitude and latitude (degrees, -180..180) of map point (x, y), in place: the inverse
@@ -177,6 +224,8 @@ struct Scratch {
   // DEM falls along the segment (proven; metres a unit of parameter).
   std::vector<double> slopeGuess, leastFallRate;
   std::vector<int> side, evaluations;
+  // The directions this chunk's angles are taken near (AffineGeodeticGrid::referencesAt).
+  NearbyAngle longitudeNear, latitudeNear;
   // This chunk's tallies (DemSearchCounts).
   long rays = 0, samples = 0, warmStarted = 0;
   // Points still searching, and their trial points (body-fixed in, map out).
@@ -304,7 +353,8 @@ struct DemIntersector::Impl {
     if (affine) {
       const double precisionM = 1e-3 * options.toleranceM;
       for (std::size_t k = 0; k < count; ++k) {
-        s.ts[k] = affine->heightAboveDem(s.tx[k], s.ty[k], s.tz[k], heights, precisionM);
+        s.ts[k] = affine->heightAboveDem(s.tx[k], s.ty[k], s.tz[k], heights, precisionM,
+                                         s.longitudeNear, s.latitudeNear);
       }
       return;
     }
@@ -664,6 +714,7 @@ BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels
   // Every ray starts its search at its top point; the step count keeps the horizontal travel of
   // a step within stepM (the travel across the radial direction at the top point).
   const bool warmStart = options.warmStart && options.adaptiveSteps && sar == nullptr;
+  bool haveReferences = false;
   for (std::size_t i = 0; i < n; ++i) {
     s.tHit[i] = kNaN;
     if (s.statusA[i] != PointStatus::ok) {
@@ -693,6 +744,11 @@ BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels
                            ? closingRate(s.descentRate[i], s.travelRate[i], slopeBound)
                            : 0.0;
     ++s.rays;
+    if (!haveReferences) {
+      const double a[3] = {s.ax[i], s.ay[i], s.az[i]};
+      std::tie(s.longitudeNear, s.latitudeNear) = AffineGeodeticGrid::referencesAt(a);
+      haveReferences = true;
+    }
     if (warmStart && i % kWarmSpacing != 0 && i + 1 != n) {
       s.warm.push_back(i);
     } else {
