@@ -196,6 +196,12 @@ if(EXISTS "${SWATH_SHARED_DIR}/isds/ctx_isd.json")
   swath_cli_test(info_lenient
                  "swath warnings 2.*line_scan_rate/0/2: negative.*angular_velocities: ignored \\(null.*ready \\(line scanner\\)"
                  info ${cli_dir}/ctx_lenient.json)
+  # An ISD's strings holding control characters print escaped, one line a field.
+  file(READ ${ctx} ctx_text)
+  string(JSON ctx_text SET "${ctx_text}" name_sensor "\"CONTEXT\\nCAMERA\\u001b[2J\"")
+  file(WRITE ${cli_dir}/ctx_control_characters.json "${ctx_text}")
+  swath_cli_test(info_escapes_strings "sensor +CONTEXT\\\\nCAMERA\\\\u001b\\[2J on "
+                 info ${cli_dir}/ctx_control_characters.json)
 endif()
 
 # swath dem2image on CTX: a flat 64 x 64 DEM 100 m above the ISD's ellipsoid around the image

@@ -2,6 +2,7 @@
 
 #include <swath/distortion_catalog.h>
 #include <swath/error.h>
+#include <swath/error_text.h>
 #include <swath/isd.h>
 #include <swath/isd_reader.h>
 #include <swath/isd_warnings.h>
@@ -89,11 +90,13 @@ int runInfo(const std::string& path) {
   }
   if (lineScan && !strict) end = getEndingTime(isd);
 
-  std::printf("%s\n", path.c_str());
-  std::printf("  model          %s\n", model.empty() ? "(none)" : model.c_str());
-  std::printf("  image          %s, %d lines x %d samples\n", shownId.empty() ? "(no id)" : shownId.c_str(),
+  // The ISD's strings as the errors quote them: one printable line each, whatever they hold.
+  std::printf("%s\n", escapedControls(path).c_str());
+  std::printf("  model          %s\n", model.empty() ? "(none)" : escapedControls(model).c_str());
+  std::printf("  image          %s, %d lines x %d samples\n", shownId.empty() ? "(no id)" : escapedControls(shownId).c_str(),
               lines, samples);
-  std::printf("  sensor         %s on %s\n", sensor.c_str(), platform.c_str());
+  std::printf("  sensor         %s on %s\n", escapedControls(sensor).c_str(),
+              escapedControls(platform).c_str());
   std::printf("  time span      %.6f to %.6f s ET (%.6f s)\n", shownStart, end, end - shownStart);
   std::printf("  body radii     %.3f x %.3f m\n", a, b);
   std::printf("  heights        %.1f to %.1f m\n", minHeight, maxHeight);
@@ -104,7 +107,8 @@ int runInfo(const std::string& path) {
               quats.size() / 4);
   std::printf("  warnings       %zu\n", warnings.size());
   for (const Warning& w : warnings) {
-    std::printf("    %s: %s\n", w.getFunction().c_str(), w.getMessage().c_str());
+    std::printf("    %s: %s\n", escapedControls(w.getFunction()).c_str(),
+                escapedControls(w.getMessage()).c_str());
   }
 
   if (strict) {
@@ -119,7 +123,7 @@ int runInfo(const std::string& path) {
       const auto& gt = strict->projected.geoTransform;
       std::printf("  projected      USGS_ASTRO_PROJECTED_SENSOR_MODEL over the line scanner: "
                   "%s, geotransform [%.12g, %.12g, %.12g, %.12g, %.12g, %.12g]\n",
-                  strict->projected.projection.c_str(), gt[0], gt[1], gt[2], gt[3], gt[4], gt[5]);
+                  escapedControls(strict->projected.projection).c_str(), gt[0], gt[1], gt[2], gt[3], gt[4], gt[5]);
     }
     if (strict->kind == SensorModelKind::sar) {
       const SarParams& r = strict->sar;
@@ -137,11 +141,13 @@ int runInfo(const std::string& path) {
     }
     // What swath's own reader let through leniently: usable, but worth knowing.
     std::printf("  swath warnings %zu\n", strict->warnings.size());
-    for (const Warning& w : strict->warnings) std::printf("    %s\n", w.getMessage().c_str());
+    for (const Warning& w : strict->warnings) {
+      std::printf("    %s\n", escapedControls(w.getMessage()).c_str());
+    }
     std::printf("  swath model    ready (%s)\n", kind);
     return 0;
   }
-  std::printf("  swath model    not buildable: %s\n", strictError.c_str());
+  std::printf("  swath model    not buildable: %s\n", escapedControls(strictError).c_str());
   return 1;
 }
 

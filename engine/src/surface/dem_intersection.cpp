@@ -94,7 +94,7 @@ struct NearbyAngle {
   double angleOf(double up, double across) const {
     const double along = across * cos + up * sin;
     const double normal = up * cos - across * sin;
-    if (!(std::abs(normal) <= along * (1.0 / 64.0))) return std::atan2(up, across);
+    if (!(along > 0.0 && std::abs(normal) <= along * (1.0 / 64.0))) return std::atan2(up, across);
     const double t = normal / along;
     const double t2 = t * t;
     return angle + t * (1.0 - t2 * (1.0 / 3.0 - t2 * (1.0 / 5.0 - t2 * (1.0 / 7.0 - t2 / 9.0))));
@@ -604,8 +604,14 @@ void DemIntersector::Impl::warmSearch(Scratch& s, LineSampleIn pixels, DemHitsOu
         s.fHi[i] = f;
       }
       if (!std::isnan(s.sLo[i]) && !std::isnan(s.sHi[i])) {
-        s.side[i] = 0;
-        s.bracketed.push_back(i);
+        // Above before below, as a single crossing has them; otherwise the proof's margins
+        // did not hold, and the march decides.
+        if (s.sLo[i] < s.sHi[i]) {
+          s.side[i] = 0;
+          s.bracketed.push_back(i);
+        } else {
+          s.fallback.push_back(i);
+        }
         continue;
       }
       double slope = s.slopeGuess[i];
