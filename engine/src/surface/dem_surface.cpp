@@ -93,7 +93,9 @@ struct DemSurface::HeightStatistics {
   double lowest = std::numeric_limits<double>::infinity();
   double highest = -std::numeric_limits<double>::infinity();
   double largestStep = 0.0;
-  std::vector<float> blockSteps;  // a step counts for the blocks of both its pixels
+  // A step counts for the blocks of both its pixels; doubles while gathering, rounded up to
+  // floats once at the end (rounding is monotone, so the largest rounds to the largest).
+  std::vector<double> blockSteps;
   std::vector<std::uint8_t> blockHasNodata;
   std::vector<float> previousRow;
 
@@ -102,45 +104,56 @@ struct DemSurface::HeightStatistics {
         blocksAcross((w + kStepBlockSize - 1) / kStepBlockSize),
         blocksDown((h + kStepBlockSize - 1) / kStepBlockSize),
         blockSteps(static_cast<std::size_t>(blocksAcross) * static_cast<std::size_t>(blocksDown),
-                   0.0f),
+                   0.0),
         blockHasNodata(blockSteps.size(), 0) {}
 
-  void step(int blockRow, std::size_t column, double d) {
-    largestStep = std::max(largestStep, d);
-    float& b = blockSteps[static_cast<std::size_t>(blockRow) * static_cast<std::size_t>(blocksAcross) +
-                          column / kStepBlockSize];
-    // Rounded up to a float, so that the block's figure is never below the step.
-    b = std::max(b, std::nextafter(static_cast<float>(d), std::numeric_limits<float>::infinity()));
-  }
+  /// The larger of m and d, a NaN d counting for nothing (a step with a nodata pixel): one
+  /// maxsd, so that the loops below vectorise.
+  static double maxOf(double m, double d) { return d > m ? d : m; }
 
+  /// Block by block along each row: the largest step across (pairs within the block, and the
+  /// pair over its left edge, which counts for both blocks) and down (for the block and the one
+  /// above), then one update of each block's figure.
   void add(std::span<const float> rows) {
     const auto w = static_cast<std::size_t>(width);
+    const auto across = static_cast<std::size_t>(blocksAcross);
     for (std::size_t start = 0; start < rows.size(); start += w, ++row) {
-      const std::span<const float> here = rows.subspan(start, w);
-      const int block = row / kStepBlockSize;
-      const int blockAbove = (row - 1) / kStepBlockSize;
-      for (std::size_t i = 0; i < w; ++i) {
-        const float h = here[i];
-        if (std::isnan(h)) {
-          blockHasNodata[static_cast<std::size_t>(block) * static_cast<std::size_t>(blocksAcross) +
-                         i / kStepBlockSize] = 1;
-          continue;
+      const float* here = rows.data() + start;
+      const bool down = !previousRow.empty();
+      const std::size_t blockRow = static_cast<std::size_t>(row / kStepBlockSize) * across;
+      const std::size_t blockRowAbove =
+          down ? static_cast<std::size_t>((row - 1) / kStepBlockSize) * across : blockRow;
+      for (std::size_t b0 = 0, k = 0; b0 < w; b0 += kStepBlockSize, ++k) {
+        const std::size_t b1 = std::min(w, b0 + kStepBlockSize);
+        double acrossMax = 0.0, downMax = 0.0, low = lowest, high = highest;
+        bool hole = false;
+        for (std::size_t i = std::max<std::size_t>(b0, 1); i < b1; ++i) {
+          acrossMax = maxOf(acrossMax, std::abs(static_cast<double>(here[i]) - here[i - 1]));
         }
-        lowest = std::min(lowest, static_cast<double>(h));
-        highest = std::max(highest, static_cast<double>(h));
-        // A NaN neighbour fails the comparison and counts for nothing.
-        if (i > 0 && !std::isnan(here[i - 1])) {
-          const double d = std::abs(static_cast<double>(h) - here[i - 1]);
-          step(block, i, d);
-          step(block, i - 1, d);
+        if (down) {
+          for (std::size_t i = b0; i < b1; ++i) {
+            downMax = maxOf(downMax, std::abs(static_cast<double>(here[i]) - previousRow[i]));
+          }
         }
-        if (!previousRow.empty() && !std::isnan(previousRow[i])) {
-          const double d = std::abs(static_cast<double>(h) - previousRow[i]);
-          step(block, i, d);
-          step(blockAbove, i, d);
+        for (std::size_t i = b0; i < b1; ++i) {
+          const double h = here[i];
+          hole |= std::isnan(h);
+          low = h < low ? h : low;
+          high = h > high ? h : high;
+        }
+        lowest = low;
+        highest = high;
+        if (hole) blockHasNodata[blockRow + k] = 1;
+        double& steps = blockSteps[blockRow + k];
+        steps = maxOf(maxOf(steps, acrossMax), downMax);
+        if (down) blockSteps[blockRowAbove + k] = maxOf(blockSteps[blockRowAbove + k], downMax);
+        largestStep = maxOf(maxOf(largestStep, acrossMax), downMax);
+        if (b0 > 0) {
+          const double edge = std::abs(static_cast<double>(here[b0]) - here[b0 - 1]);
+          blockSteps[blockRow + k - 1] = maxOf(blockSteps[blockRow + k - 1], edge);
         }
       }
-      previousRow.assign(here.begin(), here.end());
+      previousRow.assign(here, here + w);
     }
   }
   bool any() const { return lowest <= highest; }
@@ -308,7 +321,14 @@ void DemSurface::takeStatistics(HeightStatistics& statistics) {
   minHeightM_ = any ? statistics.lowest : kNaN;
   maxHeightM_ = any ? statistics.highest : kNaN;
   largestNeighbourStepM_ = statistics.largestStep;
-  nearSteps_ = statistics.dilated(statistics.blockSteps);
+  const std::vector<double> near = statistics.dilated(statistics.blockSteps);
+  nearSteps_.resize(near.size());
+  // Rounded up to floats, so that a block's figure is never below its steps (a block with
+  // none keeps 0).
+  std::transform(near.begin(), near.end(), nearSteps_.begin(), [](double d) {
+    return d > 0.0 ? std::nextafter(static_cast<float>(d), std::numeric_limits<float>::infinity())
+                   : 0.0f;
+  });
   nodataNear_ = statistics.dilated(statistics.blockHasNodata);
   stepBlocksAcross_ = statistics.blocksAcross;
   stepBlocksDown_ = statistics.blocksDown;
