@@ -113,7 +113,9 @@ std::string sideBySideMarkdown(const ThroughputReport& report, const nlohmann::j
       << "- swath SIMD target " << report.simd << ", " << report.threads
       << " threads for the threaded column; " << (report.kernels.empty() ? 0 : report.kernels[0].points)
       << " points per kernel; single-thread memcpy " << fixed(report.memcpyBytesPerS / 1e9, 2)
-      << " GB/s\n\n"
+      << " GB/s, " << report.threads << "-thread memcpy "
+      << fixed(report.memcpyThreadsBytesPerS / 1e9, 2) << " GB/s (the ceiling of the threaded "
+      << "column's memory-bound kernels)\n\n"
       << "Mpts/s = million points per second; the reference runs one thread.\n\n"
       << "| kernel | reference | swath scalar | swath batch, 1 thread | swath threads | batch / "
          "reference |\n"

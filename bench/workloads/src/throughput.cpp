@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <sstream>
 
 namespace swath {
@@ -41,6 +42,27 @@ double measureMemcpy(std::size_t bytes, int repetitions) {
     std::memcpy(dst.data(), src.data(), bytes);
     asm volatile("" : : "r"(dst.data()) : "memory");
   });
+  return static_cast<double>(bytes) / s;
+}
+
+double measureMemcpy(std::size_t bytes, int repetitions, Executor& executor) {
+  // Uninitialised, so that each thread's first run puts its slice's pages on its own node.
+  const std::unique_ptr<char[]> src(new char[bytes]), dst(new char[bytes]);
+  const auto slices = static_cast<std::size_t>(std::max(1, executor.threads()));
+  const std::size_t slice = (bytes + slices - 1) / slices;
+  const auto copyAll = [&](bool fill) {
+    executor.summarise(slices, 1, [&](std::size_t first, std::size_t end) {
+      for (std::size_t k = first; k < end; ++k) {
+        const std::size_t b = std::min(bytes, k * slice), e = std::min(bytes, b + slice);
+        if (fill) std::memset(src.get() + b, 1, e - b);
+        std::memcpy(dst.get() + b, src.get() + b, e - b);
+      }
+      asm volatile("" : : "r"(dst.get()) : "memory");
+      return BatchSummary{};
+    });
+  };
+  copyAll(true);
+  const double s = medianSeconds(repetitions, [&] { copyAll(false); });
   return static_cast<double>(bytes) / s;
 }
 
@@ -90,6 +112,9 @@ ThroughputReport measureThroughput(
     w.prepare(0);  // release the buffers before the next workload
     report.kernels.push_back(std::move(r));
   }
+  if (largestInput > 0) {
+    report.memcpyThreadsBytesPerS = measureMemcpy(largestInput, options.repetitions, many);
+  }
   return report;
 }
 
@@ -97,7 +122,8 @@ std::string toMarkdown(const ThroughputReport& report) {
   std::ostringstream out;
   out << "Host `" << report.host << "`, SIMD " << report.simd << ", " << report.threads
       << " threads; single-thread memcpy " << fixed(report.memcpyBytesPerS / 1e9, 2)
-      << " GB/s. Fraction of copy bandwidth: the batch face's input bytes per second over a "
+      << " GB/s, " << report.threads << "-thread memcpy "
+      << fixed(report.memcpyThreadsBytesPerS / 1e9, 2) << " GB/s. Fraction of copy bandwidth: the batch face's input bytes per second over a "
          "memcpy of the same bytes (as bench/'s Google Benchmark).\n\n"
       << "| kernel | points | scalar Mpts/s | batch Mpts/s | threads Mpts/s | batch/scalar | "
          "threads/batch | fraction of copy bandwidth |\n"
@@ -127,6 +153,7 @@ nlohmann::json toJson(const ThroughputReport& report) {
           {"simd", report.simd},
           {"threads", report.threads},
           {"memcpy_bytes_per_s", report.memcpyBytesPerS},
+          {"memcpy_threads_bytes_per_s", report.memcpyThreadsBytesPerS},
           {"kernels", kernels}};
 }
 

@@ -168,7 +168,10 @@ class DemGridWorkload : public Workload {
 /// ortho_grid/<camera>: geolocation arrays of every pixel (step 1) of a scene whose images are
 /// ceil(sqrt(N)) pixels a side, over that scene's own DEM; a point is an array element (an
 /// image pixel). The scalar face is the DEM intersection one pixel at a time, the batch face
-/// the intersector's batch over a slice, the whole run swath ortho-grid itself.
+/// the intersector's batch over a slice, the whole run swath ortho-grid itself (its one- and
+/// T-thread figures). The two faces march every ray from the top: a warm start takes its
+/// guesses from the other rays of its batch, so that a slice's results would depend on where
+/// the slices fall; the whole run's batches are its own, whatever the thread count.
 class OrthoGridWorkload : public Workload {
  public:
   explicit OrthoGridWorkload(bool lineScan) : lineScan_(lineScan) {}
@@ -203,7 +206,9 @@ class OrthoGridWorkload : public Workload {
       outPath_ = folder_ / "geoloc.tif";
       writeGridBand(demPath_, scene.dem.grid, scene.dem.heightsM, "height");
       dem_.emplace(DemSurface::fromFile(demPath_));
-      intersector_ = std::make_unique<DemIntersector>(*model_, *dem_);
+      DemIntersectionOptions everyRayMarches;
+      everyRayMarches.warmStart = false;
+      intersector_ = std::make_unique<DemIntersector>(*model_, *dem_, everyRayMarches);
       side_ = side;
     }
     for (auto* v : {&line_, &sample_, &x_, &y_, &z_, &mapX_, &mapY_, &height_}) {

@@ -72,10 +72,11 @@ double smallestGroundPixelM(const DemGrid& grid) {
   return smallest;
 }
 
-/// Angles of directions near a reference direction: a chunk's trial points lie within a small
-/// angle of its first ray's, in longitude and in latitude, and the arctangent of a small
+/// Angles of directions near a reference direction: a ray's trial points lie within a small
+/// angle of its top point's, in longitude and in latitude, and the arctangent of a small
 /// angle's tangent is a short series, where libm's atan2 is a long computation (a quarter of
-/// the search's time once, two calls at every sample).
+/// the search's time once, two calls at every sample). The reference is the ray's own, so
+/// that its result does not depend on the other rays of its batch.
 struct NearbyAngle {
   double angle = 0.0;  // of the reference direction (cos, sin)
   double cos = 1.0;
@@ -224,8 +225,9 @@ struct Scratch {
   // DEM falls along the segment (proven; metres a unit of parameter).
   std::vector<double> slopeGuess, leastFallRate;
   std::vector<int> side, evaluations;
-  // The directions this chunk's angles are taken near (AffineGeodeticGrid::referencesAt).
-  NearbyAngle longitudeNear, latitudeNear;
+  // The directions each ray's angles are taken near: its top point's
+  // (AffineGeodeticGrid::referencesAt).
+  std::vector<NearbyAngle> longitudeNear, latitudeNear;
   // This chunk's tallies (DemSearchCounts).
   long rays = 0, samples = 0, warmStarted = 0;
   // Points still searching, and their trial points (body-fixed in, map out).
@@ -246,6 +248,8 @@ struct Scratch {
     statusB.resize(n);
     side.resize(n);
     evaluations.resize(n);
+    longitudeNear.resize(n);
+    latitudeNear.resize(n);
     for (auto* v : {&active, &marching, &warm, &fallback, &bracketed}) {
       v->clear();
       v->reserve(n);
@@ -353,8 +357,10 @@ struct DemIntersector::Impl {
     if (affine) {
       const double precisionM = 1e-3 * options.toleranceM;
       for (std::size_t k = 0; k < count; ++k) {
+        // Slot k is ray s.active[k]'s (march, warmSearch and refine fill the slots so).
+        const std::size_t i = s.active[k];
         s.ts[k] = affine->heightAboveDem(s.tx[k], s.ty[k], s.tz[k], heights, precisionM,
-                                         s.longitudeNear, s.latitudeNear);
+                                         s.longitudeNear[i], s.latitudeNear[i]);
       }
       return;
     }
@@ -720,7 +726,6 @@ BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels
   // Every ray starts its search at its top point; the step count keeps the horizontal travel of
   // a step within stepM (the travel across the radial direction at the top point).
   const bool warmStart = options.warmStart && options.adaptiveSteps && sar == nullptr;
-  bool haveReferences = false;
   for (std::size_t i = 0; i < n; ++i) {
     s.tHit[i] = kNaN;
     if (s.statusA[i] != PointStatus::ok) {
@@ -750,10 +755,9 @@ BatchSummary DemIntersector::Impl::chunk(std::size_t offset, LineSampleIn pixels
                            ? closingRate(s.descentRate[i], s.travelRate[i], slopeBound)
                            : 0.0;
     ++s.rays;
-    if (!haveReferences) {
+    if (affine) {
       const double a[3] = {s.ax[i], s.ay[i], s.az[i]};
-      std::tie(s.longitudeNear, s.latitudeNear) = AffineGeodeticGrid::referencesAt(a);
-      haveReferences = true;
+      std::tie(s.longitudeNear[i], s.latitudeNear[i]) = AffineGeodeticGrid::referencesAt(a);
     }
     if (warmStart && i % kWarmSpacing != 0 && i + 1 != n) {
       s.warm.push_back(i);

@@ -47,6 +47,8 @@ TEST(SideBySide, TheTableCarriesBothFiguresTheRatioAndTheConditions) {
   report.host = "node7";
   report.simd = "avx2";
   report.threads = 2;
+  report.memcpyBytesPerS = 9.5e9;
+  report.memcpyThreadsBytesPerS = 12.25e9;
   ThroughputResult r;
   r.kernel = "apply_distortion/RADIAL";
   r.points = 1000;
@@ -66,6 +68,9 @@ TEST(SideBySide, TheTableCarriesBothFiguresTheRatioAndTheConditions) {
   EXPECT_NE(table.find("start 0.50 0.40 0.30, end 0.90 0.50 0.30"), std::string::npos) << table;
   EXPECT_NE(table.find("date: 20"), std::string::npos);
   EXPECT_NE(table.find("load average after swath bench: "), std::string::npos);
+  EXPECT_NE(table.find("single-thread memcpy 9.50 GB/s, 2-thread memcpy 12.25 GB/s"),
+            std::string::npos)
+      << table;
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 /// thread and batch face on T threads, and a single-thread memcpy of the same bytes, all in one
 /// run on this machine.
 
+#include <swath/execution/executor.h>
 #include <swath/workloads/workload.h>
 
 #include <cstddef>
@@ -41,11 +42,16 @@ struct ThroughputReport {
   std::string simd;  ///< the SIMD target the batch kernels ran at (simd_target.h)
   int threads = 0;
   double memcpyBytesPerS = 0;  ///< memcpy of the largest input, for the report's header
+  /// The same copy cut in one slice a thread, on the threaded run's threads: the memory
+  /// bandwidth that bounds the threaded figures of the memory-bound kernels.
+  double memcpyThreadsBytesPerS = 0;
   std::vector<ThroughputResult> kernels;
 };
 
 /// Bytes per second of a single-thread memcpy of `bytes` bytes (median of `repetitions`).
 double measureMemcpy(std::size_t bytes, int repetitions);
+/// The same in one slice a thread of `executor`, each slice first touched by its thread.
+double measureMemcpy(std::size_t bytes, int repetitions, Executor& executor);
 
 /// Runs every workload. `progress(i, n, name)` is called before each (may be empty).
 ThroughputReport measureThroughput(std::vector<std::unique_ptr<Workload>>& workloads,
