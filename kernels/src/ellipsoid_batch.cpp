@@ -1,4 +1,6 @@
-#include <swath/batch_status.h>
+#include "simd/lanes.h"
+
+#include <swath/error.h>
 #include <swath/ellipsoid.h>
 #include <swath/ellipsoid_batch.h>
 
@@ -23,19 +25,15 @@ void checkAxes(const Ellipsoid& e, const char* function) {
 
 BatchSummary ellipsoidHeightBatch(const Ellipsoid& e, XyzIn points, double desiredPrecisionM,
                                   std::span<double> heightsM, std::span<double> achievedPrecisionM,
-                                  std::span<PointStatus> status) {
+                                  std::span<PointStatus> status, int maxIterations) {
   const std::size_t n = status.size();
   checkAxes(e, "ellipsoidHeightBatch");
   const bool writeAchieved = !achievedPrecisionM.empty();
   checkBatchSizes("ellipsoidHeightBatch", n, points,
                   XyViewT<double>{heightsM, writeAchieved ? achievedPrecisionM : heightsM});
-  for (std::size_t i = 0; i < n; ++i) {
-    const EllipsoidHeight h = geodeticHeight(points.x[i], points.y[i], points.z[i], e.semiMajorM,
-                                             e.semiMinorM, desiredPrecisionM);
-    heightsM[i] = h.heightM;
-    if (writeAchieved) achievedPrecisionM[i] = h.achievedPrecisionM;
-    status[i] = h.status;
-  }
+  simd::ellipsoidHeights(e.semiMajorM, e.semiMinorM, desiredPrecisionM, maxIterations,
+                         points.x.data(), points.y.data(), points.z.data(), heightsM.data(),
+                         writeAchieved ? achievedPrecisionM.data() : nullptr, status.data(), n);
   return BatchSummary::of(status);
 }
 
@@ -47,14 +45,9 @@ BatchSummary bodyFromGeodeticBatch(const Ellipsoid& e, std::span<const double> l
   checkBatchSizes("bodyFromGeodeticBatch", n, points,
                   XyzViewT<const double>{latitudesRad, longitudesRad, heightsM});
   checkAxes(e, "bodyFromGeodeticBatch");
-  for (std::size_t i = 0; i < n; ++i) {
-    const double lat = latitudesRad[i], lon = longitudesRad[i], h = heightsM[i];
-    const EcefVector p = bodyFromGeodetic(lat, lon, h, e.semiMajorM, e.semiMinorM);
-    points.x[i] = p.x;
-    points.y[i] = p.y;
-    points.z[i] = p.z;
-    status[i] = closedFormStatus(finite3(lat, lon, h), finite3(p.x, p.y, p.z));
-  }
+  simd::bodyFromGeodetic(e.semiMajorM, e.semiMinorM, latitudesRad.data(), longitudesRad.data(),
+                         heightsM.data(), points.x.data(), points.y.data(), points.z.data(),
+                         status.data(), n);
   return BatchSummary::of(status);
 }
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <swath/batch_status.h>
 #include <swath/distortion_batch.h>
+#include <swath/ellipsoid_batch.h>
 #include <swath/focal_plane_batch.h>
 #include <swath/geo_transform_batch.h>
 #include <swath/jitter_batch.h>
@@ -267,6 +268,104 @@ TEST(SimdTarget, DistortionBothWaysGivesTheScalarBitsUnderEveryTarget) {
         }
       }
     });
+  });
+}
+
+/// Body-fixed points of every kind for an ellipsoid with semi-axes (a, b): a shell within 30 km
+/// of a Mars-sized surface (scaled), deep inside, next to the centre, on the polar axis, in
+/// the equatorial plane, tiny and huge magnitudes, NaN and infinities.
+void mixedBodyPoints(std::size_t n, double a, double b, std::uint64_t seed,
+                     std::vector<double>& x, std::vector<double>& y, std::vector<double>& z) {
+  const double r = std::max(a, b);
+  x = test::uniform(n, -r, r, seed);
+  y = test::uniform(n, -r, r, seed + 1);
+  z = test::uniform(n, -r, r, seed + 2);
+  const auto shell = test::uniform(n, -0.01 * r, 0.01 * r, seed + 3);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double length = std::sqrt(x[i] * x[i] + y[i] * y[i] + z[i] * z[i]);
+    if (i % 4 != 3 && length > 0.0) {
+      const double scale = (a + shell[i]) / length;
+      x[i] *= scale;
+      y[i] *= scale;
+      z[i] *= scale * (b / a);
+    }
+    switch (i % 23) {
+      case 1: x[i] = 0.0; y[i] = -0.0; break;                  // on the polar axis
+      case 5: z[i] = 0.0; break;                               // in the equatorial plane
+      case 8: x[i] *= 1e-9; y[i] *= 1e-9; z[i] *= 1e-9; break;  // next to the centre
+      case 10: x[i] = 1e-200; break;                           // a square that underflows
+      case 12: y[i] = kNaN; break;
+      case 14: z[i] = kInf; break;
+      case 16: x[i] = 1e300; break;
+      case 18: x[i] = 1e-16; y[i] = 0.0; break;                 // a femtometre off the axis
+      case 20: z[i] = 1e-17; break;                            // just off the equator
+      default: break;
+    }
+  }
+}
+
+TEST(SimdTarget, EllipsoidHeightsGiveTheScalarBitsUnderEveryTarget) {
+  struct Body {
+    double a, b;
+  };
+  // Mars (m), the Moon (a sphere), Mars in km, a very oblate body and a prolate one.
+  const Body bodies[] = {{3396190.0, 3376200.0}, {1737400.0, 1737400.0}, {3396.19, 3376.2},
+                         {1.0e6, 5.0e5},         {2.0e5, 3.0e5}};
+  test::forEachSimdTarget([&](const std::string&) {
+    for (const Body& body : bodies) {
+      for (const double precision : {1e-3, 1e-9, 0.0}) {
+        for (const int maxIterations : {kEllipsoidMaxIterations, 1, 0}) {
+          for (std::size_t n : {0, 1, 3, 5, 8, 9, 17, 1500}) {
+            SCOPED_TRACE(::testing::Message() << "a " << body.a << " b " << body.b << " precision "
+                                              << precision << " maxIterations " << maxIterations
+                                              << " n " << n);
+            std::vector<double> x, y, z;
+            mixedBodyPoints(n, body.a, body.b, n + 7, x, y, z);
+            std::vector<double> h(n, 7.0), achieved(n, 7.0);
+            std::vector<PointStatus> st(n, PointStatus::singular);
+            ellipsoidHeightBatch({body.a, body.b}, {x, y, z}, precision, h, achieved, st,
+                                 maxIterations);
+            for (std::size_t i = 0; i < n; ++i) {
+              const EllipsoidHeight e =
+                  geodeticHeight(x[i], y[i], z[i], body.a, body.b, precision, maxIterations);
+              ASSERT_TRUE(sameBits(e.heightM, h[i])) << "point " << i;
+              ASSERT_TRUE(sameBits(e.achievedPrecisionM, achieved[i])) << "point " << i;
+              ASSERT_EQ(e.status, st[i]) << "point " << i;
+            }
+          }
+        }
+      }
+    }
+  });
+}
+
+TEST(SimdTarget, BodyFromGeodeticGivesTheScalarBitsUnderEveryTarget) {
+  const double specials[] = {kNaN, kInf, -kInf, -0.0, 1.5707963267948966, -1.5707963267948966,
+                             kSinCosPolynomialRange, 2.0 * kSinCosPolynomialRange, 1e300};
+  test::forEachSimdTarget([&](const std::string&) {
+    for (std::size_t n : {0, 1, 2, 3, 5, 8, 9, 17, 513, 1500}) {
+      SCOPED_TRACE(n);
+      auto lat = test::uniform(n, -1.5707963267948966, 1.5707963267948966, n + 1);
+      auto lon = test::uniform(n, -7.0, 7.0, n + 2);
+      auto h = test::uniform(n, -8e3, 2.1e4, n + 3);
+      for (std::size_t i = 0; i < n; i += 5) {
+        const double special = specials[(i / 5) % std::size(specials)];
+        if ((i / 5) % 3 == 0) lat[i] = special;
+        if ((i / 5) % 3 == 1) lon[i] = special;
+        if ((i / 5) % 3 == 2) h[i] = special;
+      }
+      std::vector<double> x(n, 7.0), y(n, 7.0), z(n, 7.0);
+      std::vector<PointStatus> st(n, PointStatus::singular);
+      bodyFromGeodeticBatch({3396190.0, 3376200.0}, lat, lon, h, {x, y, z}, st);
+      for (std::size_t i = 0; i < n; ++i) {
+        const EcefVector p = bodyFromGeodetic(lat[i], lon[i], h[i], 3396190.0, 3376200.0);
+        ASSERT_TRUE(sameBits(p.x, x[i])) << "point " << i;
+        ASSERT_TRUE(sameBits(p.y, y[i])) << "point " << i;
+        ASSERT_TRUE(sameBits(p.z, z[i])) << "point " << i;
+        ASSERT_EQ(closedFormStatus(finite3(lat[i], lon[i], h[i]), finite3(p.x, p.y, p.z)), st[i])
+            << "point " << i;
+      }
+    }
   });
 }
 

@@ -31,10 +31,12 @@
 /// zero), which makes the result within the desired precision of the true height.
 ///
 /// The inverse, bodyFromGeodetic: the surface point with normal n = (cos lat, sin lat) is
-/// (a^2 cos lat, b^2 sin lat) / sqrt(a^2 cos^2 lat + b^2 sin^2 lat), then h along n.
+/// (a^2 cos lat, b^2 sin lat) / sqrt(a^2 cos^2 lat + b^2 sin^2 lat), then h along n; its sines
+/// and cosines are swath's own (sin_cos.h), which the batch's SIMD lanes repeat bit for bit.
 
 #include <swath/ecef_vector.h>
 #include <swath/point_status.h>
+#include <swath/sin_cos.h>
 
 #include <algorithm>
 #include <cmath>
@@ -88,9 +90,10 @@ inline void twoProduct(double a, double b, double& hi, double& lo) noexcept {
 
 /// hypot(a, b) as sqrt(a^2 + b^2) where neither square can overflow and the larger cannot
 /// underflow (within an ulp or so of std::hypot, which costs several times more and was a
-/// third of a height's time); std::hypot beyond. Used where the result is refined (the
-/// distance from the axis) or only normalises (the foot's normal, to which the height is
-/// stationary), never for the bracket of the root.
+/// third of a height's time; the SIMD lanes repeat it exactly); std::hypot beyond. Used where
+/// the result is refined (the distance from the axis), only normalises (the foot's normal, to
+/// which the height is stationary) or starts the iteration; the bracket of the root is widened
+/// by its rounding.
 inline double hypotInRange(double a, double b) noexcept {
   const double larger = std::max(std::abs(a), std::abs(b));
   if (larger < 1e150 && larger > 1e-150) return std::sqrt(a * a + b * b);
@@ -176,8 +179,10 @@ inline EllipseFoot ellipseFoot(double e0, double e0lo, double e1, double e1lo, d
   const double A = longAxis * e0 / s2;
   const double B = e1 / shortAxis;
   double lo = B;
-  double hi = std::hypot(A, B);
-  double w = std::clamp(std::hypot(e0 / longAxis, e1 / shortAxis), lo, hi);
+  // hypot(A, B) bounds the root from above (the root itself on a sphere); widened by four
+  // ulps, the rounding of sqrt(A^2 + B^2) cannot put the root outside the bracket.
+  double hi = hypotInRange(A, B) * (1.0 + 4.0 * std::numeric_limits<double>::epsilon());
+  double w = std::clamp(hypotInRange(e0 / longAxis, e1 / shortAxis), lo, hi);
 
   auto heightAt = [&](double wk, double& n0, double& n1) {
     const double m0 = e0 * wk;
@@ -324,15 +329,16 @@ inline GeodeticPoint geodeticFromBody(double x, double y, double z, double semiM
 /// the ellipsoid with semi-axes semiMajorM (equatorial) and semiMinorM (polar).
 inline EcefVector bodyFromGeodetic(double latitudeRad, double longitudeRad, double heightM,
                                    double semiMajorM, double semiMinorM) noexcept {
-  const double cosLat = std::cos(latitudeRad);
-  const double sinLat = std::sin(latitudeRad);
+  double sinLat = 0.0, cosLat = 0.0, sinLon = 0.0, cosLon = 0.0;
+  sinCos(latitudeRad, sinLat, cosLat);
+  sinCos(longitudeRad, sinLon, cosLon);
   const double an = semiMajorM * cosLat;
   const double bn = semiMinorM * sinLat;
   // sqrt(a^2 cos^2 + b^2 sin^2): the support function of the meridian ellipse at the normal.
   const double support = std::sqrt(an * an + bn * bn);
   const double u = cosLat * (semiMajorM * semiMajorM / support + heightM);
   const double z = sinLat * (semiMinorM * semiMinorM / support + heightM);
-  return EcefVector{u * std::cos(longitudeRad), u * std::sin(longitudeRad), z};
+  return EcefVector{u * cosLon, u * sinLon, z};
 }
 
 }  // namespace swath

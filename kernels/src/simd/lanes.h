@@ -44,6 +44,16 @@ void intersectExactHeight(const RaySurface& surface, const InflatedSurface& infl
                           const double* dz, double* x, double* y, double* z, double* precision,
                           PointStatus* status, std::size_t n);
 
+/// geodeticHeight per point (heights, last changes in `achieved`, which may be null, and
+/// statuses), each lane iterating until the scalar loop would stop.
+void ellipsoidHeights(double semiMajor, double semiMinor, double desiredPrecision,
+                      int maxIterations, const double* x, const double* y, const double* z,
+                      double* heights, double* achieved, PointStatus* status, std::size_t n);
+/// bodyFromGeodetic per point, with its closed-form status.
+void bodyFromGeodetic(double semiMajor, double semiMinor, const double* lat, const double* lon,
+                      const double* h, double* x, double* y, double* z, PointStatus* status,
+                      std::size_t n);
+
 /// Every image line's jitter (jitterPolynomial at its exposure time), and the polynomials'
 /// value at a NaN time, for batches that look them up instead of evaluating.
 struct JitterTable {
