@@ -54,7 +54,7 @@ RayHit intersectAlongRay(const RaySurface& surface, const double c[3], const dou
     if (foot.status == PointStatus::invalidInput) return RayHit{};
     const double residual = foot.height - heightM;
     // The outward unit normal at the foot, from the meridian's (normalU, normalZ).
-    const double u = std::hypot(hit.x, hit.y);
+    const double u = hypotInRange(hit.x, hit.y);  // as the SIMD lanes (ray_lanes.cpp)
     const double slope =
         (u > 0.0 ? normalU * (hit.x * d[0] + hit.y * d[1]) / u : 0.0) + normalZ * d[2];
     const bool towardsRoot = side * slope > 0.0;

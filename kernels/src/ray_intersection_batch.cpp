@@ -3,6 +3,7 @@
 #include <swath/error.h>
 #include <swath/ray_intersection_batch.h>
 
+#include <cmath>
 #include <string>
 
 namespace swath {
@@ -31,6 +32,13 @@ BatchSummary intersectAtHeightBatch(const RaySurface& surface, const double c[3]
                                directions.z.data(), points.x.data(), points.y.data(),
                                points.z.data(), precisionM.empty() ? nullptr : precisionM.data(),
                                status.data(), n);
+    return BatchSummary::of(status);
+  }
+  if (oneHeight && !common.exact && std::isfinite(common.heightM)) {
+    simd::intersectAlongRays(surface, common, c, directions.x.data(), directions.y.data(),
+                             directions.z.data(), points.x.data(), points.y.data(),
+                             points.z.data(), precisionM.empty() ? nullptr : precisionM.data(),
+                             status.data(), n);
     return BatchSummary::of(status);
   }
   for (std::size_t i = 0; i < n; ++i) {

@@ -127,5 +127,35 @@ TEST(RayIntersectionBatch, WrongSizesAreRefusedByName) {
   }
 }
 
+TEST(RayIntersectionBatch, NewtonLanesKeepTheCapsPrecisionsAndRestartsOfTheOneRayFace) {
+  // A very oblate body, heights far from the surface (restarts, misses past the limb), caps
+  // that stop rays unconverged, a zero precision (stop on the rounding noise), and a sensor on
+  // the polar axis whose rays along it meet feet the lanes leave to the one-ray face.
+  const double a = 1.0e6, b = 5.0e5;
+  const double orbit[3] = {1.9e6, 0.7e6, -1.1e6};
+  const double overPole[3] = {0.0, 0.0, 2.0e6};
+  test::forEachSimdTarget([&](const std::string&) {
+    for (const double* c : {orbit, overPole}) {
+      for (const int cap : {1, 2, kRayMaxIterations}) {
+        for (const double precision : {1e-6, 0.0, 10.0}) {
+          SCOPED_TRACE(::testing::Message() << "sensor z " << c[2] << " cap " << cap
+                                            << " precision " << precision);
+          const RaySurface surface = makeRaySurface(a, b, c, precision, cap);
+          Rays rays = raysFrom(c, a, 100, 77);  // 100: no quota of hits (a cap of 1 has none)
+          for (std::size_t i = 0; i < 100; i += 13) {
+            rays.x[i] = -c[0];  // straight at the centre: on the axis for the polar sensor
+            rays.y[i] = -c[1];
+            rays.z[i] = -c[2];
+          }
+          for (double h : {5.0e4, -5.0e4, -2.0e5}) {
+            SCOPED_TRACE(h);
+            expectOneRayBits(surface, c, rays, {h});
+          }
+        }
+      }
+    }
+  });
+}
+
 }  // namespace
 }  // namespace swath

@@ -54,6 +54,14 @@ void bodyFromGeodetic(double semiMajor, double semiMinor, const double* lat, con
                       const double* h, double* x, double* y, double* z, PointStatus* status,
                       std::size_t n);
 
+/// intersectAtHeight per ray for one finite height that takes Newton along the ray (h != 0
+/// on a flattened body), each lane stepping until the one-ray loop would stop; `surface`
+/// holds the sensor's height. `precision` may be null.
+void intersectAlongRays(const RaySurface& surface, const InflatedSurface& inflated,
+                        const double c[3], const double* dx, const double* dy, const double* dz,
+                        double* x, double* y, double* z, double* precision, PointStatus* status,
+                        std::size_t n);
+
 /// Every image line's jitter (jitterPolynomial at its exposure time), and the polynomials'
 /// value at a NaN time, for batches that look them up instead of evaluating.
 struct JitterTable {
