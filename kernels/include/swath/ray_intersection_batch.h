@@ -12,9 +12,9 @@ namespace swath {
 
 /// intersectAtHeight(surface, c, d_i, h_i) per ray d_i: points, their achieved precision (m;
 /// `precisionM` may be empty) and statuses, each the one-ray face's bits. `heightsM` holds
-/// one height for every ray or one per ray. At one height that is closed form (h = 0 or a
-/// sphere) the rays run as SIMD lanes; other heights take Newton along each ray, one ray at a
-/// time.
+/// one height for every ray or one per ray. At one height the rays run as SIMD lanes: closed
+/// form for h = 0 or a sphere, otherwise Newton along each ray with per-lane masks (each lane
+/// takes the one ray's steps); one height per ray takes the one-ray face ray by ray.
 BatchSummary intersectAtHeightBatch(const RaySurface& surface, const double c[3],
                                     XyzIn directions, std::span<const double> heightsM,
                                     XyzOut points, std::span<double> precisionM,

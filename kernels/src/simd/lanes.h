@@ -8,7 +8,8 @@
 /// of the scalar face, without FMA (-ffp-contract=off, and no MulAdd), so every target gives
 /// the scalar face's bits; but for Lagrange inside the data, which evaluates the same
 /// polynomial in powers of tau (lagrange_lanes.cpp): the same bits under every target, the
-/// scalar face's values to 1e-12 relative.
+/// scalar face's values to 1e-12 relative. The ellipsoid's foot (ellipse_foot-inl.h) repeats
+/// the scalar face's std::fma error-free products with FMA where the target has it.
 
 #include <swath/distortion/newton_solver.h>
 #include <swath/distortion_models.h>
