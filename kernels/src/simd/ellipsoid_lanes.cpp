@@ -9,7 +9,8 @@
 // magnitude outside [1e-15, 1e15], where the scalar face's hypot or error-free products
 // might leave the plain-square range) go through geodeticHeight itself, lane by lane.
 //
-// FMA: as the scalar face's error-free products, on AVX2 and AVX-512 (ellipse_foot-inl.h).
+// FMA: on AVX2 and AVX-512 only, for the error-free products that are std::fma in the scalar
+// face; the same bits as SSE4's and the baseline's Dekker products (ellipse_foot-inl.h).
 //
 // Points: sin and cos by sin_cos.h's polynomial, repeated here (no FMA); angles beyond its
 // range, through bodyFromGeodetic lane by lane.
