@@ -8,7 +8,8 @@
 /// of the scalar face, without FMA (-ffp-contract=off, and no MulAdd), so every target gives
 /// the scalar face's bits; but for Lagrange inside the data, which evaluates the same
 /// polynomial in powers of tau (lagrange_lanes.cpp): the same bits under every target, the
-/// scalar face's values to 1e-12 relative.
+/// scalar face's values to 1e-12 relative. The ellipsoid's foot (ellipse_foot-inl.h) repeats
+/// the scalar face's std::fma error-free products with FMA where the target has it.
 
 #include <swath/distortion/newton_solver.h>
 #include <swath/distortion_models.h>
@@ -43,6 +44,24 @@ void intersectExactHeight(const RaySurface& surface, const InflatedSurface& infl
                           const double c[3], const double* dx, const double* dy,
                           const double* dz, double* x, double* y, double* z, double* precision,
                           PointStatus* status, std::size_t n);
+
+/// geodeticHeight per point (heights, last changes in `achieved`, which may be null, and
+/// statuses), each lane iterating until the scalar loop would stop.
+void ellipsoidHeights(double semiMajor, double semiMinor, double desiredPrecision,
+                      int maxIterations, const double* x, const double* y, const double* z,
+                      double* heights, double* achieved, PointStatus* status, std::size_t n);
+/// bodyFromGeodetic per point, with its closed-form status.
+void bodyFromGeodetic(double semiMajor, double semiMinor, const double* lat, const double* lon,
+                      const double* h, double* x, double* y, double* z, PointStatus* status,
+                      std::size_t n);
+
+/// intersectAtHeight per ray for one finite height that takes Newton along the ray (h != 0
+/// on a flattened body), each lane stepping until the one-ray loop would stop; `surface`
+/// holds the sensor's height. `precision` may be null.
+void intersectAlongRays(const RaySurface& surface, const InflatedSurface& inflated,
+                        const double c[3], const double* dx, const double* dy, const double* dz,
+                        double* x, double* y, double* z, double* precision, PointStatus* status,
+                        std::size_t n);
 
 /// Every image line's jitter (jitterPolynomial at its exposure time), and the polynomials'
 /// value at a NaN time, for batches that look them up instead of evaluating.
