@@ -76,9 +76,8 @@ struct Cahvor {
                                   const SolveOptions& options) {
     const T ex = ux - p.x0;
     const T ey = uy - p.y0;
-    const T re = sqrtOf(T(ex * ex + ey * ey));
-    Solution<T> out = invertOddRadial(p.inverse, re, options);
-    const T scale = select(re > 0.0, T(out.x / re), splat<T>(1.0));
+    Solution<T> out = invertOddRadialRatio(p.inverse, T(ex * ex + ey * ey), options);
+    const T scale = out.x;
     out.x = ex * scale + p.x0;
     out.y = ey * scale + p.y0;
     return out;

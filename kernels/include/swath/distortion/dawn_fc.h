@@ -60,9 +60,8 @@ struct DawnFc {
   template <class T>
   static Solution<T> undistortLanes(const Params& p, const T& dx, const T& dy,
                                     const SolveOptions& options) {
-    const T rd = sqrtOf(T(dx * dx + dy * dy));
-    Solution<T> out = invertOddRadial(p.inverse, rd, options);
-    const T scale = select(rd > 0.0, T(out.x / rd), splat<T>(1.0));
+    Solution<T> out = invertOddRadialRatio(p.inverse, T(dx * dx + dy * dy), options);
+    const T scale = out.x;
     out.x = dx * scale;
     out.y = dy * scale;
     return out;

@@ -57,8 +57,8 @@ struct KploShadowCam {
   template <class T>
   static Solution<T> distortLanes(const Params& p, const T& ux, const T& uy,
                                   const SolveOptions& options) {
-    Solution<T> out = invertOddRadial(p.inverse, absOf(uy), options);
-    out.y = select(uy < 0.0, T(-out.x), out.x);
+    Solution<T> out = invertOddRadialRatio(p.inverse, T(uy * uy), options);
+    out.y = uy * out.x;
     out.x = ux;
     return out;
   }

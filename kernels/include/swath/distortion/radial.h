@@ -67,9 +67,8 @@ struct Radial {
   template <class T>
   static Solution<T> distortLanes(const Params& p, const T& ux, const T& uy,
                                   const SolveOptions& options) {
-    const T ru = sqrtOf(T(ux * ux + uy * uy));
-    Solution<T> out = invertOddRadial(p.inverse, ru, options);
-    const T scale = select(ru > 0.0, T(out.x / ru), splat<T>(1.0));
+    Solution<T> out = invertOddRadialRatio(p.inverse, T(ux * ux + uy * uy), options);
+    const T scale = out.x;
     out.x = ux * scale;
     out.y = uy * scale;
     return out;

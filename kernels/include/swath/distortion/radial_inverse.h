@@ -10,20 +10,29 @@
 /// exists and is unique; beyond g(sMax) there is no solution on this branch (`outOfDomain`:
 /// the reference's fixed points there wander off or return their input, QUIRKS D3, D5, D6).
 ///
-/// Start: a closed-form approximate inverse fitted once per model (makeOddRadialPolynomial).
-/// Near the centre, where real detectors lie, one polynomial: s = t P(t^2), P of degree
-/// kPolynomialDegree interpolating g^-1(t) / t at Chebyshev nodes of t^2, over the widest range
-/// [0, polynomialEnd) (shrinking by 10 % from the table's end) on which it is within kPolynomialError of
-/// g^-1 (checked on a fine sample): no table look-up, a few products. Beyond it, a cubic
-/// Hermite interpolant of g^-1 on kStartIntervals equal intervals of t, from t = 0 to where
-/// g's distortion reaches half its linear term or 95 % of sMax, whichever comes first. Either
-/// is far closer than the default precision (1e-6 mm) on real detectors, so that most points
-/// stop after one Newton step; beyond the table the start is t / c0.
+/// The solver works on the ratio rho = s / t (the factor a caller multiplies its point by),
+/// from q = t^2: rho solves h(rho) = g(rho t) / t = rho (c0 + c1 q rho^2 + c2 q^2 rho^4) = 1,
+/// so that neither the start nor the answer waits on sqrt(q) or divides by t; t = sqrt(q) is
+/// only needed for the tests in millimetres (step, residual), beside the main chain.
 ///
-/// Newton on s with the analytic derivative, kept inside a bracket [lo, hi] that always holds
-/// the root (a step that would leave it bisects instead), so it converges wherever a solution
-/// exists. Stops and accepts as newton_solver.h does: a step no longer than `precision`, a
-/// residual |g(s) - t| no larger than `tolerance`. Lanes stop on their own (masks).
+/// Start: a closed-form approximate inverse fitted once per model (makeOddRadialPolynomial).
+/// Near the centre, where real detectors lie, one polynomial: rho = P(q), P of degree
+/// kPolynomialDegree interpolating g^-1(t) / t at Chebyshev nodes of q, over the widest range
+/// [0, polynomialEnd) (shrinking by 10 % from the table's end) on which it is within
+/// kPolynomialError of g^-1 (checked on a fine sample): no table look-up, a few products.
+/// Beyond it, where g has a branch end (gMax finite), a second polynomial rho = B(z) in
+/// z = sqrt(1 - q / gMax^2), which follows the square-root singularity of g^-1 at gMax (s is
+/// analytic in z there), out to gMax (checked out to the table's end). Where neither holds, a cubic Hermite
+/// interpolant of g^-1 on kStartIntervals equal intervals of t, from t = 0 to where g's
+/// distortion reaches half its linear term or 95 % of sMax, whichever comes first. Each is far
+/// closer than the default precision (1e-6 mm) on real detectors, so that most points stop
+/// after one Newton step; beyond the table the start is t / c0.
+///
+/// Newton on rho with the analytic derivative (h'(rho) = g'(rho t)), kept inside a bracket
+/// [lo, hi] that always holds the root (a step that would leave it bisects instead), so it
+/// converges wherever a solution exists. Stops and accepts as newton_solver.h does, in
+/// millimetres of s: a step t |delta rho| no longer than `precision`, a residual
+/// |g(s) - t| = t |h(rho) - 1| no larger than `tolerance`. Lanes stop on their own (masks).
 
 #include <swath/distortion/lanes.h>
 #include <swath/distortion/newton_solver.h>
@@ -37,10 +46,31 @@
 
 namespace swath::distortion {
 
+/// sum_k c[k] x^k by Estrin's scheme (pairs, then pairs of pairs): the same products and sums
+/// as Horner's rule but a chain of log2 of the degree steps instead of the degree, which is
+/// what a latency-bound solver waits on.
+template <class T, std::size_t M>
+T polynomialAt(const std::array<double, M>& c, const T& x) {
+  static_assert(M >= 1 && M <= 16);
+  std::array<T, (M + 1) / 2> level{};
+  for (std::size_t k = 0; k < M / 2; ++k) level[k] = c[2 * k] + x * c[2 * k + 1];
+  if constexpr (M % 2 == 1) level[M / 2] = splat<T>(c[M - 1]);
+  T power = x * x;
+  std::size_t count = (M + 1) / 2;
+  while (count > 1) {
+    for (std::size_t k = 0; k < count / 2; ++k) level[k] = level[2 * k] + power * level[2 * k + 1];
+    if (count % 2 == 1) level[count / 2] = level[count - 1];
+    count = (count + 1) / 2;
+    if (count > 1) power = power * power;
+  }
+  return level[0];
+}
+
 /// g, the end of its principal branch and the start table, computed once per model.
 struct OddRadialPolynomial {
   static constexpr int kStartIntervals = 128;
   static constexpr int kPolynomialDegree = 10;
+  static constexpr int kBranchDegree = 12;
   /// The polynomial start's largest error in s (mm): a hundredth of the default precision, so
   /// that the first Newton step (about that long) proves convergence, and leaves the iterate
   /// exact to rounding (its error is then about the square of the start's).
@@ -58,8 +88,13 @@ struct OddRadialPolynomial {
   std::array<double, kStartIntervals> startA{}, startB{}, startC{}, startD{};
   double invC0 = 1.0;          ///< 1 / c0, the start beyond the table
   double polynomialEnd = 0.0;  ///< the polynomial start covers t < polynomialEnd (0: none)
-  /// P(q) = sum_k polynomial[k] q^k, q = t^2.
+  double polynomialEndSquared = 0.0;
+  /// P(q) = sum_k polynomial[k] q^k, q = t^2: rho = s / t.
   std::array<double, kPolynomialDegree + 1> polynomial{};
+  bool branchFitted = false;  ///< B covers polynomialEnd <= t <= gMax
+  double invGMaxSquared = 0.0;  ///< 1 / gMax^2
+  /// B(z) = sum_k branch[k] z^k, z = sqrt(1 - q / gMax^2): rho = s / t.
+  std::array<double, kBranchDegree + 1> branch{};
 
   template <class T>
   T value(const T& s) const {
@@ -73,20 +108,28 @@ struct OddRadialPolynomial {
     return c0 + s2 * (3.0 * c1 + s2 * (5.0 * c2));
   }
 
-  /// The start for g(s) = t, t >= 0 finite: inside [0, sMax].
+  /// The start of rho = s / t for g(s) = t, 0 < t = sqrt(q) finite (s inside [0, sMax]).
   template <class T>
-  T start(const T& t) const {
+  T ratioStart(const T& q, const T& t) const {
     if (polynomialEnd > 0.0) {
-      const T q = t * t;
-      T p = splat<T>(polynomial[kPolynomialDegree]);
-      for (int k = kPolynomialDegree - 1; k >= 0; --k) p = p * q + polynomial[k];
-      const T s = t * p;
-      const auto inPolynomial = t < polynomialEnd;
-      // The table only where some lane needs it; a lane's start depends on its t alone.
-      if (!anyOf(!inPolynomial)) return s;
-      return select(inPolynomial, s, tableStart(t));
+      const T rho = polynomialAt(polynomial, q);
+      const auto inPolynomial = q < polynomialEndSquared;
+      // The others only where some lane needs them; a lane's start depends on its q alone.
+      if (!anyOf(!inPolynomial)) return rho;
+      return select(inPolynomial, rho, outerRatioStart(q, t));
     }
-    return tableStart(t);
+    return outerRatioStart(q, t);
+  }
+
+  /// Beyond the polynomial: B where it was fitted (up to gMax), else the table.
+  template <class T>
+  T outerRatioStart(const T& q, const T& t) const {
+    if (branchFitted) {
+      T v = 1.0 - q * invGMaxSquared;
+      v = select(v > 0.0, v, splat<T>(0.0));
+      return polynomialAt(branch, sqrtOf(v));
+    }
+    return tableStart(t) / t;
   }
 
   /// The table's start (or t / c0 beyond it), clamped to [0, sMax].
@@ -213,9 +256,7 @@ inline double fitPolynomial(const OddRadialPolynomial& g, double end,
   double worst = 0.0;
   for (int i = 1; i <= kSamples; ++i) {
     const double t = end * i / kSamples;
-    double p = out[m - 1];
-    for (std::size_t k = m - 1; k-- > 0;) p = p * (t * t) + out[k];
-    const double e = std::abs(t * p - invertExactly(g, t));
+    const double e = std::abs(t * polynomialAt(out, t * t) - invertExactly(g, t));
     if (!(e <= worst)) worst = e;  // a NaN error counts as the worst
   }
   return worst;
@@ -231,9 +272,47 @@ inline void fitPolynomialStart(OddRadialPolynomial& g) {
     if (fitPolynomial(g, end, p) <= OddRadialPolynomial::kPolynomialError) {
       g.polynomial = p;
       g.polynomialEnd = end;
+      g.polynomialEndSquared = end * end;
       return;
     }
   }
+}
+
+/// Fits B of the file comment (g with a branch end only): interpolation of g^-1(t) / t at
+/// Chebyshev nodes of z in [0, z(from)], kept when it is within kPolynomialError of g^-1 on a
+/// fine sample of t from `from` to the table's end (beyond it, near gMax, g^-1 itself is
+/// ill-conditioned: a start there only needs to be closer than the table's t / c0).
+inline void fitBranchStart(OddRadialPolynomial& g) {
+  if (!std::isfinite(g.gMax) || !(g.gMax > 0.0) || !(g.startEnd > 0.0)) return;
+  const double from = g.polynomialEnd;
+  const double invGMaxSquared = 1.0 / (g.gMax * g.gMax);
+  auto zOf = [invGMaxSquared](double t) { return std::sqrt(std::max(0.0, 1.0 - t * t * invGMaxSquared)); };
+  const double zEnd = zOf(from);
+  if (!(zEnd > 0.0)) return;
+  constexpr std::size_t m = OddRadialPolynomial::kBranchDegree + 1;
+  std::array<std::array<double, m>, m> a{};
+  std::array<double, m> b{};
+  for (std::size_t j = 0; j < m; ++j) {
+    const double x = 0.5 - 0.5 * std::cos(std::numbers::pi * (j + 0.5) / m);
+    const double t = g.gMax * std::sqrt(1.0 - (zEnd * x) * (zEnd * x));
+    b[j] = invertExactly(g, t) / t;
+    double xk = 1.0;
+    for (std::size_t k = 0; k < m; ++k, xk *= x) a[j][k] = xk;
+  }
+  solveSmallSystem(a, b);
+  std::array<double, m> branch{};
+  double scale = 1.0;
+  for (std::size_t k = 0; k < m; ++k, scale /= zEnd) branch[k] = b[k] * scale;
+  constexpr int kSamples = 256;
+  for (int i = 0; i <= kSamples; ++i) {
+    const double t = from + (g.startEnd - from) * i / kSamples;
+    if (!(t > 0.0)) continue;
+    const double e = std::abs(t * polynomialAt(branch, zOf(t)) - invertExactly(g, t));
+    if (!(e <= OddRadialPolynomial::kPolynomialError)) return;
+  }
+  g.branch = branch;
+  g.invGMaxSquared = invGMaxSquared;
+  g.branchFitted = true;
 }
 
 }  // namespace detail
@@ -274,52 +353,62 @@ inline OddRadialPolynomial makeOddRadialPolynomial(double c0, double c1, double 
   g.invC0 = 1.0 / c0;
   detail::fitStart(g);
   detail::fitPolynomialStart(g);
+  detail::fitBranchStart(g);
   return g;
 }
 
-/// s >= 0 with g(s) = t for t >= 0 finite, on the lanes of T. Statuses: ok, notConverged,
-/// outOfDomain (t > gMax). `x` of the solution is s; `y` is left at 0.
+/// rho = s / t, where s >= 0 and g(s) = t = sqrt(q), for q >= 0 finite, on the lanes of T
+/// (1 / c0, the limit, at q = 0). Statuses: ok, notConverged, outOfDomain (t > gMax). `x` of
+/// the solution is rho; `y` is left at 0; the residual is |g(s) - t| (mm).
 template <class T>
-Solution<T> invertOddRadial(const OddRadialPolynomial& g, const T& t,
-                            const SolveOptions& options) {
+Solution<T> invertOddRadialRatio(const OddRadialPolynomial& g, const T& q,
+                                 const SolveOptions& options) {
+  const T t = sqrtOf(q);
   const T ok = statusLane<T>(PointStatus::ok);
   const T outOfDomain = statusLane<T>(PointStatus::outOfDomain);
-  const auto zero = t == 0.0;
+  const auto zero = q == 0.0;
   const auto outside = !(t <= g.gMax);
   T status = select(zero, ok, select(outside, outOfDomain,
                                      statusLane<T>(PointStatus::notConverged)));
   auto active = !(zero || outside);
   T iterations = splat<T>(0.0);
 
-  T s = select(zero, splat<T>(0.0), g.start(t));
+  T rho = select(zero, splat<T>(g.invC0), g.ratioStart(q, t));
+  // The bracket in rho; its upper end sMax / t is divided out only where a step needs it.
   T lo = splat<T>(0.0);
-  T hi = splat<T>(g.sMax);
+  T hi = splat<T>(std::numeric_limits<double>::infinity());
 
   for (int iteration = 0; iteration < options.maxIterations && anyOf(active); ++iteration) {
-    const T r = g.value(s) - t;
-    const T slope = g.derivative(s);
-    lo = select(r < 0.0, s, lo);
-    hi = select(r > 0.0, s, hi);
-    T next = s - r / slope;
-    next = select(next > lo && next < hi, next, T(0.5 * (lo + hi)));
-    const T step = absOf(T(next - s));
+    const T s2 = q * (rho * rho);
+    const T r = rho * (g.c0 + s2 * (g.c1 + s2 * g.c2)) - 1.0;  // (g(s) - t) / t
+    const T slope = g.c0 + s2 * (3.0 * g.c1 + s2 * (5.0 * g.c2));  // h'(rho) = g'(s)
+    lo = select(r < 0.0, rho, lo);
+    hi = select(r > 0.0, rho, hi);
+    T next = rho - r / slope;
+    const auto inside = next >= lo && next <= hi && next * t <= g.sMax;
+    if (anyOf(active && !inside)) {
+      const T top = select(hi * t < g.sMax, hi, T(g.sMax / t));
+      next = select(inside, next, T(0.5 * (lo + top)));
+    }
+    const T step = absOf(T(next - rho)) * t;
     iterations = select(active, T(iterations + 1.0), iterations);
     const auto exact = active && r == 0.0;
     status = select(exact, ok, status);
     const auto moving = active && !exact;
-    s = select(moving, next, s);
+    rho = select(moving, next, rho);
     const auto converged =
-        moving && (step <= options.precision || step <= roundingFloor(s));
+        moving && (step <= options.precision || step <= roundingFloor(T(rho * t)));
     status = select(converged, ok, status);
     active = moving && !converged;
   }
 
-  T residual = absOf(T(g.value(s) - t));
+  const T s2 = q * (rho * rho);
+  T residual = absOf(T(rho * (g.c0 + s2 * (g.c1 + s2 * g.c2)) - 1.0)) * t;
   const auto rejected = status == ok && !(residual <= options.tolerance ||
                                           residual <= roundingFloor(t));
   status = select(rejected, statusLane<T>(PointStatus::notConverged), status);
   residual = select(status == outOfDomain, splat<T>(0.0), residual);
-  return {s, splat<T>(0.0), residual, iterations, status};
+  return {rho, splat<T>(0.0), residual, iterations, status};
 }
 
 }  // namespace swath::distortion
