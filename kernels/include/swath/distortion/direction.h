@@ -47,20 +47,10 @@ void finish(const MaskOf<T>& invalid, Solution<T>& out) {
   out.residual = select(keep, out.residual, nan);
 }
 
-/// Newton from t, refined by startNearIdentity, for F(p) = t.
-template <class T, class Map, class Jacobian>
-Solution<T> solveFromIdentity(const Map& map, const Jacobian& jacobian, const T& tx,
-                              const T& ty, const SolveOptions& options) {
-  T x = tx;
-  T y = ty;
-  Point2<T> f = map(x, y);
-  startNearIdentity(map, tx, ty, x, y, f, options);
-  return solveNewton2d(map, jacobian, tx, ty, x, y, f, options);
-}
-
 /// Newton for F(p) = t from a model's own approximate inverse `start(tx, ty, x, y)`, which
-/// returns the lanes it covers; the others start as solveFromIdentity does. Each lane's start
-/// depends on its own t alone (the generic start runs only for vectors that need it).
+/// returns the lanes it covers; the others start as solveFromIdentity (newton_solver.h)
+/// does. Each lane's start depends on its own t alone (the generic start runs only for
+/// vectors that need it).
 template <class T, class Map, class Jacobian, class Start>
 Solution<T> solveFromModelStart(const Map& map, const Jacobian& jacobian, const Start& start,
                                 const T& tx, const T& ty, const SolveOptions& options) {
@@ -93,7 +83,7 @@ Solution<T> removeLanes(const typename M::Params& p, T dx, T dy, const SolveOpti
   } else if constexpr (requires { M::undistortLanes(p, dx, dy, options); }) {
     out = M::undistortLanes(p, dx, dy, options);
   } else {
-    out = detail::solveFromIdentity(
+    out = solveFromIdentity(
         [&p](const T& x, const T& y) { return M::distort(p, x, y); },
         [&p](const T& x, const T& y) { return M::distortJacobian(p, x, y); }, dx, dy, options);
   }
@@ -119,7 +109,7 @@ Solution<T> applyLanes(const typename M::Params& p, T ux, T uy, const SolveOptio
         [&p](const T& tx, const T& ty, T& x, T& y) { return M::distortStart(p, tx, ty, x, y); },
         ux, uy, options);
   } else {
-    out = detail::solveFromIdentity(
+    out = solveFromIdentity(
         [&p](const T& x, const T& y) { return M::undistort(p, x, y); },
         [&p](const T& x, const T& y) { return M::undistortJacobian(p, x, y); }, ux, uy, options);
   }

@@ -150,4 +150,16 @@ Solution<T> solveNewton2d(const Map& map, const Jacobian& jacobian, const T& tx,
   return {x, y, residual, iterations, status};
 }
 
+/// Newton from t, refined by startNearIdentity, for F(p) = t: the generic direction of a model
+/// without a closed form or its own inverse.
+template <class T, class Map, class Jacobian>
+Solution<T> solveFromIdentity(const Map& map, const Jacobian& jacobian, const T& tx,
+                              const T& ty, const SolveOptions& options) {
+  T x = tx;
+  T y = ty;
+  Point2<T> f = map(x, y);
+  startNearIdentity(map, tx, ty, x, y, f, options);
+  return solveNewton2d(map, jacobian, tx, ty, x, y, f, options);
+}
+
 }  // namespace swath::distortion

@@ -9,6 +9,12 @@
 ///                                  y rad + p1 (r2 + 2 y^2) + 2 p2 x y)
 ///     remove:               Newton on the 2-D map (newton_solver.h), in mm: the tolerance is
 ///                           in mm, not in normalised units as in the reference (QUIRKS D7).
+///                           Without tangential terms and k3 (p1 = p2 = k3 = 0, as Dawn FC's
+///                           RADTAN ISD) the map is radial, d = u (1 + k1 r2 + k2 r2^2), and
+///                           remove inverts |d| = g(|u|), g(s) = s (1 + k1 s^2 / f^2 +
+///                           k2 s^4 / f^4), on its principal branch (radial_inverse.h: one
+///                           division a step instead of a 2-D Newton's map, Jacobian and
+///                           solve); beyond the branch end (k1 < 0) a point is `outOfDomain`.
 ///
 /// Coefficients: 5, [k1, k2, p1, p2, k3], all unitless. Coordinates in mm; f in mm. The
 /// Jacobian d d / d u equals the Jacobian of the normalised map (f cancels).
@@ -16,6 +22,8 @@
 #include <swath/distortion.h>
 #include <swath/distortion/lanes.h>
 #include <swath/distortion/model_support.h>
+#include <swath/distortion/newton_solver.h>
+#include <swath/distortion/radial_inverse.h>
 
 #include <cstddef>
 #include <span>
@@ -47,10 +55,18 @@ struct RadTan {
     double focalLengthMm;
     /// 1 / focalLengthMm: a product per coordinate instead of a division (within an ulp).
     double invFocalLengthMm;
+    bool radialOnly;  ///< p1 = p2 = k3 = 0: remove by the radial inverse
+    OddRadialPolynomial radial;  ///< g of the file comment (when radialOnly)
   };
 
   static Params params(std::span<const double> c, double focalLengthMm) {
-    return {c[0], c[1], c[2], c[3], c[4], focalLengthMm, 1.0 / focalLengthMm};
+    Params p{c[0], c[1], c[2], c[3], c[4], focalLengthMm, 1.0 / focalLengthMm, false, {}};
+    p.radialOnly = p.p1 == 0.0 && p.p2 == 0.0 && p.k3 == 0.0;
+    if (p.radialOnly) {
+      const double f2 = focalLengthMm * focalLengthMm;
+      p.radial = makeOddRadialPolynomial(1.0, p.k1 / f2, p.k2 / (f2 * f2));
+    }
+    return p;
   }
 
   /// The normalised map (unitless in, unitless out): the seed's computeRadTanDistortion.
@@ -86,6 +102,23 @@ struct RadTan {
   template <class T>
   static Jacobian2<T> distortJacobian(const Params& p, const T& ux, const T& uy) {
     return normalizedJacobian(p, T(ux * p.invFocalLengthMm), T(uy * p.invFocalLengthMm));
+  }
+
+  /// Remove: the radial inverse when the map is radial, else the generic 2-D Newton (the
+  /// choice is per model, the same for every point of a batch).
+  template <class T>
+  static Solution<T> undistortLanes(const Params& p, const T& dx, const T& dy,
+                                    const SolveOptions& options) {
+    if (p.radialOnly) {
+      Solution<T> out = invertOddRadialRatio(p.radial, T(dx * dx + dy * dy), options);
+      const T scale = out.x;
+      out.x = dx * scale;
+      out.y = dy * scale;
+      return out;
+    }
+    return solveFromIdentity([&p](const T& x, const T& y) { return distort(p, x, y); },
+                             [&p](const T& x, const T& y) { return distortJacobian(p, x, y); },
+                             dx, dy, options);
   }
 };
 
