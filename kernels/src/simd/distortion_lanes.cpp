@@ -18,18 +18,18 @@
 
 #include <algorithm>
 #include <cstring>
-#include <type_traits>
 #include <variant>
 
 HWY_BEFORE_NAMESPACE();
 namespace swath::simd::HWY_NAMESPACE {
 
-/// Vectors per lane value for model M (lane_vector-inl.h): two, but one for TRANSVERSE, whose
-/// 40 coefficients and 2-D Newton step leave few registers for a second vector. Measured under
-/// load, interleaved runs: two vectors gave 1.2x to 2x on the radial inverses and KAGUYALISM,
-/// and nothing (12 against 17 Mpts/s, within the noise) on TRANSVERSE.
+/// Vectors per lane value for model M (lane_vector-inl.h): two, so that the long dependency
+/// chains of one overlap with the other's. Measured under load, interleaved runs: two gave
+/// 1.2x to 2x over one on the radial inverses and KAGUYALISM; on TRANSVERSE remove only
+/// since its map is evaluated branch-free in nested form (1.27x, CPU time; with the
+/// per-coefficient branches two vectors spilled and lost).
 template <class M>
-inline constexpr int kVectorsFor = std::is_same_v<M, distortion::Transverse> ? 1 : 2;
+inline constexpr int kVectorsFor = 2;
 
 /// The model M one way over n points: whole lane values, then the last partial one padded with
 /// copies of its last point.

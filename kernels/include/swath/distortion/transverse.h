@@ -5,7 +5,12 @@
 ///
 ///     apply (closed form):  dx = sum_i cx[i] m_i(ux, uy),  dy = sum_i cy[i] m_i(ux, uy),
 ///                           m = (1, x, y, x^2, x y, y^2, x^3, x^2 y, x y^2, y^3)
-///     remove:               Newton on the 2-D map (newton_solver.h), from d as the guess.
+///     remove:               Newton on the 2-D map (newton_solver.h), from d as the guess,
+///                           with the map and its Jacobian in nested (Horner) form in x and
+///                           y (hornerMap): every term, no branch on a zero coefficient, 18
+///                           products and 18 sums a map instead of the monomials' 7 and up
+///                           to 20 more; the same cubic to rounding (the residual is taken
+///                           of it, not of the apply's term-by-term sum).
 ///
 /// Coefficients: 20, [cx[0..9], cy[0..9]], each in mm^(1 - degree). Coordinates in mm; the
 /// focal length is not used. With simpleFramerISD's coefficients (cx = cy = m_1) the map is
@@ -14,6 +19,7 @@
 #include <swath/distortion.h>
 #include <swath/distortion/lanes.h>
 #include <swath/distortion/model_support.h>
+#include <swath/distortion/newton_solver.h>
 
 #include <array>
 #include <cstddef>
@@ -101,6 +107,46 @@ struct Transverse {
     row(p.cx, j.xx, j.xy);
     row(p.cy, j.yx, j.yy);
     return j;
+  }
+
+  /// One coordinate's cubic, c in the coefficient order, nested:
+  /// c0 + y (c2 + y (c5 + y c9)) + x ((c1 + y (c4 + y c8)) + x ((c3 + y c7) + x c6)).
+  template <class T>
+  static T hornerCubic(const std::array<double, 10>& c, const T& x, const T& y) {
+    const T alongY = c[0] + y * (c[2] + y * (c[5] + y * c[9]));
+    const T linearX = c[1] + y * (c[4] + y * c[8]);
+    const T quadraticX = (c[3] + y * c[7]) + x * c[6];
+    return alongY + x * (linearX + x * quadraticX);
+  }
+
+  /// The cubic's derivatives in x and y, nested likewise.
+  template <class T>
+  static Point2<T> hornerSlopes(const std::array<double, 10>& c, const T& x, const T& y) {
+    const T dx = (c[1] + y * (c[4] + y * c[8])) +
+                 x * ((2.0 * c[3] + y * (2.0 * c[7])) + x * (3.0 * c[6]));
+    const T dy = (c[2] + x * (c[4] + x * c[7])) +
+                 y * ((2.0 * c[5] + x * (2.0 * c[8])) + y * (3.0 * c[9]));
+    return {dx, dy};
+  }
+
+  template <class T>
+  static Point2<T> hornerMap(const Params& p, const T& x, const T& y) {
+    return {hornerCubic(p.cx, x, y), hornerCubic(p.cy, x, y)};
+  }
+
+  template <class T>
+  static Jacobian2<T> hornerJacobian(const Params& p, const T& x, const T& y) {
+    const Point2<T> rowX = hornerSlopes(p.cx, x, y);
+    const Point2<T> rowY = hornerSlopes(p.cy, x, y);
+    return {rowX.x, rowX.y, rowY.x, rowY.y};
+  }
+
+  template <class T>
+  static Solution<T> undistortLanes(const Params& p, const T& dx, const T& dy,
+                                    const SolveOptions& options) {
+    return solveFromIdentity([&p](const T& x, const T& y) { return hornerMap(p, x, y); },
+                             [&p](const T& x, const T& y) { return hornerJacobian(p, x, y); },
+                             dx, dy, options);
   }
 };
 
