@@ -5,8 +5,9 @@
 ///
 ///     remove (closed form):  r = |d|,  ux = dx + (a0 + a1 r + a2 r^2 + a3 r^3) + bx,
 ///                                     uy = dy + (b0 + b1 r + b2 r^2 + b3 r^3) + by
-///     apply:                 Newton on the 2-D map (newton_solver.h), from the closed-form
-///                            approximate inverse below (distortStart).
+///     apply:                 from the closed-form approximate inverse below (distortStart),
+///                            Newton on the radius alone (distortLanes); beyond the start's
+///                            range, Newton on the 2-D map (newton_solver.h).
 ///
 /// Coefficients: 10, [bx, a0, a1, a2, a3, by, b0, b1, b2, b3] (boresight bx, by and a0, b0 in
 /// mm; a1, b1 unitless; a2, b2 in mm^-1; a3, b3 in mm^-2). Coordinates in mm; the focal length
@@ -19,15 +20,17 @@
 /// h(r) = |w - r B(r)|^2 - r^2 = 0. The start takes r0 = |w| - w . B(|w|) (first order in B),
 /// one Newton step on h (no square root: h and h' are polynomials in r), and d = w - r1 B(r1).
 /// d's error is the error of r1 times |B + r B'|, small itself: on Kaguya TC's detector below
-/// 1e-10 mm, so that the 2-D Newton that follows stops after its first step. No data-dependent
+/// 1e-10 mm, so that Newton stops after its first step. No data-dependent
 /// branch, one square root and one division, against a map evaluation (a square root) per
-/// fixed-point step of newton_solver.h's generic start. It is used where
+/// fixed-point step of newton_solver.h's generic start. Newton then goes on in r alone
+/// (distortLanes): d follows from r in closed form. It is used where
 /// kappa(|w|) = |B| + |w| |B'| (max over x and y) is at most kStartSlope, found once per model
 /// (startRadiusMm); other points take the generic start.
 
 #include <swath/distortion.h>
 #include <swath/distortion/lanes.h>
 #include <swath/distortion/model_support.h>
+#include <swath/distortion/newton_solver.h>
 
 #include <algorithm>
 #include <cmath>
@@ -97,27 +100,96 @@ struct KaguyaLism {
     return inside;
   }
 
+  /// The Newton step h(r) / h'(r) of the file comment at radius r (0 where h' >= 0: only at
+  /// the centre, where r = 0 is already the root).
+  template <class T>
+  static T radiusStep(const Params& p, const T& wx, const T& wy, const T& r) {
+    const T bx = p.a1 + r * (p.a2 + r * p.a3);
+    const T by = p.b1 + r * (p.b2 + r * p.b3);
+    const T vx = wx - r * bx;
+    const T vy = wy - r * by;
+    const T h = vx * vx + vy * vy - r * r;
+    const T slope = -2.0 * (vx * (bx + r * (p.a2 + 2.0 * p.a3 * r)) +
+                            vy * (by + r * (p.b2 + 2.0 * p.b3 * r))) -
+                    2.0 * r;
+    // h' = -2 r (1 + O(kappa)) < 0 but at the centre.
+    return select(slope < 0.0, T(h / slope), splat<T>(0.0));
+  }
+
+  /// r1 of the file comment: r0 = |w| - w . B(|w|), then one Newton step on h.
+  template <class T>
+  static T startRadiusOf(const Params& p, const T& wx, const T& wy, const T& rho) {
+    const T r0 = rho - (wx * (p.a1 + rho * (p.a2 + rho * p.a3)) +
+                        wy * (p.b1 + rho * (p.b2 + rho * p.b3)));
+    return r0 - radiusStep(p, wx, wy, r0);
+  }
+
   /// The apply start of the file comment in (x, y); returns the lanes it covers.
   template <class T>
   static MaskOf<T> distortStart(const Params& p, const T& ux, const T& uy, T& x, T& y) {
     const T wx = ux - (p.a0 + p.bx);
     const T wy = uy - (p.b0 + p.by);
     const T rho = sqrtOf(T(wx * wx + wy * wy));
-    const T r0 = rho - (wx * (p.a1 + rho * (p.a2 + rho * p.a3)) +
-                        wy * (p.b1 + rho * (p.b2 + rho * p.b3)));
-    const T bx0 = p.a1 + r0 * (p.a2 + r0 * p.a3);
-    const T by0 = p.b1 + r0 * (p.b2 + r0 * p.b3);
-    const T vx = wx - r0 * bx0;
-    const T vy = wy - r0 * by0;
-    const T h = vx * vx + vy * vy - r0 * r0;
-    const T slope = -2.0 * (vx * (bx0 + r0 * (p.a2 + 2.0 * p.a3 * r0)) +
-                            vy * (by0 + r0 * (p.b2 + 2.0 * p.b3 * r0))) -
-                    2.0 * r0;
-    // h' = -2 r (1 + O(kappa)) < 0 but at the centre, where r0 = 0 is already the root.
-    const T r1 = select(slope < 0.0, T(r0 - h / slope), r0);
+    const T r1 = startRadiusOf(p, wx, wy, rho);
     x = wx - r1 * (p.a1 + r1 * (p.a2 + r1 * p.a3));
     y = wy - r1 * (p.b1 + r1 * (p.b2 + r1 * p.b3));
     return rho < p.startRadiusMm;
+  }
+
+  /// Apply. Where distortStart holds, Newton on the radius alone: from r1, steps r <- r -
+  /// h(r) / h'(r) until one is no longer than `precision` (mm; d moves by at most kappa times
+  /// as much), then d = w - r B(r), accepted when its residual |F(d) - u| (max norm) is within
+  /// `tolerance`; the iteration count is the steps after r1. One division a step and one
+  /// square root for the residual, where the 2-D Newton spent a map and a Jacobian (two square
+  /// roots and a division) and a 2-D solve. Elsewhere the generic 2-D Newton (newton_solver.h).
+  template <class T>
+  static Solution<T> distortLanes(const Params& p, const T& ux, const T& uy,
+                                  const SolveOptions& options) {
+    const T wx = ux - (p.a0 + p.bx);
+    const T wy = uy - (p.b0 + p.by);
+    const T rho = sqrtOf(T(wx * wx + wy * wy));
+    const auto covered = rho < p.startRadiusMm;
+    Solution<T> generic;
+    const bool anyGeneric = anyOf(!covered);
+    if (anyGeneric) {
+      generic = solveFromIdentity([&p](const T& x, const T& y) { return undistort(p, x, y); },
+                                  [&p](const T& x, const T& y) {
+                                    return undistortJacobian(p, x, y);
+                                  },
+                                  ux, uy, options);
+      if (!anyOf(covered)) return generic;
+    }
+    T r = startRadiusOf(p, wx, wy, rho);
+    T status = statusLane<T>(PointStatus::notConverged);
+    T iterations = splat<T>(0.0);
+    auto active = covered;
+    for (int iteration = 0; iteration < options.maxIterations && anyOf(active); ++iteration) {
+      const T step = radiusStep(p, wx, wy, r);
+      iterations = select(active, T(iterations + 1.0), iterations);
+      r = select(active, T(r - step), r);
+      const T length = absOf(step);
+      const auto converged =
+          active && (length <= options.precision || length <= roundingFloor(r));
+      status = select(converged, statusLane<T>(PointStatus::ok), status);
+      active = active && !converged;
+    }
+    const T x = wx - r * (p.a1 + r * (p.a2 + r * p.a3));
+    const T y = wy - r * (p.b1 + r * (p.b2 + r * p.b3));
+    const Point2<T> f = undistort(p, x, y);
+    const T residual = maxAbs(T(f.x - ux), T(f.y - uy));
+    const auto rejected = status == statusLane<T>(PointStatus::ok) &&
+                          !(residual <= options.tolerance ||
+                            residual <= roundingFloor(T(absOf(ux) + absOf(uy))));
+    status = select(rejected, statusLane<T>(PointStatus::notConverged), status);
+    Solution<T> out{x, y, residual, iterations, status};
+    if (anyGeneric) {
+      out.x = select(covered, out.x, generic.x);
+      out.y = select(covered, out.y, generic.y);
+      out.residual = select(covered, out.residual, generic.residual);
+      out.iterations = select(covered, out.iterations, generic.iterations);
+      out.status = select(covered, out.status, generic.status);
+    }
+    return out;
   }
 
   template <class T>
