@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "bitwise.h"
@@ -116,7 +117,10 @@ TEST(RayIntersectionBatch, GivesTheOneRayBitsUnderEveryTarget) {
 void expectOneLineBits(const RaySurface& surface, const Rays& origins, const Rays& lines,
                        const std::vector<double>& heights) {
   const std::size_t n = lines.x.size();
-  std::vector<double> x(n, 7.0), y(n, 7.0), z(n, 7.0), precision(n, 7.0);
+  // One allocation for the four outputs (g++ 12 warns falsely, free-nonheap-object, on four).
+  std::vector<double> outputs(4 * n, 7.0);
+  const std::span<double> x(outputs.data(), n), y(outputs.data() + n, n),
+      z(outputs.data() + 2 * n, n), precision(outputs.data() + 3 * n, n);
   std::vector<PointStatus> status(n, PointStatus::singular);
   const BatchSummary summary =
       intersectLinesAtHeightBatch(surface, {origins.x, origins.y, origins.z},

@@ -284,6 +284,10 @@ void IntersectAlongRays(const RaySurface& surface, const InflatedSurface& inflat
                         : outcomes[j] == 1.0 ? PointStatus::noIntersection
                                              : PointStatus::notConverged;
       }
+    }
+  }
+}
+
 /// intersectLineAtHeight at an exact height, each line from its own origin: the sensor above
 /// the surface, the line turned towards the body, then the first root in front of the sensor
 /// (ellipsoidRoots and intersectAtHeight's choice, term for term), with placeSensor's
@@ -387,6 +391,8 @@ void intersectLinesExactHeight(const RaySurface& surface, const InflatedSurface&
   applySimdEnvironment();
   HWY_DYNAMIC_DISPATCH(IntersectLinesExactHeight)(surface, inflated, cx, cy, cz, dx, dy, dz, x,
                                                   y, z, precision, status, n);
+}
+
 void intersectAlongRays(const RaySurface& surface, const InflatedSurface& inflated,
                         const double c[3], const double* dx, const double* dy, const double* dz,
                         double* x, double* y, double* z, double* precision, PointStatus* status,
