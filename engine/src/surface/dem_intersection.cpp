@@ -357,7 +357,7 @@ struct DemIntersector::Impl {
     if (affine) {
       const double precisionM = 1e-3 * options.toleranceM;
       for (std::size_t k = 0; k < count; ++k) {
-        // Slot k is ray s.active[k]'s (march, warmSearch and refine fill the slots so).
+        // Slot k is ray s.active[k]'s (sampleActive).
         const std::size_t i = s.active[k];
         s.ts[k] = affine->heightAboveDem(s.tx[k], s.ty[k], s.tz[k], heights, precisionM,
                                          s.longitudeNear[i], s.latitudeNear[i]);
@@ -411,6 +411,17 @@ struct DemIntersector::Impl {
                   DemSurface::Sampler& heights) const;
   void refine(Scratch& s, LineSampleIn pixels, DemHitsOut hits, std::span<PointStatus> status,
               SrsTransform& toMap, DemSurface::Sampler& heights) const;
+  /// Every active ray at its next parameter: trial slot k gets ray s.active[k]'s point (its
+  /// map x, y and height after), s.ts[k] its height above the DEM. The march, the warm
+  /// search and the refinement each sample so.
+  void sampleActive(Scratch& s, LineSampleIn pixels, SrsTransform& toMap,
+                    DemSurface::Sampler& heights) const {
+    for (std::size_t k = 0; k < s.active.size(); ++k) {
+      pointOnRay(s, pixels, s.active[k], s.sNext[s.active[k]], k);
+    }
+    evaluate(s, s.active.size(), toMap, heights);
+  }
+
   BatchSummary chunk(std::size_t offset, LineSampleIn pixels, DemHitsOut hits,
                      std::span<PointStatus> status);
 };
@@ -458,11 +469,7 @@ void DemIntersector::Impl::march(Scratch& s, LineSampleIn pixels, DemHitsOut hit
   active.swap(s.marching);
   s.marching.clear();
   while (!active.empty()) {
-    for (std::size_t k = 0; k < active.size(); ++k) {
-      const std::size_t i = active[k];
-      pointOnRay(s, pixels, i, s.sNext[i], k);
-    }
-    evaluate(s, active.size(), toMap, heights);
+    sampleActive(s, pixels, toMap, heights);
     std::size_t kept = 0;
     for (std::size_t k = 0; k < active.size(); ++k) {
       const std::size_t i = active[k];
@@ -582,11 +589,7 @@ void DemIntersector::Impl::warmSearch(Scratch& s, LineSampleIn pixels, DemHitsOu
   active.swap(s.warm);
   s.warm.clear();
   while (!active.empty()) {
-    for (std::size_t k = 0; k < active.size(); ++k) {
-      const std::size_t i = active[k];
-      pointOnRay(s, pixels, i, s.sNext[i], k);
-    }
-    evaluate(s, active.size(), toMap, heights);
+    sampleActive(s, pixels, toMap, heights);
     std::size_t kept = 0;
     for (std::size_t k = 0; k < active.size(); ++k) {
       const std::size_t i = active[k];
@@ -653,21 +656,19 @@ void DemIntersector::Impl::refine(Scratch& s, LineSampleIn pixels, DemHitsOut hi
   s.bracketed.clear();
   // (A march that landed on the surface exactly has lo = hi there; f(hi) = 0 re-evaluates it.)
   while (!active.empty()) {
-    for (std::size_t k = 0; k < active.size(); ++k) {
-      const std::size_t i = active[k];
+    for (const std::size_t i : active) {
       double t = s.sHi[i];
       if (s.fHi[i] != 0.0) {
         t = (s.sLo[i] * s.fHi[i] - s.sHi[i] * s.fLo[i]) / (s.fHi[i] - s.fLo[i]);
         if (!(t > s.sLo[i] && t < s.sHi[i])) t = 0.5 * (s.sLo[i] + s.sHi[i]);
       }
-      s.sPrev[i] = t;
-      pointOnRay(s, pixels, i, t, k);
+      s.sNext[i] = t;
     }
-    evaluate(s, active.size(), toMap, heights);
+    sampleActive(s, pixels, toMap, heights);
     std::size_t kept = 0;
     for (std::size_t k = 0; k < active.size(); ++k) {
       const std::size_t i = active[k];
-      const double t = s.sPrev[i];
+      const double t = s.sNext[i];
       const double f = s.ts[k];
       ++s.evaluations[i];
       const bool converged = std::abs(f) <= options.toleranceM ||
