@@ -137,6 +137,7 @@ void handleInterruptions(std::string command, double graceS) {
     std::lock_guard lock(r.mutex);
     r.command = std::move(command);
   }
+  keepOutputOutcomes();
   const sigset_t set = interruptionSignals();
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
   std::thread(waitForSignals, graceS).detach();

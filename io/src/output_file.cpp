@@ -28,6 +28,7 @@ namespace {
 struct PendingOutputs {
   std::mutex mutex;
   std::map<std::filesystem::path, std::filesystem::path> byTemporary;
+  bool keepOutcomes = false;
   std::vector<std::filesystem::path> written;
   std::vector<std::filesystem::path> withdrawn;
 };
@@ -95,7 +96,11 @@ void moveIntoPlace(const std::filesystem::path& temporaryPath,
         std::filesystem::rename(auxPathOf(temporaryPath), auxPathOf(finalPath), auxError);
         if (auxError) std::filesystem::remove(auxPathOf(temporaryPath), auxError);
       }
-      if (!ec) outputs.written.push_back(finalPath);
+      if (!ec && outputs.keepOutcomes) {
+        std::erase(outputs.withdrawn, finalPath);
+        std::erase(outputs.written, finalPath);
+        outputs.written.push_back(finalPath);
+      }
     }
   }
   if (signal != 0) {
@@ -176,6 +181,12 @@ std::vector<std::filesystem::path> outputsInProgress() {
   return finals;
 }
 
+void keepOutputOutcomes() {
+  PendingOutputs& outputs = pending();
+  std::lock_guard lock(outputs.mutex);
+  outputs.keepOutcomes = true;
+}
+
 std::vector<std::filesystem::path> outputsWritten() {
   PendingOutputs& outputs = pending();
   std::lock_guard lock(outputs.mutex);
@@ -186,7 +197,9 @@ void withdrawOutput(const std::filesystem::path& finalPath) noexcept {
   PendingOutputs& outputs = pending();
   std::lock_guard lock(outputs.mutex);
   removeQuietly(finalPath);
+  if (!outputs.keepOutcomes) return;
   std::erase(outputs.written, finalPath);
+  std::erase(outputs.withdrawn, finalPath);
   outputs.withdrawn.push_back(finalPath);
 }
 

@@ -86,6 +86,7 @@ TEST(OutputFile, PendingOutputsAreKnownUntilMovedOrDiscarded) {
 
 TEST(OutputFile, SideCarsMoveWithTheirOutputAndWrittenOutputsAreKnown) {
   const fs::path dir = freshDir();
+  keepOutputOutcomes();
   const auto contains = [](const std::vector<fs::path>& all, const fs::path& output) {
     return std::find(all.begin(), all.end(), output) != all.end();
   };
@@ -106,6 +107,16 @@ TEST(OutputFile, SideCarsMoveWithTheirOutputAndWrittenOutputsAreKnown) {
   EXPECT_FALSE(fs::exists(dir / "lut.tif.aux.xml"));
   EXPECT_FALSE(contains(outputsWritten(), dir / "lut.tif"));
   EXPECT_TRUE(contains(outputsWithdrawn(), dir / "lut.tif"));
+
+  // Written again: listed once, as written, however often it was written before.
+  for (int i = 0; i < 3; ++i) {
+    const fs::path again = temporaryPathFor(dir / "lut.tif");
+    std::ofstream(again) << "raster";
+    moveIntoPlace(again, dir / "lut.tif");
+  }
+  const std::vector<fs::path> written = outputsWritten();
+  EXPECT_EQ(std::count(written.begin(), written.end(), dir / "lut.tif"), 1);
+  EXPECT_FALSE(contains(outputsWithdrawn(), dir / "lut.tif"));
 }
 
 // SIGKILL leaves a temporary file that no swath code can remove; the next run writing the same

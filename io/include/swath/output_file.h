@@ -47,7 +47,13 @@ void writeTextFile(const std::filesystem::path& finalPath, std::string_view text
 /// The final names of the outputs being written at this moment (temporary files pending).
 std::vector<std::filesystem::path> outputsInProgress();
 
-/// The final names moved into place so far, in order: complete outputs.
+/// From now on, remembers which outputs were moved into place and which withdrawn (each final
+/// name once, at its last outcome), for the line an interrupted program prints;
+/// handleInterruptions() calls it. Until then nothing is kept per output, so a long-lived
+/// process (a Python session writing tile after tile) does not grow with what it has written.
+void keepOutputOutcomes();
+
+/// The final names moved into place since keepOutputOutcomes(), in order: complete outputs.
 std::vector<std::filesystem::path> outputsWritten();
 
 /// Takes back an output moved into place earlier (its side-car too), for a set of outputs
@@ -55,7 +61,7 @@ std::vector<std::filesystem::path> outputsWritten();
 /// among outputsWritten().
 void withdrawOutput(const std::filesystem::path& finalPath) noexcept;
 
-/// The outputs taken back by withdrawOutput, in order.
+/// The outputs taken back by withdrawOutput since keepOutputOutcomes(), in order.
 std::vector<std::filesystem::path> outputsWithdrawn();
 
 /// For a process about to end on a signal: removes every pending temporary file and blocks

@@ -1,8 +1,9 @@
 // Memory does not grow across runs (issue 15, section 4): the raster pipelines, run again and
 // again in one process, some to the end and some cancelled half-way (the path an interrupted
-// run takes), keep the process's resident set where it stood after warm-up rounds. A leak of
-// the order of one tile's buffers, a dataset or a writer thread per run shows as steady
-// growth. Its own executable and the ctest label `soak` (it takes tens of seconds).
+// run takes), keep the heap in use and the resident set where they stood after warm-up rounds.
+// A leak of the order of one tile's buffers, a dataset, a writer thread or a record kept per
+// output shows as steady growth. Its own executable and the ctest label `soak` (it takes tens
+// of seconds).
 
 #include <swath/error.h>
 #include <swath/execution/executor.h>
@@ -40,6 +41,13 @@ long residentKiB() {
   long pages = 0, resident = 0;
   statm >> pages >> resident;
   return resident * (sysconf(_SC_PAGESIZE) / 1024);
+}
+
+/// What the program holds from malloc (kB), summed over every arena and mapped chunk: unlike
+/// the resident set it does not move when an arena keeps or returns a few pages.
+long heapInUseKiB() {
+  const struct mallinfo2 info = mallinfo2();
+  return static_cast<long>((info.uordblks + info.hblkhd) / 1024);
 }
 
 /// A GDAL-style progress callback that asks to stop half-way.
@@ -89,29 +97,48 @@ TEST(MemorySoak, RepeatedPipelineRunsKeepTheResidentSet) {
   constexpr int kMeasuredRounds = 16;
   for (int i = 0; i < kWarmUpRounds; ++i) round();
   const long baseline = residentKiB();
-  std::vector<long> resident;
+  std::vector<long> resident, heap;
   for (int i = 0; i < kMeasuredRounds; ++i) {
     round();
     resident.push_back(residentKiB());
+    heap.push_back(heapInUseKiB());
   }
-  // The median of the last rounds against that of the first measured ones: one-off steps (a
-  // cache filling once) and passing peaks are not taken for growth, a per-run leak of more
-  // than about 100 kB is.
+  const auto traceOf = [](const std::vector<long>& kib) {
+    std::string trace;
+    for (long value : kib) trace.append(" ").append(std::to_string(value));
+    return trace;
+  };
+  std::printf("resident set after warm-up %ld kB; per round (kB):%s\nheap in use per round (kB):%s\n",
+              baseline, traceOf(resident).c_str(), traceOf(heap).c_str());
+
+  // The heap in use, first measured rounds against the last: the median of each window, so a
+  // passing peak is not taken for growth, while a per-run leak of more than about 100 kB is.
   constexpr std::size_t kWindow = 5;
+  constexpr long kAllowedGrowthKiB = 1024;
   const auto medianOf = [](std::vector<long> window) {
     std::sort(window.begin(), window.end());
     return window[window.size() / 2];
   };
-  const long first = medianOf({resident.begin(), resident.begin() + kWindow});
-  const long last = medianOf({resident.end() - kWindow, resident.end()});
-  std::string trace;
-  for (long kib : resident) trace.append(" ").append(std::to_string(kib));
-  std::printf("resident set after warm-up %ld kB; per round (kB):%s\n", baseline, trace.c_str());
-  constexpr long kAllowedGrowthKiB = 1024;
-  EXPECT_LE(last - first, kAllowedGrowthKiB)
-      << "the resident set grew from " << first << " kB to " << last << " kB over "
-      << kMeasuredRounds - static_cast<int>(kWindow) << " rounds:" << trace;
-  EXPECT_LE(resident.back() - baseline, 2 * kAllowedGrowthKiB) << trace;
+  const long heapFirst = medianOf({heap.begin(), heap.begin() + kWindow});
+  const long heapLast = medianOf({heap.end() - kWindow, heap.end()});
+  EXPECT_LE(heapLast - heapFirst, kAllowedGrowthKiB)
+      << "the heap in use grew from " << heapFirst << " kB to " << heapLast << " kB over "
+      << kMeasuredRounds - static_cast<int>(kWindow) << " rounds:" << traceOf(heap);
+
+  // The resident set also counts what malloc keeps and what is mapped outside it. It moves in
+  // steps of an arena's few MB from round to round (seen: 58.8 and 62.9 MB alternating), so
+  // the floor of each window is compared: a leak lifts the floor, an arena kept for a round
+  // does not.
+  const auto floorOf = [](const std::vector<long>& window) {
+    return *std::min_element(window.begin(), window.end());
+  };
+  const long residentFirst = floorOf({resident.begin(), resident.begin() + kWindow});
+  const long residentLast = floorOf({resident.end() - kWindow, resident.end()});
+  EXPECT_LE(residentLast - residentFirst, kAllowedGrowthKiB)
+      << "the resident set's floor rose from " << residentFirst << " kB to " << residentLast
+      << " kB over " << kMeasuredRounds - static_cast<int>(kWindow)
+      << " rounds:" << traceOf(resident);
+  EXPECT_LE(residentLast - baseline, 2 * kAllowedGrowthKiB) << traceOf(resident);
 }
 
 }  // namespace
