@@ -107,9 +107,11 @@ CsvWriter::CsvWriter(std::filesystem::path path, const std::vector<std::string>&
     : path_(std::move(path)), tmp_(temporaryPathFor(path_)) {
   file_ = std::fopen(tmp_.c_str(), "wb");
   if (file_ == nullptr) {
+    const int error = errno;
+    discardTemporary(tmp_);
     throw Error(Error::FILE_WRITE,
                 "cannot write " + path_.string() + ": " +
-                    describeWriteFailure(path_, std::generic_category().message(errno)),
+                    describeWriteFailure(path_, std::generic_category().message(error)),
                 "CsvWriter");
   }
   row(header);
@@ -117,10 +119,7 @@ CsvWriter::CsvWriter(std::filesystem::path path, const std::vector<std::string>&
 
 CsvWriter::~CsvWriter() {
   if (file_ != nullptr) std::fclose(file_);
-  if (!committed_) {
-    std::error_code ec;
-    std::filesystem::remove(tmp_, ec);
-  }
+  if (!committed_) discardTemporary(tmp_);
 }
 
 void CsvWriter::row(const std::vector<std::string>& fields) {

@@ -27,10 +27,9 @@ void writeGeolocationVrt(const std::filesystem::path& image, const GeolocationLa
                                        : driver->CreateCopy(temporary.c_str(), &source.dataset(),
                                                             FALSE, nullptr, nullptr, nullptr);
   if (out == nullptr) {
-    throw Error(Error::FILE_WRITE,
-                "cannot write " + vrt.string() + ": " +
-                    describeWriteFailure(vrt, errors.message("VRT creation failed")),
-                kFunction);
+    const std::string why = describeWriteFailure(vrt, errors.message("VRT creation failed"));
+    discardTemporary(temporary);
+    throw Error(Error::FILE_WRITE, "cannot write " + vrt.string() + ": " + why, kFunction);
   }
   CPLStringList geolocation;
   geolocation.SetNameValue("SRS", layout.srs.wkt.c_str());
@@ -46,8 +45,7 @@ void writeGeolocationVrt(const std::filesystem::path& image, const GeolocationLa
   const bool set = out->SetMetadata(geolocation.List(), "GEOLOCATION") == CE_None;
   GDALClose(GDALDataset::ToHandle(out));
   if (!set || errors.failed()) {
-    std::error_code ignored;
-    std::filesystem::remove(temporary, ignored);
+    discardTemporary(temporary);
     throw Error(Error::FILE_WRITE,
                 "cannot write " + vrt.string() + ": " + errors.message("metadata refused"),
                 kFunction);

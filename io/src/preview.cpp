@@ -139,11 +139,10 @@ void writePreview(const std::filesystem::path& raster, const std::filesystem::pa
   std::error_code ignored;
   std::filesystem::remove(std::filesystem::path(temporary.string() + ".aux.xml"), ignored);
   if (!ok) {
-    std::filesystem::remove(temporary, ignored);
+    const std::string why = describeWriteFailure(png, errors.message("PNG creation failed"));
+    discardTemporary(temporary);
     throw Error(Error::FILE_WRITE,
-                "cannot write " + png.string() + ": " +
-                    describeWriteFailure(png, errors.message("PNG creation failed")),
-                kFunction);
+                "cannot write " + png.string() + ": " + why, kFunction);
   }
   moveIntoPlace(temporary, png);
 }

@@ -132,11 +132,7 @@ void RasterWriter::abandon() noexcept {
     GDALClose(GDALDataset::ToHandle(dataset_));
     dataset_ = nullptr;
   }
-  std::error_code ec;
-  if (!temporaryPath_.empty()) {
-    std::filesystem::remove(temporaryPath_, ec);
-    std::filesystem::remove(auxPath(temporaryPath_), ec);
-  }
+  if (!temporaryPath_.empty()) discardTemporary(temporaryPath_);
 }
 
 GDALDataset& RasterWriter::dataset() const {

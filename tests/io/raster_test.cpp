@@ -3,6 +3,7 @@
 // inputs give errors that name the file.
 
 #include <swath/error.h>
+#include <swath/output_file.h>
 #include <swath/raster.h>
 
 #include <gdal_priv.h>
@@ -12,6 +13,7 @@
 
 #include "scratch.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -261,10 +263,15 @@ TEST(RasterWriter, AbandonedWriterLeavesNothing) {
     temporary = writer.temporaryPath();
     writeByBlocks(writer);
     EXPECT_TRUE(fs::exists(temporary));
+    const std::vector<fs::path> writing = outputsInProgress();
+    EXPECT_EQ(std::count(writing.begin(), writing.end(), out), 1);
   }  // an exception unwinding past the writer does the same
   EXPECT_FALSE(fs::exists(temporary));
   EXPECT_FALSE(fs::exists(out));
   EXPECT_TRUE(listing(dir).empty());
+  // Forgotten too: no longer listed as being written (an interruption's line), nothing kept.
+  const std::vector<fs::path> pending = outputsInProgress();
+  EXPECT_EQ(std::count(pending.begin(), pending.end(), out), 0);
 }
 
 TEST(RasterWriter, AbandonedRewriteKeepsThePreviousFile) {

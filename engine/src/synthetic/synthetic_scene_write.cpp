@@ -32,16 +32,12 @@ class TemporaryTextFile {
     out << text;
     out.close();
     if (!out) {
-      std::error_code ec;
-      fs::remove(temporaryPath_, ec);
+      discardTemporary(temporaryPath_);
       fail("cannot write " + finalPath_.string());
     }
   }
   ~TemporaryTextFile() {
-    if (!committed_) {
-      std::error_code ec;
-      fs::remove(temporaryPath_, ec);
-    }
+    if (!committed_) discardTemporary(temporaryPath_);
   }
   TemporaryTextFile(const TemporaryTextFile&) = delete;
   TemporaryTextFile& operator=(const TemporaryTextFile&) = delete;
