@@ -82,6 +82,17 @@ TEST(PoseBatch, InterpolatePosesGivesTheScalarBitsUnderEveryTarget) {
                                     k.positions.t0 + (k.positions.nodes - 5) * k.positions.dt,
                                     n + 4);
         expectScalarBits(e, inside);
+        // Runs of one time (the pixels of one image line), inside, near the ends, beyond
+        // them, NaN, and 0 beside -0: each run's pose is its first point's.
+        std::vector<double> runs;
+        const double runTimes[] = {inside.empty() ? 0.0 : inside[0], k.positions.t0,
+                                   k.positions.t0 - 0.05 * span, kNaN, 0.0, -0.0, 0.0,
+                                   k.positions.t0 + 0.5 * span};
+        for (std::size_t r = 0; r < n && runs.size() < n; ++r) {
+          runs.insert(runs.end(), std::min<std::size_t>(1 + r * 3 % 11, n - runs.size()),
+                      runTimes[r % std::size(runTimes)]);
+        }
+        expectScalarBits(e, runs);
       }
     }
   });

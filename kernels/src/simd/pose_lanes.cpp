@@ -115,6 +115,16 @@ void InterpolatePoses(const PoseEphemeris& e, const double* HWY_RESTRICT times,
   std::size_t i = 0;
   for (; i + lanes <= n; i += lanes) {
     const Vd t = hn::LoadU(d, times + i);
+    // The pixels of one image line share its time (a row of an ortho grid): a group whose
+    // times all have the previous point's bits (not merely its value: -0 and 0) takes that
+    // point's pose.
+    const hn::RebindToUnsigned<Dd> du;
+    if (i > 0 && hn::AllTrue(du, hn::Eq(hn::BitCast(du, t),
+                                        hn::BitCast(du, hn::Set(d, times[i - 1]))))) {
+      for (int k = 0; k < 3; ++k) hn::StoreU(hn::Set(d, out.c[k][i - 1]), d, out.c[k] + i);
+      for (int j = 0; j < 9; ++j) hn::StoreU(hn::Set(d, out.r[j][i - 1]), d, out.r[j] + i);
+      continue;
+    }
     Stencil8 sp, sq;
     hn::Mask<Dd> positionsInterior, quatsInterior;
     const bool vectorised =
