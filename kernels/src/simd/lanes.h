@@ -33,6 +33,11 @@ void mapFromPixel(const GeoTransform& gt, const double* line, const double* samp
 void pixelFromMap(const GeoTransformInverse& inv, const double* x, const double* y,
                   double* line, double* sample, PointStatus* status, std::size_t n);
 
+/// lookFromFocalPlane per undistorted focal-plane point, with its closed-form status.
+void lookFromFocalPlane(const double* x, const double* y, double zDirection, double focalLength,
+                        double* lookX, double* lookY, double* lookZ, PointStatus* status,
+                        std::size_t n);
+
 /// out = R in per vector (R row-major), with its closed-form status (batch_status.h).
 void rotateVectors(const double* rowMajor, const double* inX, const double* inY,
                    const double* inZ, double* outX, double* outY, double* outZ,
