@@ -112,8 +112,12 @@ TEST(MemorySoak, RepeatedPipelineRunsKeepTheResidentSet) {
               baseline, traceOf(resident).c_str(), traceOf(heap).c_str());
 
   // The heap in use, first measured rounds against the last: the median of each window, so a
-  // passing peak is not taken for growth, while a per-run leak of more than about 100 kB is.
+  // passing peak is not taken for growth, while a leak of more than about 25 kB a round is.
+  // Seen without leaks: 2 to 4 kB a round, slowing down over 60 rounds (glibc's per-thread
+  // caches and GDAL's and PROJ's bounded caches; valgrind finds no block more after 60 rounds
+  // than after 20).
   constexpr std::size_t kWindow = 5;
+  constexpr long kAllowedHeapGrowthKiB = 256;
   constexpr long kAllowedGrowthKiB = 1024;
   const auto medianOf = [](std::vector<long> window) {
     std::sort(window.begin(), window.end());
@@ -121,7 +125,7 @@ TEST(MemorySoak, RepeatedPipelineRunsKeepTheResidentSet) {
   };
   const long heapFirst = medianOf({heap.begin(), heap.begin() + kWindow});
   const long heapLast = medianOf({heap.end() - kWindow, heap.end()});
-  EXPECT_LE(heapLast - heapFirst, kAllowedGrowthKiB)
+  EXPECT_LE(heapLast - heapFirst, kAllowedHeapGrowthKiB)
       << "the heap in use grew from " << heapFirst << " kB to " << heapLast << " kB over "
       << kMeasuredRounds - static_cast<int>(kWindow) << " rounds:" << traceOf(heap);
 
