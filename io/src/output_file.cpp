@@ -123,7 +123,10 @@ void discardTemporary(const std::filesystem::path& temporaryPath) noexcept {
   removeQuietly(temporaryPath);
   PendingOutputs& outputs = pending();
   std::lock_guard lock(outputs.mutex);
-  outputs.byTemporary.erase(temporaryPath);
+  // Once interrupted, an output given up by the work's unwinding stays listed (its file gone):
+  // the interruption's line names it as not written, even if the line's record of the outputs
+  // in progress is taken after this (the signal is stored first, then the record).
+  if (interruptionSignal() == 0) outputs.byTemporary.erase(temporaryPath);
 }
 
 std::string describeWriteFailure(const std::filesystem::path& finalPath,

@@ -30,7 +30,8 @@ std::filesystem::path temporaryPathFor(const std::filesystem::path& finalPath);
 void moveIntoPlace(const std::filesystem::path& temporaryPath,
                    const std::filesystem::path& finalPath);
 
-/// Removes a temporary file (and the ".aux.xml" GDAL may have put beside it) and forgets it.
+/// Removes a temporary file (and the ".aux.xml" GDAL may have put beside it) and forgets it;
+/// once the process is interrupted it stays listed among outputsInProgress() (not written).
 void discardTemporary(const std::filesystem::path& temporaryPath) noexcept;
 
 /// Why writing `finalPath` failed, in the user's terms: "No space left on device (the disk of
