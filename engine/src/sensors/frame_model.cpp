@@ -3,6 +3,7 @@
 #include <swath/error.h>
 #include <swath/focal_plane_batch.h>
 #include <swath/jitter.h>
+#include <swath/pinhole_projection_batch.h>
 #include <swath/ray_intersection_batch.h>
 #include <swath/rotate_batch.h>
 #include <swath/rotation_matrix.h>
@@ -177,32 +178,12 @@ void FrameModel::imageChunk(std::size_t offset, std::size_t count, XyzIn ground,
   double dy[kChunk];
   PointStatus distortionStatus[kChunk];
   PointStatus viewStatus[kChunk];
-  const double f = state_.interior.focalLengthMm;
-  const double* c = state_.positionM.data();
-  // v = M^T (X - C), the point in camera coordinates, by the rotation's SIMD lanes (the
-  // transposed matrix's rows summed in the same order: the scalar formula's bits).
-  double px[kChunk];
-  double py[kChunk];
-  double pz[kChunk];
-  for (std::size_t k = 0; k < count; ++k) {
-    px[k] = ground.x[offset + k] - c[0];
-    py[k] = ground.y[offset + k] - c[1];
-    pz[k] = ground.z[offset + k] - c[2];
-  }
-  double vx[kChunk];
-  double vy[kChunk];
-  double vz[kChunk];
-  rotateVectorsBatch(bodyToCamera_, XyzIn{{px, count}, {py, count}, {pz, count}},
-                     XyzOut{{vx, count}, {vy, count}, {vz, count}}, {viewStatus, count});
-  for (std::size_t k = 0; k < count; ++k) {
-    const bool finite = std::isfinite(px[k]) && std::isfinite(py[k]) && std::isfinite(pz[k]);
-    // Only a point in front of the camera (v_z > 0) is seen by a pixel.
-    const bool seen = finite && vz[k] > 0.0;
-    viewStatus[k] = !finite ? PointStatus::invalidInput
-                            : (seen ? PointStatus::ok : PointStatus::outOfDomain);
-    ux[k] = seen ? f * vx[k] / vz[k] : 0.0;
-    uy[k] = seen ? f * vy[k] / vz[k] : 0.0;
-  }
+  // v = M^T (X - C), the point in camera coordinates, and f (v_x, v_y) / v_z, by the pinhole
+  // projection's SIMD lanes (pinhole_projection_batch.h); only a point in front of the camera
+  // (v_z > 0) is seen by a pixel.
+  pinholeProjectBatch(state_.positionM.data(), bodyToCamera_, state_.interior.focalLengthMm,
+                      ground.subview(offset, count), XyOut{{ux, count}, {uy, count}},
+                      {viewStatus, count});
   if (count == 1) {
     const DistortionPoint p = applyDistortionPoint(distortion_, ux[0], uy[0], solve_);
     dx[0] = p.x;
@@ -227,12 +208,47 @@ void FrameModel::imageChunk(std::size_t offset, std::size_t count, XyzIn ground,
     // the distorted point is from mapping back; otherwise it is exact but for rounding. The
     // inverse by the SIMD lanes (removeDistortionBatch: the closed form's bits where it says
     // ok, the one-point closed form elsewhere).
+    // Only the precision needs it.
     constexpr bool kResidual = requires { Model::undistort(bound.params, 0.0, 0.0); };
+    const bool wantPrecision = !precisionPx.empty();
     double backX[kResidual ? kChunk : 1];
     double backY[kResidual ? kChunk : 1];
     if constexpr (kResidual) {
-      removeDistortionBatch(distortion_, XyIn{{dx, count}, {dy, count}},
-                            XyOut{{backX, count}, {backY, count}}, {laneStatus, count}, solve_);
+      if (wantPrecision) {
+        removeDistortionBatch(distortion_, XyIn{{dx, count}, {dy, count}},
+                              XyOut{{backX, count}, {backY, count}}, {laneStatus, count},
+                              solve_);
+        for (std::size_t k = 0; k < count; ++k) {
+          if (laneStatus[k] == PointStatus::ok) continue;
+          const auto back = Model::undistort(bound.params, dx[k], dy[k]);
+          backX[k] = back.x;
+          backY[k] = back.y;
+        }
+      }
+    }
+    const auto precisionOf = [&](std::size_t k, double line, double sample) {
+      double residualMm = 0.0;
+      if constexpr (kResidual) {
+        residualMm = std::max(std::abs(backX[k] - ux[k]), std::abs(backY[k] - uy[k]));
+      }
+      return residualMm * pixelsPerMm_ + 4.0 * kEps * (std::abs(line) + std::abs(sample) + 1.0);
+    };
+    // Every point seen and distorted, no jitter (the common chunk): the pixels as they are,
+    // by loops without a branch a point.
+    bool allOk = !hasJitter_;
+    for (std::size_t k = 0; k < count; ++k) {
+      allOk &= viewStatus[k] == PointStatus::ok && distortionStatus[k] == PointStatus::ok;
+    }
+    if (allOk) {
+      std::copy(lines, lines + count, pixels.line.begin() + offset);
+      std::copy(samples, samples + count, pixels.sample.begin() + offset);
+      std::fill_n(status.begin() + offset, count, PointStatus::ok);
+      if (wantPrecision) {
+        for (std::size_t k = 0; k < count; ++k) {
+          precisionPx[offset + k] = precisionOf(k, lines[k], samples[k]);
+        }
+      }
+      return;
     }
     for (std::size_t k = 0; k < count; ++k) {
       const std::size_t i = offset + k;
@@ -243,19 +259,7 @@ void FrameModel::imageChunk(std::size_t offset, std::size_t count, XyzIn ground,
       if (st == PointStatus::ok) {
         line = lines[k];
         sample = samples[k];
-        double residualMm = 0.0;
-        if constexpr (kResidual) {
-          double bx = backX[k];
-          double by = backY[k];
-          if (laneStatus[k] != PointStatus::ok) {
-            const auto back = Model::undistort(bound.params, dx[k], dy[k]);
-            bx = back.x;
-            by = back.y;
-          }
-          residualMm = std::max(std::abs(bx - ux[k]), std::abs(by - uy[k]));
-        }
-        precision = residualMm * pixelsPerMm_ +
-                    4.0 * kEps * (std::abs(line) + std::abs(sample) + 1.0);
+        if (wantPrecision) precision = precisionOf(k, line, sample);
         if (hasJitter_) {
           if (!addJitterPoint(jitter, line, sample, kJitterTolerancePx, kJitterMaxIterations,
                               line, sample)) {
@@ -266,7 +270,7 @@ void FrameModel::imageChunk(std::size_t offset, std::size_t count, XyzIn ground,
       }
       pixels.line[i] = line;
       pixels.sample[i] = sample;
-      if (!precisionPx.empty()) precisionPx[i] = precision;
+      if (wantPrecision) precisionPx[i] = precision;
       status[i] = st;
     }
   });

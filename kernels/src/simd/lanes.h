@@ -38,6 +38,11 @@ void lookFromFocalPlane(const double* x, const double* y, double zDirection, dou
                         double* lookX, double* lookY, double* lookZ, PointStatus* status,
                         std::size_t n);
 
+/// pinholeProject per body-fixed point (R = bodyToCamera, row-major), with its status.
+void pinholeProject(const double* c, const double* bodyToCamera, double focalLength,
+                    const double* x, const double* y, const double* z, double* focalX,
+                    double* focalY, PointStatus* status, std::size_t n);
+
 /// out = R in per vector (R row-major), with its closed-form status (batch_status.h).
 void rotateVectors(const double* rowMajor, const double* inX, const double* inY,
                    const double* inZ, double* outX, double* outY, double* outZ,
