@@ -188,14 +188,19 @@ DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::pa
     const RasterWindow outWindow{tile.x0, partTile.y0, tile.width, tile.height};
     if (!s.dem) s.dem.emplace(demPath);
     s.dem->read(1, window, s.heights);
+    // Pointers in locals and no branch a pixel (a store through unsigned char may alias the
+    // vectors' fields, which the loop would otherwise re-read at every pixel).
     std::size_t noHeight = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double h = s.heights[i];
-      const bool missing = std::isnan(h) || (demNodata && h == *demNodata);
-      s.noHeight[i] = missing ? 1 : 0;
-      if (missing) {
-        s.heights[i] = std::numeric_limits<double>::quiet_NaN();
-        ++noHeight;
+    {
+      double* const heights = s.heights.data();
+      unsigned char* const missingHeight = s.noHeight.data();
+      const double nodata = demNodata ? *demNodata : kNaN;  // NaN: no height equals it
+      for (std::size_t i = 0; i < n; ++i) {
+        const double h = heights[i];
+        const bool missing = std::isnan(h) || h == nodata;
+        missingHeight[i] = missing ? 1 : 0;
+        heights[i] = missing ? kNaN : h;
+        noHeight += missing ? 1 : 0;
       }
     }
     const LineSampleOut pixels{s.line, s.sample};
@@ -238,10 +243,14 @@ DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::pa
     }
 
     std::size_t valid = 0, outside = 0, failed = 0;
+    const unsigned char* const missingHeight = s.noHeight.data();
+    const PointStatus* const pointStatus = s.status.data();
+    double* const outLine = s.line.data();
+    double* const outSample = s.sample.data();
     for (std::size_t i = 0; i < n; ++i) {
       bool seen = false;
-      if (!s.noHeight[i]) {
-        const PointStatus st = s.status[i];
+      if (!missingHeight[i]) {
+        const PointStatus st = pointStatus[i];
         if (st != PointStatus::ok) {
           ++tileStatus.counts[static_cast<std::size_t>(st)];
           ++failed;
@@ -253,18 +262,15 @@ DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::pa
                 static_cast<std::size_t>(tile.x0) + c;
             tileStatus.firstFailureStatus = st;
           }
-        } else if (s.line[i] >= 0.0 && s.line[i] <= lines && s.sample[i] >= 0.0 &&
-                   s.sample[i] <= samples) {
-          seen = true;
-          ++valid;
         } else {
-          ++outside;
+          const double line = outLine[i], sample = outSample[i];
+          seen = line >= 0.0 && line <= lines && sample >= 0.0 && sample <= samples;
+          valid += seen ? 1 : 0;
+          outside += seen ? 0 : 1;
         }
       }
-      if (!seen) {
-        s.line[i] = nodataValue;
-        s.sample[i] = nodataValue;
-      }
+      outLine[i] = seen ? outLine[i] : nodataValue;
+      outSample[i] = seen ? outSample[i] : nodataValue;
     }
     // Counted here rather than in the loop: a counter in memory incremented pixel after pixel
     // is a chain of dependent loads and stores.

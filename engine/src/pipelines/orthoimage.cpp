@@ -177,7 +177,12 @@ BatchSummary orthoTile(const Plan& p, const Tile& t, Scratch& s, TileCounts& cou
     for (std::size_t i = 0; i < n; ++i) s.h[i] = heights.heightAt(s.x[i], s.y[i]);
   }
 
-  for (std::size_t i = 0; i < n; ++i) s.noHeight[i] = std::isnan(s.h[i]) ? 1 : 0;
+  {
+    // Pointers in locals: a store through unsigned char may alias the vectors' fields.
+    const double* const heights = s.h.data();
+    unsigned char* const missingHeight = s.noHeight.data();
+    for (std::size_t i = 0; i < n; ++i) missingHeight[i] = std::isnan(heights[i]) ? 1 : 0;
+  }
   // Blocks no image pixel sees (outside_tile.h); the bounded-error mode's cells take a tile
   // whole or nothing.
   std::size_t skipped = 0;

@@ -126,30 +126,41 @@ std::size_t markPixelsOutsideImage(const ToBody& toBody, const dem_to_image::Exa
                                    std::span<unsigned char> noHeight, double lines,
                                    double samples, int smallestBlock, OutsideTileScratch& s) {
   std::size_t marked = 0;
+  // Row pointers held in locals: a store through unsigned char may alias anything, and with
+  // the spans' fields re-read at every pixel the loops neither vectorise nor run quickly.
+  const std::size_t w = static_cast<std::size_t>(width);
+  unsigned char* const marks = noHeight.data();
+  const double* const heights = heightsM.data();
   const auto visit = [&](auto& self, int r0, int c0, int rows, int cols) -> void {
+    const std::size_t n = static_cast<std::size_t>(cols);
     double lowM = std::numeric_limits<double>::infinity(), highM = -lowM;
     for (int r = r0; r < r0 + rows; ++r) {
-      for (int c = c0; c < c0 + cols; ++c) {
-        const std::size_t i = static_cast<std::size_t>(r) * static_cast<std::size_t>(width) +
-                              static_cast<std::size_t>(c);
-        if (noHeight[i]) continue;
-        lowM = std::min(lowM, heightsM[i]);
-        highM = std::max(highM, heightsM[i]);
+      const std::size_t first = static_cast<std::size_t>(r) * w + static_cast<std::size_t>(c0);
+      const unsigned char* const m = marks + first;
+      const double* const h = heights + first;
+      double low = lowM, high = highM;
+      for (std::size_t c = 0; c < n; ++c) {
+        const double below = m[c] ? std::numeric_limits<double>::infinity() : h[c];
+        const double above = m[c] ? -std::numeric_limits<double>::infinity() : h[c];
+        low = below < low ? below : low;
+        high = above > high ? above : high;
       }
+      lowM = low;
+      highM = high;
     }
     if (!(lowM <= highM)) return;  // nothing to solve in this block anyway
     const BoundaryVerdict v = blockVerdict(toBody, solver, x0 + c0, y0 + r0, cols, rows, lowM,
                                            highM, lines, samples, s);
     if (v == BoundaryVerdict::outside) {
       for (int r = r0; r < r0 + rows; ++r) {
-        for (int c = c0; c < c0 + cols; ++c) {
-          unsigned char& mark = noHeight[static_cast<std::size_t>(r) *
-                                             static_cast<std::size_t>(width) +
-                                         static_cast<std::size_t>(c)];
-          if (mark) continue;
-          mark = kOutsideImage;
-          ++marked;
+        unsigned char* const m = marks + static_cast<std::size_t>(r) * w +
+                                 static_cast<std::size_t>(c0);
+        std::size_t rowMarked = 0;
+        for (std::size_t c = 0; c < n; ++c) {
+          rowMarked += m[c] == 0 ? 1 : 0;
+          m[c] = m[c] != 0 ? m[c] : kOutsideImage;
         }
+        marked += rowMarked;
       }
       return;
     }
