@@ -73,7 +73,7 @@ HWY_FLATTEN void RunModel(const typename M::Params& p, const double* HWY_RESTRIC
       std::memcpy(outY + i, bufferY, count * sizeof(double));
     }
     if (allOf(s.status == static_cast<double>(PointStatus::ok))) {
-      std::memset(static_cast<void*>(status + i), 0, count * sizeof(PointStatus));
+      MarkOk(status + i, count, lanes);
       static_assert(static_cast<int>(PointStatus::ok) == 0);
     } else {
       storeLanes(s.status, codes);

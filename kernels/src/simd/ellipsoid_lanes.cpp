@@ -79,7 +79,7 @@ void EllipsoidHeights(double semiMajor, double semiMinor, double desiredPrecisio
     }
     if (hn::AllTrue(d, hn::And(foot.regular, foot.converged))) {
       static_assert(static_cast<int>(PointStatus::ok) == 0);
-      std::memset(static_cast<void*>(status + i), 0, count * sizeof(PointStatus));
+      MarkOk(status + i, count, hn::Lanes(d));
       continue;
     }
     hn::Store(hn::IfThenElseZero(foot.regular, m.one), d, regularFlags);
@@ -182,7 +182,7 @@ void BodyFromGeodetic(double semiMajor, double semiMinor, const double* HWY_REST
                                 hn::And(hn::IsFinite(z), hn::IsFinite(vh)));
     if (hn::AllTrue(d, hn::And(polynomial, finite))) {
       static_assert(static_cast<int>(PointStatus::ok) == 0);
-      std::memset(static_cast<void*>(status + i), 0, count * sizeof(PointStatus));
+      MarkOk(status + i, count, hn::Lanes(d));
       continue;
     }
     hn::Store(hn::IfThenElseZero(polynomial, one), d, polynomialFlags);

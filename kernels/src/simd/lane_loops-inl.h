@@ -48,6 +48,18 @@ HWY_INLINE void StorePartial(D d, hn::Vec<D> v, double* to, std::size_t count) {
   std::memcpy(to, buffer, count * sizeof(double));
 }
 
+/// Statuses [0, count) ok, for a group of `count` points of at most `whole` (a constant where
+/// the caller's vector width is): a whole group's by a store of constant size (inlined), only
+/// the last, partial one's by a call to memset.
+HWY_INLINE void MarkOk(PointStatus* status, std::size_t count, std::size_t whole) {
+  static_assert(static_cast<int>(PointStatus::ok) == 0);
+  if (count == whole) {
+    std::memset(static_cast<void*>(status), 0, whole * sizeof(PointStatus));
+  } else {
+    std::memset(static_cast<void*>(status), 0, count * sizeof(PointStatus));
+  }
+}
+
 /// out0, out1 = f(in0, in1) per point; `f(a, b, r0, r1)` takes and gives vectors.
 template <class F>
 HWY_INLINE void MapTwoToTwo(const double* HWY_RESTRICT in0, const double* HWY_RESTRICT in1,

@@ -85,7 +85,7 @@ void IntersectExactHeight(const RaySurface& surface, const InflatedSurface& infl
     }
     if (hn::AllTrue(d, ok)) {
       static_assert(static_cast<int>(PointStatus::ok) == 0);
-      std::memset(static_cast<void*>(status + i), 0, count * sizeof(PointStatus));
+      MarkOk(status + i, count, hn::Lanes(d));
       continue;
     }
     hn::Store(hn::IfThenElseZero(finite, one), d, finiteFlags);
@@ -272,7 +272,7 @@ void IntersectAlongRays(const RaySurface& surface, const InflatedSurface& inflat
     }
     if (hn::AllTrue(d, hn::Eq(outcome, kOk))) {
       static_assert(static_cast<int>(PointStatus::ok) == 0);
-      std::memset(static_cast<void*>(status + i), 0, count * sizeof(PointStatus));
+      MarkOk(status + i, count, hn::Lanes(d));
       continue;
     }
     hn::Store(outcome, d, outcomes);
@@ -351,7 +351,7 @@ void IntersectLinesExactHeight(const RaySurface& surface, const InflatedSurface&
       if (precision != nullptr) StorePartial(d, pr, precision + i, count);
     }
     if (hn::AllTrue(d, ok)) {
-      std::memset(static_cast<void*>(status + i), 0, count * sizeof(PointStatus));
+      MarkOk(status + i, count, hn::Lanes(d));
       continue;
     }
     hn::Store(hn::IfThenElseZero(finite, one), d, finiteFlags);

@@ -53,8 +53,7 @@ void RotateVectors(const double* r, const double* inX, const double* inY, const 
     }
     const auto outputOk = finite(rx, ry, rz);
     if (hn::AllTrue(d, outputOk)) {
-      static_assert(static_cast<int>(PointStatus::ok) == 0);
-      std::memset(static_cast<void*>(status + i), 0, count * sizeof(PointStatus));
+      MarkOk(status + i, count, lanes);
       continue;
     }
     // The input's finiteness from the registers: the output may have overwritten it.
