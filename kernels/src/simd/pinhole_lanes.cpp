@@ -31,6 +31,7 @@ void PinholeProject(const double* c, const double* r, double focalLength,
   // Statuses: ok for every point first (one memset), then the lanes of a vector that has a
   // point not seen, from the masks (the enumerators' values as doubles).
   static_assert(static_cast<int>(PointStatus::ok) == 0);
+  if (n == 0) return;  // an empty span's data() may be null, which memset may not take
   std::memset(static_cast<void*>(status), 0, n * sizeof(PointStatus));
   const Vd invalidInput = hn::Set(d, static_cast<double>(PointStatus::invalidInput));
   const Vd outOfDomain = hn::Set(d, static_cast<double>(PointStatus::outOfDomain));
