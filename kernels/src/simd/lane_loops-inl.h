@@ -48,6 +48,23 @@ HWY_INLINE void StorePartial(D d, hn::Vec<D> v, double* to, std::size_t count) {
   std::memcpy(to, buffer, count * sizeof(double));
 }
 
+/// The first `count` points of a vector from `from`: a whole vector's load, or LoadPadded for
+/// the last, partial one.
+template <class D>
+HWY_INLINE hn::Vec<D> LoadCount(D d, const double* from, std::size_t count) {
+  return count == hn::Lanes(d) ? hn::LoadU(d, from) : LoadPadded(d, from, count);
+}
+
+/// The first `count` lanes of `v` to `to`: a whole vector's store, or StorePartial.
+template <class D>
+HWY_INLINE void StoreCount(D d, hn::Vec<D> v, double* to, std::size_t count) {
+  if (count == hn::Lanes(d)) {
+    hn::StoreU(v, d, to);
+  } else {
+    StorePartial(d, v, to, count);
+  }
+}
+
 /// Statuses [0, count) ok, for a group of `count` points of at most `whole` (a constant where
 /// the caller's vector width is): a whole group's by a store of constant size (inlined), only
 /// the last, partial one's by a call to memset.

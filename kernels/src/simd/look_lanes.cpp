@@ -41,19 +41,11 @@ void LookFromFocalPlane(const double* HWY_RESTRICT x, const double* HWY_RESTRICT
     auto bad = hn::FirstN(d, 0);
     for (std::size_t i = begin; i < end; i += lanes) {
       const std::size_t count = std::min(lanes, end - i);
-      const bool full = count == lanes;
       Vd rx, ry, rz;
-      look(full ? hn::LoadU(d, x + i) : LoadPadded(d, x + i, count),
-           full ? hn::LoadU(d, y + i) : LoadPadded(d, y + i, count), rx, ry, rz);
-      if (full) {
-        hn::StoreU(rx, d, lookX + i);
-        hn::StoreU(ry, d, lookY + i);
-        hn::StoreU(rz, d, lookZ + i);
-      } else {
-        StorePartial(d, rx, lookX + i, count);
-        StorePartial(d, ry, lookY + i, count);
-        StorePartial(d, rz, lookZ + i, count);
-      }
+      look(LoadCount(d, x + i, count), LoadCount(d, y + i, count), rx, ry, rz);
+      StoreCount(d, rx, lookX + i, count);
+      StoreCount(d, ry, lookY + i, count);
+      StoreCount(d, rz, lookZ + i, count);
       bad = hn::Or(bad, hn::Not(hn::And(hn::And(hn::IsFinite(rx), hn::IsFinite(ry)),
                                         hn::IsFinite(rz))));
     }

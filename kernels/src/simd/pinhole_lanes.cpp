@@ -38,11 +38,9 @@ void PinholeProject(const double* c, const double* r, double focalLength,
   HWY_ALIGN double code[kMaxLanes];
   for (std::size_t i = 0; i < n; i += lanes) {
     const std::size_t count = std::min(lanes, n - i);
-    const bool full = count == lanes;
-    const auto load = [&](const double* from) {
-      return full ? hn::LoadU(d, from + i) : LoadPadded(d, from + i, count);
-    };
-    const Vd px = hn::Sub(load(x), cx), py = hn::Sub(load(y), cy), pz = hn::Sub(load(z), cz);
+    const Vd px = hn::Sub(LoadCount(d, x + i, count), cx);
+    const Vd py = hn::Sub(LoadCount(d, y + i, count), cy);
+    const Vd pz = hn::Sub(LoadCount(d, z + i, count), cz);
     const Vd vx = hn::Add(hn::Add(hn::Mul(m[0], px), hn::Mul(m[1], py)), hn::Mul(m[2], pz));
     const Vd vy = hn::Add(hn::Add(hn::Mul(m[3], px), hn::Mul(m[4], py)), hn::Mul(m[5], pz));
     const Vd vz = hn::Add(hn::Add(hn::Mul(m[6], px), hn::Mul(m[7], py)), hn::Mul(m[8], pz));
@@ -50,13 +48,8 @@ void PinholeProject(const double* c, const double* r, double focalLength,
     const auto seen = hn::And(finite, hn::Gt(vz, zero));
     const Vd ux = hn::IfThenElseZero(seen, hn::Div(hn::Mul(f, vx), vz));
     const Vd uy = hn::IfThenElseZero(seen, hn::Div(hn::Mul(f, vy), vz));
-    if (full) {
-      hn::StoreU(ux, d, focalX + i);
-      hn::StoreU(uy, d, focalY + i);
-    } else {
-      StorePartial(d, ux, focalX + i, count);
-      StorePartial(d, uy, focalY + i, count);
-    }
+    StoreCount(d, ux, focalX + i, count);
+    StoreCount(d, uy, focalY + i, count);
     if (hn::AllTrue(d, seen)) continue;
     hn::Store(hn::IfThenElse(finite, hn::IfThenZeroElse(seen, outOfDomain), invalidInput), d,
               code);
