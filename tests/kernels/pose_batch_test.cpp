@@ -38,16 +38,30 @@ void expectScalarBits(const PoseEphemeris& e, const std::vector<double>& times) 
   const std::size_t n = times.size();
   std::vector<std::vector<double>> c(3, std::vector<double>(n, 7.0));
   std::vector<std::vector<double>> r(9, std::vector<double>(n, 7.0));
-  interpolatePosesBatch(e, times,
-                        PosesOut{{c[0].data(), c[1].data(), c[2].data()},
-                                 {r[0].data(), r[1].data(), r[2].data(), r[3].data(), r[4].data(),
-                                  r[5].data(), r[6].data(), r[7].data(), r[8].data()}});
-  for (std::size_t k = 0; k < n; ++k) {
-    double ec[3], eq[4], er[9];
-    interpolatePose(e, times[k], ec, eq, er);
-    for (int i = 0; i < 3; ++i) ASSERT_TRUE(sameBits(ec[i], c[i][k])) << "point " << k;
-    for (int j = 0; j < 9; ++j) ASSERT_TRUE(sameBits(er[j], r[j][k])) << "point " << k;
+  std::vector<std::vector<double>> q(4, std::vector<double>(n, 7.0));
+  const PosesOut withoutQuats{{c[0].data(), c[1].data(), c[2].data()},
+                              {r[0].data(), r[1].data(), r[2].data(), r[3].data(), r[4].data(),
+                               r[5].data(), r[6].data(), r[7].data(), r[8].data()}};
+  interpolatePosesBatch(e, times, withoutQuats);
+  // Not asked for, the quaternions are not written.
+  for (const auto& component : q) {
+    for (double v : component) ASSERT_EQ(v, 7.0);
   }
+  auto expectBits = [&](bool quats) {
+    for (std::size_t k = 0; k < n; ++k) {
+      double ec[3], eq[4], er[9];
+      interpolatePose(e, times[k], ec, eq, er);
+      for (int i = 0; i < 3; ++i) ASSERT_TRUE(sameBits(ec[i], c[i][k])) << "point " << k;
+      for (int j = 0; j < 9; ++j) ASSERT_TRUE(sameBits(er[j], r[j][k])) << "point " << k;
+      if (!quats) continue;
+      for (int j = 0; j < 4; ++j) ASSERT_TRUE(sameBits(eq[j], q[j][k])) << "point " << k;
+    }
+  };
+  expectBits(false);
+  PosesOut withQuats = withoutQuats;
+  for (int j = 0; j < 4; ++j) withQuats.q[j] = q[j].data();
+  interpolatePosesBatch(e, times, withQuats);
+  expectBits(true);
 }
 
 TEST(PoseBatch, InterpolatePosesGivesTheScalarBitsUnderEveryTarget) {

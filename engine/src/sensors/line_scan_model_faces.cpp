@@ -1,7 +1,9 @@
-// The line scanner's scalar and batch faces. The scalar faces and groundToImageBatch resolve
-// the distortion model once (per call or per batch) and run the per-point templates of
-// line_scan_model_point.h; imageToGroundBatch runs SoA passes over the SIMD kernels of the
-// same per-point formulas. Either way a batch equals the scalar calls bit for bit.
+// The line scanner's scalar and batch faces. The scalar faces resolve the distortion model
+// once per call and run the per-point templates of line_scan_model_point.h and
+// line_scan_projector.h; the batch faces resolve it once per batch and run SoA passes over
+// chunks of points with the same per-point formulas (imageToGroundBatch over the SIMD
+// kernels, groundToImageBatch one Newton evaluation a pass, the poses by the pose lanes).
+// Either way a batch equals the scalar calls bit for bit.
 #include "line_scan_model_point.h"
 #include "line_scan_projector.h"
 #include "sensors/batch_slices.h"
@@ -15,6 +17,7 @@
 #include <swath/sensors/line_scan_model.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <string>
 #include <type_traits>
 
@@ -144,25 +147,105 @@ inline ImageResult groundToImageAny(const line_scan::LineScanProjector& projecto
   return line_scan::groundToImagePoint<M>(m, params, x, y, z, o);
 }
 
+/// Writes point i's result into the batch's outputs.
+void store(std::size_t i, const ImageResult& r, LineSampleOut pixels, std::span<double> precision,
+           std::span<PointStatus> status, std::span<int> iterations, BatchSummary& summary) {
+  pixels.line[i] = r.line;
+  pixels.sample[i] = r.sample;
+  if (!precision.empty()) precision[i] = r.achievedPrecisionPx;
+  if (!iterations.empty()) iterations[i] = r.iterations;
+  status[i] = r.status;
+  count(summary, i, r.status);
+}
+
+/// groundToImageAny of points [first, first + count): the cold search as passes across the
+/// chunk's points, one Newton evaluation a pass for the points still searching (compacted
+/// after each pass): the table's root of every point, then per pass the line times, the
+/// model's poses at them by the pose lanes (interpolatePosesBatch: poseAt's bits), the pose
+/// table's slopes and newtonStep, each exactly as solveExact runs them for one point; the
+/// points it does not settle go through the secant (groundToImagePoint) as in
+/// groundToImageAny. The same operations in the same order: the scalar face's bits.
 template <class M>
-[[gnu::flatten]] BatchSummary groundToImageLoop(const LineScanModel& m,
-                                                const typename M::Params& params, XyzIn ground,
-                                                LineSampleOut pixels,
-                                                std::span<double> precision,
-                                                std::span<PointStatus> status,
-                                                std::span<int> iterations,
-                                                const GroundToImageOptions& o) {
+void groundToImageChunk(const line_scan::LineScanProjector& projector, const LineScanModel& m,
+                        const typename M::Params& params, XyzIn ground, std::size_t first,
+                        std::size_t count, LineSampleOut pixels, std::span<double> precision,
+                        std::span<PointStatus> status, std::span<int> iterations,
+                        const GroundToImageOptions& o, BatchSummary& summary) {
+  using Projector = line_scan::LineScanProjector;
+  Projector::NewtonState states[kChunk];
+  Projector::Outcome outcome[kChunk];
+  std::uint16_t active[kChunk];
+  std::size_t searching = 0;
+  const bool cold = std::isnan(o.initialLine);
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t i = first + k;
+    const double p[3] = {ground.x[i], ground.y[i], ground.z[i]};
+    outcome[k] = Projector::Outcome::failed;
+    if (cold && std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]) &&
+        projector.startExact<M>(params, p, states[k])) {
+      outcome[k] = Projector::Outcome::running;
+      active[searching++] = static_cast<std::uint16_t>(k);
+    }
+  }
+  const int evaluations = std::min({o.maxIterations, kMaxFastEvaluations,
+                                    Projector::kMaxColdEvaluations});
+  const double acceptStep = Projector::acceptStepFor(o.tolerancePx);
+  const LineScanState& st = m.state();
+  double times[kChunk];
+  double c[3][kChunk];
+  double q[4][kChunk];
+  double r[9][kChunk];
+  const PosesOut poses{{c[0], c[1], c[2]},
+                       {r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8]},
+                       {q[0], q[1], q[2], q[3]}};
+  for (int e = 0; e < evaluations && searching > 0; ++e) {
+    for (std::size_t a = 0; a < searching; ++a) {
+      times[a] = line_scan::lineTime(st, states[active[a]].line);
+    }
+    interpolatePosesBatch(m.poseEphemeris(), {times, searching}, poses);
+    std::size_t still = 0;
+    for (std::size_t a = 0; a < searching; ++a) {
+      const std::size_t k = active[a];
+      const std::size_t i = first + k;
+      line_scan::PoseTable::Pose pose;
+      projector.exactSlope(states[k], pose);
+      for (int j = 0; j < 3; ++j) pose.c[j] = c[j][a];
+      for (int j = 0; j < 4; ++j) pose.q[j] = q[j][a];
+      for (int j = 0; j < 9; ++j) pose.r[j] = r[j][a];
+      const double p[3] = {ground.x[i], ground.y[i], ground.z[i]};
+      outcome[k] = projector.newtonStep<M>(params, p, pose, acceptStep, states[k]);
+      if (outcome[k] == Projector::Outcome::running) active[still++] = static_cast<std::uint16_t>(k);
+    }
+    searching = still;
+  }
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t i = first + k;
+    if (outcome[k] == Projector::Outcome::converged) {
+      const ImageResult r = Projector::exactResult(states[k]);
+      if (r.achievedPrecisionPx <= o.tolerancePx) {
+        store(i, r, pixels, precision, status, iterations, summary);
+        continue;
+      }
+    }
+    store(i, line_scan::groundToImagePoint<M>(m, params, ground.x[i], ground.y[i], ground.z[i], o),
+          pixels, precision, status, iterations, summary);
+  }
+}
+
+template <class M>
+[[gnu::flatten]] BatchSummary groundToImageChunks(const LineScanModel& m,
+                                                  const typename M::Params& params,
+                                                  XyzIn ground, LineSampleOut pixels,
+                                                  std::span<double> precision,
+                                                  std::span<PointStatus> status,
+                                                  std::span<int> iterations,
+                                                  const GroundToImageOptions& o) {
   BatchSummary summary;
   const line_scan::LineScanProjector projector(m);
-  for (std::size_t i = 0; i < ground.size(); ++i) {
-    const ImageResult r =
-        groundToImageAny<M>(projector, m, params, ground.x[i], ground.y[i], ground.z[i], o);
-    pixels.line[i] = r.line;
-    pixels.sample[i] = r.sample;
-    if (!precision.empty()) precision[i] = r.achievedPrecisionPx;
-    if (!iterations.empty()) iterations[i] = r.iterations;
-    status[i] = r.status;
-    count(summary, i, r.status);
+  const std::size_t n = ground.size();
+  for (std::size_t first = 0; first < n; first += kChunk) {
+    groundToImageChunk<M>(projector, m, params, ground, first, std::min(kChunk, n - first),
+                          pixels, precision, status, iterations, o, summary);
   }
   return summary;
 }
@@ -256,8 +339,8 @@ BatchSummary LineScanModel::groundToImageBatch(XyzIn ground, LineSampleOut pixel
   checkGroundToImage(status.size(), ground, pixels, precisionPx, iterations);
   return withModel(*this, [&](auto model, const auto& params) {
     using M = typename decltype(model)::type;
-    return groundToImageLoop<M>(*this, params, ground, pixels, precisionPx, status, iterations,
-                                options);
+    return groundToImageChunks<M>(*this, params, ground, pixels, precisionPx, status,
+                                  iterations, options);
   });
 }
 

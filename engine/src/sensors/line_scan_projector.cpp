@@ -123,26 +123,35 @@ PoseTable::PoseTable(const LineScanModel& model, double firstLine, double lastLi
   }
   begins_.reserve(pieces_.size());
   for (const Piece& piece : pieces_) begins_.push_back(piece.begin);
+  // Four buckets a piece on average: locate walks from a bucket's piece over about one.
+  const std::size_t buckets = 4 * pieces_.size();
+  const double bucketWidth = (lastLine - firstLine) / static_cast<double>(buckets);
+  bucketsPerLine_ = bucketWidth > 0.0 ? 1.0 / bucketWidth : 0.0;
+  bucketPiece_.resize(buckets);
+  std::size_t piece = 0;
+  for (std::size_t b = 0; b < buckets; ++b) {
+    const double line = firstLine + static_cast<double>(b) * bucketWidth;
+    while (piece + 1 < begins_.size() && !(line < begins_[piece + 1])) ++piece;
+    bucketPiece_[b] = piece;
+  }
   evaluate(0, firstLine, firstPose_);
   evaluate(pieces_.size() - 1, lastLine, lastPose_);
 }
 
 std::size_t PoseTable::locate(double line, std::size_t hint) const {
   const std::size_t n = begins_.size();
-  std::size_t i = hint < n ? hint : 0;
-  // Usually the hint or a neighbour; a few steps, then a binary search.
-  for (int steps = 0; steps < 4; ++steps) {
-    if (line < begins_[i]) {
-      if (i == 0) return 0;
-      --i;
-    } else if (i + 1 < n && !(line < begins_[i + 1])) {
-      ++i;
-    } else {
-      return i;
-    }
+  if (hint < n && !(line < begins_[hint]) && (hint + 1 == n || line < begins_[hint + 1])) {
+    return hint;
   }
-  const auto it = std::upper_bound(begins_.begin(), begins_.end(), line);
-  return it == begins_.begin() ? 0 : static_cast<std::size_t>(it - begins_.begin()) - 1;
+  const double at = (line - first_) * bucketsPerLine_;
+  // NaN compares false: bucket 0, as the clamp to the table's first piece.
+  std::size_t i = at > 0.0 ? bucketPiece_[static_cast<std::size_t>(std::min(
+                                 at, static_cast<double>(bucketPiece_.size() - 1)))]
+                           : 0;
+  // The bucket's rounding may put `line` a piece before or after the bucket's.
+  while (i > 0 && line < begins_[i]) --i;
+  while (i + 1 < n && !(line < begins_[i + 1])) ++i;
+  return i;
 }
 
 void PoseTable::evaluate(std::size_t i, double line, Pose& out) const {

@@ -89,8 +89,8 @@ class PoseTable {
     return i + 1 < begins_.size() ? begins_[i + 1] : last_;
   }
 
-  /// The piece holding `line` (clamped to the table), searched from `hint` (the previous
-  /// point's piece: usually the same or a neighbour).
+  /// The piece holding `line` (clamped to the table): `hint` (the previous point's piece)
+  /// if it holds it, else from the bucket index. The same piece whatever the hint.
   std::size_t locate(double line, std::size_t hint) const;
 
   /// Evaluates piece `i` at `line` (value, rotation, derivatives).
@@ -110,9 +110,24 @@ class PoseTable {
   std::vector<Piece> pieces_;
   /// pieces_[i].begin, contiguous: locate's search reads one cache line, not one per piece.
   std::vector<double> begins_;
+  /// Uniform buckets of lines over the table, each the piece holding its first line: locate's
+  /// start for a cold point (the pieces are not equally long: rate-table rows, two grids).
+  std::vector<std::size_t> bucketPiece_;
+  double bucketsPerLine_ = 0.0;
   Pose firstPose_{};
   Pose lastPose_{};
 };
+
+namespace projector_detail {
+
+/// The undistorted image of detector pixel (0, s) and its derivative in s.
+struct DetectorPoint {
+  double s = std::numeric_limits<double>::quiet_NaN();
+  double u[2] = {0.0, 0.0};
+  double du[2] = {0.0, 0.0};
+};
+
+}  // namespace projector_detail
 
 /// What one solve did.
 struct ProjectorCounters {
@@ -189,14 +204,45 @@ class LineScanProjector {
   /// curvature bound was measured).
   static double acceptStepFor(double tolerancePx);
 
- private:
-  enum class Outcome { converged, outside, failed };
+  /// What one evaluation of the Newton left: go on, or how it ended.
+  enum class Outcome { running, converged, outside, failed };
 
-  /// ExactPose: the model's poseAt replaces the table's value at each evaluation.
-  template <class M, bool ExactPose = false>
+  /// The Newton's state between evaluations: solve() and solveExact() run it for one point,
+  /// the line scanner's groundToImageBatch for many points at once, one evaluation each pass.
+  struct NewtonState {
+    double line = 0.0;
+    double sample = std::numeric_limits<double>::quiet_NaN();
+    std::size_t piece = 0;  ///< where locate starts
+    double cap = std::numeric_limits<double>::infinity();  ///< the trust region
+    projector_detail::DetectorPoint curve;  ///< remove-closed models: the curve at curve.s
+    std::size_t evaluations = 0;
+    double lastStep = 0.0;
+  };
+
+  /// solveExact's start: the table's root (kTableAcceptStep); false where the table has none.
+  template <class M>
+  bool startExact(const typename M::Params& params, const double p[3], NewtonState& s) const;
+  /// The pose table's derivatives at s.line (s.piece located there), for the model's exact
+  /// pose, which the caller writes into c, q and r.
+  void exactSlope(NewtonState& s, PoseTable::Pose& pose) const;
+  /// One Newton evaluation at s.line with the pose there: the projection, the distortion,
+  /// the step, the trust region, the table's ends and the acceptance rule.
+  template <class M>
+  Outcome newtonStep(const typename M::Params& params, const double p[3],
+                     const PoseTable::Pose& pose, double acceptStep, NewtonState& s) const;
+  /// solveExact's result of a converged state.
+  static ImageResult exactResult(const NewtonState& s);
+
+ private:
+  template <class M>
   Outcome newton(const typename M::Params& params, const double p[3], double& line,
                  double& sample, std::size_t& piece, int maxEvaluations, bool cold,
                  double acceptStep, std::size_t& evaluations, double& lastStep) const;
+  template <class M>
+  void beginNewton(const typename M::Params& params, bool cold, NewtonState& s) const;
+  template <class M>
+  void curveAt(const typename M::Params& params, double s,
+               projector_detail::DetectorPoint& curve) const;
 
   const LineScanModel& model_;
   const PoseTable& poses_;  ///< the model's (LineScanModel::poseTable)

@@ -66,16 +66,126 @@ inline bool project(const PoseTable::Pose& pose, const double x[3], double viewS
   return true;
 }
 
-/// The undistorted image of detector pixel (0, s) and its derivative in s.
-struct DetectorPoint {
-  double s = std::numeric_limits<double>::quiet_NaN();
-  double u[2] = {0.0, 0.0};
-  double du[2] = {0.0, 0.0};
-};
-
 }  // namespace projector_detail
 
-template <class M, bool ExactPose>
+template <class M>
+void LineScanProjector::curveAt(const typename M::Params& params, double s,
+                                projector_detail::DetectorPoint& curve) const {
+  if constexpr (M::kClosedForm == distortion::ClosedForm::remove) {
+    double fx = 0.0, fy = 0.0;
+    focalFromPixel(model_.focalPlane(), 0.0, s, fx, fy);
+    const distortion::Point2<double> u = M::undistort(params, fx, fy);
+    const distortion::Jacobian2<double> j = M::undistortJacobian(params, fx, fy);
+    curve.s = s;
+    curve.u[0] = u.x;
+    curve.u[1] = u.y;
+    curve.du[0] = j.xx * detectorDx_ + j.xy * detectorDy_;
+    curve.du[1] = j.yx * detectorDx_ + j.yy * detectorDy_;
+  }
+}
+
+template <class M>
+void LineScanProjector::beginNewton(const typename M::Params& params, bool cold,
+                                    NewtonState& s) const {
+  // The cold search's trust region, as groundToImage's: it doubles with every step.
+  s.cap = cold ? 0.05 * model_.state().lines + 16.0 : std::numeric_limits<double>::infinity();
+  s.line = std::clamp(s.line, poses_.firstLine(), poses_.lastLine());
+  // The detector curve at the current sample: computed before the pose (it does not depend on
+  // it, so the processor works on both at once), and after each sample step for the next.
+  if constexpr (M::kClosedForm == distortion::ClosedForm::remove) {
+    if (std::isfinite(s.sample)) curveAt<M>(params, s.sample, s.curve);
+  }
+}
+
+inline void LineScanProjector::exactSlope(NewtonState& s, PoseTable::Pose& pose) const {
+  s.piece = poses_.locate(s.line, s.piece);
+  if (s.line == poses_.firstLine()) {
+    pose = poses_.firstPose();
+  } else if (s.line == poses_.lastLine()) {
+    pose = poses_.lastPose();
+  } else {
+    poses_.evaluateSlope(s.piece, s.line, pose);
+  }
+}
+
+template <class M>
+LineScanProjector::Outcome LineScanProjector::newtonStep(const typename M::Params& params,
+                                                         const double p[3],
+                                                         const PoseTable::Pose& pose,
+                                                         double acceptStep,
+                                                         NewtonState& st) const {
+  const double first = poses_.firstLine();
+  const double last = poses_.lastLine();
+  const LineScanModel::Tables& t = model_.tables();
+  const double line = st.line;
+  ++st.evaluations;
+  projector_detail::Projection pr;
+  if (!projector_detail::project(pose, p, t.viewSide, focalScale_, pr)) return Outcome::failed;
+  double step = 0.0;
+  bool sampleSettled = true;
+  if constexpr (M::kClosedForm == distortion::ClosedForm::remove) {
+    // F(L, s) = p(L) - U(d(s)); the sample solved on the line-linearised system.
+    double s = std::isfinite(st.sample) ? st.sample
+                                        : t.sampleA + t.sampleB * pr.p[0] + t.sampleC * pr.p[1];
+    // At an end of the table only the direction of the root matters (the point is beyond
+    // the table, or the next evaluation is inside it): one step.
+    const bool atEnd = line == first || line == last;
+    sampleSettled = false;
+    projector_detail::DetectorPoint& curve = st.curve;
+    if (!(curve.s == s)) curveAt<M>(params, s, curve);
+    for (int k = 0; k < kMaxSampleSteps; ++k) {
+      const double fx0 = pr.p[0] - curve.u[0];
+      const double fy0 = pr.p[1] - curve.u[1];
+      const double dux = curve.du[0], duy = curve.du[1];
+      // [dp  -du] (dL, ds) = -F, by Cramer's rule.
+      const double inv = 1.0 / (dux * pr.dp[1] - pr.dp[0] * duy);
+      step = (fx0 * duy - dux * fy0) * inv;
+      const double ds = (pr.dp[1] * fx0 - pr.dp[0] * fy0) * inv;
+      if (!(std::isfinite(step) && std::isfinite(ds))) return Outcome::failed;
+      s += ds;
+      sampleSettled = std::abs(ds) <= kAcceptStepPx;
+      if (sampleSettled || atEnd) break;
+      curveAt<M>(params, s, curve);
+    }
+    if (!sampleSettled && !atEnd) return Outcome::failed;
+    st.sample = s;
+  } else {
+    // The model's own residual: the line offset of D(p(L)); the sample from D(p(L)).
+    const distortion::Point2<double> d = M::distort(params, pr.p[0], pr.p[1]);
+    const distortion::Jacobian2<double> j = M::distortJacobian(params, pr.p[0], pr.p[1]);
+    double offset = 0.0, s = 0.0;
+    pixelFromFocal(model_.focalPlane(), d.x, d.y, offset, s);
+    const double ddx = j.xx * pr.dp[0] + j.xy * pr.dp[1];
+    const double ddy = j.yx * pr.dp[0] + j.yy * pr.dp[1];
+    const double slope = lineDx_ * ddx + lineDy_ * ddy;
+    step = -offset / slope;
+    st.sample = s + (sampleDx_ * ddx + sampleDy_ * ddy) * step;
+    if (!(std::isfinite(step) && std::isfinite(st.sample))) return Outcome::failed;
+  }
+  st.lastStep = step;
+  double next = line + step;
+  if (std::abs(step) > st.cap) {
+    next = line + std::copysign(st.cap, step);
+    st.cap *= 2.0;
+  }
+  if (next < first || next > last) {
+    // The root is beyond the table (the residual is monotone along the track): from its
+    // end, the point is outside the image; otherwise look from the end first.
+    if (line == first || line == last) {
+      st.line = next;
+      return Outcome::outside;
+    }
+    next = std::clamp(next, first, last);
+  } else if (std::abs(step) <= acceptStep && sampleSettled &&
+             next >= poses_.pieceBegin(st.piece) && next <= poses_.pieceEnd(st.piece)) {
+    st.line = next;
+    return Outcome::converged;
+  }
+  st.line = next;
+  return Outcome::running;
+}
+
+template <class M>
 LineScanProjector::Outcome LineScanProjector::newton(const typename M::Params& params,
                                                      const double p[3], double& line,
                                                      double& sample, std::size_t& piece,
@@ -83,125 +193,33 @@ LineScanProjector::Outcome LineScanProjector::newton(const typename M::Params& p
                                                      double acceptStep,
                                                      std::size_t& evaluations,
                                                      double& lastStep) const {
-  const double first = poses_.firstLine();
-  const double last = poses_.lastLine();
-  const LineScanModel::Tables& t = model_.tables();
-  const FocalPlaneAffine& fp = model_.focalPlane();
-  // The cold search's trust region, as groundToImage's: it doubles with every step.
-  double cap = cold ? 0.05 * model_.state().lines + 16.0 : std::numeric_limits<double>::infinity();
-  line = std::clamp(line, first, last);
-  // The detector curve at the current sample: computed before the pose (it does not depend on
-  // it, so the processor works on both at once), and after each sample step for the next.
-  projector_detail::DetectorPoint curve;
-  auto curveAt = [&](double s) {
-    if constexpr (M::kClosedForm == distortion::ClosedForm::remove) {
-      double fx = 0.0, fy = 0.0;
-      focalFromPixel(fp, 0.0, s, fx, fy);
-      const distortion::Point2<double> u = M::undistort(params, fx, fy);
-      const distortion::Jacobian2<double> j = M::undistortJacobian(params, fx, fy);
-      curve.s = s;
-      curve.u[0] = u.x;
-      curve.u[1] = u.y;
-      curve.du[0] = j.xx * detectorDx_ + j.xy * detectorDy_;
-      curve.du[1] = j.yx * detectorDx_ + j.yy * detectorDy_;
-    }
-  };
-  if constexpr (M::kClosedForm == distortion::ClosedForm::remove) {
-    if (std::isfinite(sample)) curveAt(sample);
-  }
-  for (int e = 0; e < maxEvaluations; ++e) {
-    piece = poses_.locate(line, piece);
+  NewtonState s;
+  s.line = line;
+  s.sample = sample;
+  s.piece = piece;
+  s.evaluations = evaluations;
+  s.lastStep = lastStep;
+  beginNewton<M>(params, cold, s);
+  Outcome o = Outcome::running;
+  for (int e = 0; e < maxEvaluations && o == Outcome::running; ++e) {
+    s.piece = poses_.locate(s.line, s.piece);
     PoseTable::Pose evaluated;
     const PoseTable::Pose* pose = &evaluated;
-    if constexpr (ExactPose) {
-      // The value from the model's pose, the derivatives from the table.
-      if (line == first) {
-        evaluated = poses_.firstPose();
-      } else if (line == last) {
-        evaluated = poses_.lastPose();
-      } else {
-        poses_.evaluateSlope(piece, line, evaluated);
-      }
-      Pose exact;
-      poseAt(model_, lineTime(model_.state(), line), exact);
-      std::copy(exact.c, exact.c + 3, evaluated.c);
-      std::copy(exact.q, exact.q + 4, evaluated.q);
-      std::copy(exact.r, exact.r + 9, evaluated.r);
-      pose = &evaluated;
+    if (s.line == poses_.firstLine()) {
+      pose = &poses_.firstPose();
+    } else if (s.line == poses_.lastLine()) {
+      pose = &poses_.lastPose();
     } else {
-      if (line == first) {
-        pose = &poses_.firstPose();
-      } else if (line == last) {
-        pose = &poses_.lastPose();
-      } else {
-        poses_.evaluate(piece, line, evaluated);
-      }
+      poses_.evaluate(s.piece, s.line, evaluated);
     }
-    ++evaluations;
-    projector_detail::Projection pr;
-    if (!projector_detail::project(*pose, p, t.viewSide, focalScale_, pr)) return Outcome::failed;
-    double step = 0.0;
-    bool sampleSettled = true;
-    if constexpr (M::kClosedForm == distortion::ClosedForm::remove) {
-      // F(L, s) = p(L) - U(d(s)); the sample solved on the line-linearised system.
-      double s = std::isfinite(sample) ? sample : t.sampleA + t.sampleB * pr.p[0] + t.sampleC * pr.p[1];
-      // At an end of the table only the direction of the root matters (the point is beyond
-      // the table, or the next evaluation is inside it): one step.
-      const bool atEnd = line == first || line == last;
-      sampleSettled = false;
-      if (!(curve.s == s)) curveAt(s);
-      for (int k = 0; k < kMaxSampleSteps; ++k) {
-        const double fx0 = pr.p[0] - curve.u[0];
-        const double fy0 = pr.p[1] - curve.u[1];
-        const double dux = curve.du[0], duy = curve.du[1];
-        // [dp  -du] (dL, ds) = -F, by Cramer's rule.
-        const double inv = 1.0 / (dux * pr.dp[1] - pr.dp[0] * duy);
-        step = (fx0 * duy - dux * fy0) * inv;
-        const double ds = (pr.dp[1] * fx0 - pr.dp[0] * fy0) * inv;
-        if (!(std::isfinite(step) && std::isfinite(ds))) return Outcome::failed;
-        s += ds;
-        sampleSettled = std::abs(ds) <= kAcceptStepPx;
-        if (sampleSettled || atEnd) break;
-        curveAt(s);
-      }
-      if (!sampleSettled && !atEnd) return Outcome::failed;
-      sample = s;
-    } else {
-      // The model's own residual: the line offset of D(p(L)); the sample from D(p(L)).
-      const distortion::Point2<double> d = M::distort(params, pr.p[0], pr.p[1]);
-      const distortion::Jacobian2<double> j = M::distortJacobian(params, pr.p[0], pr.p[1]);
-      double offset = 0.0, s = 0.0;
-      pixelFromFocal(fp, d.x, d.y, offset, s);
-      const double ddx = j.xx * pr.dp[0] + j.xy * pr.dp[1];
-      const double ddy = j.yx * pr.dp[0] + j.yy * pr.dp[1];
-      const double slope = lineDx_ * ddx + lineDy_ * ddy;
-      step = -offset / slope;
-      sample = s + (sampleDx_ * ddx + sampleDy_ * ddy) * step;
-      if (!(std::isfinite(step) && std::isfinite(sample))) return Outcome::failed;
-    }
-    lastStep = step;
-    double next = line + step;
-    if (std::abs(step) > cap) {
-      next = line + std::copysign(cap, step);
-      cap *= 2.0;
-    }
-    if (next < first || next > last) {
-      // The root is beyond the table (the residual is monotone along the track): from its
-      // end, the point is outside the image; otherwise look from the end first.
-      if (line == first || line == last) {
-        line = next;
-        return Outcome::outside;
-      }
-      next = std::clamp(next, first, last);
-    } else if (std::abs(step) <= acceptStep && sampleSettled &&
-               next >= poses_.pieceBegin(piece) &&
-               next <= poses_.pieceEnd(piece)) {
-      line = next;
-      return Outcome::converged;
-    }
-    line = next;
+    o = newtonStep<M>(params, p, *pose, acceptStep, s);
   }
-  return Outcome::failed;
+  line = s.line;
+  sample = s.sample;
+  piece = s.piece;
+  evaluations = s.evaluations;
+  lastStep = s.lastStep;
+  return o == Outcome::running ? Outcome::failed : o;
 }
 
 template <class M>
@@ -253,30 +271,46 @@ ImageResult LineScanProjector::solve(const typename M::Params& params, double x,
 }
 
 template <class M>
+bool LineScanProjector::startExact(const typename M::Params& params, const double p[3],
+                                   NewtonState& s) const {
+  double slope = 0.0;
+  if (!tableRoot(model_, p, s.line, slope, kTableAcceptStep)) return false;
+  s.sample = std::numeric_limits<double>::quiet_NaN();
+  beginNewton<M>(params, true, s);
+  return true;
+}
+
+inline ImageResult LineScanProjector::exactResult(const NewtonState& s) {
+  ImageResult out;
+  out.line = s.line;
+  out.sample = s.sample;
+  out.achievedPrecisionPx = kCurvatureBound * s.lastStep * s.lastStep;
+  out.iterations = static_cast<int>(s.evaluations);
+  out.status = PointStatus::ok;
+  return out;
+}
+
+template <class M>
 bool LineScanProjector::solveExact(const typename M::Params& params, const double p[3],
                                    int maxEvaluations, double tolerancePx,
                                    ImageResult& out) const {
-  double line = 0.0, slope = 0.0;
-  if (!tableRoot(model_, p, line, slope, kTableAcceptStep)) return false;
-  double sample = std::numeric_limits<double>::quiet_NaN();
-  // The piece's search starts where it would be if the pieces were equally long (they nearly
-  // are: one per node interval), not at the table's first.
-  const double span = poses_.lastLine() - poses_.firstLine();
-  const double at = (line - poses_.firstLine()) / span * static_cast<double>(poses_.pieceCount());
-  std::size_t piece = at > 0.0 ? static_cast<std::size_t>(std::min(
-                                     at, static_cast<double>(poses_.pieceCount() - 1)))
-                               : 0;
-  std::size_t evaluations = 0;
-  double lastStep = 0.0;
-  const Outcome o = newton<M, true>(params, p, line, sample, piece,
-                                    std::min(maxEvaluations, kMaxColdEvaluations), true,
-                                    acceptStepFor(tolerancePx), evaluations, lastStep);
+  NewtonState s;
+  if (!startExact<M>(params, p, s)) return false;
+  const double acceptStep = acceptStepFor(tolerancePx);
+  Outcome o = Outcome::running;
+  for (int e = 0; e < std::min(maxEvaluations, kMaxColdEvaluations) && o == Outcome::running;
+       ++e) {
+    PoseTable::Pose pose;
+    exactSlope(s, pose);
+    Pose exact;
+    poseAt(model_, lineTime(model_.state(), s.line), exact);
+    std::copy(exact.c, exact.c + 3, pose.c);
+    std::copy(exact.q, exact.q + 4, pose.q);
+    std::copy(exact.r, exact.r + 9, pose.r);
+    o = newtonStep<M>(params, p, pose, acceptStep, s);
+  }
   if (o != Outcome::converged) return false;
-  out.line = line;
-  out.sample = sample;
-  out.achievedPrecisionPx = kCurvatureBound * lastStep * lastStep;
-  out.iterations = static_cast<int>(evaluations);
-  out.status = PointStatus::ok;
+  out = exactResult(s);
   return true;
 }
 

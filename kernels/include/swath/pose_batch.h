@@ -12,14 +12,16 @@
 namespace swath {
 
 /// Positions and row-major body-from-sensor matrices, one per point (SoA: c[i][k] is
-/// component i of point k, r[j][k] matrix element j of point k).
+/// component i of point k, r[j][k] matrix element j of point k; q[i][k] quaternion component
+/// i, kept only where q[0] is not null).
 struct PosesOut {
   double* c[3];
   double* r[9];
+  double* q[4] = {};
 };
 
-/// interpolatePose(e, times[k]) for every k (the quaternions are not kept). A NaN time gives
-/// NaN poses, as the scalar face does.
+/// interpolatePose(e, times[k]) for every k (the quaternions only where out.q is given). A NaN
+/// time gives NaN poses, as the scalar face does.
 void interpolatePosesBatch(const PoseEphemeris& e, std::span<const double> times, PosesOut out);
 
 /// The unit body-fixed direction of each undistorted focal-plane point (ux, uy) (mm), seen

@@ -105,11 +105,15 @@ void InterpolatePoses(const PoseEphemeris& e, const double* HWY_RESTRICT times,
                       const PosesOut& out, std::size_t n) {
   const Dd d;
   const std::size_t lanes = hn::Lanes(d);
+  const bool keepQuats = out.q[0] != nullptr;
   auto scalarAt = [&](std::size_t k) {
     double c[3], q[4], r[9];
     interpolatePose(e, times[k], c, q, r);
     for (int i = 0; i < 3; ++i) out.c[i][k] = c[i];
     for (int j = 0; j < 9; ++j) out.r[j][k] = r[j];
+    if (keepQuats) {
+      for (int j = 0; j < 4; ++j) out.q[j][k] = q[j];
+    }
   };
   HWY_ALIGN double interiorFlags[kMaxLanes];
   std::size_t i = 0;
@@ -131,6 +135,9 @@ void InterpolatePoses(const PoseEphemeris& e, const double* HWY_RESTRICT times,
     MatrixFromQuat(d, q, r);
     for (int k = 0; k < 3; ++k) hn::StoreU(c[k], d, out.c[k] + i);
     for (int j = 0; j < 9; ++j) hn::StoreU(r[j], d, out.r[j] + i);
+    if (keepQuats) {
+      for (int j = 0; j < 4; ++j) hn::StoreU(q[j], d, out.q[j] + i);
+    }
     const auto interior = hn::And(positionsInterior, quatsInterior);
     if (hn::AllTrue(d, interior)) continue;
     // Lanes of a lower order (or a NaN time): the scalar face, point by point.
