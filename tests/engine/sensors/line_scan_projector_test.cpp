@@ -7,6 +7,7 @@
 
 #include "sensors/line_scan_projector.h"
 #include "reference.h"
+#include "simd_targets.h"
 
 #include <swath/sensors/line_scan_model.h>
 #include <swath/sensors/sensor_model.h>
@@ -18,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -373,6 +375,78 @@ TEST_P(Projector, WarmSolvesNeedAboutOneFastResidual) {
               GetParam().c_str(), fastNs, counters.evaluations / n, exactNs, sink);
   // One fast residual a point, or little more, along the rows.
   EXPECT_LT(counters.evaluations / n, 1.5);
+}
+
+// groundToImageBatch runs the cold search as passes across chunks of points (one Newton
+// evaluation a pass, the poses by the pose lanes): on any points, under every SIMD target, it
+// gives the scalar face's bits, precisions, statuses and evaluation counts. The points: over
+// the image and beyond its edges at -3 to +5 km (groundGrid), beyond the pose table's ends,
+// behind the planet, at its centre, NaN and infinite; at the default 1e-10 px, at the
+// reference's 0.001 px, with one or two evaluations allowed (the secant takes the rest), and
+// with an initial line (the secant alone).
+TEST_P(Projector, BatchGivesTheScalarFacesBitsOnAnyPointsUnderEveryTarget) {
+  SWATH_REQUIRE_SHARED();
+  const LineScanModel m = model();
+  const LineScanState& st = m.state();
+  std::vector<double> x, y, z;
+  auto add = [&](double a, double b, double c) {
+    x.push_back(a);
+    y.push_back(b);
+    z.push_back(c);
+  };
+  for (const GroundPoint& p : groundGrid(m, 30)) add(p.x[0], p.x[1], p.x[2]);
+  const std::size_t onGrid = x.size();
+  ASSERT_GT(onGrid, 500u);
+  for (const double line : {-0.6 * st.lines, 1.7 * st.lines}) {
+    for (const double sample : {0.1 * st.samples, 0.9 * st.samples}) {
+      const GroundResult g = m.imageToGround(line, sample, 0.0);
+      if (g.status == PointStatus::ok) add(g.xyzM[0], g.xyzM[1], g.xyzM[2]);
+    }
+  }
+  for (std::size_t i = 0; i < onGrid; i += 97) add(-x[i], -y[i], -z[i]);  // behind the planet
+  add(0.0, 0.0, 0.0);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  add(nan, y[0], z[0]);
+  add(x[1], nan, z[1]);
+  add(x[2], y[2], inf);
+  // Interleaved with the rest, so that a chunk mixes every kind of point.
+  for (std::size_t i = onGrid, j = 3; i < x.size(); ++i, j += 7) {
+    std::swap(x[i], x[j]);
+    std::swap(y[i], y[j]);
+    std::swap(z[i], z[j]);
+  }
+  std::vector<GroundToImageOptions> options(5);
+  options[1].tolerancePx = 1.0e-3;
+  options[2].maxIterations = 1;
+  options[3].maxIterations = 2;
+  options[3].tolerancePx = 1.0e-3;
+  options[4].initialLine = 0.5 * st.lines;
+  const std::size_t n = x.size();
+  std::size_t failures = 0;
+  test::forEachSimdTarget([&](const std::string&) {
+    for (std::size_t k = 0; k < options.size(); ++k) {
+      SCOPED_TRACE(k);
+      const GroundToImageOptions& o = options[k];
+      std::vector<double> line(n), sample(n), precision(n);
+      std::vector<PointStatus> status(n);
+      std::vector<int> iterations(n);
+      const BatchSummary summary = m.groundToImageBatch(
+          XyzIn{x, y, z}, LineSampleOut{line, sample}, precision, status, iterations, o);
+      EXPECT_EQ(summary.total(), n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const ImageResult one = m.groundToImage(x[i], y[i], z[i], o);
+        ASSERT_EQ(std::memcmp(&one.line, &line[i], sizeof(double)), 0) << i;
+        ASSERT_EQ(std::memcmp(&one.sample, &sample[i], sizeof(double)), 0) << i;
+        ASSERT_EQ(std::memcmp(&one.achievedPrecisionPx, &precision[i], sizeof(double)), 0) << i;
+        ASSERT_EQ(one.status, status[i]) << i;
+        ASSERT_EQ(one.iterations, iterations[i]) << i;
+        if (one.status != PointStatus::ok) ++failures;
+      }
+    }
+  });
+  // The NaN and infinite points at least fail, under every target and option.
+  EXPECT_GE(failures, 3u * options.size());
 }
 
 INSTANTIATE_TEST_SUITE_P(LineScanIsds, Projector,
