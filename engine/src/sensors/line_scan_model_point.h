@@ -249,29 +249,56 @@ inline double lineFirstGuess(const LineScanModel::Tables& t, const double x[3]) 
 /// the pipelines' projector keep the tight root (stopStep 0).
 inline constexpr double kTableAcceptStep = 0.1;
 
+/// The table's lines [lo, hi], to which its Newton keeps the line.
+inline double tableFirstLine(const LineScanModel::Tables& t) { return t.lambda0; }
+inline double tableLastLine(const LineScanModel::Tables& t) {
+  return t.lambda0 + t.lineStep * static_cast<double>(t.nodes.size() - 1);
+}
+
+/// The table's Newton starts from the fitted line, clamped to the table; false where that is
+/// not finite.
+inline bool tableRootStart(const LineScanModel::Tables& t, const double x[3], double& line) {
+  const double l = lineFirstGuess(t, x);
+  if (!std::isfinite(l)) return false;
+  line = std::min(std::max(l, tableFirstLine(t)), tableLastLine(t));
+  return true;
+}
+
+/// Steps of the table's Newton before its line is taken as it is.
+inline constexpr int kMaxTableSteps = 16;
+
+enum class TableStep { running, found, failed };
+
+/// One step of the table's Newton from `line` (moved to the next line; `slope` set to the
+/// table's slope there): found once it stops (see kTableAcceptStep), failed where the table
+/// model gives no usable root.
+inline TableStep tableRootStep(const LineScanModel& m, const double x[3], double stopStep,
+                               double& line, double& slope) {
+  const LineScanModel::Tables& t = m.tables();
+  const TableResidual r = tableResidual(m, x, line);
+  if (!r.valid || r.slope == 0.0) return TableStep::failed;
+  const double step = -r.value / r.slope;
+  const double next = std::min(std::max(line + step, tableFirstLine(t)), tableLastLine(t));
+  slope = r.slope;
+  if (std::abs(next - line) <= 1.0e-7 || std::abs(step) <= stopStep) {
+    line = next;
+    return TableStep::found;
+  }
+  if (next == line) return TableStep::failed;  // pinned at an end of the table
+  line = next;
+  return TableStep::running;
+}
+
 /// The first guess: the root of the table model, by Newton from the fitted line, clamped to
 /// the table. Returns false when the table model gives no usable root.
 inline bool tableRoot(const LineScanModel& m, const double x[3], double& line, double& slope,
                       double stopStep = 0.0) {
-  const LineScanModel::Tables& t = m.tables();
-  const double lo = t.lambda0;
-  const double hi = t.lambda0 + t.lineStep * static_cast<double>(t.nodes.size() - 1);
-  double l = lineFirstGuess(t, x);
-  if (!std::isfinite(l)) return false;
-  l = std::min(std::max(l, lo), hi);
-  constexpr int kMaxTableSteps = 16;
+  double l = 0.0;
+  if (!tableRootStart(m.tables(), x, l)) return false;
   for (int it = 0; it < kMaxTableSteps; ++it) {
-    const TableResidual r = tableResidual(m, x, l);
-    if (!r.valid || r.slope == 0.0) return false;
-    const double step = -r.value / r.slope;
-    const double next = std::min(std::max(l + step, lo), hi);
-    slope = r.slope;
-    if (std::abs(next - l) <= 1.0e-7 || std::abs(step) <= stopStep) {
-      line = next;
-      return true;
-    }
-    if (next == l) return false;  // pinned at an end of the table
-    l = next;
+    const TableStep step = tableRootStep(m, x, stopStep, l, slope);
+    if (step == TableStep::failed) return false;
+    if (step == TableStep::found) break;
   }
   line = l;
   return true;

@@ -222,6 +222,10 @@ class LineScanProjector {
   /// solveExact's start: the table's root (kTableAcceptStep); false where the table has none.
   template <class M>
   bool startExact(const typename M::Params& params, const double p[3], NewtonState& s) const;
+  /// The cold search's state at the table's root `tableLine` (startExact's, once the root is
+  /// found).
+  template <class M>
+  void beginExact(const typename M::Params& params, double tableLine, NewtonState& s) const;
   /// The pose table's derivatives at s.line (s.piece located there), for the model's exact
   /// pose, which the caller writes into c, q and r.
   void exactSlope(NewtonState& s, PoseTable::Pose& pose) const;

@@ -273,11 +273,18 @@ ImageResult LineScanProjector::solve(const typename M::Params& params, double x,
 template <class M>
 bool LineScanProjector::startExact(const typename M::Params& params, const double p[3],
                                    NewtonState& s) const {
-  double slope = 0.0;
-  if (!tableRoot(model_, p, s.line, slope, kTableAcceptStep)) return false;
-  s.sample = std::numeric_limits<double>::quiet_NaN();
-  beginNewton<M>(params, true, s);
+  double line = 0.0, slope = 0.0;
+  if (!tableRoot(model_, p, line, slope, kTableAcceptStep)) return false;
+  beginExact<M>(params, line, s);
   return true;
+}
+
+template <class M>
+void LineScanProjector::beginExact(const typename M::Params& params, double tableLine,
+                                   NewtonState& s) const {
+  s = NewtonState{};
+  s.line = tableLine;
+  beginNewton<M>(params, true, s);
 }
 
 inline ImageResult LineScanProjector::exactResult(const NewtonState& s) {
