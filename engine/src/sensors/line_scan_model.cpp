@@ -127,10 +127,10 @@ void LineScanModel::buildTables() {
 
   // The bend: the undistorted image of the detector line, as a line offset over the
   // undistorted sample, resampled on equal steps of that sample.
-  constexpr int kBendNodes = 257;
+  constexpr int kBendNodes = 2049;
   const double samples = static_cast<double>(state_.samples);
   const double padS = 0.25 * samples + 16.0;
-  std::vector<double> sigma, offset;
+  std::vector<double> sigma, offset, detectorSample;
   distortion_.visit([&](const auto& bound) {
     using M = typename std::decay_t<decltype(bound)>::ModelType;
     for (int k = 0; k < kBendNodes; ++k) {
@@ -140,6 +140,7 @@ void LineScanModel::buildTables() {
       if (!line_scan::removeOne<M>(bound.params, fx, fy, ux, uy)) continue;
       sigma.push_back(t.sampleA + t.sampleB * ux + t.sampleC * uy);
       offset.push_back(t.lineA + t.lineB * ux + t.lineC * uy);
+      detectorSample.push_back(s);
     }
   });
   bool monotone = sigma.size() >= 2;
@@ -151,17 +152,21 @@ void LineScanModel::buildTables() {
     t.sampleStep = 1.0;
     t.invSampleStep = 1.0;
     t.bend = {0.0, 0.0};
+    t.detectorSample.clear();
   } else {
     t.sigma0 = sigma.front();
     t.sampleStep = (sigma.back() - sigma.front()) / (kBendNodes - 1);
     t.invSampleStep = 1.0 / t.sampleStep;
     t.bend.resize(kBendNodes);
+    t.detectorSample.resize(kBendNodes);
     std::size_t k = 0;
     for (int i = 0; i < kBendNodes; ++i) {
       const double s = t.sigma0 + i * t.sampleStep;
       while (k + 2 < sigma.size() && sigma[k + 1] < s) ++k;
       const double u = (s - sigma[k]) / (sigma[k + 1] - sigma[k]);
       t.bend[static_cast<std::size_t>(i)] = offset[k] + u * (offset[k + 1] - offset[k]);
+      t.detectorSample[static_cast<std::size_t>(i)] =
+          detectorSample[k] + u * (detectorSample[k + 1] - detectorSample[k]);
     }
   }
 

@@ -229,6 +229,17 @@ inline TableResidual tableResidual(const LineScanModel& m, const double x[3], do
   return out;
 }
 
+/// The detector sample of a point of undistorted sample sigma (Tables::detectorSample,
+/// linear between its nodes): sigma itself where the table has no bend.
+inline double detectorSampleOf(const LineScanModel::Tables& t, double sigma) {
+  const int nb = static_cast<int>(t.detectorSample.size());
+  if (nb < 2) return sigma;
+  const double fb = (sigma - t.sigma0) * t.invSampleStep;
+  const int b = clampedIndex(fb, nb - 2);
+  const double s0 = t.detectorSample[static_cast<std::size_t>(b)];
+  return s0 + (fb - b) * (t.detectorSample[static_cast<std::size_t>(b) + 1] - s0);
+}
+
 /// The fitted line of ground point x (Tables::fitQuadratic): where the table's Newton starts.
 inline double lineFirstGuess(const LineScanModel::Tables& t, const double x[3]) {
   const double d[3] = {x[0] - t.fitCentre[0], x[1] - t.fitCentre[1], x[2] - t.fitCentre[2]};

@@ -125,8 +125,10 @@ LineScanProjector::Outcome LineScanProjector::newtonStep(const typename M::Param
   bool sampleSettled = true;
   if constexpr (M::kClosedForm == distortion::ClosedForm::remove) {
     // F(L, s) = p(L) - U(d(s)); the sample solved on the line-linearised system.
-    double s = std::isfinite(st.sample) ? st.sample
-                                        : t.sampleA + t.sampleB * pr.p[0] + t.sampleC * pr.p[1];
+    // A cold start from the detector's table: within a few thousandths of a pixel.
+    double s = std::isfinite(st.sample)
+                   ? st.sample
+                   : detectorSampleOf(t, t.sampleA + t.sampleB * pr.p[0] + t.sampleC * pr.p[1]);
     // At an end of the table only the direction of the root matters (the point is beyond
     // the table, or the next evaluation is inside it): one step.
     const bool atEnd = line == first || line == last;

@@ -192,6 +192,9 @@ class LineScanModel {
     double sampleStep = 1.0;
     double invSampleStep = 1.0;
     std::vector<double> bend;
+    /// The detector sample whose undistorted image has undistorted sample sigma, at the
+    /// bend's nodes (empty without a bend): where the projector's sample search starts.
+    std::vector<double> detectorSample;
     /// Line offset of an undistorted focal-plane point: (lineA + lineB x + lineC y).
     double lineA = 0.0, lineB = 0.0, lineC = 0.0;
     double sampleA = 0.0, sampleB = 0.0, sampleC = 0.0;
