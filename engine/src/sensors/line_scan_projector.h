@@ -36,7 +36,8 @@
 // 1e-11 px. A step that would cross into another piece is not accepted (the pose's slope
 // jumps there): the next evaluation is in the piece of the root. Along s the curvature costs
 // no pose: the sample is re-solved on the line-linearised equations until its own step is at
-// most kAcceptStepPx (inner iterations, a few flops each).
+// most kAcceptStepPx (inner iterations, a few flops each), from the detector's tabulated
+// sample (Tables::detectorSample) on a cold start: one inner iteration an evaluation.
 //
 // Every point is computed from its own guess, whatever thread runs it: a pipeline that keeps
 // its chain of guesses per tile gets the same output for any thread count.
