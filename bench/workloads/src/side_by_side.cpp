@@ -79,7 +79,8 @@ std::optional<double> referencePointsPerS(const nlohmann::json& reference,
   // Sensor models: "image_to_ground/messmdis_isd" is the row timing imageToGround on that ISD.
   std::string sensorFace, isd;
   for (const auto& [prefix, face] : {std::pair{"image_to_ground/", "imageToGround"},
-                                     std::pair{"ground_to_image/", "groundToImage"}}) {
+                                     std::pair{"ground_to_image/", "groundToImage"},
+                                     std::pair{kReferenceToleranceKernel, "groundToImage"}}) {
     if (kernel.rfind(prefix, 0) == 0) {
       sensorFace = face;
       isd = kernel.substr(std::string(prefix).size()) + ".json";

@@ -1,8 +1,10 @@
-// Sensor-model workloads: image_to_ground/<ISD stem> and ground_to_image/<ISD stem> for the ISDs
+// Sensor-model workloads: image_to_ground/<ISD stem> and ground_to_image/<ISD stem> (and for a line
+// scanner ground_to_image_0.001px/<ISD stem>, at the reference's tolerance) for the ISDs
 // the reference was timed on (throughput.md), two push frames (THEMIS VIS, LRO WAC) and a SAR
 // (Mini-RF; the reference has no figure for these three), from the folder given with --isd-dir: random pixels over
 // the whole image at height 0, and the ground points of those pixels.
 #include <swath/sensors/sensor_model.h>
+#include <swath/workloads/side_by_side.h>
 #include <swath/workloads/workload.h>
 
 #include <optional>
@@ -11,18 +13,30 @@
 namespace swath {
 namespace {
 
+/// The reference's desiredPrecision in its groundToImage figures (throughput.md).
+constexpr double kReferenceDesiredPrecisionPx = 0.001;
+
 class SensorWorkload : public Workload {
  public:
-  SensorWorkload(std::filesystem::path isd, SensorModel model, bool toGround)
-      : isd_(std::move(isd)), model_(std::move(model)), toGround_(toGround) {}
+  /// `referenceTolerancePx`: for a line scanner's groundToImage, the tolerance its search
+  /// stops at (the reference's desiredPrecision, 0.001 px, in place of swath's 1e-10 px); the
+  /// kernel is then named ground_to_image_0.001px/<ISD stem>.
+  SensorWorkload(std::filesystem::path isd, SensorModel model, bool toGround,
+                 std::optional<double> referenceTolerancePx = std::nullopt)
+      : isd_(std::move(isd)),
+        model_(std::move(model)),
+        toGround_(toGround),
+        tolerancePx_(referenceTolerancePx) {}
 
   std::string name() const override {
+    if (tolerancePx_) return std::string(kReferenceToleranceKernel) + isd_.stem().string();
     return std::string(toGround_ ? "image_to_ground/" : "ground_to_image/") + isd_.stem().string();
   }
   std::string detail() const override {
     return isd_.filename().string() + " (" + model_.kindName() + ", " +
            std::to_string(model_.lines()) + "x" + std::to_string(model_.samples()) +
-           "), random pixels, height 0";
+           "), random pixels, height 0" +
+           (tolerancePx_ ? ", tolerance 0.001 px (the reference's desiredPrecision)" : "");
   }
   std::size_t largestBenchmarkPoints() const override { return 1'000'000; }
   std::size_t inputBytesPerPoint() const override { return (toGround_ ? 2 : 3) * sizeof(double); }
@@ -52,6 +66,12 @@ class SensorWorkload : public Workload {
         x_[i] = g.xyzM[0];
         y_[i] = g.xyzM[1];
         z_[i] = g.xyzM[2];
+      } else if (tolerancePx_) {
+        GroundToImageOptions options;
+        options.tolerancePx = *tolerancePx_;
+        const ImageResult p = model_.lineScanModel()->groundToImage(x_[i], y_[i], z_[i], options);
+        line_[i] = p.line;
+        sample_[i] = p.sample;
       } else {
         const SensorModel::Pixel p = model_.groundToImagePoint(x_[i], y_[i], z_[i]);
         line_[i] = p.line;
@@ -66,6 +86,12 @@ class SensorWorkload : public Workload {
     if (toGround_) {
       model_.imageToGround({cut(line_), cut(sample_)}, kHeight, {cut(x_), cut(y_), cut(z_)}, {},
                            status);
+    } else if (tolerancePx_) {
+      GroundToImageOptions options;
+      options.tolerancePx = *tolerancePx_;
+      model_.lineScanModel()->groundToImageBatch(XyzIn{cut(x_), cut(y_), cut(z_)},
+                                                 {cut(line_), cut(sample_)}, {}, status, {},
+                                                 options);
     } else {
       model_.groundToImage(XyzIn{cut(x_), cut(y_), cut(z_)}, {cut(line_), cut(sample_)}, {},
                            status);
@@ -82,6 +108,7 @@ class SensorWorkload : public Workload {
   std::filesystem::path isd_;
   SensorModel model_;
   bool toGround_;
+  std::optional<double> tolerancePx_;
   std::vector<double> line_, sample_, x_, y_, z_;
   std::vector<PointStatus> status_;
 };
@@ -96,6 +123,13 @@ void addSensorWorkloads(const std::filesystem::path& isdDir, WorkloadList& out) 
     if (!std::filesystem::exists(isd)) continue;
     out.push_back(std::make_unique<SensorWorkload>(isd, SensorModel::fromIsdFile(isd), true));
     out.push_back(std::make_unique<SensorWorkload>(isd, SensorModel::fromIsdFile(isd), false));
+    // The line scanner's groundToImage is a search: also at the reference's tolerance, the
+    // same work as its figure.
+    SensorModel model = SensorModel::fromIsdFile(isd);
+    if (model.lineScanModel() != nullptr) {
+      out.push_back(std::make_unique<SensorWorkload>(isd, std::move(model), false,
+                                                     kReferenceDesiredPrecisionPx));
+    }
   }
 }
 

@@ -36,6 +36,8 @@ TEST(SideBySide, EachKernelFindsTheReferenceRowOfTheSameWork) {
   EXPECT_EQ(referencePointsPerS(ref, "image_to_ground/messmdis_isd"), 6.0e6);
   EXPECT_EQ(referencePointsPerS(ref, "ground_to_image/messmdis_isd"), 1.7e7);
   EXPECT_EQ(referencePointsPerS(ref, "ground_to_image/ctx_isd"), 8.0e5);
+  // At the reference's tolerance: the same row, the same work.
+  EXPECT_EQ(referencePointsPerS(ref, "ground_to_image_0.001px/ctx_isd"), 8.0e5);
   EXPECT_FALSE(referencePointsPerS(ref, "image_to_ground/ctx_isd"));  // not timed there
   EXPECT_FALSE(referencePointsPerS(ref, "remove_distortion/CAHVOR"));
   EXPECT_FALSE(referencePointsPerS(ref, "rotate_vectors"));  // no reference kernel

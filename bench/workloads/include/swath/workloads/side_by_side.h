@@ -12,8 +12,13 @@
 
 namespace swath {
 
+/// The prefix of the line scanner's groundToImage kernels run at the reference's
+/// desiredPrecision (0.001 px) instead of swath's 1e-10 px ("ground_to_image_0.001px/ctx_isd"):
+/// they stand beside the reference's groundToImage row of that ISD, the same work.
+inline constexpr const char* kReferenceToleranceKernel = "ground_to_image_0.001px/";
+
 /// The reference's points per second for swath kernel `kernel` ("remove_distortion/RADIAL",
-/// "ground_to_image/ctx_isd"), when `reference` timed it.
+/// "ground_to_image/ctx_isd", "ground_to_image_0.001px/ctx_isd"), when `reference` timed it.
 std::optional<double> referencePointsPerS(const nlohmann::json& reference,
                                           const std::string& kernel);
 
