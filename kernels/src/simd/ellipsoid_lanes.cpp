@@ -61,22 +61,16 @@ void EllipsoidHeights(double semiMajor, double semiMinor, double desiredPrecisio
   HWY_ALIGN double convergedFlags[kMaxLanes];
   for (std::size_t i = 0; i < n; i += lanes) {
     const std::size_t count = std::min(lanes, n - i);
-    const bool full = count == lanes;
-    const Vd x = full ? hn::LoadU(d, px + i) : LoadPadded(d, px + i, count);
-    const Vd y = full ? hn::LoadU(d, py + i) : LoadPadded(d, py + i, count);
-    const Vd z = full ? hn::LoadU(d, pz + i) : LoadPadded(d, pz + i, count);
+    const Vd x = LoadCount(d, px + i, count);
+    const Vd y = LoadCount(d, py + i, count);
+    const Vd z = LoadCount(d, pz + i, count);
     const FootLanes foot = MeridianFoot(m, x, y, z, target, maxIterations, all);
     if (hn::AllFalse(d, foot.regular)) {
       for (std::size_t j = 0; j < count; ++j) scalarPoint(i + j);
       continue;
     }
-    if (full) {
-      hn::StoreU(foot.height, d, heights + i);
-      if (achieved != nullptr) hn::StoreU(foot.achieved, d, achieved + i);
-    } else {
-      StorePartial(d, foot.height, heights + i, count);
-      if (achieved != nullptr) StorePartial(d, foot.achieved, achieved + i, count);
-    }
+    StoreCount(d, foot.height, heights + i, count);
+    if (achieved != nullptr) StoreCount(d, foot.achieved, achieved + i, count);
     if (hn::AllTrue(d, hn::And(foot.regular, foot.converged))) {
       static_assert(static_cast<int>(PointStatus::ok) == 0);
       MarkOk(status + i, count, hn::Lanes(d));
@@ -153,10 +147,9 @@ void BodyFromGeodetic(double semiMajor, double semiMinor, const double* HWY_REST
   HWY_ALIGN double polynomialFlags[kMaxLanes];
   for (std::size_t i = 0; i < n; i += lanes) {
     const std::size_t count = std::min(lanes, n - i);
-    const bool full = count == lanes;
-    const Vd vlat = full ? hn::LoadU(d, lat + i) : LoadPadded(d, lat + i, count);
-    const Vd vlon = full ? hn::LoadU(d, lon + i) : LoadPadded(d, lon + i, count);
-    const Vd vh = full ? hn::LoadU(d, h + i) : LoadPadded(d, h + i, count);
+    const Vd vlat = LoadCount(d, lat + i, count);
+    const Vd vlon = LoadCount(d, lon + i, count);
+    const Vd vh = LoadCount(d, h + i, count);
     Vd sinLat, cosLat, sinLon, cosLon;
     SinCosLanes(vlat, sinLat, cosLat);
     SinCosLanes(vlon, sinLon, cosLon);
@@ -167,15 +160,9 @@ void BodyFromGeodetic(double semiMajor, double semiMinor, const double* HWY_REST
     const Vd x = hn::Mul(u, cosLon);
     const Vd y = hn::Mul(u, sinLon);
     const Vd z = hn::Mul(sinLat, hn::Add(hn::Div(bb, support), vh));
-    if (full) {
-      hn::StoreU(x, d, px + i);
-      hn::StoreU(y, d, py + i);
-      hn::StoreU(z, d, pz + i);
-    } else {
-      StorePartial(d, x, px + i, count);
-      StorePartial(d, y, py + i, count);
-      StorePartial(d, z, pz + i, count);
-    }
+    StoreCount(d, x, px + i, count);
+    StoreCount(d, y, py + i, count);
+    StoreCount(d, z, pz + i, count);
     const auto polynomial =
         hn::And(hn::Le(hn::Abs(vlat), range), hn::Le(hn::Abs(vlon), range));
     const auto finite = hn::And(hn::And(hn::IsFinite(x), hn::IsFinite(y)),

@@ -200,13 +200,8 @@ void AddJitterWith(const Jitter& jitter, const double* line, const double* sampl
   const auto finish = [&](std::size_t i, std::size_t count, Vd l, Vd s, Vd jl, Vd js,
                           hn::Mask<Dd> converged) {
     const bool full = count == lanes;
-    if (full) {
-      hn::StoreU(jl, d, outLine + i);
-      hn::StoreU(js, d, outSample + i);
-    } else {
-      StorePartial(d, jl, outLine + i, count);
-      StorePartial(d, js, outSample + i, count);
-    }
+    StoreCount(d, jl, outLine + i, count);
+    StoreCount(d, js, outSample + i, count);
     const auto finite = hn::And(hn::IsFinite(l), hn::IsFinite(s));
     if (full && hn::AllTrue(d, hn::And(converged, finite))) {
       static_assert(static_cast<int>(PointStatus::ok) == 0);

@@ -172,9 +172,8 @@ void BodyLooks(double zDirection, double focalLengthMm, const double* HWY_RESTRI
   const Vd one = hn::Set(d, 1.0);
   for (std::size_t i = 0; i < n; i += lanes) {
     const std::size_t count = std::min(lanes, n - i);
-    const bool full = count == lanes;
     const auto load = [&](const double* from) {
-      return full ? hn::LoadU(d, from + i) : LoadPadded(d, from + i, count);
+      return LoadCount(d, from + i, count);
     };
     const Vd lx = hn::Mul(hn::Neg(load(ux)), zd);
     const Vd ly = hn::Mul(hn::Neg(load(uy)), zd);
@@ -186,11 +185,7 @@ void BodyLooks(double zDirection, double focalLengthMm, const double* HWY_RESTRI
       const Vd v = hn::Add(hn::Add(hn::Mul(load(r[3 * row]), look[0]),
                                    hn::Mul(load(r[3 * row + 1]), look[1])),
                            hn::Mul(load(r[3 * row + 2]), look[2]));
-      if (full) {
-        hn::StoreU(v, d, dir[row] + i);
-      } else {
-        StorePartial(d, v, dir[row] + i, count);
-      }
+      StoreCount(d, v, dir[row] + i, count);
     }
   }
 }

@@ -40,10 +40,9 @@ void IntersectExactHeight(const RaySurface& surface, const InflatedSurface& infl
   HWY_ALIGN double okFlags[kMaxLanes];
   for (std::size_t i = 0; i < n; i += lanes) {
     const std::size_t count = std::min(lanes, n - i);
-    const bool full = count == lanes;
-    const Vd d0 = full ? hn::LoadU(d, dx + i) : LoadPadded(d, dx + i, count);
-    const Vd d1 = full ? hn::LoadU(d, dy + i) : LoadPadded(d, dy + i, count);
-    const Vd d2 = full ? hn::LoadU(d, dz + i) : LoadPadded(d, dz + i, count);
+    const Vd d0 = LoadCount(d, dx + i, count);
+    const Vd d1 = LoadCount(d, dy + i, count);
+    const Vd d2 = LoadCount(d, dz + i, count);
     // detail::ellipsoidRoots, term for term.
     const Vd kd2 = hn::Mul(k, d2);
     const Vd a = hn::Add(hn::Add(hn::Mul(d0, d0), hn::Mul(d1, d1)), hn::Mul(kd2, d2));
@@ -70,18 +69,11 @@ void IntersectExactHeight(const RaySurface& surface, const InflatedSurface& infl
     const Vd px = hn::IfThenElse(ok, hn::Add(c0, hn::Mul(s, d0)), nan);
     const Vd py = hn::IfThenElse(ok, hn::Add(c1, hn::Mul(s, d1)), nan);
     const Vd pz = hn::IfThenElse(ok, hn::Add(c2, hn::Mul(s, d2)), nan);
-    if (full) {
-      hn::StoreU(px, d, x + i);
-      hn::StoreU(py, d, y + i);
-      hn::StoreU(pz, d, z + i);
-      if (precision != nullptr) hn::StoreU(hn::IfThenElse(ok, rounding, inf), d, precision + i);
-    } else {
-      StorePartial(d, px, x + i, count);
-      StorePartial(d, py, y + i, count);
-      StorePartial(d, pz, z + i, count);
-      if (precision != nullptr) {
-        StorePartial(d, hn::IfThenElse(ok, rounding, inf), precision + i, count);
-      }
+    StoreCount(d, px, x + i, count);
+    StoreCount(d, py, y + i, count);
+    StoreCount(d, pz, z + i, count);
+    if (precision != nullptr) {
+      StoreCount(d, hn::IfThenElse(ok, rounding, inf), precision + i, count);
     }
     if (hn::AllTrue(d, ok)) {
       static_assert(static_cast<int>(PointStatus::ok) == 0);
@@ -169,10 +161,9 @@ void IntersectAlongRays(const RaySurface& surface, const InflatedSurface& inflat
 
   for (std::size_t i = 0; i < n; i += lanes) {
     const std::size_t count = std::min(lanes, n - i);
-    const bool full = count == lanes;
-    const Vd d0 = full ? hn::LoadU(d, dx + i) : LoadPadded(d, dx + i, count);
-    const Vd d1 = full ? hn::LoadU(d, dy + i) : LoadPadded(d, dy + i, count);
-    const Vd d2 = full ? hn::LoadU(d, dz + i) : LoadPadded(d, dz + i, count);
+    const Vd d0 = LoadCount(d, dx + i, count);
+    const Vd d1 = LoadCount(d, dy + i, count);
+    const Vd d2 = LoadCount(d, dz + i, count);
     const auto finite = hn::And(hn::And(hn::IsFinite(d0), hn::IsFinite(d1)), hn::IsFinite(d2));
     // A non-finite ray is invalidInput: the scalar face says so.
     Vd outcome = hn::IfThenElse(finite, kNotConverged, kScalar);
@@ -259,17 +250,10 @@ void IntersectAlongRays(const RaySurface& surface, const InflatedSurface& inflat
     ry = hn::IfThenElse(missed, nan, ry);
     rz = hn::IfThenElse(missed, nan, rz);
     rp = hn::IfThenElse(missed, inf, rp);
-    if (full) {
-      hn::StoreU(rx, d, x + i);
-      hn::StoreU(ry, d, y + i);
-      hn::StoreU(rz, d, z + i);
-      if (precision != nullptr) hn::StoreU(rp, d, precision + i);
-    } else {
-      StorePartial(d, rx, x + i, count);
-      StorePartial(d, ry, y + i, count);
-      StorePartial(d, rz, z + i, count);
-      if (precision != nullptr) StorePartial(d, rp, precision + i, count);
-    }
+    StoreCount(d, rx, x + i, count);
+    StoreCount(d, ry, y + i, count);
+    StoreCount(d, rz, z + i, count);
+    if (precision != nullptr) StoreCount(d, rp, precision + i, count);
     if (hn::AllTrue(d, hn::Eq(outcome, kOk))) {
       static_assert(static_cast<int>(PointStatus::ok) == 0);
       MarkOk(status + i, count, hn::Lanes(d));
@@ -313,9 +297,8 @@ void IntersectLinesExactHeight(const RaySurface& surface, const InflatedSurface&
   HWY_ALIGN double okFlags[kMaxLanes];
   for (std::size_t i = 0; i < n; i += lanes) {
     const std::size_t count = std::min(lanes, n - i);
-    const bool full = count == lanes;
     const auto load = [&](const double* from) {
-      return full ? hn::LoadU(d, from + i) : LoadPadded(d, from + i, count);
+      return LoadCount(d, from + i, count);
     };
     const Vd c0 = load(cx), c1 = load(cy), c2 = load(cz);
     const Vd e0 = load(dx), e1 = load(dy), e2 = load(dz);
@@ -339,17 +322,10 @@ void IntersectLinesExactHeight(const RaySurface& surface, const InflatedSurface&
     const Vd range = hn::Max(hn::Max(hn::Abs(c0), hn::Abs(c1)), hn::Abs(c2));
     const Vd rounding = hn::Mul(roundingScale, hn::Add(range, largerAxis));
     const Vd pr = hn::IfThenElse(ok, rounding, inf);
-    if (full) {
-      hn::StoreU(px, d, x + i);
-      hn::StoreU(py, d, y + i);
-      hn::StoreU(pz, d, z + i);
-      if (precision != nullptr) hn::StoreU(pr, d, precision + i);
-    } else {
-      StorePartial(d, px, x + i, count);
-      StorePartial(d, py, y + i, count);
-      StorePartial(d, pz, z + i, count);
-      if (precision != nullptr) StorePartial(d, pr, precision + i, count);
-    }
+    StoreCount(d, px, x + i, count);
+    StoreCount(d, py, y + i, count);
+    StoreCount(d, pz, z + i, count);
+    if (precision != nullptr) StoreCount(d, pr, precision + i, count);
     if (hn::AllTrue(d, ok)) {
       MarkOk(status + i, count, hn::Lanes(d));
       continue;

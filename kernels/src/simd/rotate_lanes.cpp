@@ -36,21 +36,14 @@ void RotateVectors(const double* r, const double* inX, const double* inY, const 
   const Vd one = hn::Set(d, 1.0);
   for (std::size_t i = 0; i < n; i += lanes) {
     const std::size_t count = std::min(lanes, n - i);
-    const bool full = count == lanes;
-    const Vd x = full ? hn::LoadU(d, inX + i) : LoadPadded(d, inX + i, count);
-    const Vd y = full ? hn::LoadU(d, inY + i) : LoadPadded(d, inY + i, count);
-    const Vd z = full ? hn::LoadU(d, inZ + i) : LoadPadded(d, inZ + i, count);
+    const Vd x = LoadCount(d, inX + i, count);
+    const Vd y = LoadCount(d, inY + i, count);
+    const Vd z = LoadCount(d, inZ + i, count);
     Vd rx, ry, rz;
     rotate(x, y, z, rx, ry, rz);
-    if (full) {
-      hn::StoreU(rx, d, outX + i);
-      hn::StoreU(ry, d, outY + i);
-      hn::StoreU(rz, d, outZ + i);
-    } else {
-      StorePartial(d, rx, outX + i, count);
-      StorePartial(d, ry, outY + i, count);
-      StorePartial(d, rz, outZ + i, count);
-    }
+    StoreCount(d, rx, outX + i, count);
+    StoreCount(d, ry, outY + i, count);
+    StoreCount(d, rz, outZ + i, count);
     const auto outputOk = finite(rx, ry, rz);
     if (hn::AllTrue(d, outputOk)) {
       MarkOk(status + i, count, lanes);
