@@ -70,16 +70,57 @@ HWY_INLINE Vd GatherAt(Dd d, const double* values, Vd offset) {
   return hn::GatherIndex(d, values, index);
 }
 
+/// The stencil's samples across lanes: at[m] holds, lane by lane, the m-th of the 8 N values
+/// (node m / N, component m % N) that start at each lane's first node. Two and four lanes
+/// load each lane's samples as contiguous rows and transpose them (a gather loads element by
+/// element, and each lane's samples are adjacent in memory); wider vectors gather.
+template <int N>
+HWY_INLINE void StencilSamples(Dd d, const Stencil8& s, const double* values, Vd at[8 * N]) {
+  constexpr int kValues = 8 * N;
+#if HWY_TARGET != HWY_SCALAR  // one lane: no shuffles
+  constexpr std::size_t kLanes = hn::MaxLanes(Dd());
+  if constexpr (kLanes == 4 || kLanes == 2) {
+    HWY_ALIGN double first[kLanes];
+    hn::Store(s.firstNode, d, first);
+    const double* row[kLanes];
+    for (std::size_t k = 0; k < kLanes; ++k) {
+      row[k] = values + static_cast<std::size_t>(first[k]) * N;
+    }
+    for (int m = 0; m < kValues; m += static_cast<int>(kLanes)) {
+      if constexpr (kLanes == 4) {
+        const Vd a = hn::LoadU(d, row[0] + m), b = hn::LoadU(d, row[1] + m);
+        const Vd c = hn::LoadU(d, row[2] + m), e = hn::LoadU(d, row[3] + m);
+        const Vd ab0 = hn::InterleaveLower(d, a, b), ab1 = hn::InterleaveUpper(d, a, b);
+        const Vd ce0 = hn::InterleaveLower(d, c, e), ce1 = hn::InterleaveUpper(d, c, e);
+        at[m] = hn::ConcatLowerLower(d, ce0, ab0);
+        at[m + 1] = hn::ConcatLowerLower(d, ce1, ab1);
+        at[m + 2] = hn::ConcatUpperUpper(d, ce0, ab0);
+        at[m + 3] = hn::ConcatUpperUpper(d, ce1, ab1);
+      } else {
+        const Vd a = hn::LoadU(d, row[0] + m), b = hn::LoadU(d, row[1] + m);
+        at[m] = hn::InterleaveLower(d, a, b);
+        at[m + 1] = hn::InterleaveUpper(d, a, b);
+      }
+    }
+    return;
+  }
+#endif
+  {
+    const Vd first = hn::Mul(s.firstNode, hn::Set(d, static_cast<double>(N)));
+    for (int m = 0; m < kValues; ++m) {
+      at[m] = GatherAt(d, values, hn::Add(first, hn::Set(d, static_cast<double>(m))));
+    }
+  }
+}
+
 /// combine<N>: out[c] = sum_j weight_j value_{first + j, c}, in increasing j.
 template <int N>
 HWY_INLINE void Combine8(Dd d, const Stencil8& s, const double* values, Vd out[N]) {
-  const Vd first = hn::Mul(s.firstNode, hn::Set(d, static_cast<double>(N)));
-  for (int c = 0; c < N; ++c) out[c] = hn::Mul(s.weight[0], GatherAt(d, values + c, first));
+  Vd at[8 * N];
+  StencilSamples<N>(d, s, values, at);
+  for (int c = 0; c < N; ++c) out[c] = hn::Mul(s.weight[0], at[c]);
   for (int j = 1; j < 8; ++j) {
-    const Vd offset = hn::Add(first, hn::Set(d, static_cast<double>(j * N)));
-    for (int c = 0; c < N; ++c) {
-      out[c] = hn::Add(out[c], hn::Mul(s.weight[j], GatherAt(d, values + c, offset)));
-    }
+    for (int c = 0; c < N; ++c) out[c] = hn::Add(out[c], hn::Mul(s.weight[j], at[j * N + c]));
   }
 }
 
