@@ -76,6 +76,10 @@ TEST(PoseBatch, InterpolatePosesGivesTheScalarBitsUnderEveryTarget) {
       {"separate grids", {40, -12.0, 0.7, 8}, {25, -11.0, 1.1, 8}, false},
       {"order capped at 4", {40, -12.0, 0.7, 4}, {40, -12.0, 0.7, 4}, true},
       {"few nodes", {6, -2.0, 0.9, 8}, {3, -1.0, 2.0, 8}, false},
+      // Windows of eight that every lower-order stencil shares with its neighbours (CTX's
+      // positions have 13 nodes).
+      {"eight and thirteen nodes", {8, -2.0, 0.9, 8}, {13, -2.5, 0.6, 8}, false},
+      {"thirteen nodes, order capped at 6", {13, -2.0, 0.9, 6}, {13, -2.0, 0.9, 6}, true},
   };
   test::forEachSimdTarget([&](const std::string&) {
     for (const Case& k : cases) {

@@ -1,8 +1,9 @@
-// The pose of pose_interpolation.h as SIMD lanes across points: the order-8 Lagrange stencil
-// of each lane's time (weights from the same products in the same order, the nodes by
-// gathers), the quaternion's matrix, and the look of a focal-plane point through each lane's
-// matrix. No FMA (as every lane file), so every target gives the scalar face's bits. A lane
-// near an end of its grid (a lower order there) or with a NaN time runs the scalar face.
+// The pose of pose_interpolation.h as SIMD lanes across points: each lane's Lagrange stencil
+// (order 8 inside the grid as lanes, with the same products in the same order; the lower
+// orders near its ends from stencilAt itself), its nodes as a window of eight, the
+// quaternion's matrix, and the look of a focal-plane point through each lane's matrix. No FMA
+// (as every lane file), so every target gives the scalar face's bits. A vector with a
+// non-finite time, and grids of fewer than eight nodes, run the scalar face.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "simd/pose_lanes.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
@@ -18,21 +19,26 @@
 HWY_BEFORE_NAMESPACE();
 namespace swath::simd::HWY_NAMESPACE {
 
-/// An order-8 stencil per lane: its first node and the eight weights.
-struct Stencil8 {
-  Vd firstNode;
+/// Each lane's stencil as a window of eight nodes: the window's first node, each slot's
+/// weight, and which slots the lane's order uses (all eight in the interior of the grid; fewer
+/// near its ends, or where the grid caps the order). `used` is set only where not
+/// everySlotUsed.
+struct StencilLanes {
+  Vd window;
   Vd weight[8];
+  hn::Mask<Dd> used[8];
+  bool everySlotUsed;
 };
 
-/// stencilAt's order-8 case on every lane; `interior` says which lanes it is theirs (the others,
-/// near an end of the grid or with a NaN time, need another order: their stencil is clamped
-/// into the grid, so that the gathers stay inside it, and their results are not used). False
-/// when the grid has no order-8 stencil at all.
-HWY_INLINE bool Stencil8At(Dd d, const LagrangeGrid& g, Vd time, Stencil8& s,
-                           hn::Mask<Dd>& interior) {
-  if (g.nodes < 8 || g.orderLimit < 8) return false;
+/// stencilAt on every lane of `time` (finite times, also in `laneTimes`). The interior's
+/// order-8 weights as lanes; a vector with a lane of another order takes every lane's stencil
+/// from stencilAt itself and places it in a window inside the grid. False when the grid has
+/// fewer than eight nodes (no window fits).
+HWY_INLINE bool StencilLanesAt(Dd d, const LagrangeGrid& g, Vd time, const double* laneTimes,
+                               StencilLanes& s) {
+  if (g.nodes < 8) return false;
   const Vd f = hn::Div(hn::Sub(time, hn::Set(d, g.t0)), hn::Set(d, g.dt));
-  // clampedIndex: clamped, then truncated; a NaN lands on the last interval.
+  // clampedIndex: clamped, then truncated.
   const Vd top = hn::Set(d, static_cast<double>(g.nodes - 2));
   Vd clamped = hn::IfThenElse(hn::Lt(f, top), f, top);
   const Vd zero = hn::Zero(d);
@@ -40,24 +46,50 @@ HWY_INLINE bool Stencil8At(Dd d, const LagrangeGrid& g, Vd time, Stencil8& s,
   const Vd index = hn::Trunc(clamped);
   const Vd lowest = hn::Set(d, 3.0);
   const Vd highest = hn::Set(d, static_cast<double>(g.nodes - 5));
-  interior = hn::And(hn::Ge(index, lowest), hn::Le(index, highest));
-  const Vd tau = hn::Sub(f, index);
-  // lagrangeWeights<8>: nodes -3 ... 4.
-  Vd before[8];
-  Vd after[8];
-  before[0] = hn::Set(d, 1.0);
-  for (int j = 1; j < 8; ++j) {
-    before[j] = hn::Mul(before[j - 1], hn::Sub(tau, hn::Set(d, static_cast<double>(j - 4))));
+  const auto interior = hn::And(hn::Ge(index, lowest), hn::Le(index, highest));
+  if (g.orderLimit >= 8 && hn::AllTrue(d, interior)) {
+    // lagrangeWeights<8>: nodes -3 ... 4.
+    const Vd tau = hn::Sub(f, index);
+    Vd before[8];
+    Vd after[8];
+    before[0] = hn::Set(d, 1.0);
+    for (int j = 1; j < 8; ++j) {
+      before[j] = hn::Mul(before[j - 1], hn::Sub(tau, hn::Set(d, static_cast<double>(j - 4))));
+    }
+    after[7] = hn::Set(d, 1.0);
+    for (int j = 6; j >= 0; --j) {
+      after[j] = hn::Mul(after[j + 1], hn::Sub(tau, hn::Set(d, static_cast<double>(j - 2))));
+    }
+    const double* reciprocal = kLagrangeReciprocals.value[3];
+    for (int j = 0; j < 8; ++j) {
+      s.weight[j] = hn::Mul(hn::Mul(before[j], after[j]), hn::Set(d, reciprocal[j]));
+    }
+    s.window = hn::Sub(index, lowest);
+    s.everySlotUsed = true;
+    return true;
   }
-  after[7] = hn::Set(d, 1.0);
-  for (int j = 6; j >= 0; --j) {
-    after[j] = hn::Mul(after[j + 1], hn::Sub(tau, hn::Set(d, static_cast<double>(j - 2))));
+  const std::size_t lanes = hn::Lanes(d);
+  HWY_ALIGN double window[kMaxLanes];
+  HWY_ALIGN double weight[8][kMaxLanes];
+  HWY_ALIGN double used[8][kMaxLanes];
+  for (std::size_t k = 0; k < lanes; ++k) {
+    const Stencil one = stencilAt(g, laneTimes[k]);
+    const int first = std::clamp(one.first, 0, g.nodes - 8);
+    const int offset = one.first - first;
+    window[k] = first;
+    for (int slot = 0; slot < 8; ++slot) {
+      const int j = slot - offset;
+      const bool inStencil = j >= 0 && j < one.order;
+      weight[slot][k] = inStencil ? one.weight[j] : 0.0;
+      used[slot][k] = inStencil ? 1.0 : 0.0;
+    }
   }
-  const double* reciprocal = kLagrangeReciprocals.value[3];
-  for (int j = 0; j < 8; ++j) {
-    s.weight[j] = hn::Mul(hn::Mul(before[j], after[j]), hn::Set(d, reciprocal[j]));
+  s.window = hn::Load(d, window);
+  for (int slot = 0; slot < 8; ++slot) {
+    s.weight[slot] = hn::Load(d, weight[slot]);
+    s.used[slot] = hn::Ne(hn::Load(d, used[slot]), zero);
   }
-  s.firstNode = hn::Sub(hn::Min(hn::Max(index, lowest), highest), lowest);
+  s.everySlotUsed = false;
   return true;
 }
 
@@ -75,13 +107,13 @@ HWY_INLINE Vd GatherAt(Dd d, const double* values, Vd offset) {
 /// load each lane's samples as contiguous rows and transpose them (a gather loads element by
 /// element, and each lane's samples are adjacent in memory); wider vectors gather.
 template <int N>
-HWY_INLINE void StencilSamples(Dd d, const Stencil8& s, const double* values, Vd at[8 * N]) {
+HWY_INLINE void StencilSamples(Dd d, Vd window, const double* values, Vd at[8 * N]) {
   constexpr int kValues = 8 * N;
 #if HWY_TARGET != HWY_SCALAR  // one lane: no shuffles
   constexpr std::size_t kLanes = hn::MaxLanes(Dd());
   if constexpr (kLanes == 4 || kLanes == 2) {
     HWY_ALIGN double first[kLanes];
-    hn::Store(s.firstNode, d, first);
+    hn::Store(window, d, first);
     const double* row[kLanes];
     for (std::size_t k = 0; k < kLanes; ++k) {
       row[k] = values + static_cast<std::size_t>(first[k]) * N;
@@ -106,21 +138,34 @@ HWY_INLINE void StencilSamples(Dd d, const Stencil8& s, const double* values, Vd
   }
 #endif
   {
-    const Vd first = hn::Mul(s.firstNode, hn::Set(d, static_cast<double>(N)));
+    const Vd first = hn::Mul(window, hn::Set(d, static_cast<double>(N)));
     for (int m = 0; m < kValues; ++m) {
       at[m] = GatherAt(d, values, hn::Add(first, hn::Set(d, static_cast<double>(m))));
     }
   }
 }
 
-/// combine<N>: out[c] = sum_j weight_j value_{first + j, c}, in increasing j.
+/// combine<N>: out[c] = sum_j weight_j value_{first + j, c}, in increasing j, over the slots
+/// each lane uses. A lane's sum starts from -0, which adds exactly (-0 + x is x, signed zeros
+/// and NaNs included), so that it begins with its first used slot's product as the scalar
+/// face's does.
 template <int N>
-HWY_INLINE void Combine8(Dd d, const Stencil8& s, const double* values, Vd out[N]) {
+HWY_INLINE void Combine8(Dd d, const StencilLanes& s, const double* values, Vd out[N]) {
   Vd at[8 * N];
-  StencilSamples<N>(d, s, values, at);
-  for (int c = 0; c < N; ++c) out[c] = hn::Mul(s.weight[0], at[c]);
-  for (int j = 1; j < 8; ++j) {
-    for (int c = 0; c < N; ++c) out[c] = hn::Add(out[c], hn::Mul(s.weight[j], at[j * N + c]));
+  StencilSamples<N>(d, s.window, values, at);
+  if (s.everySlotUsed) {
+    for (int c = 0; c < N; ++c) out[c] = hn::Mul(s.weight[0], at[c]);
+    for (int j = 1; j < 8; ++j) {
+      for (int c = 0; c < N; ++c) out[c] = hn::Add(out[c], hn::Mul(s.weight[j], at[j * N + c]));
+    }
+    return;
+  }
+  for (int c = 0; c < N; ++c) out[c] = hn::Set(d, -0.0);
+  for (int j = 0; j < 8; ++j) {
+    for (int c = 0; c < N; ++c) {
+      out[c] = hn::IfThenElse(s.used[j], hn::Add(out[c], hn::Mul(s.weight[j], at[j * N + c])),
+                              out[c]);
+    }
   }
 }
 
@@ -156,7 +201,6 @@ void InterpolatePoses(const PoseEphemeris& e, const double* HWY_RESTRICT times,
       for (int j = 0; j < 4; ++j) out.q[j][k] = q[j];
     }
   };
-  HWY_ALIGN double interiorFlags[kMaxLanes];
   std::size_t i = 0;
   for (; i + lanes <= n; i += lanes) {
     const Vd t = hn::LoadU(d, times + i);
@@ -173,12 +217,10 @@ void InterpolatePoses(const PoseEphemeris& e, const double* HWY_RESTRICT times,
       }
       continue;
     }
-    Stencil8 sp, sq;
-    hn::Mask<Dd> positionsInterior, quatsInterior;
+    StencilLanes sp, sq;
     const bool vectorised =
-        Stencil8At(d, e.positionGrid, t, sp, positionsInterior) &&
-        (e.sharedStencil ? (sq = sp, quatsInterior = positionsInterior, true)
-                         : Stencil8At(d, e.quatGrid, t, sq, quatsInterior));
+        hn::AllTrue(d, hn::IsFinite(t)) && StencilLanesAt(d, e.positionGrid, t, times + i, sp) &&
+        (e.sharedStencil ? (sq = sp, true) : StencilLanesAt(d, e.quatGrid, t, times + i, sq));
     if (!vectorised) {
       for (std::size_t k = i; k < i + lanes; ++k) scalarAt(k);
       continue;
@@ -191,13 +233,6 @@ void InterpolatePoses(const PoseEphemeris& e, const double* HWY_RESTRICT times,
     for (int j = 0; j < 9; ++j) hn::StoreU(r[j], d, out.r[j] + i);
     if (keepQuats) {
       for (int j = 0; j < 4; ++j) hn::StoreU(q[j], d, out.q[j] + i);
-    }
-    const auto interior = hn::And(positionsInterior, quatsInterior);
-    if (hn::AllTrue(d, interior)) continue;
-    // Lanes of a lower order (or a NaN time): the scalar face, point by point.
-    hn::Store(hn::IfThenElseZero(interior, hn::Set(d, 1.0)), d, interiorFlags);
-    for (std::size_t k = 0; k < lanes; ++k) {
-      if (interiorFlags[k] == 0.0) scalarAt(i + k);
     }
   }
   for (; i < n; ++i) scalarAt(i);
