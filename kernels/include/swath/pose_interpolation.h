@@ -4,6 +4,8 @@
 /// matrix): the scalar face of pose_batch.h, which computes the same operations on lanes.
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace swath {
 
@@ -145,9 +147,17 @@ struct PoseEphemeris {
 };
 
 /// The interpolated position c, quaternion q and body-from-sensor matrix r (row-major, from q)
-/// at `time`.
+/// at `time`; all quiet NaN (one bit pattern) at a NaN or infinite time, whose weights would
+/// carry NaNs whose sign depends on how the compiler folded the reciprocals.
 inline void interpolatePose(const PoseEphemeris& e, double time, double c[3], double q[4],
                             double r[9]) {
+  if (!std::isfinite(time)) {
+    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+    std::fill_n(c, 3, kNaN);
+    std::fill_n(q, 4, kNaN);
+    std::fill_n(r, 9, kNaN);
+    return;
+  }
   const Stencil sp = stencilAt(e.positionGrid, time);
   combine<3>(sp, e.positions, c);
   if (e.sharedStencil) {

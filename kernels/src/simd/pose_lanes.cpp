@@ -1,7 +1,6 @@
-// The pose of pose_interpolation.h as SIMD lanes across points: each lane's Lagrange stencil
-// (order 8 inside the grid as lanes, with the same products in the same order; the lower
-// orders near its ends from stencilAt itself), its nodes as a window of eight, the
-// quaternion's matrix, and the look of a focal-plane point through each lane's matrix. No FMA
+// The pose of pose_interpolation.h as SIMD lanes across points: each lane's order-8 Lagrange
+// stencil (the same products in the same order; the lower orders near the grid's ends, lane by
+// lane, by the scalar face's stencilAt and combine), the quaternion's matrix, and the look of a focal-plane point through each lane's matrix. No FMA
 // (as every lane file), so every target gives the scalar face's bits. A vector with a
 // non-finite time, and grids of fewer than eight nodes, run the scalar face.
 #undef HWY_TARGET_INCLUDE
@@ -19,26 +18,21 @@
 HWY_BEFORE_NAMESPACE();
 namespace swath::simd::HWY_NAMESPACE {
 
-/// Each lane's stencil as a window of eight nodes: the window's first node, each slot's
-/// weight, and which slots the lane's order uses (all eight in the interior of the grid; fewer
-/// near its ends, or where the grid caps the order). `used` is set only where not
-/// everySlotUsed.
-struct StencilLanes {
-  Vd window;
+/// An order-8 stencil per lane: its first node and the eight weights.
+struct Stencil8 {
+  Vd firstNode;
   Vd weight[8];
-  hn::Mask<Dd> used[8];
-  bool everySlotUsed;
 };
 
-/// stencilAt on every lane of `time` (finite times, also in `laneTimes`). The interior's
-/// order-8 weights as lanes; a vector with a lane of another order takes every lane's stencil
-/// from stencilAt itself and places it in a window inside the grid. False when the grid has
-/// fewer than eight nodes (no window fits).
-HWY_INLINE bool StencilLanesAt(Dd d, const LagrangeGrid& g, Vd time, const double* laneTimes,
-                               StencilLanes& s) {
+/// stencilAt's order-8 case on every lane; `interior` says on which lanes it is stencilAt's
+/// (the others, near an end of the grid or where the grid caps the order, take another: their
+/// window is clamped into the grid, so that the loads stay inside it, and FixLanes replaces
+/// their values). False when the grid has fewer than eight nodes.
+HWY_INLINE bool Stencil8At(Dd d, const LagrangeGrid& g, Vd time, Stencil8& s,
+                           hn::Mask<Dd>& interior) {
   if (g.nodes < 8) return false;
   const Vd f = hn::Div(hn::Sub(time, hn::Set(d, g.t0)), hn::Set(d, g.dt));
-  // clampedIndex: clamped, then truncated.
+  // clampedIndex: clamped, then truncated (the caller keeps non-finite times out).
   const Vd top = hn::Set(d, static_cast<double>(g.nodes - 2));
   Vd clamped = hn::IfThenElse(hn::Lt(f, top), f, top);
   const Vd zero = hn::Zero(d);
@@ -46,50 +40,25 @@ HWY_INLINE bool StencilLanesAt(Dd d, const LagrangeGrid& g, Vd time, const doubl
   const Vd index = hn::Trunc(clamped);
   const Vd lowest = hn::Set(d, 3.0);
   const Vd highest = hn::Set(d, static_cast<double>(g.nodes - 5));
-  const auto interior = hn::And(hn::Ge(index, lowest), hn::Le(index, highest));
-  if (g.orderLimit >= 8 && hn::AllTrue(d, interior)) {
-    // lagrangeWeights<8>: nodes -3 ... 4.
-    const Vd tau = hn::Sub(f, index);
-    Vd before[8];
-    Vd after[8];
-    before[0] = hn::Set(d, 1.0);
-    for (int j = 1; j < 8; ++j) {
-      before[j] = hn::Mul(before[j - 1], hn::Sub(tau, hn::Set(d, static_cast<double>(j - 4))));
-    }
-    after[7] = hn::Set(d, 1.0);
-    for (int j = 6; j >= 0; --j) {
-      after[j] = hn::Mul(after[j + 1], hn::Sub(tau, hn::Set(d, static_cast<double>(j - 2))));
-    }
-    const double* reciprocal = kLagrangeReciprocals.value[3];
-    for (int j = 0; j < 8; ++j) {
-      s.weight[j] = hn::Mul(hn::Mul(before[j], after[j]), hn::Set(d, reciprocal[j]));
-    }
-    s.window = hn::Sub(index, lowest);
-    s.everySlotUsed = true;
-    return true;
+  interior = hn::And(hn::Ge(index, lowest), hn::Le(index, highest));
+  if (g.orderLimit < 8) interior = hn::And(interior, hn::Lt(index, zero));  // none
+  const Vd tau = hn::Sub(f, index);
+  // lagrangeWeights<8>: nodes -3 ... 4.
+  Vd before[8];
+  Vd after[8];
+  before[0] = hn::Set(d, 1.0);
+  for (int j = 1; j < 8; ++j) {
+    before[j] = hn::Mul(before[j - 1], hn::Sub(tau, hn::Set(d, static_cast<double>(j - 4))));
   }
-  const std::size_t lanes = hn::Lanes(d);
-  HWY_ALIGN double window[kMaxLanes];
-  HWY_ALIGN double weight[8][kMaxLanes];
-  HWY_ALIGN double used[8][kMaxLanes];
-  for (std::size_t k = 0; k < lanes; ++k) {
-    const Stencil one = stencilAt(g, laneTimes[k]);
-    const int first = std::clamp(one.first, 0, g.nodes - 8);
-    const int offset = one.first - first;
-    window[k] = first;
-    for (int slot = 0; slot < 8; ++slot) {
-      const int j = slot - offset;
-      const bool inStencil = j >= 0 && j < one.order;
-      weight[slot][k] = inStencil ? one.weight[j] : 0.0;
-      used[slot][k] = inStencil ? 1.0 : 0.0;
-    }
+  after[7] = hn::Set(d, 1.0);
+  for (int j = 6; j >= 0; --j) {
+    after[j] = hn::Mul(after[j + 1], hn::Sub(tau, hn::Set(d, static_cast<double>(j - 2))));
   }
-  s.window = hn::Load(d, window);
-  for (int slot = 0; slot < 8; ++slot) {
-    s.weight[slot] = hn::Load(d, weight[slot]);
-    s.used[slot] = hn::Ne(hn::Load(d, used[slot]), zero);
+  const double* reciprocal = kLagrangeReciprocals.value[3];
+  for (int j = 0; j < 8; ++j) {
+    s.weight[j] = hn::Mul(hn::Mul(before[j], after[j]), hn::Set(d, reciprocal[j]));
   }
-  s.everySlotUsed = false;
+  s.firstNode = hn::Sub(hn::Min(hn::Max(index, lowest), highest), lowest);
   return true;
 }
 
@@ -102,71 +71,95 @@ HWY_INLINE Vd GatherAt(Dd d, const double* values, Vd offset) {
   return hn::GatherIndex(d, values, index);
 }
 
-/// The stencil's samples across lanes: at[m] holds, lane by lane, the m-th of the 8 N values
-/// (node m / N, component m % N) that start at each lane's first node. Two and four lanes
-/// load each lane's samples as contiguous rows and transpose them (a gather loads element by
-/// element, and each lane's samples are adjacent in memory); wider vectors gather.
+/// The stencil's values from `m` on, across lanes: v[u] holds, lane by lane, the (m + u)-th of
+/// the 8 N values (node (m + u) / N, component (m + u) % N) from each lane's first node, for u
+/// below the group's size (the lanes, or one where they gather). Two and four lanes load each
+/// lane's values as contiguous rows and transpose them (a gather loads element by element, and
+/// each lane's values are adjacent in memory); other widths gather.
 template <int N>
-HWY_INLINE void StencilSamples(Dd d, Vd window, const double* values, Vd at[8 * N]) {
-  constexpr int kValues = 8 * N;
+struct StencilRows {
 #if HWY_TARGET != HWY_SCALAR  // one lane: no shuffles
-  constexpr std::size_t kLanes = hn::MaxLanes(Dd());
-  if constexpr (kLanes == 4 || kLanes == 2) {
-    HWY_ALIGN double first[kLanes];
-    hn::Store(window, d, first);
-    const double* row[kLanes];
-    for (std::size_t k = 0; k < kLanes; ++k) {
-      row[k] = values + static_cast<std::size_t>(first[k]) * N;
-    }
-    for (int m = 0; m < kValues; m += static_cast<int>(kLanes)) {
-      if constexpr (kLanes == 4) {
-        const Vd a = hn::LoadU(d, row[0] + m), b = hn::LoadU(d, row[1] + m);
-        const Vd c = hn::LoadU(d, row[2] + m), e = hn::LoadU(d, row[3] + m);
-        const Vd ab0 = hn::InterleaveLower(d, a, b), ab1 = hn::InterleaveUpper(d, a, b);
-        const Vd ce0 = hn::InterleaveLower(d, c, e), ce1 = hn::InterleaveUpper(d, c, e);
-        at[m] = hn::ConcatLowerLower(d, ce0, ab0);
-        at[m + 1] = hn::ConcatLowerLower(d, ce1, ab1);
-        at[m + 2] = hn::ConcatUpperUpper(d, ce0, ab0);
-        at[m + 3] = hn::ConcatUpperUpper(d, ce1, ab1);
-      } else {
-        const Vd a = hn::LoadU(d, row[0] + m), b = hn::LoadU(d, row[1] + m);
-        at[m] = hn::InterleaveLower(d, a, b);
-        at[m + 1] = hn::InterleaveUpper(d, a, b);
-      }
-    }
-    return;
-  }
+  static constexpr std::size_t kLanes = hn::MaxLanes(Dd());
+  static constexpr int kGroup = kLanes == 4 || kLanes == 2 ? static_cast<int>(kLanes) : 1;
+#else
+  static constexpr int kGroup = 1;
 #endif
-  {
-    const Vd first = hn::Mul(window, hn::Set(d, static_cast<double>(N)));
-    for (int m = 0; m < kValues; ++m) {
-      at[m] = GatherAt(d, values, hn::Add(first, hn::Set(d, static_cast<double>(m))));
+
+  StencilRows(Dd d, Vd firstNode, const double* values) : values_(values) {
+    if constexpr (kGroup > 1) {
+      HWY_ALIGN double first[kMaxLanes];
+      hn::Store(firstNode, d, first);
+      for (int k = 0; k < kGroup; ++k) row_[k] = values + static_cast<std::size_t>(first[k]) * N;
+    } else {
+      first_ = hn::Mul(firstNode, hn::Set(d, static_cast<double>(N)));
+    }
+  }
+
+  HWY_INLINE void load(Dd d, int m, Vd v[]) const {
+#if HWY_TARGET != HWY_SCALAR
+    if constexpr (kGroup == 4) {
+      const Vd a = hn::LoadU(d, row_[0] + m), b = hn::LoadU(d, row_[1] + m);
+      const Vd c = hn::LoadU(d, row_[2] + m), e = hn::LoadU(d, row_[3] + m);
+      const Vd ab0 = hn::InterleaveLower(d, a, b), ab1 = hn::InterleaveUpper(d, a, b);
+      const Vd ce0 = hn::InterleaveLower(d, c, e), ce1 = hn::InterleaveUpper(d, c, e);
+      v[0] = hn::ConcatLowerLower(d, ce0, ab0);
+      v[1] = hn::ConcatLowerLower(d, ce1, ab1);
+      v[2] = hn::ConcatUpperUpper(d, ce0, ab0);
+      v[3] = hn::ConcatUpperUpper(d, ce1, ab1);
+      return;
+    } else if constexpr (kGroup == 2) {
+      const Vd a = hn::LoadU(d, row_[0] + m), b = hn::LoadU(d, row_[1] + m);
+      v[0] = hn::InterleaveLower(d, a, b);
+      v[1] = hn::InterleaveUpper(d, a, b);
+      return;
+    }
+#endif
+    v[0] = GatherAt(d, values_, hn::Add(first_, hn::Set(d, static_cast<double>(m))));
+  }
+
+ private:
+  const double* values_;
+  const double* row_[4] = {};
+  Vd first_;
+};
+
+/// combine<N>: out[c] = sum_j weight_j value_{first + j, c}, in increasing j; each group of
+/// values is used as it is loaded, so that few vectors are live (the unrolled loops make every
+/// index a constant).
+template <int N>
+HWY_INLINE void Combine8(Dd d, const Stencil8& s, const double* values, Vd out[N]) {
+  using Rows = StencilRows<N>;
+  constexpr int kGroup = Rows::kGroup;
+  const Rows rows(d, s.firstNode, values);
+#pragma GCC unroll 32
+  for (int m = 0; m < 8 * N; m += kGroup) {
+    Vd v[kGroup];
+    rows.load(d, m, v);
+#pragma GCC unroll 4
+    for (int u = 0; u < kGroup; ++u) {
+      const int j = (m + u) / N, c = (m + u) % N;
+      out[c] = j == 0 ? hn::Mul(s.weight[0], v[u]) : hn::Add(out[c], hn::Mul(s.weight[j], v[u]));
     }
   }
 }
 
-/// combine<N>: out[c] = sum_j weight_j value_{first + j, c}, in increasing j, over the slots
-/// each lane uses. A lane's sum starts from -0, which adds exactly (-0 + x is x, signed zeros
-/// and NaNs included), so that it begins with its first used slot's product as the scalar
-/// face's does.
+/// The lanes outside `interior` of out: stencilAt and combine<N>, the scalar face, lane by
+/// lane (their order is not 8).
 template <int N>
-HWY_INLINE void Combine8(Dd d, const StencilLanes& s, const double* values, Vd out[N]) {
-  Vd at[8 * N];
-  StencilSamples<N>(d, s.window, values, at);
-  if (s.everySlotUsed) {
-    for (int c = 0; c < N; ++c) out[c] = hn::Mul(s.weight[0], at[c]);
-    for (int j = 1; j < 8; ++j) {
-      for (int c = 0; c < N; ++c) out[c] = hn::Add(out[c], hn::Mul(s.weight[j], at[j * N + c]));
-    }
-    return;
+HWY_INLINE void FixLanes(Dd d, const LagrangeGrid& g, const double* laneTimes,
+                         hn::Mask<Dd> interior, const double* values, Vd out[N]) {
+  const std::size_t lanes = hn::Lanes(d);
+  HWY_ALIGN double flags[kMaxLanes];
+  HWY_ALIGN double lane[N][kMaxLanes];
+  hn::Store(hn::IfThenElseZero(interior, hn::Set(d, 1.0)), d, flags);
+  for (int c = 0; c < N; ++c) hn::Store(out[c], d, lane[c]);
+  for (std::size_t k = 0; k < lanes; ++k) {
+    if (flags[k] != 0.0) continue;
+    double v[N];
+    combine<N>(stencilAt(g, laneTimes[k]), values, v);
+    for (int c = 0; c < N; ++c) lane[c][k] = v[c];
   }
-  for (int c = 0; c < N; ++c) out[c] = hn::Set(d, -0.0);
-  for (int j = 0; j < 8; ++j) {
-    for (int c = 0; c < N; ++c) {
-      out[c] = hn::IfThenElse(s.used[j], hn::Add(out[c], hn::Mul(s.weight[j], at[j * N + c])),
-                              out[c]);
-    }
-  }
+  for (int c = 0; c < N; ++c) out[c] = hn::Load(d, lane[c]);
 }
 
 /// matrixFromQuat, term for term.
@@ -217,17 +210,27 @@ void InterpolatePoses(const PoseEphemeris& e, const double* HWY_RESTRICT times,
       }
       continue;
     }
-    StencilLanes sp, sq;
+    Stencil8 sp, sq;
+    hn::Mask<Dd> positionsInterior, quatsInterior;
     const bool vectorised =
-        hn::AllTrue(d, hn::IsFinite(t)) && StencilLanesAt(d, e.positionGrid, t, times + i, sp) &&
-        (e.sharedStencil ? (sq = sp, true) : StencilLanesAt(d, e.quatGrid, t, times + i, sq));
+        hn::AllTrue(d, hn::IsFinite(t)) &&
+        Stencil8At(d, e.positionGrid, t, sp, positionsInterior) &&
+        (e.sharedStencil ? (sq = sp, quatsInterior = positionsInterior, true)
+                         : Stencil8At(d, e.quatGrid, t, sq, quatsInterior));
     if (!vectorised) {
       for (std::size_t k = i; k < i + lanes; ++k) scalarAt(k);
       continue;
     }
     Vd c[3], q[4], r[9];
     Combine8<3>(d, sp, e.positions, c);
+    if (!hn::AllTrue(d, positionsInterior)) {
+      FixLanes<3>(d, e.positionGrid, times + i, positionsInterior, e.positions, c);
+    }
     Combine8<4>(d, sq, e.quats, q);
+    if (!hn::AllTrue(d, quatsInterior)) {
+      FixLanes<4>(d, e.sharedStencil ? e.positionGrid : e.quatGrid, times + i, quatsInterior,
+                  e.quats, q);
+    }
     MatrixFromQuat(d, q, r);
     for (int k = 0; k < 3; ++k) hn::StoreU(c[k], d, out.c[k] + i);
     for (int j = 0; j < 9; ++j) hn::StoreU(r[j], d, out.r[j] + i);
