@@ -54,9 +54,7 @@ void imageToGroundChunk(const LineScanModel& m, const RaySurface& surface, std::
   static constexpr double kZeros[kChunk] = {};
   const LineScanState& st = m.state();
   double times[kChunk];
-  for (std::size_t k = 0; k < count; ++k) {
-    times[k] = line_scan::lineTime(st, pixels.line[first + k]);
-  }
+  line_scan::lineTimes(st, pixels.line.data() + first, times, count);
   double c[3][kChunk];
   double r[9][kChunk];
   interpolatePosesBatch(m.poseEphemeris(), {times, count},

@@ -40,6 +40,20 @@ inline double lineTime(const LineScanState& st, double line) {
   return row.startTimeS + row.integrationTimeS * (line - row.startLine + 0.5);
 }
 
+/// lineTime of n lines; a one-row table (most images) as one loop that g++ vectorises, the
+/// same expression.
+inline void lineTimes(const LineScanState& st, const double* lines, double* times,
+                      std::size_t n) {
+  if (st.lineScanRate.size() != 1) {
+    for (std::size_t k = 0; k < n; ++k) times[k] = lineTime(st, lines[k]);
+    return;
+  }
+  const LineScanRate row = st.lineScanRate.front();
+  for (std::size_t k = 0; k < n; ++k) {
+    times[k] = row.startTimeS + row.integrationTimeS * (lines[k] - row.startLine + 0.5);
+  }
+}
+
 struct Pose {
   double c[3];
   double q[4];

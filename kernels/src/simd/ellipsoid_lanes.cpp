@@ -59,22 +59,21 @@ void EllipsoidHeights(double semiMajor, double semiMinor, double desiredPrecisio
   const auto all = hn::FirstN(d, lanes);
   HWY_ALIGN double regularFlags[kMaxLanes];
   HWY_ALIGN double convergedFlags[kMaxLanes];
-  for (std::size_t i = 0; i < n; i += lanes) {
-    const std::size_t count = std::min(lanes, n - i);
+  ForEachVector(d, n, [&](std::size_t i, std::size_t count) SWATH_LANE_BODY {
     const Vd x = LoadCount(d, px + i, count);
     const Vd y = LoadCount(d, py + i, count);
     const Vd z = LoadCount(d, pz + i, count);
     const FootLanes foot = MeridianFoot(m, x, y, z, target, maxIterations, all);
     if (hn::AllFalse(d, foot.regular)) {
       for (std::size_t j = 0; j < count; ++j) scalarPoint(i + j);
-      continue;
+      return;
     }
     StoreCount(d, foot.height, heights + i, count);
     if (achieved != nullptr) StoreCount(d, foot.achieved, achieved + i, count);
     if (hn::AllTrue(d, hn::And(foot.regular, foot.converged))) {
       static_assert(static_cast<int>(PointStatus::ok) == 0);
       MarkOk(status + i, count, hn::Lanes(d));
-      continue;
+      return;
     }
     hn::Store(hn::IfThenElseZero(foot.regular, m.one), d, regularFlags);
     hn::Store(hn::IfThenElseZero(foot.converged, m.one), d, convergedFlags);
@@ -85,7 +84,7 @@ void EllipsoidHeights(double semiMajor, double semiMinor, double desiredPrecisio
         status[i + j] = convergedFlags[j] != 0.0 ? PointStatus::ok : PointStatus::notConverged;
       }
     }
-  }
+  });
 }
 
 /// sin_cos.h's sinCos for angles within its polynomial range, operation for operation.
@@ -139,14 +138,12 @@ void BodyFromGeodetic(double semiMajor, double semiMinor, const double* HWY_REST
                       double* HWY_RESTRICT px, double* HWY_RESTRICT py, double* HWY_RESTRICT pz,
                       PointStatus* HWY_RESTRICT status, std::size_t n) {
   const Dd d;
-  const std::size_t lanes = hn::Lanes(d);
   const Vd a = hn::Set(d, semiMajor), b = hn::Set(d, semiMinor);
   const Vd aa = hn::Set(d, semiMajor * semiMajor), bb = hn::Set(d, semiMinor * semiMinor);
   const Vd range = hn::Set(d, kSinCosPolynomialRange);
   const Vd one = hn::Set(d, 1.0);
   HWY_ALIGN double polynomialFlags[kMaxLanes];
-  for (std::size_t i = 0; i < n; i += lanes) {
-    const std::size_t count = std::min(lanes, n - i);
+  ForEachVector(d, n, [&](std::size_t i, std::size_t count) SWATH_LANE_BODY {
     const Vd vlat = LoadCount(d, lat + i, count);
     const Vd vlon = LoadCount(d, lon + i, count);
     const Vd vh = LoadCount(d, h + i, count);
@@ -170,7 +167,7 @@ void BodyFromGeodetic(double semiMajor, double semiMinor, const double* HWY_REST
     if (hn::AllTrue(d, hn::And(polynomial, finite))) {
       static_assert(static_cast<int>(PointStatus::ok) == 0);
       MarkOk(status + i, count, hn::Lanes(d));
-      continue;
+      return;
     }
     hn::Store(hn::IfThenElseZero(polynomial, one), d, polynomialFlags);
     for (std::size_t j = 0; j < count; ++j) {
@@ -183,7 +180,7 @@ void BodyFromGeodetic(double semiMajor, double semiMinor, const double* HWY_REST
       }
       status[k] = closedFormStatus(finite3(lat[k], lon[k], h[k]), finite3(px[k], py[k], pz[k]));
     }
-  }
+  });
 }
 
 }  // namespace swath::simd::HWY_NAMESPACE

@@ -55,6 +55,21 @@ HWY_INLINE hn::Vec<D> LoadCount(D d, const double* from, std::size_t count) {
   return count == hn::Lanes(d) ? hn::LoadU(d, from) : LoadPadded(d, from, count);
 }
 
+/// body(i, count) for the vectors of [0, n): each whole one with count == Lanes(d) (a constant
+/// on fixed-width targets, so that LoadCount and StoreCount become plain loads and stores: a
+/// loop of only min(lanes, n - i) kept the padded path's index arithmetic in every vector),
+/// then the last, partial one. `body` is a lambda declared SWATH_LANE_BODY, so that both calls
+/// inline it.
+#define SWATH_LANE_BODY __attribute__((always_inline))
+template <class D, class Body>
+HWY_INLINE void ForEachVector(D d, std::size_t n, const Body& body) {
+  const std::size_t lanes = hn::Lanes(d);
+  std::size_t i = 0;
+  for (; i + lanes <= n; i += lanes) body(i, lanes);
+  // min: n - i is below lanes here, but g++ sees it only so (flags stored a vector at a time).
+  if (i < n) body(i, std::min(n - i, lanes));
+}
+
 /// The first `count` lanes of `v` to `to`: a whole vector's store, or StorePartial.
 template <class D>
 HWY_INLINE void StoreCount(D d, hn::Vec<D> v, double* to, std::size_t count) {

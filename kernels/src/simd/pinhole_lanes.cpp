@@ -23,7 +23,6 @@ void PinholeProject(const double* c, const double* r, double focalLength,
                     double* HWY_RESTRICT focalY, PointStatus* HWY_RESTRICT status,
                     std::size_t n) {
   const Dd d;
-  const std::size_t lanes = hn::Lanes(d);
   const Vd cx = hn::Set(d, c[0]), cy = hn::Set(d, c[1]), cz = hn::Set(d, c[2]);
   Vd m[9];
   for (int j = 0; j < 9; ++j) m[j] = hn::Set(d, r[j]);
@@ -35,9 +34,7 @@ void PinholeProject(const double* c, const double* r, double focalLength,
   std::memset(static_cast<void*>(status), 0, n * sizeof(PointStatus));
   const Vd invalidInput = hn::Set(d, static_cast<double>(PointStatus::invalidInput));
   const Vd outOfDomain = hn::Set(d, static_cast<double>(PointStatus::outOfDomain));
-  HWY_ALIGN double code[kMaxLanes];
-  for (std::size_t i = 0; i < n; i += lanes) {
-    const std::size_t count = std::min(lanes, n - i);
+  ForEachVector(d, n, [&](std::size_t i, std::size_t count) SWATH_LANE_BODY {
     const Vd px = hn::Sub(LoadCount(d, x + i, count), cx);
     const Vd py = hn::Sub(LoadCount(d, y + i, count), cy);
     const Vd pz = hn::Sub(LoadCount(d, z + i, count), cz);
@@ -50,13 +47,14 @@ void PinholeProject(const double* c, const double* r, double focalLength,
     const Vd uy = hn::IfThenElseZero(seen, hn::Div(hn::Mul(f, vy), vz));
     StoreCount(d, ux, focalX + i, count);
     StoreCount(d, uy, focalY + i, count);
-    if (hn::AllTrue(d, seen)) continue;
+    if (hn::AllTrue(d, seen)) return;
+    HWY_ALIGN double code[kMaxLanes];
     hn::Store(hn::IfThenElse(finite, hn::IfThenZeroElse(seen, outOfDomain), invalidInput), d,
               code);
     for (std::size_t k = 0; k < count; ++k) {
       status[i + k] = static_cast<PointStatus>(static_cast<int>(code[k]));
     }
-  }
+  });
 }
 
 }  // namespace swath::simd::HWY_NAMESPACE

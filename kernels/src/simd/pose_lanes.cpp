@@ -1,8 +1,9 @@
 // The pose of pose_interpolation.h as SIMD lanes across points: each lane's order-8 Lagrange
 // stencil (the same products in the same order; the lower orders near the grid's ends, lane by
-// lane, by the scalar face's stencilAt and combine), the quaternion's matrix, and the look of a focal-plane point through each lane's matrix. No FMA
-// (as every lane file), so every target gives the scalar face's bits. A vector with a
-// non-finite time, and grids of fewer than eight nodes, run the scalar face.
+// lane, by the scalar face's stencilAt and combine), the quaternion's matrix, and the look of a
+// focal-plane point through each lane's matrix. No FMA (as every lane file), so every target
+// gives the scalar face's bits. A vector with a non-finite time, and grids of fewer than eight
+// nodes, run the scalar face.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "simd/pose_lanes.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
@@ -14,6 +15,8 @@
 
 #include <swath/pose_batch.h>
 #include <swath/simd_target.h>
+
+#include <cstdint>
 
 HWY_BEFORE_NAMESPACE();
 namespace swath::simd::HWY_NAMESPACE {
@@ -89,7 +92,8 @@ struct StencilRows {
     if constexpr (kGroup > 1) {
       HWY_ALIGN double first[kMaxLanes];
       hn::Store(firstNode, d, first);
-      for (int k = 0; k < kGroup; ++k) row_[k] = values + static_cast<std::size_t>(first[k]) * N;
+      // Signed: the unsigned conversion takes a comparison and a branch a lane.
+      for (int k = 0; k < kGroup; ++k) row_[k] = values + static_cast<std::int64_t>(first[k]) * N;
     } else {
       first_ = hn::Mul(firstNode, hn::Set(d, static_cast<double>(N)));
     }
@@ -245,28 +249,25 @@ void BodyLooks(double zDirection, double focalLengthMm, const double* HWY_RESTRI
                const double* HWY_RESTRICT uy, const double* const* r, double* HWY_RESTRICT dirX,
                double* HWY_RESTRICT dirY, double* HWY_RESTRICT dirZ, std::size_t n) {
   const Dd d;
-  const std::size_t lanes = hn::Lanes(d);
   const Vd zd = hn::Set(d, zDirection);
   const Vd lz = hn::Set(d, -focalLengthMm);
   const Vd one = hn::Set(d, 1.0);
-  for (std::size_t i = 0; i < n; i += lanes) {
-    const std::size_t count = std::min(lanes, n - i);
-    const auto load = [&](const double* from) {
-      return LoadCount(d, from + i, count);
-    };
+  const double* const m[9] = {r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8]};
+  double* const dir[3] = {dirX, dirY, dirZ};
+  ForEachVector(d, n, [&](std::size_t i, std::size_t count) SWATH_LANE_BODY {
+    const auto load = [&](const double* from) { return LoadCount(d, from + i, count); };
     const Vd lx = hn::Mul(hn::Neg(load(ux)), zd);
     const Vd ly = hn::Mul(hn::Neg(load(uy)), zd);
     const Vd inv = hn::Div(
         one, hn::Sqrt(hn::Add(hn::Add(hn::Mul(lx, lx), hn::Mul(ly, ly)), hn::Mul(lz, lz))));
     const Vd look[3] = {hn::Mul(lx, inv), hn::Mul(ly, inv), hn::Mul(lz, inv)};
-    double* const dir[3] = {dirX, dirY, dirZ};
     for (int row = 0; row < 3; ++row) {
-      const Vd v = hn::Add(hn::Add(hn::Mul(load(r[3 * row]), look[0]),
-                                   hn::Mul(load(r[3 * row + 1]), look[1])),
-                           hn::Mul(load(r[3 * row + 2]), look[2]));
+      const Vd v = hn::Add(hn::Add(hn::Mul(load(m[3 * row]), look[0]),
+                                   hn::Mul(load(m[3 * row + 1]), look[1])),
+                           hn::Mul(load(m[3 * row + 2]), look[2]));
       StoreCount(d, v, dir[row] + i, count);
     }
-  }
+  });
 }
 
 }  // namespace swath::simd::HWY_NAMESPACE

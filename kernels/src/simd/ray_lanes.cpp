@@ -28,7 +28,6 @@ void IntersectExactHeight(const RaySurface& surface, const InflatedSurface& infl
                           double* HWY_RESTRICT precision, PointStatus* HWY_RESTRICT status,
                           std::size_t n) {
   const Dd d;
-  const std::size_t lanes = hn::Lanes(d);
   const Vd c0 = hn::Set(d, c[0]), c1 = hn::Set(d, c[1]), c2 = hn::Set(d, c[2]);
   const Vd k = hn::Set(d, inflated.k);
   const Vd rr = hn::Set(d, inflated.radius * inflated.radius);
@@ -38,8 +37,7 @@ void IntersectExactHeight(const RaySurface& surface, const InflatedSurface& infl
   const Vd rounding = hn::Set(d, surface.roundingM);
   HWY_ALIGN double finiteFlags[kMaxLanes];
   HWY_ALIGN double okFlags[kMaxLanes];
-  for (std::size_t i = 0; i < n; i += lanes) {
-    const std::size_t count = std::min(lanes, n - i);
+  ForEachVector(d, n, [&](std::size_t i, std::size_t count) SWATH_LANE_BODY {
     const Vd d0 = LoadCount(d, dx + i, count);
     const Vd d1 = LoadCount(d, dy + i, count);
     const Vd d2 = LoadCount(d, dz + i, count);
@@ -78,7 +76,7 @@ void IntersectExactHeight(const RaySurface& surface, const InflatedSurface& infl
     if (hn::AllTrue(d, ok)) {
       static_assert(static_cast<int>(PointStatus::ok) == 0);
       MarkOk(status + i, count, hn::Lanes(d));
-      continue;
+      return;
     }
     hn::Store(hn::IfThenElseZero(finite, one), d, finiteFlags);
     hn::Store(hn::IfThenElseZero(ok, one), d, okFlags);
@@ -87,7 +85,7 @@ void IntersectExactHeight(const RaySurface& surface, const InflatedSurface& infl
                       : okFlags[j] != 0.0   ? PointStatus::ok
                                             : PointStatus::noIntersection;
     }
-  }
+  });
 }
 
 /// detail::ellipsoidRoots on lanes, term for term: `hit` where the ray meets |p|_K = r.
@@ -139,7 +137,6 @@ void IntersectAlongRays(const RaySurface& surface, const InflatedSurface& inflat
   }
   constexpr double kEps = std::numeric_limits<double>::epsilon();
   const Dd d;
-  const std::size_t lanes = hn::Lanes(d);
   const MeridianLanes m(a, b);
   const bool above = surface.sensorHeightM > h;
   const Vd side = hn::Set(d, above ? -1.0 : 1.0);
@@ -159,8 +156,7 @@ void IntersectAlongRays(const RaySurface& surface, const InflatedSurface& inflat
   const Vd kOk = zero, kMiss = one, kNotConverged = hn::Set(d, 2.0), kScalar = hn::Set(d, 3.0);
   HWY_ALIGN double outcomes[kMaxLanes];
 
-  for (std::size_t i = 0; i < n; i += lanes) {
-    const std::size_t count = std::min(lanes, n - i);
+  ForEachVector(d, n, [&](std::size_t i, std::size_t count) SWATH_LANE_BODY {
     const Vd d0 = LoadCount(d, dx + i, count);
     const Vd d1 = LoadCount(d, dy + i, count);
     const Vd d2 = LoadCount(d, dz + i, count);
@@ -257,7 +253,7 @@ void IntersectAlongRays(const RaySurface& surface, const InflatedSurface& inflat
     if (hn::AllTrue(d, hn::Eq(outcome, kOk))) {
       static_assert(static_cast<int>(PointStatus::ok) == 0);
       MarkOk(status + i, count, hn::Lanes(d));
-      continue;
+      return;
     }
     hn::Store(outcome, d, outcomes);
     for (std::size_t j = 0; j < count; ++j) {
@@ -269,7 +265,7 @@ void IntersectAlongRays(const RaySurface& surface, const InflatedSurface& inflat
                                              : PointStatus::notConverged;
       }
     }
-  }
+  });
 }
 
 /// intersectLineAtHeight at an exact height, each line from its own origin: the sensor above
@@ -284,7 +280,6 @@ void IntersectLinesExactHeight(const RaySurface& surface, const InflatedSurface&
                                double* HWY_RESTRICT z, double* HWY_RESTRICT precision,
                                PointStatus* HWY_RESTRICT status, std::size_t n) {
   const Dd d;
-  const std::size_t lanes = hn::Lanes(d);
   const Vd k = hn::Set(d, inflated.k);
   const Vd radius = hn::Set(d, inflated.radius);
   const Vd rr = hn::Set(d, inflated.radius * inflated.radius);
@@ -295,8 +290,7 @@ void IntersectLinesExactHeight(const RaySurface& surface, const InflatedSurface&
   const Vd largerAxis = hn::Set(d, std::max(surface.semiMajorM, surface.semiMinorM));
   HWY_ALIGN double finiteFlags[kMaxLanes];
   HWY_ALIGN double okFlags[kMaxLanes];
-  for (std::size_t i = 0; i < n; i += lanes) {
-    const std::size_t count = std::min(lanes, n - i);
+  ForEachVector(d, n, [&](std::size_t i, std::size_t count) SWATH_LANE_BODY {
     const auto load = [&](const double* from) {
       return LoadCount(d, from + i, count);
     };
@@ -328,7 +322,7 @@ void IntersectLinesExactHeight(const RaySurface& surface, const InflatedSurface&
     if (precision != nullptr) StoreCount(d, pr, precision + i, count);
     if (hn::AllTrue(d, ok)) {
       MarkOk(status + i, count, hn::Lanes(d));
-      continue;
+      return;
     }
     hn::Store(hn::IfThenElseZero(finite, one), d, finiteFlags);
     hn::Store(hn::IfThenElseZero(ok, one), d, okFlags);
@@ -337,7 +331,7 @@ void IntersectLinesExactHeight(const RaySurface& surface, const InflatedSurface&
                       : okFlags[j] != 0.0   ? PointStatus::ok
                                             : PointStatus::noIntersection;
     }
-  }
+  });
 }
 
 }  // namespace swath::simd::HWY_NAMESPACE

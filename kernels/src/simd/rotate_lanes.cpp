@@ -34,8 +34,7 @@ void RotateVectors(const double* r, const double* inX, const double* inY, const 
   HWY_ALIGN double inputFinite[kMaxLanes];
   HWY_ALIGN double outputFinite[kMaxLanes];
   const Vd one = hn::Set(d, 1.0);
-  for (std::size_t i = 0; i < n; i += lanes) {
-    const std::size_t count = std::min(lanes, n - i);
+  ForEachVector(d, n, [&](std::size_t i, std::size_t count) SWATH_LANE_BODY {
     const Vd x = LoadCount(d, inX + i, count);
     const Vd y = LoadCount(d, inY + i, count);
     const Vd z = LoadCount(d, inZ + i, count);
@@ -47,7 +46,7 @@ void RotateVectors(const double* r, const double* inX, const double* inY, const 
     const auto outputOk = finite(rx, ry, rz);
     if (hn::AllTrue(d, outputOk)) {
       MarkOk(status + i, count, lanes);
-      continue;
+      return;
     }
     // The input's finiteness from the registers: the output may have overwritten it.
     hn::Store(hn::IfThenElseZero(finite(x, y, z), one), d, inputFinite);
@@ -55,7 +54,7 @@ void RotateVectors(const double* r, const double* inX, const double* inY, const 
     for (std::size_t j = 0; j < count; ++j) {
       status[i + j] = closedFormStatus(inputFinite[j] != 0.0, outputFinite[j] != 0.0);
     }
-  }
+  });
 }
 
 }  // namespace swath::simd::HWY_NAMESPACE
