@@ -21,10 +21,11 @@
 HWY_BEFORE_NAMESPACE();
 namespace swath::simd::HWY_NAMESPACE {
 
-/// An order-8 stencil per lane: its first node and the eight weights.
+/// An order-8 stencil per lane: its first node and the eight weights (in memory: each is read
+/// as an operand where it is used, rather than spilled and reloaded by the register allocator).
 struct Stencil8 {
   Vd firstNode;
-  Vd weight[8];
+  HWY_ALIGN double weight[8][kMaxLanes];
 };
 
 /// stencilAt's order-8 case on every lane; `interior` says on which lanes it is stencilAt's
@@ -59,7 +60,7 @@ HWY_INLINE bool Stencil8At(Dd d, const LagrangeGrid& g, Vd time, Stencil8& s,
   }
   const double* reciprocal = kLagrangeReciprocals.value[3];
   for (int j = 0; j < 8; ++j) {
-    s.weight[j] = hn::Mul(hn::Mul(before[j], after[j]), hn::Set(d, reciprocal[j]));
+    hn::Store(hn::Mul(hn::Mul(before[j], after[j]), hn::Set(d, reciprocal[j])), d, s.weight[j]);
   }
   s.firstNode = hn::Sub(hn::Min(hn::Max(index, lowest), highest), lowest);
   return true;
@@ -142,7 +143,8 @@ HWY_INLINE void Combine8(Dd d, const Stencil8& s, const double* values, Vd out[N
 #pragma GCC unroll 4
     for (int u = 0; u < kGroup; ++u) {
       const int j = (m + u) / N, c = (m + u) % N;
-      out[c] = j == 0 ? hn::Mul(s.weight[0], v[u]) : hn::Add(out[c], hn::Mul(s.weight[j], v[u]));
+      const Vd w = hn::Load(d, s.weight[j]);
+      out[c] = j == 0 ? hn::Mul(w, v[u]) : hn::Add(out[c], hn::Mul(w, v[u]));
     }
   }
 }
@@ -214,13 +216,14 @@ void InterpolatePoses(const PoseEphemeris& e, const double* HWY_RESTRICT times,
       }
       continue;
     }
-    Stencil8 sp, sq;
+    Stencil8 sp, ownQuatStencil;
     hn::Mask<Dd> positionsInterior, quatsInterior;
     const bool vectorised =
         hn::AllTrue(d, hn::IsFinite(t)) &&
         Stencil8At(d, e.positionGrid, t, sp, positionsInterior) &&
-        (e.sharedStencil ? (sq = sp, quatsInterior = positionsInterior, true)
-                         : Stencil8At(d, e.quatGrid, t, sq, quatsInterior));
+        (e.sharedStencil ? (quatsInterior = positionsInterior, true)
+                         : Stencil8At(d, e.quatGrid, t, ownQuatStencil, quatsInterior));
+    const Stencil8& sq = e.sharedStencil ? sp : ownQuatStencil;
     if (!vectorised) {
       for (std::size_t k = i; k < i + lanes; ++k) scalarAt(k);
       continue;
