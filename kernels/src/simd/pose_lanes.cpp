@@ -21,19 +21,44 @@
 HWY_BEFORE_NAMESPACE();
 namespace swath::simd::HWY_NAMESPACE {
 
-/// An order-8 stencil per lane: its first node and the eight weights (in memory: each is read
-/// as an operand where it is used, rather than spilled and reloaded by the register allocator).
+/// Every lane's stencil in a window of eight nodes from `firstNode`: each slot's weight, and,
+/// unless everySlotUsed, which slots a lane uses (all ones, or zero): a lane of order O < 8
+/// near the grid's start uses the first O, near its end the last O. In memory: each is read as
+/// an operand where it is used, rather than spilled and reloaded by the register allocator.
 struct Stencil8 {
   Vd firstNode;
+  bool everySlotUsed = true;
   HWY_ALIGN double weight[8][kMaxLanes];
+  HWY_ALIGN double used[8][kMaxLanes];
 };
 
-/// stencilAt's order-8 case on every lane; `interior` says on which lanes it is stencilAt's
-/// (the others, near an end of the grid or where the grid caps the order, take another: their
-/// window is clamped into the grid, so that the loads stay inside it, and FixLanes replaces
-/// their values). False when the grid has fewer than eight nodes.
+/// lagrangeWeights<O> on every lane: the same products in the same order.
+template <int O>
+HWY_INLINE void LagrangeWeightLanes(Dd d, Vd tau, Vd weight[O]) {
+  constexpr int kFirstNode = 1 - O / 2;
+  Vd before[O];
+  Vd after[O];
+  before[0] = hn::Set(d, 1.0);
+  for (int j = 1; j < O; ++j) {
+    before[j] = hn::Mul(before[j - 1],
+                        hn::Sub(tau, hn::Set(d, static_cast<double>(kFirstNode + (j - 1)))));
+  }
+  after[O - 1] = hn::Set(d, 1.0);
+  for (int j = O - 2; j >= 0; --j) {
+    after[j] = hn::Mul(after[j + 1],
+                       hn::Sub(tau, hn::Set(d, static_cast<double>(kFirstNode + (j + 1)))));
+  }
+  const double* reciprocal = kLagrangeReciprocals.value[O / 2 - 1];
+  for (int j = 0; j < O; ++j) {
+    weight[j] = hn::Mul(hn::Mul(before[j], after[j]), hn::Set(d, reciprocal[j]));
+  }
+}
+
+/// stencilAt on every lane, in a window of eight nodes inside the grid. `covered` says which
+/// lanes it gives: all, but none where the grid caps the order below 8 (FixLanes computes
+/// them). False when the grid has fewer than eight nodes.
 HWY_INLINE bool Stencil8At(Dd d, const LagrangeGrid& g, Vd time, Stencil8& s,
-                           hn::Mask<Dd>& interior) {
+                           hn::Mask<Dd>& covered) {
   if (g.nodes < 8) return false;
   const Vd f = hn::Div(hn::Sub(time, hn::Set(d, g.t0)), hn::Set(d, g.dt));
   // clampedIndex: clamped, then truncated (the caller keeps non-finite times out).
@@ -44,25 +69,48 @@ HWY_INLINE bool Stencil8At(Dd d, const LagrangeGrid& g, Vd time, Stencil8& s,
   const Vd index = hn::Trunc(clamped);
   const Vd lowest = hn::Set(d, 3.0);
   const Vd highest = hn::Set(d, static_cast<double>(g.nodes - 5));
-  interior = hn::And(hn::Ge(index, lowest), hn::Le(index, highest));
-  if (g.orderLimit < 8) interior = hn::And(interior, hn::Lt(index, zero));  // none
-  const Vd tau = hn::Sub(f, index);
-  // lagrangeWeights<8>: nodes -3 ... 4.
-  Vd before[8];
-  Vd after[8];
-  before[0] = hn::Set(d, 1.0);
-  for (int j = 1; j < 8; ++j) {
-    before[j] = hn::Mul(before[j - 1], hn::Sub(tau, hn::Set(d, static_cast<double>(j - 4))));
-  }
-  after[7] = hn::Set(d, 1.0);
-  for (int j = 6; j >= 0; --j) {
-    after[j] = hn::Mul(after[j + 1], hn::Sub(tau, hn::Set(d, static_cast<double>(j - 2))));
-  }
-  const double* reciprocal = kLagrangeReciprocals.value[3];
-  for (int j = 0; j < 8; ++j) {
-    hn::Store(hn::Mul(hn::Mul(before[j], after[j]), hn::Set(d, reciprocal[j])), d, s.weight[j]);
-  }
   s.firstNode = hn::Sub(hn::Min(hn::Max(index, lowest), highest), lowest);
+  const auto interior = hn::And(hn::Ge(index, lowest), hn::Le(index, highest));
+  const auto none = hn::Lt(index, zero);
+  covered = g.orderLimit < 8 ? none : hn::Not(none);
+  const Vd tau = hn::Sub(f, index);
+  Vd w8[8];
+  LagrangeWeightLanes<8>(d, tau, w8);
+  s.everySlotUsed = g.orderLimit < 8 || hn::AllTrue(d, interior);
+  if (s.everySlotUsed) {
+    for (int j = 0; j < 8; ++j) hn::Store(w8[j], d, s.weight[j]);
+    return true;
+  }
+  // Orders 6, 4, 2 at the first three intervals (their stencils start at node 0, the window's
+  // first) and at the last three (they end at the last node, the window's last).
+  Vd w2[2], w4[4], w6[6];
+  LagrangeWeightLanes<2>(d, tau, w2);
+  LagrangeWeightLanes<4>(d, tau, w4);
+  LagrangeWeightLanes<6>(d, tau, w6);
+  const auto intervalIs = [&](int k) { return hn::Eq(index, hn::Set(d, k)); };
+  const int last = g.nodes - 2;
+  const hn::Mask<Dd> atStart[3] = {intervalIs(0), intervalIs(1), intervalIs(2)};
+  const hn::Mask<Dd> atEnd[3] = {intervalIs(last), intervalIs(last - 1), intervalIs(last - 2)};
+  const Vd* lower[3] = {w2, w4, w6};
+  for (int slot = 0; slot < 8; ++slot) {
+    Vd w = w8[slot];
+    auto unused = none;
+    for (int k = 0; k < 3; ++k) {
+      const int order = 2 * k + 2;
+      if (slot < order) {
+        w = hn::IfThenElse(atStart[k], lower[k][slot], w);
+      } else {
+        unused = hn::Or(unused, atStart[k]);
+      }
+      if (slot >= 8 - order) {
+        w = hn::IfThenElse(atEnd[k], lower[k][slot - (8 - order)], w);
+      } else {
+        unused = hn::Or(unused, atEnd[k]);
+      }
+    }
+    hn::Store(w, d, s.weight[slot]);
+    hn::Store(hn::VecFromMask(d, hn::Not(unused)), d, s.used[slot]);
+  }
   return true;
 }
 
@@ -136,6 +184,24 @@ HWY_INLINE void Combine8(Dd d, const Stencil8& s, const double* values, Vd out[N
   using Rows = StencilRows<N>;
   constexpr int kGroup = Rows::kGroup;
   const Rows rows(d, s.firstNode, values);
+  if (s.everySlotUsed) {
+#pragma GCC unroll 32
+    for (int m = 0; m < 8 * N; m += kGroup) {
+      Vd v[kGroup];
+      rows.load(d, m, v);
+#pragma GCC unroll 4
+      for (int u = 0; u < kGroup; ++u) {
+        const int j = (m + u) / N, c = (m + u) % N;
+        const Vd w = hn::Load(d, s.weight[j]);
+        out[c] = j == 0 ? hn::Mul(w, v[u]) : hn::Add(out[c], hn::Mul(w, v[u]));
+      }
+    }
+    return;
+  }
+  // Lanes of lower orders: sums over the slots each uses, from -0, which adds exactly (-0 + x
+  // is x, signed zeros included), so that each begins with its first slot's product as
+  // combine does.
+  for (int c = 0; c < N; ++c) out[c] = hn::Set(d, -0.0);
 #pragma GCC unroll 32
   for (int m = 0; m < 8 * N; m += kGroup) {
     Vd v[kGroup];
@@ -143,21 +209,22 @@ HWY_INLINE void Combine8(Dd d, const Stencil8& s, const double* values, Vd out[N
 #pragma GCC unroll 4
     for (int u = 0; u < kGroup; ++u) {
       const int j = (m + u) / N, c = (m + u) % N;
-      const Vd w = hn::Load(d, s.weight[j]);
-      out[c] = j == 0 ? hn::Mul(w, v[u]) : hn::Add(out[c], hn::Mul(w, v[u]));
+      const auto used = hn::MaskFromVec(hn::Load(d, s.used[j]));
+      out[c] = hn::IfThenElse(used, hn::Add(out[c], hn::Mul(hn::Load(d, s.weight[j]), v[u])),
+                              out[c]);
     }
   }
 }
 
-/// The lanes outside `interior` of out: stencilAt and combine<N>, the scalar face, lane by
-/// lane (their order is not 8).
+/// The lanes outside `covered` of out: stencilAt and combine<N>, the scalar face, lane by
+/// lane (where the grid caps the order).
 template <int N>
 HWY_INLINE void FixLanes(Dd d, const LagrangeGrid& g, const double* laneTimes,
-                         hn::Mask<Dd> interior, const double* values, Vd out[N]) {
+                         hn::Mask<Dd> covered, const double* values, Vd out[N]) {
   const std::size_t lanes = hn::Lanes(d);
   HWY_ALIGN double flags[kMaxLanes];
   HWY_ALIGN double lane[N][kMaxLanes];
-  hn::Store(hn::IfThenElseZero(interior, hn::Set(d, 1.0)), d, flags);
+  hn::Store(hn::IfThenElseZero(covered, hn::Set(d, 1.0)), d, flags);
   for (int c = 0; c < N; ++c) hn::Store(out[c], d, lane[c]);
   for (std::size_t k = 0; k < lanes; ++k) {
     if (flags[k] != 0.0) continue;
@@ -217,12 +284,12 @@ void InterpolatePoses(const PoseEphemeris& e, const double* HWY_RESTRICT times,
       continue;
     }
     Stencil8 sp, ownQuatStencil;
-    hn::Mask<Dd> positionsInterior, quatsInterior;
+    hn::Mask<Dd> positionsCovered, quatsCovered;
     const bool vectorised =
         hn::AllTrue(d, hn::IsFinite(t)) &&
-        Stencil8At(d, e.positionGrid, t, sp, positionsInterior) &&
-        (e.sharedStencil ? (quatsInterior = positionsInterior, true)
-                         : Stencil8At(d, e.quatGrid, t, ownQuatStencil, quatsInterior));
+        Stencil8At(d, e.positionGrid, t, sp, positionsCovered) &&
+        (e.sharedStencil ? (quatsCovered = positionsCovered, true)
+                         : Stencil8At(d, e.quatGrid, t, ownQuatStencil, quatsCovered));
     const Stencil8& sq = e.sharedStencil ? sp : ownQuatStencil;
     if (!vectorised) {
       for (std::size_t k = i; k < i + lanes; ++k) scalarAt(k);
@@ -230,12 +297,12 @@ void InterpolatePoses(const PoseEphemeris& e, const double* HWY_RESTRICT times,
     }
     Vd c[3], q[4], r[9];
     Combine8<3>(d, sp, e.positions, c);
-    if (!hn::AllTrue(d, positionsInterior)) {
-      FixLanes<3>(d, e.positionGrid, times + i, positionsInterior, e.positions, c);
+    if (!hn::AllTrue(d, positionsCovered)) {
+      FixLanes<3>(d, e.positionGrid, times + i, positionsCovered, e.positions, c);
     }
     Combine8<4>(d, sq, e.quats, q);
-    if (!hn::AllTrue(d, quatsInterior)) {
-      FixLanes<4>(d, e.sharedStencil ? e.positionGrid : e.quatGrid, times + i, quatsInterior,
+    if (!hn::AllTrue(d, quatsCovered)) {
+      FixLanes<4>(d, e.sharedStencil ? e.positionGrid : e.quatGrid, times + i, quatsCovered,
                   e.quats, q);
     }
     MatrixFromQuat(d, q, r);
