@@ -72,22 +72,33 @@ double smallestGroundPixelM(const DemGrid& grid) {
   return smallest;
 }
 
+/// atan2(y, x) within 1e-5 rad, for (x, y) finite and not both zero: the octant's arctangent
+/// by Abramowitz and Stegun's polynomial 4.4.49.
+double approximateAtan2(double y, double x) {
+  const double ax = std::abs(x), ay = std::abs(y);
+  const bool steep = ay > ax;
+  const double t = steep ? ax / ay : ay / ax;
+  const double t2 = t * t;
+  double a =
+      t * (0.9998660 + t2 * (-0.3302995 + t2 * (0.1801410 + t2 * (-0.0851330 + t2 * 0.0208351))));
+  if (steep) a = 0.5 * std::numbers::pi - a;
+  if (x < 0.0) a = std::numbers::pi - a;
+  return y < 0.0 ? -a : a;
+}
+
 /// Angles of directions near a reference direction: a ray's trial points lie within a small
 /// angle of its top point's, in longitude and in latitude, and the arctangent of a small
 /// angle's tangent is a short series, where libm's atan2 is a long computation (a quarter of
-/// the search's time once, two calls at every sample). The reference is the ray's own, so
-/// that its result does not depend on the other rays of its batch.
+/// the search's time once, two calls at every sample). A ray's reference is the direction of
+/// a fixed table nearest to its top point's, so that its result depends on no other ray.
 struct NearbyAngle {
   double angle = 0.0;  // of the reference direction (cos, sin)
   double cos = 1.0;
   double sin = 0.0;
 
-  /// The reference direction (across, up), unit or not.
-  static NearbyAngle towards(double across, double up) {
-    const double length = std::sqrt(across * across + up * up);
-    if (!(length > 0.0)) return NearbyAngle{};
-    return NearbyAngle{std::atan2(up, across), across / length, up / length};
-  }
+  /// The direction nearest to (across, up), unit or not, of the table below: no libm atan2 a
+  /// ray (two were 6 % of ortho-grid's instructions).
+  static NearbyAngle towards(double across, double up);
 
   /// atan2(up, across), from the reference: reference angle + atan(tan of the angle between).
   /// Within 1/64 of the reference's tangent (0.9 degrees) the series to the ninth power errs by
@@ -101,6 +112,31 @@ struct NearbyAngle {
     return angle + t * (1.0 - t2 * (1.0 / 3.0 - t2 * (1.0 / 5.0 - t2 * (1.0 / 7.0 - t2 / 9.0))));
   }
 };
+
+/// Directions at every multiple of pi / kHalfTurn, their cosines and sines from libm once: a
+/// direction is at most pi / (2 kHalfTurn) + 1e-5 = 0.0031 rad from its nearest, a fifth of
+/// the series' reach (NearbyAngle::angleOf).
+struct ReferenceDirections {
+  static constexpr int kHalfTurn = 512;
+  NearbyAngle direction[2 * kHalfTurn + 1];
+  ReferenceDirections() {
+    for (int k = -kHalfTurn; k <= kHalfTurn; ++k) {
+      const double angle = k * (std::numbers::pi / kHalfTurn);
+      direction[k + kHalfTurn] = NearbyAngle{angle, std::cos(angle), std::sin(angle)};
+    }
+  }
+};
+
+NearbyAngle NearbyAngle::towards(double across, double up) {
+  if (!(std::isfinite(across) && std::isfinite(up) && (across != 0.0 || up != 0.0))) {
+    return NearbyAngle{};
+  }
+  static const ReferenceDirections table;
+  constexpr int kHalfTurn = ReferenceDirections::kHalfTurn;
+  const double steps = approximateAtan2(up, across) * (kHalfTurn / std::numbers::pi);
+  const int k = static_cast<int>(std::floor(steps + 0.5));
+  return table.direction[std::clamp(k, -kHalfTurn, kHalfTurn) + kHalfTurn];
+}
 
 /// A DEM whose pixel centres are affine in geodetic longitude and latitude (geographic and
 /// equirectangular grids, north-up): body-fixed points reach its pixels in closed form, with
