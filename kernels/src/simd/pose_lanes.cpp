@@ -1,9 +1,9 @@
-// The pose of pose_interpolation.h as SIMD lanes across points: each lane's order-8 Lagrange
-// stencil (the same products in the same order; the lower orders near the grid's ends, lane by
-// lane, by the scalar face's stencilAt and combine), the quaternion's matrix, and the look of a
+// The pose of pose_interpolation.h as SIMD lanes across points: each lane's Lagrange stencil
+// (order 8, and 6, 4, 2 near the grid's ends: the same products in the same order), the nodes'
+// values loaded as rows and transposed, the quaternion's matrix, and the look of a
 // focal-plane point through each lane's matrix. No FMA (as every lane file), so every target
-// gives the scalar face's bits. A vector with a non-finite time, and grids of fewer than eight
-// nodes, run the scalar face.
+// gives the scalar face's bits. Grids that cap the order take the scalar face lane by lane;
+// grids of fewer than eight nodes, and vectors with a non-finite time, the scalar face.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "simd/pose_lanes.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
