@@ -176,32 +176,13 @@ struct StencilRows {
   Vd first_;
 };
 
-/// combine<N>: out[c] = sum_j weight_j value_{first + j, c}, in increasing j; each group of
-/// values is used as it is loaded, so that few vectors are live (the unrolled loops make every
-/// index a constant).
-template <int N>
-HWY_INLINE void Combine8(Dd d, const Stencil8& s, const double* values, Vd out[N]) {
-  using Rows = StencilRows<N>;
-  constexpr int kGroup = Rows::kGroup;
-  const Rows rows(d, s.firstNode, values);
-  if (s.everySlotUsed) {
-#pragma GCC unroll 32
-    for (int m = 0; m < 8 * N; m += kGroup) {
-      Vd v[kGroup];
-      rows.load(d, m, v);
-#pragma GCC unroll 4
-      for (int u = 0; u < kGroup; ++u) {
-        const int j = (m + u) / N, c = (m + u) % N;
-        const Vd w = hn::Load(d, s.weight[j]);
-        out[c] = j == 0 ? hn::Mul(w, v[u]) : hn::Add(out[c], hn::Mul(w, v[u]));
-      }
-    }
-    return;
-  }
-  // Lanes of lower orders: sums over the slots each uses, from -0, which adds exactly (-0 + x
-  // is x, signed zeros included), so that each begins with its first slot's product as
-  // combine does.
-  for (int c = 0; c < N; ++c) out[c] = hn::Set(d, -0.0);
+/// out[c] += weight_j value_{first + j, c} (or = for j = 0 unless kMasked), in increasing j,
+/// over the slots each lane uses when kMasked; each group of values is used as it is loaded,
+/// so that few vectors are live (the unrolled loops make every index a constant).
+template <int N, bool kMasked>
+HWY_INLINE void AccumulateRows(Dd d, const Stencil8& s, const StencilRows<N>& rows,
+                               Vd out[N]) {
+  constexpr int kGroup = StencilRows<N>::kGroup;
 #pragma GCC unroll 32
   for (int m = 0; m < 8 * N; m += kGroup) {
     Vd v[kGroup];
@@ -209,11 +190,29 @@ HWY_INLINE void Combine8(Dd d, const Stencil8& s, const double* values, Vd out[N
 #pragma GCC unroll 4
     for (int u = 0; u < kGroup; ++u) {
       const int j = (m + u) / N, c = (m + u) % N;
-      const auto used = hn::MaskFromVec(hn::Load(d, s.used[j]));
-      out[c] = hn::IfThenElse(used, hn::Add(out[c], hn::Mul(hn::Load(d, s.weight[j]), v[u])),
-                              out[c]);
+      const Vd term = hn::Mul(hn::Load(d, s.weight[j]), v[u]);
+      if constexpr (kMasked) {
+        out[c] = hn::IfThenElse(hn::MaskFromVec(hn::Load(d, s.used[j])), hn::Add(out[c], term),
+                                out[c]);
+      } else {
+        out[c] = j == 0 ? term : hn::Add(out[c], term);
+      }
     }
   }
+}
+
+/// combine<N>: out[c] = sum_j weight_j value_{first + j, c}, in increasing j. Lanes of lower
+/// orders sum over the slots each uses from -0, which adds exactly (-0 + x is x, signed zeros
+/// included), so that each begins with its first slot's product as combine does.
+template <int N>
+HWY_INLINE void Combine8(Dd d, const Stencil8& s, const double* values, Vd out[N]) {
+  const StencilRows<N> rows(d, s.firstNode, values);
+  if (s.everySlotUsed) {
+    AccumulateRows<N, false>(d, s, rows, out);
+    return;
+  }
+  for (int c = 0; c < N; ++c) out[c] = hn::Set(d, -0.0);
+  AccumulateRows<N, true>(d, s, rows, out);
 }
 
 /// The lanes outside `covered` of out: stencilAt and combine<N>, the scalar face, lane by
