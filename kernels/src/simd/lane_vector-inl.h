@@ -126,18 +126,19 @@ template <int N>
 inline LaneVectorOf<N> select(LaneMaskOf<N> c, LaneVectorOf<N> a, LaneVectorOf<N> b) {
   return each<N>([&](int k) { return hn::IfThenElse(c.m[k], a.v[k], b.v[k]); });
 }
+/// The vectors' masks combined first, then one test: one branch, not one a vector.
 template <int N>
 inline bool anyOf(LaneMaskOf<N> m) {
-  bool any = false;
-  for (int k = 0; k < N; ++k) any = any || !hn::AllFalse(LaneTag(), m.m[k]);
-  return any;
+  Md any = m.m[0];
+  for (int k = 1; k < N; ++k) any = hn::Or(any, m.m[k]);
+  return !hn::AllFalse(LaneTag(), any);
 }
 /// Whether every lane of the mask is set.
 template <int N>
 inline bool allOf(LaneMaskOf<N> m) {
-  bool all = true;
-  for (int k = 0; k < N; ++k) all = all && hn::AllTrue(LaneTag(), m.m[k]);
-  return all;
+  Md all = m.m[0];
+  for (int k = 1; k < N; ++k) all = hn::And(all, m.m[k]);
+  return hn::AllTrue(LaneTag(), all);
 }
 template <int N>
 inline LaneVectorOf<N> absOf(LaneVectorOf<N> a) {

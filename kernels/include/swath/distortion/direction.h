@@ -37,6 +37,8 @@ Solution<T> fromClosedForm(const Point2<T>& p) {
 /// `invalid` lanes become invalidInput; lanes neither ok nor singular become NaN.
 template <class T>
 void finish(const MaskOf<T>& invalid, Solution<T>& out) {
+  // Most vectors: finite inputs, every lane ok; nothing to change (one test, no selects).
+  if (!anyOf(invalid) && allOf(out.status == statusLane<T>(PointStatus::ok))) return;
   const T nan = splat<T>(std::numeric_limits<double>::quiet_NaN());
   out.status = select(invalid, statusLane<T>(PointStatus::invalidInput), out.status);
   out.iterations = select(invalid, splat<T>(0.0), out.iterations);
@@ -75,8 +77,10 @@ template <class M, class T>
 Solution<T> removeLanes(const typename M::Params& p, T dx, T dy, const SolveOptions& options) {
   const auto invalid = !(detail::finiteLanes(dx) && detail::finiteLanes(dy));
   // Non-finite inputs become 0, a harmless value to compute on, and are remembered.
-  dx = select(invalid, splat<T>(0.0), dx);
-  dy = select(invalid, splat<T>(0.0), dy);
+  if (anyOf(invalid)) {
+    dx = select(invalid, splat<T>(0.0), dx);
+    dy = select(invalid, splat<T>(0.0), dy);
+  }
   Solution<T> out;
   if constexpr (M::kClosedForm == ClosedForm::remove) {
     out = detail::fromClosedForm(M::undistort(p, dx, dy));
@@ -95,8 +99,10 @@ Solution<T> removeLanes(const typename M::Params& p, T dx, T dy, const SolveOpti
 template <class M, class T>
 Solution<T> applyLanes(const typename M::Params& p, T ux, T uy, const SolveOptions& options) {
   const auto invalid = !(detail::finiteLanes(ux) && detail::finiteLanes(uy));
-  ux = select(invalid, splat<T>(0.0), ux);
-  uy = select(invalid, splat<T>(0.0), uy);
+  if (anyOf(invalid)) {
+    ux = select(invalid, splat<T>(0.0), ux);
+    uy = select(invalid, splat<T>(0.0), uy);
+  }
   Solution<T> out;
   if constexpr (M::kClosedForm == ClosedForm::apply) {
     out = detail::fromClosedForm(M::distort(p, ux, uy));

@@ -60,6 +60,9 @@ inline double select(bool c, double a, double b) { return c ? a : b; }
 /// Whether any lane of the mask is set.
 inline bool anyOf(bool m) { return m; }
 
+/// Whether every lane of the mask is set.
+inline bool allOf(bool m) { return m; }
+
 /// |v|, lane by lane.
 inline double absOf(double v) { return std::abs(v); }
 

@@ -79,6 +79,8 @@ struct OddRadialPolynomial {
   double c0 = 1.0;
   double c1 = 0.0;
   double c2 = 0.0;
+  double threeC1 = 0.0;  ///< 3 c1 and 5 c2: g''s coefficients, once per model
+  double fiveC2 = 0.0;
   double sMax = std::numeric_limits<double>::infinity();  ///< first critical point of g
   double gMax = std::numeric_limits<double>::infinity();  ///< g(sMax): largest reachable value
   double startStep = 0.0;     ///< interval of the start table in t (0: no table)
@@ -324,6 +326,8 @@ inline OddRadialPolynomial makeOddRadialPolynomial(double c0, double c1, double 
   g.c0 = c0;
   g.c1 = c1;
   g.c2 = c2;
+  g.threeC1 = 3.0 * c1;
+  g.fiveC2 = 5.0 * c2;
   if (!(c0 > 0.0)) {
     g.sMax = 0.0;
     g.gMax = 0.0;
@@ -363,13 +367,18 @@ inline OddRadialPolynomial makeOddRadialPolynomial(double c0, double c1, double 
 template <class T>
 Solution<T> invertOddRadialRatio(const OddRadialPolynomial& g, const T& q,
                                  const SolveOptions& options) {
-  const T t = sqrtOf(q);
-  const T ok = statusLane<T>(PointStatus::ok);
-  const T outOfDomain = statusLane<T>(PointStatus::outOfDomain);
+  return invertOddRadialRatio(g, q, T(sqrtOf(q)), options);
+}
+
+/// The same with t = sqrt(q) given by a caller that has it exactly (|y| for q = y^2).
+template <class T>
+Solution<T> invertOddRadialRatio(const OddRadialPolynomial& g, const T& q, const T& t,
+                                 const SolveOptions& options) {
   const auto zero = q == 0.0;
   const auto outside = !(t <= g.gMax);
-  T status = select(zero, ok, select(outside, outOfDomain,
-                                     statusLane<T>(PointStatus::notConverged)));
+  // Lanes still stepping. A lane that stops by itself (exact, or a short step) is ok; one
+  // still active after maxIterations is notConverged: the status follows from the masks once,
+  // after the loop, instead of a select per step.
   auto active = !(zero || outside);
   T iterations = splat<T>(0.0);
 
@@ -381,7 +390,7 @@ Solution<T> invertOddRadialRatio(const OddRadialPolynomial& g, const T& q,
   for (int iteration = 0; iteration < options.maxIterations && anyOf(active); ++iteration) {
     const T s2 = q * (rho * rho);
     const T r = rho * (g.c0 + s2 * (g.c1 + s2 * g.c2)) - 1.0;  // (g(s) - t) / t
-    const T slope = g.c0 + s2 * (3.0 * g.c1 + s2 * (5.0 * g.c2));  // h'(rho) = g'(s)
+    const T slope = g.c0 + s2 * (g.threeC1 + s2 * g.fiveC2);  // h'(rho) = g'(s)
     lo = select(r < 0.0, rho, lo);
     hi = select(r > 0.0, rho, hi);
     T next = rho - r / slope;
@@ -392,22 +401,21 @@ Solution<T> invertOddRadialRatio(const OddRadialPolynomial& g, const T& q,
     }
     const T step = absOf(T(next - rho)) * t;
     iterations = select(active, T(iterations + 1.0), iterations);
-    const auto exact = active && r == 0.0;
-    status = select(exact, ok, status);
+    const auto exact = r == 0.0;  // stops where it is
     const auto moving = active && !exact;
     rho = select(moving, next, rho);
-    const auto converged =
-        moving && (step <= options.precision || step <= roundingFloor(T(rho * t)));
-    status = select(converged, ok, status);
+    const auto converged = step <= options.precision || step <= roundingFloor(T(rho * t));
     active = moving && !converged;
   }
 
   const T s2 = q * (rho * rho);
   T residual = absOf(T(rho * (g.c0 + s2 * (g.c1 + s2 * g.c2)) - 1.0)) * t;
-  const auto rejected = status == ok && !(residual <= options.tolerance ||
-                                          residual <= roundingFloor(t));
-  status = select(rejected, statusLane<T>(PointStatus::notConverged), status);
-  residual = select(status == outOfDomain, splat<T>(0.0), residual);
+  const auto accepted = residual <= options.tolerance || residual <= roundingFloor(t);
+  const T status =
+      select(outside, statusLane<T>(PointStatus::outOfDomain),
+             select(active || !accepted, statusLane<T>(PointStatus::notConverged),
+                    statusLane<T>(PointStatus::ok)));
+  residual = select(outside, splat<T>(0.0), residual);
   return {rho, splat<T>(0.0), residual, iterations, status};
 }
 
