@@ -23,13 +23,17 @@
 HWY_BEFORE_NAMESPACE();
 namespace swath::simd::HWY_NAMESPACE {
 
-/// Vectors per lane value for model M (lane_vector-inl.h): two, so that the long dependency
-/// chains of one overlap with the other's. Measured under load, interleaved runs: two gave
-/// 1.2x to 2x over one on the radial inverses and KAGUYALISM; on TRANSVERSE remove only
-/// since its map is evaluated branch-free in nested form (1.27x, CPU time; with the
-/// per-coefficient branches two vectors spilled and lost).
+/// Vectors per lane value for model M (lane_vector-inl.h): three, so that the long dependency
+/// chains (a square root, a division, a Newton step and the residual, one after the other)
+/// of three vectors overlap. Measured (session 10, AVX2, thread CPU time of the batch call,
+/// 1e6 points, load 4): three against two, 5 % (KPLO ShadowCam, RADTAN remove) to 14 %
+/// (KAGUYALISM) faster on every iterative direction; four lost again on the radial inverses
+/// (spills on AVX2's 16 registers) and gained 5 % more on KAGUYALISM, whose Newton on the
+/// radius is the longest chain: four there.
 template <class M>
-inline constexpr int kVectorsFor = 2;
+inline constexpr int kVectorsFor = 3;
+template <>
+inline constexpr int kVectorsFor<distortion::KaguyaLism> = 4;
 
 /// The model M one way over n points: whole lane values, then the last partial one padded with
 /// copies of its last point.
