@@ -57,7 +57,7 @@ struct KploShadowCam {
   template <class T>
   static Solution<T> distortLanes(const Params& p, const T& ux, const T& uy,
                                   const SolveOptions& options) {
-    Solution<T> out = invertOddRadialRatio(p.inverse, T(uy * uy), options);
+    Solution<T> out = invertOddRadialRatio(p.inverse, T(uy * uy), T(absOf(uy)), options);
     out.y = uy * out.x;
     out.x = ux;
     return out;

@@ -81,6 +81,7 @@ struct OddRadialPolynomial {
   double c2 = 0.0;
   double threeC1 = 0.0;  ///< 3 c1 and 5 c2: g''s coefficients, once per model
   double fiveC2 = 0.0;
+  bool cubic = true;  ///< c2 = 0
   double sMax = std::numeric_limits<double>::infinity();  ///< first critical point of g
   double gMax = std::numeric_limits<double>::infinity();  ///< g(sMax): largest reachable value
   double startStep = 0.0;     ///< interval of the start table in t (0: no table)
@@ -102,6 +103,20 @@ struct OddRadialPolynomial {
   T value(const T& s) const {
     const T s2 = s * s;
     return s * (c0 + s2 * (c1 + s2 * c2));
+  }
+
+  /// h(rho) - 1 = g(s) / t - 1 from rho and s2 = s^2 = q rho^2, and h'(rho) = g'(s) from s2.
+  /// Where c2 = 0 (the cubic models: KPLO ShadowCam, DAWNFC, RADTAN with k1 alone) its terms
+  /// are left out: c1 + s2 0 is c1 to the bit for any finite s2, so the values are the same.
+  template <class T>
+  T ratioResidual(const T& rho, const T& s2) const {
+    if (cubic) return rho * (c0 + s2 * c1) - 1.0;
+    return rho * (c0 + s2 * (c1 + s2 * c2)) - 1.0;
+  }
+  template <class T>
+  T slope(const T& s2) const {
+    if (cubic) return c0 + s2 * threeC1;
+    return c0 + s2 * (threeC1 + s2 * fiveC2);
   }
 
   template <class T>
@@ -328,6 +343,7 @@ inline OddRadialPolynomial makeOddRadialPolynomial(double c0, double c1, double 
   g.c2 = c2;
   g.threeC1 = 3.0 * c1;
   g.fiveC2 = 5.0 * c2;
+  g.cubic = c2 == 0.0;
   if (!(c0 > 0.0)) {
     g.sMax = 0.0;
     g.gMax = 0.0;
@@ -370,7 +386,10 @@ Solution<T> invertOddRadialRatio(const OddRadialPolynomial& g, const T& q,
   return invertOddRadialRatio(g, q, T(sqrtOf(q)), options);
 }
 
-/// The same with t = sqrt(q) given by a caller that has it exactly (|y| for q = y^2).
+/// The same with t = sqrt(q) given by a caller that has it exactly: t = |y| for q = y^2 (a
+/// correctly rounded square root of a rounded square gives |y| back, barring overflow and
+/// underflow, where q is infinite, subnormal or zero and the point is outside the branch or at
+/// its centre either way); no square root.
 template <class T>
 Solution<T> invertOddRadialRatio(const OddRadialPolynomial& g, const T& q, const T& t,
                                  const SolveOptions& options) {
@@ -389,8 +408,8 @@ Solution<T> invertOddRadialRatio(const OddRadialPolynomial& g, const T& q, const
 
   for (int iteration = 0; iteration < options.maxIterations && anyOf(active); ++iteration) {
     const T s2 = q * (rho * rho);
-    const T r = rho * (g.c0 + s2 * (g.c1 + s2 * g.c2)) - 1.0;  // (g(s) - t) / t
-    const T slope = g.c0 + s2 * (g.threeC1 + s2 * g.fiveC2);  // h'(rho) = g'(s)
+    const T r = g.ratioResidual(rho, s2);  // (g(s) - t) / t
+    const T slope = g.slope(s2);           // h'(rho) = g'(s)
     lo = select(r < 0.0, rho, lo);
     hi = select(r > 0.0, rho, hi);
     T next = rho - r / slope;
@@ -408,8 +427,7 @@ Solution<T> invertOddRadialRatio(const OddRadialPolynomial& g, const T& q, const
     active = moving && !converged;
   }
 
-  const T s2 = q * (rho * rho);
-  T residual = absOf(T(rho * (g.c0 + s2 * (g.c1 + s2 * g.c2)) - 1.0)) * t;
+  T residual = absOf(g.ratioResidual(rho, T(q * (rho * rho)))) * t;
   const auto accepted = residual <= options.tolerance || residual <= roundingFloor(t);
   const T status =
       select(outside, statusLane<T>(PointStatus::outOfDomain),
