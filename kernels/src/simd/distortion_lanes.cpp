@@ -23,17 +23,15 @@
 HWY_BEFORE_NAMESPACE();
 namespace swath::simd::HWY_NAMESPACE {
 
-/// Vectors per lane value for model M (lane_vector-inl.h): three, so that the long dependency
+/// Vectors per lane value for model M (lane_vector-inl.h): four, so that the long dependency
 /// chains (a square root, a division, a Newton step and the residual, one after the other)
-/// of three vectors overlap. Measured (session 10, AVX2, thread CPU time of the batch call,
-/// 1e6 points, load 4): three against two, 5 % (KPLO ShadowCam, RADTAN remove) to 14 %
-/// (KAGUYALISM) faster on every iterative direction; four lost again on the radial inverses
-/// (spills on AVX2's 16 registers) and gained 5 % more on KAGUYALISM, whose Newton on the
-/// radius is the longest chain: four there.
+/// of four vectors overlap. Measured (session 10, AVX2, thread CPU time of the batch call,
+/// 1e6 points, load 2 to 4): three against two, 5 % to 14 % faster on every iterative
+/// direction; four against three, 3 % to 8 % faster again on the radial inverses once their
+/// first Newton step lost its bracket (fewer live values), 5 % on KAGUYALISM, the same on
+/// TRANSVERSE and LUNARORBITER and on the closed forms (which wait on memory).
 template <class M>
-inline constexpr int kVectorsFor = 3;
-template <>
-inline constexpr int kVectorsFor<distortion::KaguyaLism> = 4;
+inline constexpr int kVectorsFor = 4;
 
 /// The model M one way over n points: whole lane values, then the last partial one padded with
 /// copies of its last point.

@@ -33,6 +33,10 @@
 /// converges wherever a solution exists. Stops and accepts as newton_solver.h does, in
 /// millimetres of s: a step t |delta rho| no longer than `precision`, a residual
 /// |g(s) - t| = t |h(rho) - 1| no larger than `tolerance`. Lanes stop on their own (masks).
+/// The first step is taken without the bracket: a lane whose step goes the right way, stays
+/// on the branch and is short enough to stop (nearly every lane, from the fitted starts)
+/// stops there, exactly as the bracketed first step would; the others run the bracketed loop
+/// from their start, so that every lane takes the same steps as before.
 
 #include <swath/distortion/lanes.h>
 #include <swath/distortion/newton_solver.h>
@@ -399,32 +403,50 @@ Solution<T> invertOddRadialRatio(const OddRadialPolynomial& g, const T& q, const
   // still active after maxIterations is notConverged: the status follows from the masks once,
   // after the loop, instead of a select per step.
   auto active = !(zero || outside);
-  T iterations = splat<T>(0.0);
-
   T rho = select(zero, splat<T>(g.invC0), g.ratioStart(q, t));
-  // The bracket in rho; its upper end sMax / t is divided out only where a step needs it.
-  T lo = splat<T>(0.0);
-  T hi = splat<T>(std::numeric_limits<double>::infinity());
-
-  for (int iteration = 0; iteration < options.maxIterations && anyOf(active); ++iteration) {
+  T iterations = splat<T>(0.0);
+  if (options.maxIterations >= 1) {
+    // The first step without the bracket, where the start is as close as the fitted ones put
+    // it: a lane whose Newton step goes the right way (h' > 0), stays on the branch and is
+    // short enough stops here, exactly as the bracketed loop's first step would (its bracket,
+    // [rho, inf) below the root or [0, rho] above, holds such a step, and r = 0 gives
+    // next = rho). The others start the loop from the same start, as if this had not run.
     const T s2 = q * (rho * rho);
     const T r = g.ratioResidual(rho, s2);  // (g(s) - t) / t
     const T slope = g.slope(s2);           // h'(rho) = g'(s)
-    lo = select(r < 0.0, rho, lo);
-    hi = select(r > 0.0, rho, hi);
-    T next = rho - r / slope;
-    const auto inside = next >= lo && next <= hi && next * t <= g.sMax;
-    if (anyOf(active && !inside)) {
-      const T top = select(hi * t < g.sMax, hi, T(g.sMax / t));
-      next = select(inside, next, T(0.5 * (lo + top)));
-    }
+    const T next = rho - r / slope;
+    const T nextS = next * t;
     const T step = absOf(T(next - rho)) * t;
-    iterations = select(active, T(iterations + 1.0), iterations);
-    const auto exact = r == 0.0;  // stops where it is
-    const auto moving = active && !exact;
-    rho = select(moving, next, rho);
-    const auto converged = step <= options.precision || step <= roundingFloor(T(rho * t));
-    active = moving && !converged;
+    const auto done = active && slope > 0.0 && next >= 0.0 && nextS <= g.sMax &&
+                      (step <= options.precision || step <= roundingFloor(nextS));
+    rho = select(done, next, rho);
+    iterations = select(done, splat<T>(1.0), iterations);
+    active = active && !done;
+  }
+  if (anyOf(active)) {
+    // The bracket in rho; its upper end sMax / t is divided out only where a step needs it.
+    T lo = splat<T>(0.0);
+    T hi = splat<T>(std::numeric_limits<double>::infinity());
+    for (int iteration = 0; iteration < options.maxIterations && anyOf(active); ++iteration) {
+      const T s2 = q * (rho * rho);
+      const T r = g.ratioResidual(rho, s2);
+      const T slope = g.slope(s2);
+      lo = select(r < 0.0, rho, lo);
+      hi = select(r > 0.0, rho, hi);
+      T next = rho - r / slope;
+      const auto inside = next >= lo && next <= hi && next * t <= g.sMax;
+      if (anyOf(active && !inside)) {
+        const T top = select(hi * t < g.sMax, hi, T(g.sMax / t));
+        next = select(inside, next, T(0.5 * (lo + top)));
+      }
+      const T step = absOf(T(next - rho)) * t;
+      iterations = select(active, T(iterations + 1.0), iterations);
+      const auto exact = r == 0.0;  // stops where it is
+      const auto moving = active && !exact;
+      rho = select(moving, next, rho);
+      const auto converged = step <= options.precision || step <= roundingFloor(T(rho * t));
+      active = moving && !converged;
+    }
   }
 
   T residual = absOf(g.ratioResidual(rho, T(q * (rho * rho)))) * t;
