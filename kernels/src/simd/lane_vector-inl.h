@@ -28,9 +28,9 @@ using LaneTag = hn::ScalableTag<double>;
 using Vd = hn::Vec<LaneTag>;
 using Md = hn::Mask<LaneTag>;
 
-/// N vectors per lane value: with N = 2, two independent vectors per operation, so that the
-/// long dependency chains of the solvers (sqrt, divisions, gathers) of one overlap with the
-/// other's. N = 1 where the model keeps too many values live for two (TRANSVERSE).
+/// N vectors per lane value: N independent vectors per operation, so that the long
+/// dependency chains of the solvers (sqrt, divisions, gathers) of one overlap with the
+/// others' (the distortion lanes run four, distortion_lanes.cpp).
 template <int N>
 struct LaneMaskOf {
   Md m[N];
