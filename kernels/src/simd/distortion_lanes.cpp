@@ -23,13 +23,15 @@
 HWY_BEFORE_NAMESPACE();
 namespace swath::simd::HWY_NAMESPACE {
 
-/// Vectors per lane value for model M (lane_vector-inl.h): two, so that the long dependency
-/// chains of one overlap with the other's. Measured under load, interleaved runs: two gave
-/// 1.2x to 2x over one on the radial inverses and KAGUYALISM; on TRANSVERSE remove only
-/// since its map is evaluated branch-free in nested form (1.27x, CPU time; with the
-/// per-coefficient branches two vectors spilled and lost).
+/// Vectors per lane value for model M (lane_vector-inl.h): four, so that the long dependency
+/// chains (a square root, a division, a Newton step and the residual, one after the other)
+/// of four vectors overlap. Measured (session 10, AVX2, thread CPU time of the batch call,
+/// 1e6 points, load 2 to 4): three against two, 5 % to 14 % faster on every iterative
+/// direction; four against three, 3 % to 8 % faster again on the radial inverses once their
+/// first Newton step lost its bracket (fewer live values), 5 % on KAGUYALISM, the same on
+/// TRANSVERSE and LUNARORBITER and on the closed forms (which wait on memory).
 template <class M>
-inline constexpr int kVectorsFor = 2;
+inline constexpr int kVectorsFor = 4;
 
 /// The model M one way over n points: whole lane values, then the last partial one padded with
 /// copies of its last point.

@@ -33,6 +33,10 @@
 /// converges wherever a solution exists. Stops and accepts as newton_solver.h does, in
 /// millimetres of s: a step t |delta rho| no longer than `precision`, a residual
 /// |g(s) - t| = t |h(rho) - 1| no larger than `tolerance`. Lanes stop on their own (masks).
+/// The first step is taken without the bracket: a lane whose step goes the right way, stays
+/// on the branch and is short enough to stop (nearly every lane, from the fitted starts)
+/// stops there, exactly as the bracketed first step would; the others run the bracketed loop
+/// from their start, so that every lane takes the same steps as before.
 
 #include <swath/distortion/lanes.h>
 #include <swath/distortion/newton_solver.h>
@@ -79,6 +83,9 @@ struct OddRadialPolynomial {
   double c0 = 1.0;
   double c1 = 0.0;
   double c2 = 0.0;
+  double threeC1 = 0.0;  ///< 3 c1 and 5 c2: g''s coefficients, once per model
+  double fiveC2 = 0.0;
+  bool cubic = true;  ///< c2 = 0
   double sMax = std::numeric_limits<double>::infinity();  ///< first critical point of g
   double gMax = std::numeric_limits<double>::infinity();  ///< g(sMax): largest reachable value
   double startStep = 0.0;     ///< interval of the start table in t (0: no table)
@@ -100,6 +107,20 @@ struct OddRadialPolynomial {
   T value(const T& s) const {
     const T s2 = s * s;
     return s * (c0 + s2 * (c1 + s2 * c2));
+  }
+
+  /// h(rho) - 1 = g(s) / t - 1 from rho and s2 = s^2 = q rho^2, and h'(rho) = g'(s) from s2.
+  /// Where c2 = 0 (the cubic models: KPLO ShadowCam, DAWNFC, RADTAN with k1 alone) its terms
+  /// are left out: c1 + s2 0 is c1 to the bit for any finite s2, so the values are the same.
+  template <class T>
+  T ratioResidual(const T& rho, const T& s2) const {
+    if (cubic) return rho * (c0 + s2 * c1) - 1.0;
+    return rho * (c0 + s2 * (c1 + s2 * c2)) - 1.0;
+  }
+  template <class T>
+  T slope(const T& s2) const {
+    if (cubic) return c0 + s2 * threeC1;
+    return c0 + s2 * (threeC1 + s2 * fiveC2);
   }
 
   template <class T>
@@ -324,6 +345,9 @@ inline OddRadialPolynomial makeOddRadialPolynomial(double c0, double c1, double 
   g.c0 = c0;
   g.c1 = c1;
   g.c2 = c2;
+  g.threeC1 = 3.0 * c1;
+  g.fiveC2 = 5.0 * c2;
+  g.cubic = c2 == 0.0;
   if (!(c0 > 0.0)) {
     g.sMax = 0.0;
     g.gMax = 0.0;
@@ -363,51 +387,75 @@ inline OddRadialPolynomial makeOddRadialPolynomial(double c0, double c1, double 
 template <class T>
 Solution<T> invertOddRadialRatio(const OddRadialPolynomial& g, const T& q,
                                  const SolveOptions& options) {
-  const T t = sqrtOf(q);
-  const T ok = statusLane<T>(PointStatus::ok);
-  const T outOfDomain = statusLane<T>(PointStatus::outOfDomain);
+  return invertOddRadialRatio(g, q, T(sqrtOf(q)), options);
+}
+
+/// The same with t = sqrt(q) given by a caller that has it exactly: t = |y| for q = y^2 (a
+/// correctly rounded square root of a rounded square gives |y| back, barring overflow and
+/// underflow, where q is infinite, subnormal or zero and the point is outside the branch or at
+/// its centre either way); no square root.
+template <class T>
+Solution<T> invertOddRadialRatio(const OddRadialPolynomial& g, const T& q, const T& t,
+                                 const SolveOptions& options) {
   const auto zero = q == 0.0;
   const auto outside = !(t <= g.gMax);
-  T status = select(zero, ok, select(outside, outOfDomain,
-                                     statusLane<T>(PointStatus::notConverged)));
+  // Lanes still stepping. A lane that stops by itself (exact, or a short step) is ok; one
+  // still active after maxIterations is notConverged: the status follows from the masks once,
+  // after the loop, instead of a select per step.
   auto active = !(zero || outside);
-  T iterations = splat<T>(0.0);
-
   T rho = select(zero, splat<T>(g.invC0), g.ratioStart(q, t));
-  // The bracket in rho; its upper end sMax / t is divided out only where a step needs it.
-  T lo = splat<T>(0.0);
-  T hi = splat<T>(std::numeric_limits<double>::infinity());
-
-  for (int iteration = 0; iteration < options.maxIterations && anyOf(active); ++iteration) {
+  T iterations = splat<T>(0.0);
+  if (options.maxIterations >= 1) {
+    // The first step without the bracket, where the start is as close as the fitted ones put
+    // it: a lane whose Newton step goes the right way (h' > 0), stays on the branch and is
+    // short enough stops here, exactly as the bracketed loop's first step would (its bracket,
+    // [rho, inf) below the root or [0, rho] above, holds such a step, and r = 0 gives
+    // next = rho). The others start the loop from the same start, as if this had not run.
     const T s2 = q * (rho * rho);
-    const T r = rho * (g.c0 + s2 * (g.c1 + s2 * g.c2)) - 1.0;  // (g(s) - t) / t
-    const T slope = g.c0 + s2 * (3.0 * g.c1 + s2 * (5.0 * g.c2));  // h'(rho) = g'(s)
-    lo = select(r < 0.0, rho, lo);
-    hi = select(r > 0.0, rho, hi);
-    T next = rho - r / slope;
-    const auto inside = next >= lo && next <= hi && next * t <= g.sMax;
-    if (anyOf(active && !inside)) {
-      const T top = select(hi * t < g.sMax, hi, T(g.sMax / t));
-      next = select(inside, next, T(0.5 * (lo + top)));
-    }
+    const T r = g.ratioResidual(rho, s2);  // (g(s) - t) / t
+    const T slope = g.slope(s2);           // h'(rho) = g'(s)
+    const T next = rho - r / slope;
+    const T nextS = next * t;
     const T step = absOf(T(next - rho)) * t;
-    iterations = select(active, T(iterations + 1.0), iterations);
-    const auto exact = active && r == 0.0;
-    status = select(exact, ok, status);
-    const auto moving = active && !exact;
-    rho = select(moving, next, rho);
-    const auto converged =
-        moving && (step <= options.precision || step <= roundingFloor(T(rho * t)));
-    status = select(converged, ok, status);
-    active = moving && !converged;
+    const auto done = active && slope > 0.0 && next >= 0.0 && nextS <= g.sMax &&
+                      (step <= options.precision || step <= roundingFloor(nextS));
+    rho = select(done, next, rho);
+    iterations = select(done, splat<T>(1.0), iterations);
+    active = active && !done;
+  }
+  if (anyOf(active)) {
+    // The bracket in rho; its upper end sMax / t is divided out only where a step needs it.
+    T lo = splat<T>(0.0);
+    T hi = splat<T>(std::numeric_limits<double>::infinity());
+    for (int iteration = 0; iteration < options.maxIterations && anyOf(active); ++iteration) {
+      const T s2 = q * (rho * rho);
+      const T r = g.ratioResidual(rho, s2);
+      const T slope = g.slope(s2);
+      lo = select(r < 0.0, rho, lo);
+      hi = select(r > 0.0, rho, hi);
+      T next = rho - r / slope;
+      const auto inside = next >= lo && next <= hi && next * t <= g.sMax;
+      if (anyOf(active && !inside)) {
+        const T top = select(hi * t < g.sMax, hi, T(g.sMax / t));
+        next = select(inside, next, T(0.5 * (lo + top)));
+      }
+      const T step = absOf(T(next - rho)) * t;
+      iterations = select(active, T(iterations + 1.0), iterations);
+      const auto exact = r == 0.0;  // stops where it is
+      const auto moving = active && !exact;
+      rho = select(moving, next, rho);
+      const auto converged = step <= options.precision || step <= roundingFloor(T(rho * t));
+      active = moving && !converged;
+    }
   }
 
-  const T s2 = q * (rho * rho);
-  T residual = absOf(T(rho * (g.c0 + s2 * (g.c1 + s2 * g.c2)) - 1.0)) * t;
-  const auto rejected = status == ok && !(residual <= options.tolerance ||
-                                          residual <= roundingFloor(t));
-  status = select(rejected, statusLane<T>(PointStatus::notConverged), status);
-  residual = select(status == outOfDomain, splat<T>(0.0), residual);
+  T residual = absOf(g.ratioResidual(rho, T(q * (rho * rho)))) * t;
+  const auto accepted = residual <= options.tolerance || residual <= roundingFloor(t);
+  const T status =
+      select(outside, statusLane<T>(PointStatus::outOfDomain),
+             select(active || !accepted, statusLane<T>(PointStatus::notConverged),
+                    statusLane<T>(PointStatus::ok)));
+  residual = select(outside, splat<T>(0.0), residual);
   return {rho, splat<T>(0.0), residual, iterations, status};
 }
 
