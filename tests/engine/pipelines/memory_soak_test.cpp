@@ -25,7 +25,6 @@
 #include <fstream>
 #include <malloc.h>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 namespace swath {
@@ -33,14 +32,20 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// The process's resident set (kB), from /proc/self/statm, once glibc has handed back what it
-/// can (free lists are not leaks).
+/// The process's anonymous resident memory (kB, RssAnon of /proc/self/status), once glibc has
+/// handed back what it can (free lists are not leaks). Not the whole resident set: file-backed
+/// pages (code, mapped libraries) fault in late and are dropped and re-read as the machine's
+/// load moves them, which lifted the whole set's floor by 1.1 MB under load with no leak;
+/// memory a leak holds is anonymous.
 long residentKiB() {
   malloc_trim(0);
-  std::ifstream statm("/proc/self/statm");
-  long pages = 0, resident = 0;
-  statm >> pages >> resident;
-  return resident * (sysconf(_SC_PAGESIZE) / 1024);
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("RssAnon:", 0) == 0) return std::stol(line.substr(8));
+  }
+  ADD_FAILURE() << "/proc/self/status has no RssAnon line";
+  return 0;
 }
 
 /// What the program holds from malloc (kB), summed over every arena and mapped chunk: unlike
@@ -108,7 +113,8 @@ TEST(MemorySoak, RepeatedPipelineRunsKeepTheResidentSet) {
     for (long value : kib) trace.append(" ").append(std::to_string(value));
     return trace;
   };
-  std::printf("resident set after warm-up %ld kB; per round (kB):%s\nheap in use per round (kB):%s\n",
+  std::printf("anonymous resident set after warm-up %ld kB; per round (kB):%s\n"
+              "heap in use per round (kB):%s\n",
               baseline, traceOf(resident).c_str(), traceOf(heap).c_str());
 
   // The heap in use, first measured rounds against the last: the median of each window, so a
@@ -129,17 +135,17 @@ TEST(MemorySoak, RepeatedPipelineRunsKeepTheResidentSet) {
       << "the heap in use grew from " << heapFirst << " kB to " << heapLast << " kB over "
       << kMeasuredRounds - static_cast<int>(kWindow) << " rounds:" << traceOf(heap);
 
-  // The resident set also counts what malloc keeps and what is mapped outside it. It moves in
-  // steps of an arena's few MB from round to round (seen: 58.8 and 62.9 MB alternating), so
-  // the floor of each window is compared: a leak lifts the floor, an arena kept for a round
-  // does not.
+  // The anonymous resident set also counts what malloc keeps and what is mapped outside it
+  // (GDAL's and PROJ's own mappings, thread stacks). It moves in steps of an arena's few MB
+  // from round to round (seen in the whole set: 58.8 and 62.9 MB alternating), so the floor of
+  // each window is compared: a leak lifts the floor, an arena kept for a round does not.
   const auto floorOf = [](const std::vector<long>& window) {
     return *std::min_element(window.begin(), window.end());
   };
   const long residentFirst = floorOf({resident.begin(), resident.begin() + kWindow});
   const long residentLast = floorOf({resident.end() - kWindow, resident.end()});
   EXPECT_LE(residentLast - residentFirst, kAllowedGrowthKiB)
-      << "the resident set's floor rose from " << residentFirst << " kB to " << residentLast
+      << "the anonymous resident set's floor rose from " << residentFirst << " kB to " << residentLast
       << " kB over " << kMeasuredRounds - static_cast<int>(kWindow)
       << " rounds:" << traceOf(resident);
   EXPECT_LE(residentLast - baseline, 2 * kAllowedGrowthKiB) << traceOf(resident);
