@@ -103,6 +103,7 @@ void LineScanModel::buildTables() {
   t.sampleA = (d.iTransS[0] + d.sampleOrigin - d.startingSample) / d.sampleSumming;
   t.sampleB = d.iTransS[1] / d.sampleSumming;
   t.sampleC = d.iTransS[2] / d.sampleSumming;
+  t.focalScale = state_.interior.focalLengthMm * state_.zDirection;
 
   // Trajectory and attitude every few lines over the image and a margin. At most 2049 nodes
   // (under 200 KB, L2-resident), at most a line apart: linear interpolation between them is

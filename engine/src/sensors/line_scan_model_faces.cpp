@@ -11,6 +11,7 @@
 #include <swath/distortion_batch.h>
 #include <swath/error.h>
 #include <swath/focal_plane_batch.h>
+#include <swath/line_table_batch.h>
 #include <swath/pose_batch.h>
 #include <swath/ray_intersection_batch.h>
 #include <swath/execution/executor.h>
@@ -175,38 +176,19 @@ void groundToImageChunk(const line_scan::LineScanProjector& projector, const Lin
   Projector::NewtonState states[kChunk];
   Projector::Outcome outcome[kChunk];
   std::uint16_t active[kChunk];
-  std::size_t searching = 0;
   const bool cold = std::isnan(o.initialLine);
-  // The table's roots (tableRoot with kTableAcceptStep, as startExact), one step a pass.
+  // The table's roots (tableRoot with kTableAcceptStep, as startExact) by the table lanes:
+  // NaN where it has none (a non-finite point among them).
   double tableLine[kChunk];
+  if (cold) {
+    line_scan::tableRootsBatch(m.tables(), ground.subview(first, count),
+                               line_scan::kTableAcceptStep, {tableLine, count});
+  }
   for (std::size_t k = 0; k < count; ++k) {
-    const std::size_t i = first + k;
-    const double p[3] = {ground.x[i], ground.y[i], ground.z[i]};
-    outcome[k] = Projector::Outcome::failed;
-    if (cold && std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]) &&
-        line_scan::tableRootStart(m.tables(), p, tableLine[k])) {
-      outcome[k] = Projector::Outcome::running;
-      active[searching++] = static_cast<std::uint16_t>(k);
-    }
+    outcome[k] = cold && !std::isnan(tableLine[k]) ? Projector::Outcome::running
+                                                    : Projector::Outcome::failed;
   }
-  for (int step = 0; step < line_scan::kMaxTableSteps && searching > 0; ++step) {
-    std::size_t still = 0;
-    for (std::size_t a = 0; a < searching; ++a) {
-      const std::size_t k = active[a];
-      const std::size_t i = first + k;
-      const double p[3] = {ground.x[i], ground.y[i], ground.z[i]};
-      double slope = 0.0;
-      const line_scan::TableStep t = line_scan::tableRootStep(
-          m, p, line_scan::kTableAcceptStep, tableLine[k], slope);
-      if (t == line_scan::TableStep::running) {
-        active[still++] = static_cast<std::uint16_t>(k);
-      } else if (t == line_scan::TableStep::failed) {
-        outcome[k] = Projector::Outcome::failed;
-      }
-    }
-    searching = still;
-  }
-  searching = 0;
+  std::size_t searching = 0;
   for (std::size_t k = 0; k < count; ++k) {
     if (outcome[k] != Projector::Outcome::running) continue;
     projector.beginExact<M>(params, tableLine[k], states[k]);

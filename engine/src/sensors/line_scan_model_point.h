@@ -7,6 +7,7 @@
 #include <swath/distortion/newton_solver.h>
 #include <swath/ellipsoid.h>
 #include <swath/focal_plane.h>
+#include <swath/line_table.h>
 #include <swath/pose_batch.h>
 #include <swath/ray_intersection.h>
 #include <swath/sensors/line_scan_model.h>
@@ -170,151 +171,6 @@ inline Residual residualAt(const LineScanModel& m, const typename M::Params& par
   return out;
 }
 
-/// The look-up-table model of the residual and its derivative in the line (first guess):
-/// position and attitude linear between table nodes, distortion as the tabulated bend of the
-/// detector line. `valid` is false where x is not on the side of the camera it images.
-struct TableResidual {
-  double value = kNaN;
-  double slope = kNaN;
-  bool valid = false;
-};
-
-inline TableResidual tableResidual(const LineScanModel& m, const double x[3], double line) {
-  TableResidual out;
-  const LineScanModel::Tables& t = m.tables();
-  const int n = static_cast<int>(t.nodes.size());
-  const double f = (line - t.lambda0) * t.invLineStep;
-  const int j = clampedIndex(f, n - 2);
-  const double tau = f - j;
-  const LineScanModel::TableNode& n0 = t.nodes[j];
-  const LineScanModel::TableNode& n1 = t.nodes[j + 1];
-  const double invStep = t.invLineStep;
-  double w[3], dw[3];
-  for (int i = 0; i < 3; ++i) {
-    const double dc = n1.c[i] - n0.c[i];
-    w[i] = x[i] - (n0.c[i] + tau * dc);
-    dw[i] = -dc * invStep;
-  }
-  double v[3], dv[3];
-  for (int row = 0; row < 3; ++row) {
-    double vr = 0.0, dvr = 0.0;
-    for (int i = 0; i < 3; ++i) {
-      const double e0 = n0.rt[3 * row + i];
-      const double de = n1.rt[3 * row + i] - e0;
-      const double e = e0 + tau * de;
-      vr += e * w[i];
-      dvr += de * invStep * w[i] + e * dw[i];
-    }
-    v[row] = vr;
-    dv[row] = dvr;
-  }
-  if (!(v[2] * t.viewSide > 0.0)) return out;
-  const double fz = m.state().interior.focalLengthMm * m.state().zDirection;
-  const double iz = 1.0 / v[2];
-  const double ux = fz * v[0] * iz, uy = fz * v[1] * iz;
-  const double dux = fz * (dv[0] * v[2] - v[0] * dv[2]) * iz * iz;
-  const double duy = fz * (dv[1] * v[2] - v[1] * dv[2]) * iz * iz;
-  const double lineOffset = t.lineA + t.lineB * ux + t.lineC * uy;
-  const double dLine = t.lineB * dux + t.lineC * duy;
-  const double sigma = t.sampleA + t.sampleB * ux + t.sampleC * uy;
-  const double dSigma = t.sampleB * dux + t.sampleC * duy;
-  const int nb = static_cast<int>(t.bend.size());
-  const double fb = (sigma - t.sigma0) * t.invSampleStep;
-  const int b = clampedIndex(fb, nb - 2);
-  const double db = t.bend[b + 1] - t.bend[b];
-  const double bend = t.bend[b] + (fb - b) * db;
-  out.value = lineOffset - bend;
-  out.slope = dLine - db * t.invSampleStep * dSigma;
-  out.valid = std::isfinite(out.value) && std::isfinite(out.slope);
-  return out;
-}
-
-/// The detector sample of a point of undistorted sample sigma (Tables::detectorSample,
-/// linear between its nodes): sigma itself where the table has no bend.
-inline double detectorSampleOf(const LineScanModel::Tables& t, double sigma) {
-  const int nb = static_cast<int>(t.detectorSample.size());
-  if (nb < 2) return sigma;
-  const double fb = (sigma - t.sigma0) * t.invSampleStep;
-  const int b = clampedIndex(fb, nb - 2);
-  const double s0 = t.detectorSample[static_cast<std::size_t>(b)];
-  return s0 + (fb - b) * (t.detectorSample[static_cast<std::size_t>(b) + 1] - s0);
-}
-
-/// The fitted line of ground point x (Tables::fitQuadratic): where the table's Newton starts.
-inline double lineFirstGuess(const LineScanModel::Tables& t, const double x[3]) {
-  const double d[3] = {x[0] - t.fitCentre[0], x[1] - t.fitCentre[1], x[2] - t.fitCentre[2]};
-  const double u[3] = {d[0] * t.fitScale, d[1] * t.fitScale, d[2] * t.fitScale};
-  const auto& q = t.fitQuadratic;
-  const double curved = u[0] * (q[0] * u[0] + q[1] * u[1] + q[2] * u[2]) +
-                        u[1] * (q[3] * u[1] + q[4] * u[2]) + q[5] * u[2] * u[2];
-  return t.fitLine0 + (t.fitGradient[0] * d[0] + t.fitGradient[1] * d[1] +
-                       t.fitGradient[2] * d[2]) + curved;
-}
-
-/// The table's Newton stops once a step moves the line by at most 1e-7 lines, or once a step
-/// is at most `stopStep` lines (then without evaluating again). The cold search of
-/// groundToImage passes kTableAcceptStep: the error a step delta leaves is about K delta^2 (K
-/// the residual's relative curvature, at most 1e-3 per line on real ISDs,
-/// line_scan_projector.h), here at most 1e-5 lines, below the table model's own distance from
-/// the exact root (1e-4 to 3e-3 lines) that the exact search removes anyway. The secant and
-/// the pipelines' projector keep the tight root (stopStep 0).
-inline constexpr double kTableAcceptStep = 0.1;
-
-/// The table's lines [lo, hi], to which its Newton keeps the line.
-inline double tableFirstLine(const LineScanModel::Tables& t) { return t.lambda0; }
-inline double tableLastLine(const LineScanModel::Tables& t) {
-  return t.lambda0 + t.lineStep * static_cast<double>(t.nodes.size() - 1);
-}
-
-/// The table's Newton starts from the fitted line, clamped to the table; false where that is
-/// not finite.
-inline bool tableRootStart(const LineScanModel::Tables& t, const double x[3], double& line) {
-  const double l = lineFirstGuess(t, x);
-  if (!std::isfinite(l)) return false;
-  line = std::min(std::max(l, tableFirstLine(t)), tableLastLine(t));
-  return true;
-}
-
-/// Steps of the table's Newton before its line is taken as it is.
-inline constexpr int kMaxTableSteps = 16;
-
-enum class TableStep { running, found, failed };
-
-/// One step of the table's Newton from `line` (moved to the next line; `slope` set to the
-/// table's slope there): found once it stops (see kTableAcceptStep), failed where the table
-/// model gives no usable root.
-inline TableStep tableRootStep(const LineScanModel& m, const double x[3], double stopStep,
-                               double& line, double& slope) {
-  const LineScanModel::Tables& t = m.tables();
-  const TableResidual r = tableResidual(m, x, line);
-  if (!r.valid || r.slope == 0.0) return TableStep::failed;
-  const double step = -r.value / r.slope;
-  const double next = std::min(std::max(line + step, tableFirstLine(t)), tableLastLine(t));
-  slope = r.slope;
-  if (std::abs(next - line) <= 1.0e-7 || std::abs(step) <= stopStep) {
-    line = next;
-    return TableStep::found;
-  }
-  if (next == line) return TableStep::failed;  // pinned at an end of the table
-  line = next;
-  return TableStep::running;
-}
-
-/// The first guess: the root of the table model, by Newton from the fitted line, clamped to
-/// the table. Returns false when the table model gives no usable root.
-inline bool tableRoot(const LineScanModel& m, const double x[3], double& line, double& slope,
-                      double stopStep = 0.0) {
-  double l = 0.0;
-  if (!tableRootStart(m.tables(), x, l)) return false;
-  for (int it = 0; it < kMaxTableSteps; ++it) {
-    const TableStep step = tableRootStep(m, x, stopStep, l, slope);
-    if (step == TableStep::failed) return false;
-    if (step == TableStep::found) break;
-  }
-  line = l;
-  return true;
-}
-
 /// groundToImage of one point: the table's root, then a safeguarded secant on the exact
 /// residual (see line_scan_model_image.cpp).
 template <class M>
@@ -329,7 +185,7 @@ inline ImageResult groundToImagePoint(const LineScanModel& m, const typename M::
   double line = o.initialLine;
   double slope = kNaN;
   if (!std::isfinite(line)) {
-    if (!tableRoot(m, x, line, slope)) {
+    if (!tableRoot(m.tables(), x, line, slope)) {
       line = 0.5 * st.lines;
       slope = kNaN;
     }

@@ -243,7 +243,7 @@ ImageResult LineScanProjector::solve(const typename M::Params& params, double x,
   }
   if (o == Outcome::failed) {
     double slope = 0.0;
-    if (!tableRoot(model_, p, line, slope)) line = 0.5 * model_.state().lines;
+    if (!tableRoot(model_.tables(), p, line, slope)) line = 0.5 * model_.state().lines;
     sample = std::numeric_limits<double>::quiet_NaN();
     o = newton<M>(params, p, line, sample, piece, kMaxColdEvaluations, true, kAcceptStepPx,
                   evaluations, lastStep);
@@ -276,7 +276,7 @@ template <class M>
 bool LineScanProjector::startExact(const typename M::Params& params, const double p[3],
                                    NewtonState& s) const {
   double line = 0.0, slope = 0.0;
-  if (!tableRoot(model_, p, line, slope, kTableAcceptStep)) return false;
+  if (!tableRoot(model_.tables(), p, line, slope, kTableAcceptStep)) return false;
   beginExact<M>(params, line, s);
   return true;
 }

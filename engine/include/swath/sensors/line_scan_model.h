@@ -33,6 +33,7 @@
 #include <swath/batch_summary.h>
 #include <swath/distortion_models.h>
 #include <swath/focal_plane.h>
+#include <swath/line_table.h>
 #include <swath/point_status.h>
 #include <swath/pose_interpolation.h>
 #include <swath/sensors/sensor_state.h>
@@ -175,44 +176,10 @@ class LineScanModel {
   /// Implementation data, public so that the per-point code (a template on the distortion
   /// model, in the source files) can read it; not part of the API.
   using Grid = LagrangeGrid;
-  /// One node of groundToImage's look-up table: sensor position and the transposed attitude
-  /// matrix (sensor from body) at table line lambda0 + j * lineStep.
-  struct TableNode {
-    double c[3];
-    double rt[9];
-  };
-  struct Tables {
-    double lambda0 = 0.0;
-    double lineStep = 1.0;
-    double invLineStep = 1.0;
-    std::vector<TableNode> nodes;
-    /// The undistorted detector line's offset (image lines) at equally spaced undistorted
-    /// samples sigma0 + k * sampleStep.
-    double sigma0 = 0.0;
-    double sampleStep = 1.0;
-    double invSampleStep = 1.0;
-    std::vector<double> bend;
-    /// The detector sample whose undistorted image has undistorted sample sigma, at the
-    /// bend's nodes (empty without a bend): where the projector's sample search starts.
-    std::vector<double> detectorSample;
-    /// Line offset of an undistorted focal-plane point: (lineA + lineB x + lineC y).
-    double lineA = 0.0, lineB = 0.0, lineC = 0.0;
-    double sampleA = 0.0, sampleB = 0.0, sampleC = 0.0;
-    /// The sign of the sensor-frame z of the ground the camera sees (-1 when its look vectors
-    /// point at the body, +1 when they point away from it, as for real ISDs): points on the
-    /// other side are the imaging line's extension behind the camera, which groundToImage
-    /// must not converge to.
-    double viewSide = -1.0;
-    /// First guess of the line of a ground point X, a quadratic in d = X - fitCentre:
-    /// fitLine0 + fitGradient . d + sum_k fitQuadratic[k] m_k(u), u = d * fitScale and m_k the
-    /// six monomials u0^2, u0 u1, u0 u2, u1^2, u1 u2, u2^2 (line_scan_model_point.h,
-    /// lineFirstGuess).
-    std::array<double, 3> fitCentre{};
-    std::array<double, 3> fitGradient{};
-    double fitLine0 = 0.0;
-    double fitScale = 0.0;
-    std::array<double, 6> fitQuadratic{};
-  };
+  /// groundToImage's look-up table (kernels' line_table.h: the table's root runs there, one
+  /// point at a time or as lanes).
+  using TableNode = line_scan::LineTableNode;
+  using Tables = line_scan::LineTable;
 
   const Grid& positionGrid() const { return positionGrid_; }
   const Grid& quatGrid() const { return quatGrid_; }

@@ -1,0 +1,19 @@
+#pragma once
+/// The batch face of line_table.h: the table's root of many ground points, as SIMD lanes across
+/// points, each lane stepping tableRootStepOf until the one-point tableRoot would stop (its
+/// operations, so every target gives its bits).
+
+#include <swath/line_table.h>
+#include <swath/soa_views.h>
+
+#include <span>
+
+namespace swath::line_scan {
+
+/// tableRoot(t, ground point k, line, slope, stopStep) for every k: lines[k] its line where it
+/// returns true (a line of the table, finite), NaN where it returns false (no usable root, or
+/// a non-finite point). Sizes must agree (swath::Error otherwise).
+void tableRootsBatch(const LineTable& t, XyzIn ground, double stopStep,
+                     std::span<double> lines);
+
+}  // namespace swath::line_scan
