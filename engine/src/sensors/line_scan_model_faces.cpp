@@ -11,6 +11,7 @@
 #include <swath/distortion_batch.h>
 #include <swath/error.h>
 #include <swath/focal_plane_batch.h>
+#include <swath/line_projection.h>
 #include <swath/line_table_batch.h>
 #include <swath/pose_batch.h>
 #include <swath/ray_intersection_batch.h>
@@ -161,9 +162,11 @@ void store(std::size_t i, const ImageResult& r, LineSampleOut pixels, std::span<
 
 /// groundToImageAny of points [first, first + count): the cold search as passes across the
 /// chunk's points, one Newton evaluation a pass for the points still searching (compacted
-/// after each pass): the table's root of every point, then per pass the line times, the
-/// model's poses at them by the pose lanes (interpolatePosesBatch: poseAt's bits), the pose
-/// table's slopes and newtonStep, each exactly as solveExact runs them for one point; the
+/// after each pass): the table's root of every point by the table lanes (tableRootsBatch:
+/// tableRoot's bits), then per pass the line times and the pose table's slopes, the model's
+/// poses by the pose lanes (interpolatePosesBatch: poseAt's bits), the projection through
+/// them by the projection lanes (projectAlongLinesBatch: project's bits) and the rest of
+/// newtonStep (newtonStepFrom), each exactly as solveExact runs them for one point; the
 /// points it does not settle go through the secant (groundToImagePoint) as in
 /// groundToImageAny. The same operations in the same order: the scalar face's bits.
 template <class M>
@@ -202,25 +205,42 @@ void groundToImageChunk(const line_scan::LineScanProjector& projector, const Lin
   double c[3][kChunk];
   double q[4][kChunk];
   double r[9][kChunk];
+  double dc[3][kChunk];
+  double dq[4][kChunk];
+  double x[3][kChunk];
+  double u[2][kChunk];
+  double du[2][kChunk];
+  bool seen[kChunk];
   const PosesOut poses{{c[0], c[1], c[2]},
                        {r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8]},
                        {q[0], q[1], q[2], q[3]}};
+  const line_scan::LinePosesIn moving{{c[0], c[1], c[2]},
+                                      {r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8]},
+                                      {q[0], q[1], q[2], q[3]},
+                                      {dc[0], dc[1], dc[2]},
+                                      {dq[0], dq[1], dq[2], dq[3]}};
+  const line_scan::LineProjectionsOut projections{{u[0], u[1]}, {du[0], du[1]}, seen};
   for (int e = 0; e < evaluations && searching > 0; ++e) {
     for (std::size_t a = 0; a < searching; ++a) {
-      times[a] = line_scan::lineTime(st, states[active[a]].line);
+      const std::size_t k = active[a];
+      times[a] = line_scan::lineTime(st, states[k].line);
+      // The pose table's slopes at the line, the model's exact pose from the pose lanes.
+      line_scan::PoseTable::Pose slopes;
+      projector.exactSlope(states[k], slopes);
+      for (int j = 0; j < 3; ++j) dc[j][a] = slopes.dc[j];
+      for (int j = 0; j < 4; ++j) dq[j][a] = slopes.dq[j];
+      x[0][a] = ground.x[first + k];
+      x[1][a] = ground.y[first + k];
+      x[2][a] = ground.z[first + k];
     }
     interpolatePosesBatch(m.poseEphemeris(), {times, searching}, poses);
+    line_scan::projectAlongLinesBatch(moving, x[0], x[1], x[2], m.tables().viewSide,
+                                      projector.focalScale(), projections, searching);
     std::size_t still = 0;
     for (std::size_t a = 0; a < searching; ++a) {
       const std::size_t k = active[a];
-      const std::size_t i = first + k;
-      line_scan::PoseTable::Pose pose;
-      projector.exactSlope(states[k], pose);
-      for (int j = 0; j < 3; ++j) pose.c[j] = c[j][a];
-      for (int j = 0; j < 4; ++j) pose.q[j] = q[j][a];
-      for (int j = 0; j < 9; ++j) pose.r[j] = r[j][a];
-      const double p[3] = {ground.x[i], ground.y[i], ground.z[i]};
-      outcome[k] = projector.newtonStep<M>(params, p, pose, acceptStep, states[k]);
+      const line_scan::projector_detail::Projection pr{{u[0][a], u[1][a]}, {du[0][a], du[1][a]}};
+      outcome[k] = projector.newtonStepFrom<M>(params, seen[a], pr, acceptStep, states[k]);
       if (outcome[k] == Projector::Outcome::running) active[still++] = static_cast<std::uint16_t>(k);
     }
     searching = still;

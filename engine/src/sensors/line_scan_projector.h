@@ -121,6 +121,12 @@ class PoseTable {
 
 namespace projector_detail {
 
+/// The undistorted focal-plane point of a ground point and its derivative in the line.
+struct Projection {
+  double p[2];
+  double dp[2];
+};
+
 /// The undistorted image of detector pixel (0, s) and its derivative in s.
 struct DetectorPoint {
   double s = std::numeric_limits<double>::quiet_NaN();
@@ -165,6 +171,8 @@ class LineScanProjector {
 
   const LineScanModel& model() const { return model_; }
   const PoseTable& poses() const { return poses_; }
+  /// f zDirection: the projection's scale.
+  double focalScale() const { return focalScale_; }
 
   /// f(type_identity<M>, params) with the model's distortion M: one dispatch for many points.
   template <class F>
@@ -235,6 +243,12 @@ class LineScanProjector {
   template <class M>
   Outcome newtonStep(const typename M::Params& params, const double p[3],
                      const PoseTable::Pose& pose, double acceptStep, NewtonState& s) const;
+  /// newtonStep from the projection at s.line (`seen`, `pr`: projector_detail::project's),
+  /// for batches that project many points at once (projectAlongLinesBatch).
+  template <class M>
+  Outcome newtonStepFrom(const typename M::Params& params, bool seen,
+                         const projector_detail::Projection& pr, double acceptStep,
+                         NewtonState& s) const;
   /// solveExact's result of a converged state.
   static ImageResult exactResult(const NewtonState& s);
 

@@ -6,6 +6,7 @@
 
 #include <swath/distortion/model_support.h>
 #include <swath/focal_plane.h>
+#include <swath/line_projection.h>
 
 #include <algorithm>
 #include <cmath>
@@ -24,46 +25,15 @@ decltype(auto) LineScanProjector::withDistortion(F&& f) const {
 
 namespace projector_detail {
 
-/// The undistorted focal-plane point of a ground point and its derivative in the line.
-struct Projection {
-  double p[2];
-  double dp[2];
-};
-
-/// False when x is not on the imaged side of the camera (LineScanModel::Tables::viewSide).
+/// False when x is not on the imaged side of the camera (LineScanModel::Tables::viewSide):
+/// kernels' projectAlongLine for one point.
 inline bool project(const PoseTable::Pose& pose, const double x[3], double viewSide,
                     double focalScale, Projection& out) {
-  const double w[3] = {x[0] - pose.c[0], x[1] - pose.c[1], x[2] - pose.c[2]};
-  const double* r = pose.r;
-  // v = R^T w, as residualAt.
-  const double vx = r[0] * w[0] + r[3] * w[1] + r[6] * w[2];
-  const double vy = r[1] * w[0] + r[4] * w[1] + r[7] * w[2];
-  const double vz = r[2] * w[0] + r[5] * w[1] + r[8] * w[2];
-  if (!(vz * viewSide > 0.0)) return false;
-  // dR/dL = [omega]x R for R = R(q / |q|) body from sensor, with the body-frame rate
-  // omega = 2 vec(q' (x) q*) / |q|^2 (Hamilton product; the part of q' along q, which only
-  // changes |q|, drops out). Then v' = -R^T (omega x w + c').
-  const double* q = pose.q;
-  const double* dq = pose.dq;
-  const double k = 2.0 / (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  const double ox = k * (q[3] * dq[0] - dq[3] * q[0] + (q[1] * dq[2] - q[2] * dq[1]));
-  const double oy = k * (q[3] * dq[1] - dq[3] * q[1] + (q[2] * dq[0] - q[0] * dq[2]));
-  const double oz = k * (q[3] * dq[2] - dq[3] * q[2] + (q[0] * dq[1] - q[1] * dq[0]));
-  const double gx = oy * w[2] - oz * w[1] + pose.dc[0];
-  const double gy = oz * w[0] - ox * w[2] + pose.dc[1];
-  const double gz = ox * w[1] - oy * w[0] + pose.dc[2];
-  const double dvx = -(r[0] * gx + r[3] * gy + r[6] * gz);
-  const double dvy = -(r[1] * gx + r[4] * gy + r[7] * gz);
-  const double dvz = -(r[2] * gx + r[5] * gy + r[8] * gz);
-  // computeDetectorView: f zDirection (v_x, v_y) / v_z, as residualAt.
-  const double invVz = 1.0 / vz;
-  const double scale = focalScale * invVz;
-  out.p[0] = vx * scale;
-  out.p[1] = vy * scale;
-  const double rz = dvz * invVz;
-  out.dp[0] = scale * (dvx - vx * rz);
-  out.dp[1] = scale * (dvy - vy * rz);
-  return true;
+  const LineProjectionOf<double> p =
+      projectAlongLine<double>(pose.c, pose.r, pose.q, pose.dc, pose.dq, x, viewSide,
+                               focalScale);
+  out = {{p.p[0], p.p[1]}, {p.dp[0], p.dp[1]}};
+  return p.seen;
 }
 
 }  // namespace projector_detail
@@ -114,13 +84,21 @@ LineScanProjector::Outcome LineScanProjector::newtonStep(const typename M::Param
                                                          const PoseTable::Pose& pose,
                                                          double acceptStep,
                                                          NewtonState& st) const {
+  projector_detail::Projection pr;
+  const bool seen = projector_detail::project(pose, p, model_.tables().viewSide, focalScale_, pr);
+  return newtonStepFrom<M>(params, seen, pr, acceptStep, st);
+}
+
+template <class M>
+LineScanProjector::Outcome LineScanProjector::newtonStepFrom(
+    const typename M::Params& params, bool seen, const projector_detail::Projection& pr,
+    double acceptStep, NewtonState& st) const {
   const double first = poses_.firstLine();
   const double last = poses_.lastLine();
   const LineScanModel::Tables& t = model_.tables();
   const double line = st.line;
   ++st.evaluations;
-  projector_detail::Projection pr;
-  if (!projector_detail::project(pose, p, t.viewSide, focalScale_, pr)) return Outcome::failed;
+  if (!seen) return Outcome::failed;
   double step = 0.0;
   bool sampleSettled = true;
   if constexpr (M::kClosedForm == distortion::ClosedForm::remove) {

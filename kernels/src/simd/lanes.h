@@ -16,6 +16,7 @@
 #include <swath/focal_plane.h>
 #include <swath/geo_transform.h>
 #include <swath/jitter.h>
+#include <swath/line_projection.h>
 #include <swath/line_table.h>
 #include <swath/point_status.h>
 #include <swath/pose_batch.h>
@@ -117,6 +118,11 @@ void applyDistortion(const DistortionModel& model, const double* inX, const doub
 /// line_scan::tableRoot per point (line_table_batch.h): its line, or NaN where it has none.
 void tableRoots(const line_scan::LineTable& t, const double* x, const double* y,
                 const double* z, double stopStep, double* lines, std::size_t n);
+
+/// line_scan::projectAlongLine per point (line_projection.h).
+void projectAlongLines(const line_scan::LinePosesIn& poses, const double* x, const double* y,
+                       const double* z, double viewSide, double focalScale,
+                       const line_scan::LineProjectionsOut& out, std::size_t n);
 
 /// interpolatePose per time (the quaternions not kept); a lane off the grid's order-8
 /// interior (a lower order, a NaN time) runs the scalar face.
