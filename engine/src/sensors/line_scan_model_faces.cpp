@@ -8,6 +8,7 @@
 #include "line_scan_projector.h"
 #include "sensors/batch_slices.h"
 
+#include <swath/detector_curve.h>
 #include <swath/distortion_batch.h>
 #include <swath/error.h>
 #include <swath/focal_plane_batch.h>
@@ -165,8 +166,9 @@ void store(std::size_t i, const ImageResult& r, LineSampleOut pixels, std::span<
 /// after each pass): the table's root of every point by the table lanes (tableRootsBatch:
 /// tableRoot's bits), then per pass the line times and the pose table's slopes, the model's
 /// poses by the pose lanes (interpolatePosesBatch: poseAt's bits), the projection through
-/// them by the projection lanes (projectAlongLinesBatch: project's bits) and the rest of
-/// newtonStep (newtonStepFrom), each exactly as solveExact runs them for one point; the
+/// them by the projection lanes (projectAlongLinesBatch: project's bits), the detector curve
+/// at the starting samples by the curve lanes (detectorCurvesBatch: curveAt's bits) and the
+/// rest of newtonStep (newtonStepFrom), each exactly as solveExact runs them for one point; the
 /// points it does not settle go through the secant (groundToImagePoint) as in
 /// groundToImageAny. The same operations in the same order: the scalar face's bits.
 template <class M>
@@ -211,6 +213,9 @@ void groundToImageChunk(const line_scan::LineScanProjector& projector, const Lin
   double u[2][kChunk];
   double du[2][kChunk];
   bool seen[kChunk];
+  std::uint16_t curveOf[kChunk];
+  double curveSample[kChunk];
+  double curve[4][kChunk];
   const PosesOut poses{{c[0], c[1], c[2]},
                        {r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8]},
                        {q[0], q[1], q[2], q[3]}};
@@ -236,6 +241,29 @@ void groundToImageChunk(const line_scan::LineScanProjector& projector, const Lin
     interpolatePosesBatch(m.poseEphemeris(), {times, searching}, poses);
     line_scan::projectAlongLinesBatch(moving, x[0], x[1], x[2], m.tables().viewSide,
                                       projector.focalScale(), projections, searching);
+    if constexpr (M::kClosedForm == distortion::ClosedForm::remove) {
+      // The detector curve at each seen point's starting sample by the curve lanes, where its
+      // state does not hold it (newtonStepFrom then finds it there).
+      std::size_t curves = 0;
+      for (std::size_t a = 0; a < searching; ++a) {
+        const Projector::NewtonState& s = states[active[a]];
+        const double start = projector.sampleStart(s, {{u[0][a], u[1][a]}, {du[0][a], du[1][a]}});
+        if (seen[a] && !(s.curve.s == start)) {
+          curveOf[curves] = static_cast<std::uint16_t>(a);
+          curveSample[curves++] = start;
+        }
+      }
+      line_scan::detectorCurvesBatch(m.distortion(), m.focalPlane(), curveSample, curve[0],
+                                     curve[1], curve[2], curve[3], curves);
+      for (std::size_t j = 0; j < curves; ++j) {
+        line_scan::projector_detail::DetectorPoint& point = states[active[curveOf[j]]].curve;
+        point.s = curveSample[j];
+        point.u[0] = curve[0][j];
+        point.u[1] = curve[1][j];
+        point.du[0] = curve[2][j];
+        point.du[1] = curve[3][j];
+      }
+    }
     std::size_t still = 0;
     for (std::size_t a = 0; a < searching; ++a) {
       const std::size_t k = active[a];

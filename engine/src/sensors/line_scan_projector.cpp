@@ -215,9 +215,6 @@ LineScanProjector::LineScanProjector(const LineScanModel& model)
   const LineScanState& st = model.state();
   focalScale_ = st.interior.focalLengthMm * st.zDirection;
   const FocalPlaneAffine& a = model.focalPlane();
-  // focalFromPixel is affine in the sample: (p12, p22) times the summing.
-  detectorDx_ = a.p12 * a.detector.sampleSumming;
-  detectorDy_ = a.p22 * a.detector.sampleSumming;
   lineDx_ = a.detector.iTransL[1] / a.lineDivisor;
   lineDy_ = a.detector.iTransL[2] / a.lineDivisor;
   sampleDx_ = a.detector.iTransS[1] / a.sampleDivisor;

@@ -249,6 +249,9 @@ class LineScanProjector {
   Outcome newtonStepFrom(const typename M::Params& params, bool seen,
                          const projector_detail::Projection& pr, double acceptStep,
                          NewtonState& s) const;
+  /// Where newtonStepFrom's sample search starts: the state's sample, or on a cold start the
+  /// detector sample the table gives for the projection.
+  double sampleStart(const NewtonState& s, const projector_detail::Projection& pr) const;
   /// solveExact's result of a converged state.
   static ImageResult exactResult(const NewtonState& s);
 
@@ -266,8 +269,6 @@ class LineScanProjector {
   const LineScanModel& model_;
   const PoseTable& poses_;  ///< the model's (LineScanModel::poseTable)
   double focalScale_;  ///< f zDirection
-  /// d(focal-plane x, y)/d sample along the detector line.
-  double detectorDx_, detectorDy_;
   /// d(image line)/d(distorted focal x, y) and d(sample)/d(...), of pixelFromFocal.
   double lineDx_, lineDy_, sampleDx_, sampleDy_;
 };

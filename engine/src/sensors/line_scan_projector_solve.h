@@ -4,6 +4,7 @@
 
 #include "line_scan_model_point.h"
 
+#include <swath/detector_curve.h>
 #include <swath/distortion/model_support.h>
 #include <swath/focal_plane.h>
 #include <swath/line_projection.h>
@@ -42,16 +43,22 @@ template <class M>
 void LineScanProjector::curveAt(const typename M::Params& params, double s,
                                 projector_detail::DetectorPoint& curve) const {
   if constexpr (M::kClosedForm == distortion::ClosedForm::remove) {
-    double fx = 0.0, fy = 0.0;
-    focalFromPixel(model_.focalPlane(), 0.0, s, fx, fy);
-    const distortion::Point2<double> u = M::undistort(params, fx, fy);
-    const distortion::Jacobian2<double> j = M::undistortJacobian(params, fx, fy);
+    const DetectorCurveOf<double> c = detectorCurveOf<M>(params, model_.focalPlane(), s);
     curve.s = s;
-    curve.u[0] = u.x;
-    curve.u[1] = u.y;
-    curve.du[0] = j.xx * detectorDx_ + j.xy * detectorDy_;
-    curve.du[1] = j.yx * detectorDx_ + j.yy * detectorDy_;
+    curve.u[0] = c.u[0];
+    curve.u[1] = c.u[1];
+    curve.du[0] = c.du[0];
+    curve.du[1] = c.du[1];
   }
+}
+
+inline double LineScanProjector::sampleStart(const NewtonState& st,
+                                             const projector_detail::Projection& pr) const {
+  // A cold start from the detector's table: within a few thousandths of a pixel.
+  const LineScanModel::Tables& t = model_.tables();
+  return std::isfinite(st.sample)
+             ? st.sample
+             : detectorSampleOf(t, t.sampleA + t.sampleB * pr.p[0] + t.sampleC * pr.p[1]);
 }
 
 template <class M>
@@ -95,7 +102,6 @@ LineScanProjector::Outcome LineScanProjector::newtonStepFrom(
     double acceptStep, NewtonState& st) const {
   const double first = poses_.firstLine();
   const double last = poses_.lastLine();
-  const LineScanModel::Tables& t = model_.tables();
   const double line = st.line;
   ++st.evaluations;
   if (!seen) return Outcome::failed;
@@ -103,10 +109,7 @@ LineScanProjector::Outcome LineScanProjector::newtonStepFrom(
   bool sampleSettled = true;
   if constexpr (M::kClosedForm == distortion::ClosedForm::remove) {
     // F(L, s) = p(L) - U(d(s)); the sample solved on the line-linearised system.
-    // A cold start from the detector's table: within a few thousandths of a pixel.
-    double s = std::isfinite(st.sample)
-                   ? st.sample
-                   : detectorSampleOf(t, t.sampleA + t.sampleB * pr.p[0] + t.sampleC * pr.p[1]);
+    double s = sampleStart(st, pr);
     // At an end of the table only the direction of the root matters (the point is beyond
     // the table, or the next evaluation is inside it): one step.
     const bool atEnd = line == first || line == last;

@@ -11,6 +11,7 @@
 /// scalar face's values to 1e-12 relative. The ellipsoid's foot (ellipse_foot-inl.h) repeats
 /// the scalar face's std::fma error-free products with FMA where the target has it.
 
+#include <swath/detector_curve.h>
 #include <swath/distortion/newton_solver.h>
 #include <swath/distortion_models.h>
 #include <swath/focal_plane.h>
@@ -118,6 +119,11 @@ void applyDistortion(const DistortionModel& model, const double* inX, const doub
 /// line_scan::tableRoot per point (line_table_batch.h): its line, or NaN where it has none.
 void tableRoots(const line_scan::LineTable& t, const double* x, const double* y,
                 const double* z, double stopStep, double* lines, std::size_t n);
+
+/// line_scan::detectorCurveOf per sample (detector_curve.h), for a model whose removal is
+/// closed form (other models: nothing written).
+void detectorCurves(const DistortionModel& model, const FocalPlaneAffine& a, const double* s,
+                    double* ux, double* uy, double* dux, double* duy, std::size_t n);
 
 /// line_scan::projectAlongLine per point (line_projection.h).
 void projectAlongLines(const line_scan::LinePosesIn& poses, const double* x, const double* y,
