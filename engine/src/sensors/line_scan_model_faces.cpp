@@ -2,8 +2,11 @@
 // once per call and run the per-point templates of line_scan_model_point.h and
 // line_scan_projector.h; the batch faces resolve it once per batch and run SoA passes over
 // chunks of points with the same per-point formulas (imageToGroundBatch over the SIMD
-// kernels, groundToImageBatch one Newton evaluation a pass, the poses by the pose lanes).
-// Either way a batch equals the scalar calls bit for bit.
+// kernels; groundToImageBatch the table's roots by the table lanes, then one Newton
+// evaluation a pass: the poses, the projection and the detector curve by their lanes, the rest
+// of the step per point). The lanes run the scalar face's own templates (line_table.h,
+// line_projection.h, detector_curve.h, pose_interpolation.h) with no FMA: either way a batch
+// equals the scalar calls bit for bit.
 #include "line_scan_model_point.h"
 #include "line_scan_projector.h"
 #include "sensors/batch_slices.h"

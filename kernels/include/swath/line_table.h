@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstddef>
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -85,19 +86,32 @@ T tableIntervalOf(const T& f, double last) {
   }
 }
 
+/// values[offset + index] per lane, `index` a whole number in range: for one point, one
+/// integer conversion of the index, made once (not one a value read, as gatherOf).
+template <class T>
+struct TableReader {
+  const double* values;
+  T index;
+  T at(std::size_t offset) const { return gatherOf(values + offset, index); }
+};
+template <>
+struct TableReader<double> {
+  TableReader(const double* v, double index) : values(v + static_cast<long>(index)) {}
+  const double* values;
+  double at(std::size_t offset) const { return values[offset]; }
+};
+
 template <class T>
 TableResidualOf<T> tableResidualOf(const LineTable& t, const T x[3], const T& line) {
-  using distortion::gatherOf;
   const double last = static_cast<double>(t.nodes.size()) - 2.0;
   const T f = (line - t.lambda0) * t.invLineStep;
   const T j = tableIntervalOf(f, last);
   const T tau = f - j;
   // Node j's twelve values from its first (LineTableNode is contiguous), node j + 1's twelve
   // after them.
-  const double* nodes = t.nodes.front().c;
-  const T first = j * 12.0;
-  const auto n0 = [&](int k) { return gatherOf(nodes + k, first); };
-  const auto n1 = [&](int k) { return gatherOf(nodes + 12 + k, first); };
+  const TableReader<T> node{t.nodes.front().c, j * 12.0};
+  const auto n0 = [&](int k) { return node.at(static_cast<std::size_t>(k)); };
+  const auto n1 = [&](int k) { return node.at(static_cast<std::size_t>(12 + k)); };
   const double invStep = t.invLineStep;
   T w[3], dw[3];
   for (int i = 0; i < 3; ++i) {
@@ -131,8 +145,9 @@ TableResidualOf<T> tableResidualOf(const LineTable& t, const T x[3], const T& li
   const T dSigma = t.sampleB * dux + t.sampleC * duy;
   const T fb = (sigma - t.sigma0) * t.invSampleStep;
   const T b = tableIntervalOf(fb, static_cast<double>(t.bend.size()) - 2.0);
-  const T b0 = gatherOf(t.bend.data(), b);
-  const T db = gatherOf(t.bend.data() + 1, b) - b0;
+  const TableReader<T> bendAt{t.bend.data(), b};
+  const T b0 = bendAt.at(0);
+  const T db = bendAt.at(1) - b0;
   const T bend = b0 + (fb - b) * db;
   TableResidualOf<T> out{lineOffset - bend, dLine - db * t.invSampleStep * dSigma, seen};
   // Finite: v - v is zero (not NaN) for finite v alone.
