@@ -18,7 +18,7 @@
 namespace swath::line_scan {
 namespace {
 
-using test::sameBits;
+using test::sameBitsOrNaN;
 
 /// A push-broom detector of 5000 samples along the focal plane's x, summed by 2 (CTX-like),
 /// scaled to the model's camera so that the detector spans its half-extent.
@@ -33,10 +33,6 @@ FocalPlaneAffine detectorOf(double halfExtentMm) {
   d.iTransL = {0.0, -1e-3 * pixelsPerMm, pixelsPerMm};
   return makeFocalPlaneAffine(d);
 }
-
-/// The same bits, or both NaN (a NaN's sign bit follows the operand order, which the compiler
-/// may swap in the one-point code).
-bool sameValue(double a, double b) { return sameBits(a, b) || (std::isnan(a) && std::isnan(b)); }
 
 template <class M>
 void expectCurveBits() {
@@ -57,10 +53,10 @@ void expectCurveBits() {
                           count);
       for (std::size_t k = 0; k < count; ++k) {
         const DetectorCurveOf<double> one = detectorCurveOf<M>(params, a, s[k]);
-        ASSERT_TRUE(sameValue(one.u[0], ux[k])) << k;
-        ASSERT_TRUE(sameValue(one.u[1], uy[k])) << k;
-        ASSERT_TRUE(sameValue(one.du[0], dux[k])) << k;
-        ASSERT_TRUE(sameValue(one.du[1], duy[k])) << k;
+        ASSERT_TRUE(sameBitsOrNaN(one.u[0], ux[k])) << k;
+        ASSERT_TRUE(sameBitsOrNaN(one.u[1], uy[k])) << k;
+        ASSERT_TRUE(sameBitsOrNaN(one.du[0], dux[k])) << k;
+        ASSERT_TRUE(sameBitsOrNaN(one.du[1], duy[k])) << k;
       }
     }
   });

@@ -17,7 +17,7 @@
 namespace swath::line_scan {
 namespace {
 
-using test::sameBits;
+using test::sameBitsOrNaN;
 
 /// A pose (not normalised quaternion, its matrix) at parameter s, moving linearly in s.
 struct MovingPose {
@@ -86,8 +86,8 @@ TEST(LineProjection, BatchGivesTheOnePointBitsUnderEveryTarget) {
         ASSERT_EQ(one.seen, seen[k]) << k;
         if (count == n && one.seen) ++seenCount;
         for (int j = 0; j < 2; ++j) {
-          ASSERT_TRUE(sameBits(one.p[j], p[j][k])) << k;
-          ASSERT_TRUE(sameBits(one.dp[j], dp[j][k])) << k;
+          ASSERT_TRUE(sameBitsOrNaN(one.p[j], p[j][k])) << k;
+          ASSERT_TRUE(sameBitsOrNaN(one.dp[j], dp[j][k])) << k;
         }
       }
     }

@@ -23,6 +23,13 @@ inline ::testing::AssertionResult sameBits(double expected, double actual) {
   return ::testing::AssertionFailure() << "expected " << expected << ", got " << actual;
 }
 
+/// sameBits, or both NaN: for outputs of NaN inputs, whose NaN's sign bit follows the operand
+/// order, which the compiler may swap in one-point code (and does differently at -O0).
+inline ::testing::AssertionResult sameBitsOrNaN(double expected, double actual) {
+  if (expected != expected && actual != actual) return ::testing::AssertionSuccess();
+  return sameBits(expected, actual);
+}
+
 /// n values uniform in [lo, hi), the same for every run.
 inline std::vector<double> uniform(std::size_t n, double lo, double hi, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
