@@ -2,15 +2,21 @@
 // once per call and run the per-point templates of line_scan_model_point.h and
 // line_scan_projector.h; the batch faces resolve it once per batch and run SoA passes over
 // chunks of points with the same per-point formulas (imageToGroundBatch over the SIMD
-// kernels, groundToImageBatch one Newton evaluation a pass, the poses by the pose lanes).
-// Either way a batch equals the scalar calls bit for bit.
+// kernels; groundToImageBatch the table's roots by the table lanes, then one Newton
+// evaluation a pass: the poses, the projection and the detector curve by their lanes, the rest
+// of the step per point). The lanes run the scalar face's own templates (line_table.h,
+// line_projection.h, detector_curve.h, pose_interpolation.h) with no FMA: either way a batch
+// equals the scalar calls bit for bit.
 #include "line_scan_model_point.h"
 #include "line_scan_projector.h"
 #include "sensors/batch_slices.h"
 
+#include <swath/detector_curve.h>
 #include <swath/distortion_batch.h>
 #include <swath/error.h>
 #include <swath/focal_plane_batch.h>
+#include <swath/line_projection.h>
+#include <swath/line_table_batch.h>
 #include <swath/pose_batch.h>
 #include <swath/ray_intersection_batch.h>
 #include <swath/execution/executor.h>
@@ -158,9 +164,12 @@ void store(std::size_t i, const ImageResult& r, LineSampleOut pixels, std::span<
 
 /// groundToImageAny of points [first, first + count): the cold search as passes across the
 /// chunk's points, one Newton evaluation a pass for the points still searching (compacted
-/// after each pass): the table's root of every point, then per pass the line times, the
-/// model's poses at them by the pose lanes (interpolatePosesBatch: poseAt's bits), the pose
-/// table's slopes and newtonStep, each exactly as solveExact runs them for one point; the
+/// after each pass): the table's root of every point by the table lanes (tableRootsBatch:
+/// tableRoot's bits), then per pass the line times and the pose table's slopes, the model's
+/// poses by the pose lanes (interpolatePosesBatch: poseAt's bits), the projection through
+/// them by the projection lanes (projectAlongLinesBatch: project's bits), the detector curve
+/// at the starting samples by the curve lanes (detectorCurvesBatch: curveAt's bits) and the
+/// rest of newtonStep (newtonStepFrom), each exactly as solveExact runs them for one point; the
 /// points it does not settle go through the secant (groundToImagePoint) as in
 /// groundToImageAny. The same operations in the same order: the scalar face's bits.
 template <class M>
@@ -173,38 +182,19 @@ void groundToImageChunk(const line_scan::LineScanProjector& projector, const Lin
   Projector::NewtonState states[kChunk];
   Projector::Outcome outcome[kChunk];
   std::uint16_t active[kChunk];
-  std::size_t searching = 0;
   const bool cold = std::isnan(o.initialLine);
-  // The table's roots (tableRoot with kTableAcceptStep, as startExact), one step a pass.
+  // The table's roots (tableRoot with kTableAcceptStep, as startExact) by the table lanes:
+  // NaN where it has none (a non-finite point among them).
   double tableLine[kChunk];
+  if (cold) {
+    line_scan::tableRootsBatch(m.tables(), ground.subview(first, count),
+                               line_scan::kTableAcceptStep, {tableLine, count});
+  }
   for (std::size_t k = 0; k < count; ++k) {
-    const std::size_t i = first + k;
-    const double p[3] = {ground.x[i], ground.y[i], ground.z[i]};
-    outcome[k] = Projector::Outcome::failed;
-    if (cold && std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]) &&
-        line_scan::tableRootStart(m.tables(), p, tableLine[k])) {
-      outcome[k] = Projector::Outcome::running;
-      active[searching++] = static_cast<std::uint16_t>(k);
-    }
+    outcome[k] = cold && !std::isnan(tableLine[k]) ? Projector::Outcome::running
+                                                    : Projector::Outcome::failed;
   }
-  for (int step = 0; step < line_scan::kMaxTableSteps && searching > 0; ++step) {
-    std::size_t still = 0;
-    for (std::size_t a = 0; a < searching; ++a) {
-      const std::size_t k = active[a];
-      const std::size_t i = first + k;
-      const double p[3] = {ground.x[i], ground.y[i], ground.z[i]};
-      double slope = 0.0;
-      const line_scan::TableStep t = line_scan::tableRootStep(
-          m, p, line_scan::kTableAcceptStep, tableLine[k], slope);
-      if (t == line_scan::TableStep::running) {
-        active[still++] = static_cast<std::uint16_t>(k);
-      } else if (t == line_scan::TableStep::failed) {
-        outcome[k] = Projector::Outcome::failed;
-      }
-    }
-    searching = still;
-  }
-  searching = 0;
+  std::size_t searching = 0;
   for (std::size_t k = 0; k < count; ++k) {
     if (outcome[k] != Projector::Outcome::running) continue;
     projector.beginExact<M>(params, tableLine[k], states[k]);
@@ -218,25 +208,68 @@ void groundToImageChunk(const line_scan::LineScanProjector& projector, const Lin
   double c[3][kChunk];
   double q[4][kChunk];
   double r[9][kChunk];
+  double dc[3][kChunk];
+  double dq[4][kChunk];
+  double x[3][kChunk];
+  double u[2][kChunk];
+  double du[2][kChunk];
+  bool seen[kChunk];
+  std::uint16_t curveOf[kChunk];
+  double curveSample[kChunk];
+  double curve[4][kChunk];
   const PosesOut poses{{c[0], c[1], c[2]},
                        {r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8]},
                        {q[0], q[1], q[2], q[3]}};
+  const line_scan::LinePosesIn moving{{c[0], c[1], c[2]},
+                                      {r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8]},
+                                      {q[0], q[1], q[2], q[3]},
+                                      {dc[0], dc[1], dc[2]},
+                                      {dq[0], dq[1], dq[2], dq[3]}};
+  const line_scan::LineProjectionsOut projections{{u[0], u[1]}, {du[0], du[1]}, seen};
   for (int e = 0; e < evaluations && searching > 0; ++e) {
     for (std::size_t a = 0; a < searching; ++a) {
-      times[a] = line_scan::lineTime(st, states[active[a]].line);
+      const std::size_t k = active[a];
+      times[a] = line_scan::lineTime(st, states[k].line);
+      // The pose table's slopes at the line, the model's exact pose from the pose lanes.
+      line_scan::PoseTable::Pose slopes;
+      projector.exactSlope(states[k], slopes);
+      for (int j = 0; j < 3; ++j) dc[j][a] = slopes.dc[j];
+      for (int j = 0; j < 4; ++j) dq[j][a] = slopes.dq[j];
+      x[0][a] = ground.x[first + k];
+      x[1][a] = ground.y[first + k];
+      x[2][a] = ground.z[first + k];
     }
     interpolatePosesBatch(m.poseEphemeris(), {times, searching}, poses);
+    line_scan::projectAlongLinesBatch(moving, x[0], x[1], x[2], m.tables().viewSide,
+                                      projector.focalScale(), projections, searching);
+    if constexpr (M::kClosedForm == distortion::ClosedForm::remove) {
+      // The detector curve at each seen point's starting sample by the curve lanes, where its
+      // state does not hold it (newtonStepFrom then finds it there).
+      std::size_t curves = 0;
+      for (std::size_t a = 0; a < searching; ++a) {
+        const Projector::NewtonState& s = states[active[a]];
+        const double start = projector.sampleStart(s, {{u[0][a], u[1][a]}, {du[0][a], du[1][a]}});
+        if (seen[a] && !(s.curve.s == start)) {
+          curveOf[curves] = static_cast<std::uint16_t>(a);
+          curveSample[curves++] = start;
+        }
+      }
+      line_scan::detectorCurvesBatch(m.distortion(), m.focalPlane(), curveSample, curve[0],
+                                     curve[1], curve[2], curve[3], curves);
+      for (std::size_t j = 0; j < curves; ++j) {
+        line_scan::projector_detail::DetectorPoint& point = states[active[curveOf[j]]].curve;
+        point.s = curveSample[j];
+        point.u[0] = curve[0][j];
+        point.u[1] = curve[1][j];
+        point.du[0] = curve[2][j];
+        point.du[1] = curve[3][j];
+      }
+    }
     std::size_t still = 0;
     for (std::size_t a = 0; a < searching; ++a) {
       const std::size_t k = active[a];
-      const std::size_t i = first + k;
-      line_scan::PoseTable::Pose pose;
-      projector.exactSlope(states[k], pose);
-      for (int j = 0; j < 3; ++j) pose.c[j] = c[j][a];
-      for (int j = 0; j < 4; ++j) pose.q[j] = q[j][a];
-      for (int j = 0; j < 9; ++j) pose.r[j] = r[j][a];
-      const double p[3] = {ground.x[i], ground.y[i], ground.z[i]};
-      outcome[k] = projector.newtonStep<M>(params, p, pose, acceptStep, states[k]);
+      const line_scan::projector_detail::Projection pr{{u[0][a], u[1][a]}, {du[0][a], du[1][a]}};
+      outcome[k] = projector.newtonStepFrom<M>(params, seen[a], pr, acceptStep, states[k]);
       if (outcome[k] == Projector::Outcome::running) active[still++] = static_cast<std::uint16_t>(k);
     }
     searching = still;

@@ -11,11 +11,14 @@
 /// scalar face's values to 1e-12 relative. The ellipsoid's foot (ellipse_foot-inl.h) repeats
 /// the scalar face's std::fma error-free products with FMA where the target has it.
 
+#include <swath/detector_curve.h>
 #include <swath/distortion/newton_solver.h>
 #include <swath/distortion_models.h>
 #include <swath/focal_plane.h>
 #include <swath/geo_transform.h>
 #include <swath/jitter.h>
+#include <swath/line_projection.h>
+#include <swath/line_table.h>
 #include <swath/point_status.h>
 #include <swath/pose_batch.h>
 #include <swath/ray_intersection.h>
@@ -112,6 +115,20 @@ void removeDistortion(const DistortionModel& model, const double* inX, const dou
 void applyDistortion(const DistortionModel& model, const double* inX, const double* inY,
                      double* outX, double* outY, PointStatus* status, std::size_t n,
                      const distortion::SolveOptions& options);
+
+/// line_scan::tableRoot per point (line_table_batch.h): its line, or NaN where it has none.
+void tableRoots(const line_scan::LineTable& t, const double* x, const double* y,
+                const double* z, double stopStep, double* lines, std::size_t n);
+
+/// line_scan::detectorCurveOf per sample (detector_curve.h), for a model whose removal is
+/// closed form (other models: nothing written).
+void detectorCurves(const DistortionModel& model, const FocalPlaneAffine& a, const double* s,
+                    double* ux, double* uy, double* dux, double* duy, std::size_t n);
+
+/// line_scan::projectAlongLine per point (line_projection.h).
+void projectAlongLines(const line_scan::LinePosesIn& poses, const double* x, const double* y,
+                       const double* z, double viewSide, double focalScale,
+                       const line_scan::LineProjectionsOut& out, std::size_t n);
 
 /// interpolatePose per time (the quaternions not kept); a lane off the grid's order-8
 /// interior (a lower order, a NaN time) runs the scalar face.
