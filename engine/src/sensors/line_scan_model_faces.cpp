@@ -190,13 +190,11 @@ void groundToImageChunk(const line_scan::LineScanProjector& projector, const Lin
     line_scan::tableRootsBatch(m.tables(), ground.subview(first, count),
                                line_scan::kTableAcceptStep, {tableLine, count});
   }
-  for (std::size_t k = 0; k < count; ++k) {
-    outcome[k] = cold && !std::isnan(tableLine[k]) ? Projector::Outcome::running
-                                                    : Projector::Outcome::failed;
-  }
   std::size_t searching = 0;
   for (std::size_t k = 0; k < count; ++k) {
-    if (outcome[k] != Projector::Outcome::running) continue;
+    outcome[k] = Projector::Outcome::failed;
+    if (!cold || std::isnan(tableLine[k])) continue;
+    outcome[k] = Projector::Outcome::running;
     projector.beginExact<M>(params, tableLine[k], states[k]);
     active[searching++] = static_cast<std::uint16_t>(k);
   }

@@ -15,7 +15,6 @@
 #include <swath/simd_target.h>
 
 #include <algorithm>
-#include <cstring>
 #include <type_traits>
 
 HWY_BEFORE_NAMESPACE();
@@ -27,26 +26,12 @@ HWY_FLATTEN void CurvesOf(const typename M::Params& params, const FocalPlaneAffi
   constexpr int N = 2;
   using Lane = LaneVectorOf<N>;
   const std::size_t lanes = laneCount<N>();
-  constexpr std::size_t kBuffer = N * HWY_MAX_BYTES / sizeof(double);
-  HWY_ALIGN double buffer[kBuffer];
   for (std::size_t i = 0; i < n; i += lanes) {
     const std::size_t count = std::min(lanes, n - i);
-    const bool full = count == lanes;
-    if (!full) {
-      // The last partial group: copies of its last sample in the padding lanes.
-      for (std::size_t k = 0; k < lanes; ++k) buffer[k] = s[i + std::min(k, count - 1)];
-    }
     const line_scan::DetectorCurveOf<Lane> c =
-        line_scan::detectorCurveOf<M>(params, a, loadLanes<N>(full ? s + i : buffer));
+        line_scan::detectorCurveOf<M>(params, a, loadLanesCount<N>(s + i, count));
     const Lane* const values[4] = {&c.u[0], &c.u[1], &c.du[0], &c.du[1]};
-    for (int j = 0; j < 4; ++j) {
-      if (full) {
-        storeLanes(*values[j], out[j] + i);
-      } else {
-        storeLanes(*values[j], buffer);
-        std::memcpy(out[j] + i, buffer, count * sizeof(double));
-      }
-    }
+    for (int j = 0; j < 4; ++j) storeLanesCount(*values[j], out[j] + i, count);
   }
 }
 

@@ -17,7 +17,6 @@
 #include <swath/simd_target.h>
 
 #include <algorithm>
-#include <cstring>
 #include <variant>
 
 HWY_BEFORE_NAMESPACE();
@@ -44,36 +43,19 @@ HWY_FLATTEN void RunModel(const typename M::Params& p, const double* HWY_RESTRIC
   using LaneVector = LaneVectorOf<N>;
   const std::size_t lanes = laneCount<N>();
   constexpr std::size_t kBuffer = N * HWY_MAX_BYTES / sizeof(double);  // N widest vectors
-  HWY_ALIGN double bufferX[kBuffer];
-  HWY_ALIGN double bufferY[kBuffer];
   HWY_ALIGN double codes[kBuffer];
   for (std::size_t i = 0; i < n; i += lanes) {
     const std::size_t count = std::min(lanes, n - i);
-    const bool full = count == lanes;
-    if (!full) {
-      // The last partial group: copies of its last point in the padding lanes.
-      for (std::size_t k = 0; k < lanes; ++k) {
-        bufferX[k] = inX[i + std::min(k, count - 1)];
-        bufferY[k] = inY[i + std::min(k, count - 1)];
-      }
-    }
-    const LaneVector x = loadLanes<N>(full ? inX + i : bufferX);
-    const LaneVector y = loadLanes<N>(full ? inY + i : bufferY);
+    const LaneVector x = loadLanesCount<N>(inX + i, count);
+    const LaneVector y = loadLanesCount<N>(inY + i, count);
     distortion::Solution<LaneVector> s;
     if constexpr (kRemove) {
       s = distortion::removeLanes<M>(p, x, y, options);
     } else {
       s = distortion::applyLanes<M>(p, x, y, options);
     }
-    if (full) {
-      storeLanes(s.x, outX + i);
-      storeLanes(s.y, outY + i);
-    } else {
-      storeLanes(s.x, bufferX);
-      storeLanes(s.y, bufferY);
-      std::memcpy(outX + i, bufferX, count * sizeof(double));
-      std::memcpy(outY + i, bufferY, count * sizeof(double));
-    }
+    storeLanesCount(s.x, outX + i, count);
+    storeLanesCount(s.y, outY + i, count);
     if (allOf(s.status == static_cast<double>(PointStatus::ok))) {
       MarkOk(status + i, count, lanes);
       static_assert(static_cast<int>(PointStatus::ok) == 0);

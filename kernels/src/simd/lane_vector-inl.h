@@ -18,7 +18,9 @@
 
 #include <hwy/highway.h>
 
+#include <algorithm>
 #include <cstddef>
+#include <cstring>
 
 HWY_BEFORE_NAMESPACE();
 namespace swath::simd::HWY_NAMESPACE {
@@ -176,6 +178,26 @@ template <int N>
 inline void storeLanes(const LaneVectorOf<N>& a, double* to) {
   const std::size_t lanes = hn::Lanes(LaneTag());
   for (int k = 0; k < N; ++k) hn::StoreU(a.v[k], LaneTag(), to + k * lanes);
+}
+
+/// The first `count` points (at most laneCount<N>()) from `from`: a whole lane value's load,
+/// or for the last, partial one copies of its last point in the padding lanes, so that they
+/// compute what a real lane does.
+template <int N>
+inline LaneVectorOf<N> loadLanesCount(const double* from, std::size_t count) {
+  if (count == laneCount<N>()) return loadLanes<N>(from);
+  HWY_ALIGN double buffer[N * HWY_MAX_BYTES / sizeof(double)];
+  for (std::size_t k = 0; k < laneCount<N>(); ++k) buffer[k] = from[std::min(k, count - 1)];
+  return loadLanes<N>(buffer);
+}
+
+/// The first `count` lanes of `a` to `to`: a whole lane value's store, or a partial copy.
+template <int N>
+inline void storeLanesCount(const LaneVectorOf<N>& a, double* to, std::size_t count) {
+  if (count == laneCount<N>()) return storeLanes(a, to);
+  HWY_ALIGN double buffer[N * HWY_MAX_BYTES / sizeof(double)];
+  storeLanes(a, buffer);
+  std::memcpy(to, buffer, count * sizeof(double));
 }
 
 }  // namespace swath::simd::HWY_NAMESPACE

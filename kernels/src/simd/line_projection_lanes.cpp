@@ -15,7 +15,6 @@
 #include <swath/simd_target.h>
 
 #include <algorithm>
-#include <cstring>
 
 HWY_BEFORE_NAMESPACE();
 namespace swath::simd::HWY_NAMESPACE {
@@ -28,43 +27,31 @@ HWY_FLATTEN void ProjectAlongLines(const line_scan::LinePosesIn& poses,
   using Lane = LaneVectorOf<1>;
   const LaneTag d;
   const std::size_t lanes = laneCount<1>();
-  HWY_ALIGN double buffer[HWY_MAX_BYTES / sizeof(double)];
-  const auto load = [&](const double* from, std::size_t i, bool full, std::size_t count) {
-    if (full) return loadLanes<1>(from + i);
-    // The last partial group: copies of its last point in the padding lanes.
-    for (std::size_t k = 0; k < lanes; ++k) buffer[k] = from[i + std::min(k, count - 1)];
-    return loadLanes<1>(buffer);
-  };
-  const auto store = [&](const Lane& v, double* to, std::size_t i, bool full,
-                         std::size_t count) {
-    if (full) return storeLanes(v, to + i);
-    storeLanes(v, buffer);
-    std::memcpy(to + i, buffer, count * sizeof(double));
-  };
+  HWY_ALIGN double flags[HWY_MAX_BYTES / sizeof(double)];
   for (std::size_t i = 0; i < n; i += lanes) {
     const std::size_t count = std::min(lanes, n - i);
-    const bool full = count == lanes;
+    const auto load = [&](const double* from) { return loadLanesCount<1>(from + i, count); };
     Lane c[3], r[9], q[4], dc[3], dq[4], p[3];
     for (int j = 0; j < 3; ++j) {
-      c[j] = load(poses.c[j], i, full, count);
-      dc[j] = load(poses.dc[j], i, full, count);
+      c[j] = load(poses.c[j]);
+      dc[j] = load(poses.dc[j]);
     }
-    for (int j = 0; j < 9; ++j) r[j] = load(poses.r[j], i, full, count);
+    for (int j = 0; j < 9; ++j) r[j] = load(poses.r[j]);
     for (int j = 0; j < 4; ++j) {
-      q[j] = load(poses.q[j], i, full, count);
-      dq[j] = load(poses.dq[j], i, full, count);
+      q[j] = load(poses.q[j]);
+      dq[j] = load(poses.dq[j]);
     }
-    p[0] = load(x, i, full, count);
-    p[1] = load(y, i, full, count);
-    p[2] = load(z, i, full, count);
+    p[0] = load(x);
+    p[1] = load(y);
+    p[2] = load(z);
     const line_scan::LineProjectionOf<Lane> pr =
         line_scan::projectAlongLine(c, r, q, dc, dq, p, viewSide, focalScale);
     for (int j = 0; j < 2; ++j) {
-      store(pr.p[j], out.p[j], i, full, count);
-      store(pr.dp[j], out.dp[j], i, full, count);
+      storeLanesCount(pr.p[j], out.p[j] + i, count);
+      storeLanesCount(pr.dp[j], out.dp[j] + i, count);
     }
-    hn::Store(hn::IfThenElseZero(pr.seen.m[0], hn::Set(d, 1.0)), d, buffer);
-    for (std::size_t k = 0; k < count; ++k) out.seen[i + k] = buffer[k] != 0.0;
+    hn::Store(hn::IfThenElseZero(pr.seen.m[0], hn::Set(d, 1.0)), d, flags);
+    for (std::size_t k = 0; k < count; ++k) out.seen[i + k] = flags[k] != 0.0;
   }
 }
 

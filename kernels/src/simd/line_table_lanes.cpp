@@ -16,7 +16,6 @@
 #include <swath/simd_target.h>
 
 #include <algorithm>
-#include <cstring>
 #include <limits>
 
 HWY_BEFORE_NAMESPACE();
@@ -32,23 +31,13 @@ HWY_FLATTEN void TableRoots(const line_scan::LineTable& t, const double* HWY_RES
   constexpr int N = kTableVectors;
   using Lane = LaneVectorOf<N>;
   const std::size_t lanes = laneCount<N>();
-  constexpr std::size_t kBuffer = N * HWY_MAX_BYTES / sizeof(double);
-  HWY_ALIGN double buffer[3][kBuffer];
-  HWY_ALIGN double out[kBuffer];
   const double* const in[3] = {x, y, z};
   const Lane noRoot = Lane::Constant(std::numeric_limits<double>::quiet_NaN());
   const Lane firstLine = Lane::Constant(line_scan::tableFirstLine(t));
   for (std::size_t i = 0; i < n; i += lanes) {
     const std::size_t count = std::min(lanes, n - i);
-    const bool full = count == lanes;
     Lane p[3];
-    for (int c = 0; c < 3; ++c) {
-      if (!full) {
-        // The last partial group: copies of its last point in the padding lanes.
-        for (std::size_t k = 0; k < lanes; ++k) buffer[c][k] = in[c][i + std::min(k, count - 1)];
-      }
-      p[c] = loadLanes<N>(full ? in[c] + i : buffer[c]);
-    }
+    for (int c = 0; c < 3; ++c) p[c] = loadLanesCount<N>(in[c] + i, count);
     // tableRootStart: a lane without a finite first guess has no root; it steps from the
     // table's first line, unused, so that its gathers stay inside the table.
     const Lane guess = line_scan::lineFirstGuessOf(t, p);
@@ -64,12 +53,7 @@ HWY_FLATTEN void TableRoots(const line_scan::LineTable& t, const double* HWY_RES
     }
     // A lane still running after the last step keeps its line, as tableRoot.
     line = select(rooted, line, noRoot);
-    if (full) {
-      storeLanes(line, lines + i);
-    } else {
-      storeLanes(line, out);
-      std::memcpy(lines + i, out, count * sizeof(double));
-    }
+    storeLanesCount(line, lines + i, count);
   }
 }
 

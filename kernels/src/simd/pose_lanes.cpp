@@ -2,8 +2,8 @@
 // (order 8, and 6, 4, 2 near the grid's ends: the same products in the same order), the nodes'
 // values loaded as rows and transposed, the quaternion's matrix, and the look of a
 // focal-plane point through each lane's matrix. No FMA (as every lane file), so every target
-// gives the scalar face's bits. Grids that cap the order take the scalar face lane by lane;
-// grids of fewer than eight nodes, and vectors with a non-finite time, the scalar face.
+// gives the scalar face's bits. Grids of fewer than eight nodes or that cap the order, and
+// vectors with a non-finite time, take the scalar face.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "simd/pose_lanes.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
@@ -54,12 +54,11 @@ HWY_INLINE void LagrangeWeightLanes(Dd d, Vd tau, Vd weight[O]) {
   }
 }
 
-/// stencilAt on every lane, in a window of eight nodes inside the grid. `covered` says which
-/// lanes it gives: all, but none where the grid caps the order below 8 (FixLanes computes
-/// them). False when the grid has fewer than eight nodes.
-HWY_INLINE bool Stencil8At(Dd d, const LagrangeGrid& g, Vd time, Stencil8& s,
-                           hn::Mask<Dd>& covered) {
-  if (g.nodes < 8) return false;
+/// stencilAt on every lane, in a window of eight nodes inside the grid. False when the grid
+/// has fewer than eight nodes or caps the order below 8 (the engine's grids never do): those
+/// take the scalar face.
+HWY_INLINE bool Stencil8At(Dd d, const LagrangeGrid& g, Vd time, Stencil8& s) {
+  if (g.nodes < 8 || g.orderLimit < 8) return false;
   const Vd f = hn::Div(hn::Sub(time, hn::Set(d, g.t0)), hn::Set(d, g.dt));
   // clampedIndex: clamped, then truncated (the caller keeps non-finite times out).
   const Vd top = hn::Set(d, static_cast<double>(g.nodes - 2));
@@ -71,12 +70,10 @@ HWY_INLINE bool Stencil8At(Dd d, const LagrangeGrid& g, Vd time, Stencil8& s,
   const Vd highest = hn::Set(d, static_cast<double>(g.nodes - 5));
   s.firstNode = hn::Sub(hn::Min(hn::Max(index, lowest), highest), lowest);
   const auto interior = hn::And(hn::Ge(index, lowest), hn::Le(index, highest));
-  const auto none = hn::Lt(index, zero);
-  covered = g.orderLimit < 8 ? none : hn::Not(none);
   const Vd tau = hn::Sub(f, index);
   Vd w8[8];
   LagrangeWeightLanes<8>(d, tau, w8);
-  s.everySlotUsed = g.orderLimit < 8 || hn::AllTrue(d, interior);
+  s.everySlotUsed = hn::AllTrue(d, interior);
   if (s.everySlotUsed) {
     for (int j = 0; j < 8; ++j) hn::Store(w8[j], d, s.weight[j]);
     return true;
@@ -94,7 +91,7 @@ HWY_INLINE bool Stencil8At(Dd d, const LagrangeGrid& g, Vd time, Stencil8& s,
   const Vd* lower[3] = {w2, w4, w6};
   for (int slot = 0; slot < 8; ++slot) {
     Vd w = w8[slot];
-    auto unused = none;
+    auto unused = hn::Lt(index, zero);  // none
     for (int k = 0; k < 3; ++k) {
       const int order = 2 * k + 2;
       if (slot < order) {
@@ -215,25 +212,6 @@ HWY_INLINE void Combine8(Dd d, const Stencil8& s, const double* values, Vd out[N
   AccumulateRows<N, true>(d, s, rows, out);
 }
 
-/// The lanes outside `covered` of out: stencilAt and combine<N>, the scalar face, lane by
-/// lane (where the grid caps the order).
-template <int N>
-HWY_INLINE void FixLanes(Dd d, const LagrangeGrid& g, const double* laneTimes,
-                         hn::Mask<Dd> covered, const double* values, Vd out[N]) {
-  const std::size_t lanes = hn::Lanes(d);
-  HWY_ALIGN double flags[kMaxLanes];
-  HWY_ALIGN double lane[N][kMaxLanes];
-  hn::Store(hn::IfThenElseZero(covered, hn::Set(d, 1.0)), d, flags);
-  for (int c = 0; c < N; ++c) hn::Store(out[c], d, lane[c]);
-  for (std::size_t k = 0; k < lanes; ++k) {
-    if (flags[k] != 0.0) continue;
-    double v[N];
-    combine<N>(stencilAt(g, laneTimes[k]), values, v);
-    for (int c = 0; c < N; ++c) lane[c][k] = v[c];
-  }
-  for (int c = 0; c < N; ++c) out[c] = hn::Load(d, lane[c]);
-}
-
 /// matrixFromQuat, term for term.
 HWY_INLINE void MatrixFromQuat(Dd d, const Vd q[4], Vd r[9]) {
   const Vd x = q[0], y = q[1], z = q[2], w = q[3];
@@ -283,12 +261,9 @@ void InterpolatePoses(const PoseEphemeris& e, const double* HWY_RESTRICT times,
       continue;
     }
     Stencil8 sp, ownQuatStencil;
-    hn::Mask<Dd> positionsCovered, quatsCovered;
     const bool vectorised =
-        hn::AllTrue(d, hn::IsFinite(t)) &&
-        Stencil8At(d, e.positionGrid, t, sp, positionsCovered) &&
-        (e.sharedStencil ? (quatsCovered = positionsCovered, true)
-                         : Stencil8At(d, e.quatGrid, t, ownQuatStencil, quatsCovered));
+        hn::AllTrue(d, hn::IsFinite(t)) && Stencil8At(d, e.positionGrid, t, sp) &&
+        (e.sharedStencil || Stencil8At(d, e.quatGrid, t, ownQuatStencil));
     const Stencil8& sq = e.sharedStencil ? sp : ownQuatStencil;
     if (!vectorised) {
       for (std::size_t k = i; k < i + lanes; ++k) scalarAt(k);
@@ -296,14 +271,7 @@ void InterpolatePoses(const PoseEphemeris& e, const double* HWY_RESTRICT times,
     }
     Vd c[3], q[4], r[9];
     Combine8<3>(d, sp, e.positions, c);
-    if (!hn::AllTrue(d, positionsCovered)) {
-      FixLanes<3>(d, e.positionGrid, times + i, positionsCovered, e.positions, c);
-    }
     Combine8<4>(d, sq, e.quats, q);
-    if (!hn::AllTrue(d, quatsCovered)) {
-      FixLanes<4>(d, e.sharedStencil ? e.positionGrid : e.quatGrid, times + i, quatsCovered,
-                  e.quats, q);
-    }
     MatrixFromQuat(d, q, r);
     for (int k = 0; k < 3; ++k) hn::StoreU(c[k], d, out.c[k] + i);
     for (int j = 0; j < 9; ++j) hn::StoreU(r[j], d, out.r[j] + i);
