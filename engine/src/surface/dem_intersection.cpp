@@ -109,7 +109,8 @@ struct NearbyAngle {
     if (!(along > 0.0 && std::abs(normal) <= along * (1.0 / 64.0))) return std::atan2(up, across);
     const double t = normal / along;
     const double t2 = t * t;
-    return angle + t * (1.0 - t2 * (1.0 / 3.0 - t2 * (1.0 / 5.0 - t2 * (1.0 / 7.0 - t2 / 9.0))));
+    return angle +
+           t * (1.0 - t2 * (1.0 / 3.0 - t2 * (1.0 / 5.0 - t2 * (1.0 / 7.0 - t2 * (1.0 / 9.0)))));
   }
 };
 
@@ -148,6 +149,10 @@ struct AffineGeodeticGrid {
   double lonStepDeg = 0.0;
   double lat0Deg = 0.0;   // row 0's centre
   double latStepDeg = 0.0;
+  // Their reciprocals: a trial point's pixel by products, not divisions (of a trial point's
+  // seven divisions, five were of constants).
+  double samplesPerDeg = 0.0;
+  double linesPerDeg = 0.0;
   double centreLonDeg = 0.0;
   GeoTransform geoTransform;
 
@@ -187,10 +192,10 @@ struct AffineGeodeticGrid {
     double lonDeg = lon.angleOf(y, x) * kDegPerRad;
     // The turn of longitudes the DEM's columns use (-180..180, 0..360, ...); round() is a libm
     // call on the baseline target, and nearly every point is in the DEM's turn already.
-    const double turns = (centreLonDeg - lonDeg) / 360.0;
+    const double turns = (centreLonDeg - lonDeg) * (1.0 / 360.0);
     if (std::abs(turns) >= 0.5) lonDeg += 360.0 * std::round(turns);
-    const double sample = (lonDeg - lon0Deg) / lonStepDeg + 0.5;
-    const double line = (latitudeRad * kDegPerRad - lat0Deg) / latStepDeg + 0.5;
+    const double sample = (lonDeg - lon0Deg) * samplesPerDeg + 0.5;
+    const double line = (latitudeRad * kDegPerRad - lat0Deg) * linesPerDeg + 0.5;
     mapFromPixel(geoTransform, line, sample, x, y);
     z = heightM;
     return heightM - heights.heightAtPixel(line, sample);
@@ -231,6 +236,8 @@ std::optional<AffineGeodeticGrid> affineGeodeticGrid(const DemGrid& grid) {
     return std::nullopt;
   }
   a.centreLonDeg = a.lon0Deg + 0.5 * a.lonStepDeg * (grid.width - 1);
+  a.samplesPerDeg = 1.0 / a.lonStepDeg;
+  a.linesPerDeg = 1.0 / a.latStepDeg;
   return a;
 }
 
