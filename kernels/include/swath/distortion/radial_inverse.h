@@ -31,8 +31,11 @@
 /// Newton on rho with the analytic derivative (h'(rho) = g'(rho t)), kept inside a bracket
 /// [lo, hi] that always holds the root (a step that would leave it bisects instead), so it
 /// converges wherever a solution exists. Stops and accepts as newton_solver.h does, in
-/// millimetres of s: a step t |delta rho| no longer than `precision`, a residual
-/// |g(s) - t| = t |h(rho) - 1| no larger than `tolerance`. Lanes stop on their own (masks).
+/// millimetres of s: a step t |delta rho| no longer than `precision` (or a Newton step short
+/// enough that Newton's own error bound puts the new iterate within `precision` of the root:
+/// fitQuadraticBound; from the fitted starts at the frame camera's 1e-10 mm, the first step
+/// instead of the second), a residual |g(s) - t| = t |h(rho) - 1| no larger than
+/// `tolerance`. Lanes stop on their own (masks).
 /// The first step is taken without the bracket: a lane whose step goes the right way, stays
 /// on the branch and is short enough to stop (nearly every lane, from the fitted starts)
 /// stops there, exactly as the bracketed first step would; the others run the bracketed loop
@@ -102,6 +105,20 @@ struct OddRadialPolynomial {
   double invGMaxSquared = 0.0;  ///< 1 / gMax^2
   /// B(z) = sum_k branch[k] z^k, z = sqrt(1 - q / gMax^2): rho = s / t.
   std::array<double, kBranchDegree + 1> branch{};
+
+  /// Newton's own error bound, which lets a short step prove convergence at any precision:
+  /// for iterates and roots in [0, quadraticReach], a Newton step of length d leaves the new
+  /// iterate within quadraticBound d^2 of the root (fitQuadraticBound). 0 and 0: none.
+  double quadraticBound = 0.0;
+  double quadraticReach = 0.0;
+
+  /// Whether a Newton step of length `step` (mm of s) to nextS proves the new iterate within
+  /// `precision` of the root: both ends, and the root within the step, inside the reach, and
+  /// the bound on the error left no larger than the precision.
+  template <class T>
+  auto provenWithin(const T& step, const T& nextS, double precision) const {
+    return T(nextS + 2.0 * step) <= quadraticReach && T(quadraticBound * (step * step)) <= precision;
+  }
 
   template <class T>
   T value(const T& s) const {
@@ -336,6 +353,35 @@ inline void fitBranchStart(OddRadialPolynomial& g) {
   g.branchFitted = true;
 }
 
+/// Newton's error after a step from s0 is e1 = |g''(xi)| / (2 g'(s0)) e0^2 (xi between s0
+/// and the root, e0 = |s0 - root|). On [0, S], |g''(s)| = |6 c1 s + 20 c2 s^3| is at most
+/// 6 |c1| S + 20 |c2| S^3 and g'(s) at least c0 - 3 |c1| S^2 - 5 |c2| S^4: their ratio, K,
+/// bounds the factor. Where 4 K S <= 1, any e0 <= S gives e1 <= e0 / 4, so that the step
+/// d = |s0 - s1| is at least 3 e0 / 4 and e1 <= (16 / 9) K d^2: the bound is 2 K. S starts
+/// at the start table's reach (g^-1 of its end; every fitted start lies within it) and
+/// shrinks by a fifth until 4 K S <= 1. A linear g needs no bound: Newton's step is exact.
+inline void fitQuadraticBound(OddRadialPolynomial& g) {
+  if (g.c1 == 0.0 && g.c2 == 0.0) {
+    g.quadraticReach = std::numeric_limits<double>::infinity();
+    return;
+  }
+  if (!(g.startEnd > 0.0)) return;
+  double reach = invertExactly(g, g.startEnd);
+  if (std::isfinite(g.sMax)) reach = std::min(reach, g.sMax);
+  for (int k = 0; k < 100 && reach > 0.0; ++k, reach *= 0.8) {
+    const double r2 = reach * reach;
+    const double curvature = 6.0 * std::abs(g.c1) * reach + 20.0 * std::abs(g.c2) * reach * r2;
+    const double leastSlope = g.c0 - 3.0 * std::abs(g.c1) * r2 - 5.0 * std::abs(g.c2) * r2 * r2;
+    if (!(leastSlope > 0.0)) continue;
+    const double factor = curvature / (2.0 * leastSlope);
+    if (4.0 * factor * reach <= 1.0) {
+      g.quadraticBound = 2.0 * factor;
+      g.quadraticReach = reach;
+      return;
+    }
+  }
+}
+
 }  // namespace detail
 
 /// g with its branch end and start table. c0 <= 0 leaves no principal branch at all
@@ -378,6 +424,7 @@ inline OddRadialPolynomial makeOddRadialPolynomial(double c0, double c1, double 
   detail::fitStart(g);
   detail::fitPolynomialStart(g);
   detail::fitBranchStart(g);
+  detail::fitQuadraticBound(g);
   return g;
 }
 
@@ -418,7 +465,8 @@ Solution<T> invertOddRadialRatio(const OddRadialPolynomial& g, const T& q, const
     const T nextS = next * t;
     const T step = absOf(T(next - rho)) * t;
     const auto done = active && slope > 0.0 && next >= 0.0 && nextS <= g.sMax &&
-                      (step <= options.precision || step <= roundingFloor(nextS));
+                      (step <= options.precision || step <= roundingFloor(nextS) ||
+                       g.provenWithin(step, nextS, options.precision));
     rho = select(done, next, rho);
     iterations = select(done, splat<T>(1.0), iterations);
     active = active && !done;
@@ -444,7 +492,10 @@ Solution<T> invertOddRadialRatio(const OddRadialPolynomial& g, const T& q, const
       const auto exact = r == 0.0;  // stops where it is
       const auto moving = active && !exact;
       rho = select(moving, next, rho);
-      const auto converged = step <= options.precision || step <= roundingFloor(T(rho * t));
+      const T rhoS = rho * t;
+      // Newton's bound holds for Newton's steps only, not for a bisection's.
+      const auto converged = step <= options.precision || step <= roundingFloor(rhoS) ||
+                             (inside && g.provenWithin(step, rhoS, options.precision));
       active = moving && !converged;
     }
   }
