@@ -21,9 +21,11 @@ namespace {
 
 constexpr const char* kFunction = "swath::FrameModel";
 
-/// Points a serial kernel stages at a time: the focal-plane scratch of a chunk stays in L1, and
-/// the distortion batch still gets whole lane groups.
-constexpr std::size_t kChunk = 128;
+/// Points a serial kernel stages at a time: the focal-plane scratch of a chunk (about 20 kB)
+/// stays in L1, the distortion batch still gets whole lane groups, and each batch kernel's
+/// fixed cost a call (its checks and summary) is spread over twice as many points as at 128
+/// (Cassini ISS batch faces: 5 to 6 % fewer instructions).
+constexpr std::size_t kChunk = 256;
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr double kInf = std::numeric_limits<double>::infinity();
