@@ -117,7 +117,8 @@ struct OddRadialPolynomial {
   /// the bound on the error left no larger than the precision.
   template <class T>
   auto provenWithin(const T& step, const T& nextS, double precision) const {
-    return T(nextS + 2.0 * step) <= quadraticReach && T(quadraticBound * (step * step)) <= precision;
+    return T(nextS + 2.0 * step) <= quadraticReach &&
+           T(quadraticBound * (step * step)) <= precision;
   }
 
   template <class T>
@@ -358,8 +359,9 @@ inline void fitBranchStart(OddRadialPolynomial& g) {
 /// 6 |c1| S + 20 |c2| S^3 and g'(s) at least c0 - 3 |c1| S^2 - 5 |c2| S^4: their ratio, K,
 /// bounds the factor. Where 4 K S <= 1, any e0 <= S gives e1 <= e0 / 4, so that the step
 /// d = |s0 - s1| is at least 3 e0 / 4 and e1 <= (16 / 9) K d^2: the bound is 2 K. S starts
-/// at the start table's reach (g^-1 of its end; every fitted start lies within it) and
-/// shrinks by a fifth until 4 K S <= 1. A linear g needs no bound: Newton's step is exact.
+/// at the start table's reach (g^-1 of its end; the polynomial start's range lies within
+/// it) and shrinks by a fifth until 4 K S <= 1. A linear g needs no bound: Newton's step is
+/// exact.
 inline void fitQuadraticBound(OddRadialPolynomial& g) {
   if (g.c1 == 0.0 && g.c2 == 0.0) {
     g.quadraticReach = std::numeric_limits<double>::infinity();
