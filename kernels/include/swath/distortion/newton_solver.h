@@ -15,7 +15,10 @@
 /// `maxStepRelative * (1 mm + |t|)` (max norm) so that a far-off first step cannot throw the
 /// iterate out of the region where the model means anything. A lane stops ("freezes") at the
 /// first step no longer than `precision`; because one Newton step squares the error, the
-/// frozen iterate is then far closer than `precision` to the root. It is accepted (`ok`) when
+/// frozen iterate is then far closer than `precision` to the root. Where the model gives a
+/// NewtonBound, a lane also stops at a step that Kantorovich's theorem proves to leave the
+/// iterate within `precision` of the root: at a precision far below the start's error (the
+/// frame camera's 1e-10 mm), the first step instead of a second one that only measures it. It is accepted (`ok`) when
 /// its residual |F(p) - t| is at most `tolerance`. A lane whose Jacobian is singular stops at
 /// the latest iterate with status `singular` (QUIRKS D8); one that has not stopped after
 /// `maxIterations` steps is `notConverged`.
@@ -45,6 +48,18 @@ struct SolveOptions {
   double maxStepRelative = 0.5;
   /// Scale-aware singularity threshold of the 2x2 Jacobian (see the file comment).
   double singularRatio = 1.0e-12;
+};
+
+/// What lets a short Newton step prove itself converged at any precision (Kantorovich's
+/// theorem): L, a Lipschitz constant of the Jacobian (max norm) over the square |p| <= reach.
+/// For a step of length eta from p0 with beta = |J(p0)^-1| and h = beta L eta <= 1/2, the
+/// root lies within r = eta (1 - sqrt(1 - 2 h)) / h <= 2 eta of p0, and the new iterate within
+/// r - eta <= 2 h eta of it (r - eta is convex in h, 0 at 0 and eta at 1/2). The square must
+/// hold that ball: |p0| + 2 eta <= reach. The default proves nothing. A model whose map is a
+/// polynomial bounds its second derivatives in closed form (Transverse::newtonBound).
+struct NewtonBound {
+  double lipschitz = std::numeric_limits<double>::infinity();
+  double reach = 0.0;
 };
 
 /// The outcome for the lanes of T. The status and the iteration count are carried as lane
@@ -103,7 +118,10 @@ void startNearIdentity(const Map& map, const T& tx, const T& ty, T& x, T& y, Poi
 /// in lanes they will discard.
 template <class T, class Map, class Jacobian>
 Solution<T> solveNewton2d(const Map& map, const Jacobian& jacobian, const T& tx, const T& ty,
-                          T x, T y, Point2<T> f, const SolveOptions& options) {
+                          T x, T y, Point2<T> f, const SolveOptions& options,
+                          const NewtonBound& bound = {}) {
+  const bool bounded =
+      bound.reach > 0.0 && bound.lipschitz < std::numeric_limits<double>::infinity();
   const T ok = statusLane<T>(PointStatus::ok);
   T status = statusLane<T>(PointStatus::notConverged);
   T iterations = splat<T>(0.0);
@@ -134,10 +152,20 @@ Solution<T> solveNewton2d(const Map& map, const Jacobian& jacobian, const T& tx,
     const auto singular = active && !(absOf(det) > options.singularRatio * scale);
     status = select(singular, statusLane<T>(PointStatus::singular), status);
     const auto moving = active && !singular;
+    // Kantorovich's proof of an unclamped step (NewtonBound), from the iterate before it.
+    auto proven = noLane<T>();
+    if (bounded) {
+      const T rowX = absOf(j.yy) + absOf(j.xy);
+      const T rowY = absOf(j.yx) + absOf(j.xx);
+      const T beta = select(rowX > rowY, rowX, rowY) * absOf(invDet);
+      const T h = beta * bound.lipschitz * length;
+      proven = !far && h <= 0.5 && T(2.0 * h * length) <= options.precision &&
+               T(maxAbs(x, y) + 2.0 * length) <= bound.reach;
+    }
     x = select(moving, T(x - sx), x);
     y = select(moving, T(y - sy), y);
     const auto converged = moving && (length <= options.precision ||
-                                      length <= roundingFloor(T(absOf(x) + absOf(y))));
+                                      length <= roundingFloor(T(absOf(x) + absOf(y))) || proven);
     status = select(converged, ok, status);
     active = moving && !converged;
     f = map(x, y);
@@ -154,12 +182,13 @@ Solution<T> solveNewton2d(const Map& map, const Jacobian& jacobian, const T& tx,
 /// without a closed form or its own inverse.
 template <class T, class Map, class Jacobian>
 Solution<T> solveFromIdentity(const Map& map, const Jacobian& jacobian, const T& tx,
-                              const T& ty, const SolveOptions& options) {
+                              const T& ty, const SolveOptions& options,
+                              const NewtonBound& bound = {}) {
   T x = tx;
   T y = ty;
   Point2<T> f = map(x, y);
   startNearIdentity(map, tx, ty, x, y, f, options);
-  return solveNewton2d(map, jacobian, tx, ty, x, y, f, options);
+  return solveNewton2d(map, jacobian, tx, ty, x, y, f, options, bound);
 }
 
 }  // namespace swath::distortion

@@ -10,7 +10,8 @@
 ///                           y (hornerMap): every term, no branch on a zero coefficient, 18
 ///                           products and 18 sums a map instead of the monomials' 7 and up
 ///                           to 20 more; the same cubic to rounding (the residual is taken
-///                           of it, not of the apply's term-by-term sum).
+///                           of it, not of the apply's term-by-term sum); a short step that
+///                           Kantorovich's bound proves (newtonBound) stops there.
 ///
 /// Coefficients: 20, [cx[0..9], cy[0..9]], each in mm^(1 - degree). Coordinates in mm; the
 /// focal length is not used. With simpleFramerISD's coefficients (cx = cy = m_1) the map is
@@ -21,7 +22,9 @@
 #include <swath/distortion/model_support.h>
 #include <swath/distortion/newton_solver.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <span>
 #include <string_view>
@@ -43,6 +46,7 @@ struct Transverse {
   struct Params {
     std::array<double, 10> cx;
     std::array<double, 10> cy;
+    NewtonBound newton;  ///< remove's proof of a short step (newtonBound)
   };
 
   static Params params(std::span<const double> c, double /*focalLengthMm*/) {
@@ -51,7 +55,32 @@ struct Transverse {
       p.cx[i] = c[i];
       p.cy[i] = c[10 + i];
     }
+    p.newton = newtonBound(p);
     return p;
+  }
+
+  /// The square newtonBound covers, mm: wider than any focal plane.
+  static constexpr double kBoundReachMm = 500.0;
+
+  /// The Jacobian's Lipschitz constant (max norm) over |p| <= kBoundReachMm, for remove's
+  /// Newton steps (newton_solver.h's NewtonBound). A row of J(p) - J(q) is at most
+  /// |Fxx| + 2 |Fxy| + |Fyy| times |p - q| at the segment's worst point; the cubic's second
+  /// derivatives are linear in x and y, so that sum of their magnitudes is convex and its
+  /// largest value on the square is at a corner.
+  static NewtonBound newtonBound(const Params& p) {
+    const double r = kBoundReachMm;
+    double largest = 0.0;
+    for (const double x : {-r, r}) {
+      for (const double y : {-r, r}) {
+        for (const std::array<double, 10>* c : {&p.cx, &p.cy}) {
+          const double fxx = 2.0 * (*c)[3] + 6.0 * (*c)[6] * x + 2.0 * (*c)[7] * y;
+          const double fxy = (*c)[4] + 2.0 * (*c)[7] * x + 2.0 * (*c)[8] * y;
+          const double fyy = 2.0 * (*c)[5] + 2.0 * (*c)[8] * x + 6.0 * (*c)[9] * y;
+          largest = std::max(largest, std::abs(fxx) + 2.0 * std::abs(fxy) + std::abs(fyy));
+        }
+      }
+    }
+    return {largest, r};
   }
 
   /// sum + m c, skipping a zero coefficient: m 0 would add a zero, which changes nothing but
@@ -146,7 +175,7 @@ struct Transverse {
                                     const SolveOptions& options) {
     return solveFromIdentity([&p](const T& x, const T& y) { return hornerMap(p, x, y); },
                              [&p](const T& x, const T& y) { return hornerJacobian(p, x, y); },
-                             dx, dy, options);
+                             dx, dy, options, p.newton);
   }
 };
 
