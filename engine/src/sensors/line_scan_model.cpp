@@ -80,6 +80,7 @@ LineScanModel::LineScanModel(LineScanState state)
   poseTable_ = std::make_shared<const line_scan::PoseTable>(
       *this, tables_.lambda0,
       tables_.lambda0 + tables_.lineStep * static_cast<double>(tables_.nodes.size() - 1));
+  calibrateExactSearch();
 }
 
 double LineScanModel::lineTime(double line) const { return line_scan::lineTime(state_, line); }
@@ -246,6 +247,55 @@ void LineScanModel::buildTables() {
       }
     }
   }
+
+}
+
+void LineScanModel::calibrateExactSearch() {
+  // Once per node interval, at its middle line, the detector's centre and height 0 (a ground
+  // point whose exact root is that line):
+  //  - the start: the table's root is off the exact one by the linear interpolation of the
+  //    pose, about tau (1 - tau) times its curvature over the interval (up to 2.5e-3 lines on
+  //    CTX with nodes 8 lines apart, where the exact search accepts a last step of 1e-4):
+  //    LineTable::rootCorrection;
+  //  - the curvature: the error one exact Newton evaluation leaves from kProbeStep off the
+  //    root, over kProbeStep^2 (3e-5 per line on CTX, within the projector's bound of 1e-3;
+  //    1.4e-2 on parts of USGSCSM's synthetic orbits, which the bound did not hold for).
+  constexpr double kProbeStep = 1.0e-2;
+  Tables& t = tables_;
+  t.rootCorrection.clear();
+  const std::size_t intervals = t.nodes.size() - 1;
+  std::vector<double> correction(intervals, 0.0);
+  double curvature = 0.0;
+  const double samples = static_cast<double>(state_.samples);
+  const line_scan::LineScanProjector projector(*this);
+  distortion_.visit([&](const auto& bound) {
+    using M = typename std::decay_t<decltype(bound)>::ModelType;
+    for (std::size_t j = 0; j < intervals; ++j) {
+      const double middle = t.lambda0 + (static_cast<double>(j) + 0.5) * t.lineStep;
+      const GroundResult g = imageToGround(middle, 0.5 * samples, 0.0);
+      if (g.status != PointStatus::ok) continue;
+      const double* x = g.xyzM.data();
+      double root = 0.0, slope = 0.0;
+      if (line_scan::tableRoot(t, x, root, slope)) {
+        const double tau = (root - t.lambda0) * t.invLineStep - static_cast<double>(j);
+        // A root outside the interval: the table is too far from the model there to correct.
+        if (tau > 0.0 && tau < 1.0) correction[j] = (middle - root) / (tau * (1.0 - tau));
+      }
+      line_scan::LineScanProjector::NewtonState s;
+      projector.beginExact<M>(bound.params, middle + kProbeStep, s);
+      const auto o = projector.exactEvaluation<M>(bound.params, x, 0.0, s);
+      const double k = std::abs(s.line - middle) / (kProbeStep * kProbeStep);
+      // Across a piece's end the pose's slope jumps, and the search never accepts such a
+      // step: no measure of the curvature.
+      const bool onePiece = projector.poses().locate(middle, s.piece) == s.piece;
+      if (o != line_scan::LineScanProjector::Outcome::failed && onePiece && std::isfinite(k)) {
+        curvature = std::max(curvature, k);
+      }
+    }
+  });
+  t.rootCorrection = std::move(correction);
+  // Twice the largest measured: a margin for the points away from the detector's centre.
+  exactCurvature_ = 2.0 * curvature;
 }
 
 }  // namespace swath

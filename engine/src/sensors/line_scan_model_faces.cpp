@@ -200,7 +200,7 @@ void groundToImageChunk(const line_scan::LineScanProjector& projector, const Lin
   }
   const int evaluations = std::min({o.maxIterations, kMaxFastEvaluations,
                                     Projector::kMaxColdEvaluations});
-  const double acceptStep = Projector::acceptStepFor(o.tolerancePx);
+  const double acceptStep = projector.acceptStepFor(o.tolerancePx);
   const LineScanState& st = m.state();
   double times[kChunk];
   double c[3][kChunk];
@@ -275,7 +275,7 @@ void groundToImageChunk(const line_scan::LineScanProjector& projector, const Lin
   for (std::size_t k = 0; k < count; ++k) {
     const std::size_t i = first + k;
     if (outcome[k] == Projector::Outcome::converged) {
-      const ImageResult r = Projector::exactResult(states[k]);
+      const ImageResult r = projector.exactResult(states[k]);
       if (r.achievedPrecisionPx <= o.tolerancePx) {
         store(i, r, pixels, precision, status, iterations, summary);
         continue;

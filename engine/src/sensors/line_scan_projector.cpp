@@ -202,16 +202,20 @@ void PoseTable::evaluateSlope(std::size_t i, double line, Pose& out) const {
   for (int c = 0; c < 4; ++c) out.dq[c] = slope[3 + c];
 }
 
-double LineScanProjector::acceptStepFor(double tolerancePx) {
-  // The remainder within a tenth of the tolerance: a margin for the curvature bound (the
-  // synthetic orbits of USGSCSM's tests curve up to 4e-3 per line).
-  const double step = std::sqrt(0.1 * std::max(tolerancePx, 0.0) / kCurvatureBound);
+double LineScanProjector::acceptStepFor(double tolerancePx) const {
+  // The remainder within a tenth of the tolerance: a margin for the curvature bound.
+  const double step = std::sqrt(0.1 * std::max(tolerancePx, 0.0) / exactCurvature_);
+  // The tightest step: kAcceptStepPx at the bound of the file comment (exactly: the factor is
+  // 1 there).
+  const double tight = kAcceptStepPx * std::sqrt(kCurvatureBound / exactCurvature_);
   // NaN (a NaN tolerance) compares false: the tight step.
-  return step > kAcceptStepPx ? std::min(step, kMaxAcceptStepPx) : kAcceptStepPx;
+  return step > tight ? std::min(step, kMaxAcceptStepPx) : tight;
 }
 
 LineScanProjector::LineScanProjector(const LineScanModel& model)
-    : model_(model), poses_(model.poseTable()) {
+    : model_(model),
+      poses_(model.poseTable()),
+      exactCurvature_(std::max(kCurvatureBound, model.exactCurvature())) {
   const LineScanState& st = model.state();
   focalScale_ = st.interior.focalLengthMm * st.zDirection;
   const FocalPlaneAffine& a = model.focalPlane();

@@ -33,7 +33,9 @@
 // 3e-5 per line on CTX, 6e-5 on Kaguya TC, 3e-4 to 5e-4 on LRO NAC; along the sample the
 // distortion's own curvature, 2e-5 per pixel for CTX's radial. With a bound of
 // kCurvatureBound = 1e-3, a last step of at most kAcceptStepPx = 1e-4 px leaves less than
-// 1e-11 px. A step that would cross into another piece is not accepted (the pose's slope
+// 1e-11 px. The cold search on the model's own pose (solveExact) takes the larger of that bound
+// and twice the curvature measured once per model (LineScanModel::exactCurvature: USGSCSM's
+// synthetic orbits curve up to 1.4e-2 per line in parts). A step that would cross into another piece is not accepted (the pose's slope
 // jumps there): the next evaluation is in the piece of the root. Along s the curvature costs
 // no pose: the sample is re-solved on the line-linearised equations until its own step is at
 // most kAcceptStepPx (inner iterations, a few flops each), from the detector's tabulated
@@ -197,7 +199,7 @@ class LineScanProjector {
   /// interpolation, poseAt) at every evaluation, the table giving only the derivatives. The
   /// root is then the model's to the second-order remainder of the last step, not to the
   /// table's rounding (up to 6e-9 px). The last step is accepted once that remainder,
-  /// kCurvatureBound step^2, is within a tenth of tolerancePx (acceptStepFor): a step of
+  /// exactCurvature() step^2, is within a tenth of tolerancePx (acceptStepFor): a step of
   /// kAcceptStepPx, a remainder of at most 1e-11 px, at the default 1e-10 px, as before; at
   /// the reference's 0.001 px a step of up to kMaxAcceptStepPx, so that most points take one
   /// evaluation. False where that search does
@@ -207,11 +209,14 @@ class LineScanProjector {
   bool solveExact(const typename M::Params& params, const double p[3], int maxEvaluations,
                   double tolerancePx, ImageResult& out) const;
 
-  /// The largest last step whose remainder kCurvatureBound step^2 is within a tenth of
-  /// tolerancePx:
-  /// at least kAcceptStepPx, at most kMaxAcceptStepPx (the range of steps over which the
-  /// curvature bound was measured).
-  static double acceptStepFor(double tolerancePx);
+  /// The largest last step whose remainder exactCurvature() step^2 is within a tenth of
+  /// tolerancePx: at least the step of tolerance 1e-10 px (kAcceptStepPx at kCurvatureBound),
+  /// at most kMaxAcceptStepPx (the range of steps over which the curvature bound was
+  /// measured).
+  double acceptStepFor(double tolerancePx) const;
+  /// The cold search's curvature bound: kCurvatureBound, or the model's measured curvature
+  /// where larger (LineScanModel::exactCurvature).
+  double exactCurvature() const { return exactCurvature_; }
 
   /// What one evaluation of the Newton left: go on, or how it ended.
   enum class Outcome { running, converged, outside, failed };
@@ -232,7 +237,7 @@ class LineScanProjector {
   template <class M>
   bool startExact(const typename M::Params& params, const double p[3], NewtonState& s) const;
   /// The cold search's state at the table's root `tableLine` (startExact's, once the root is
-  /// found).
+  /// found), moved to exactSearchStart.
   template <class M>
   void beginExact(const typename M::Params& params, double tableLine, NewtonState& s) const;
   /// The pose table's derivatives at s.line (s.piece located there), for the model's exact
@@ -252,8 +257,13 @@ class LineScanProjector {
   /// Where newtonStepFrom's sample search starts: the state's sample, or on a cold start the
   /// detector sample the table gives for the projection.
   double sampleStart(const NewtonState& s, const projector_detail::Projection& pr) const;
+  /// One evaluation of solveExact at s.line: the pose table's slopes there, the model's own
+  /// pose, newtonStep.
+  template <class M>
+  Outcome exactEvaluation(const typename M::Params& params, const double p[3],
+                          double acceptStep, NewtonState& s) const;
   /// solveExact's result of a converged state.
-  static ImageResult exactResult(const NewtonState& s);
+  ImageResult exactResult(const NewtonState& s) const;
 
  private:
   template <class M>
@@ -269,6 +279,7 @@ class LineScanProjector {
   const LineScanModel& model_;
   const PoseTable& poses_;  ///< the model's (LineScanModel::poseTable)
   double focalScale_;  ///< f zDirection
+  double exactCurvature_;
   /// d(image line)/d(distorted focal x, y) and d(sample)/d(...), of pixelFromFocal.
   double lineDx_, lineDy_, sampleDx_, sampleDy_;
 };

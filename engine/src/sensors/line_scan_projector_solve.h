@@ -266,15 +266,30 @@ template <class M>
 void LineScanProjector::beginExact(const typename M::Params& params, double tableLine,
                                    NewtonState& s) const {
   s = NewtonState{};
-  s.line = tableLine;
+  s.line = exactSearchStart(model_.tables(), tableLine);
   beginNewton<M>(params, true, s);
 }
 
-inline ImageResult LineScanProjector::exactResult(const NewtonState& s) {
+template <class M>
+LineScanProjector::Outcome LineScanProjector::exactEvaluation(const typename M::Params& params,
+                                                              const double p[3],
+                                                              double acceptStep,
+                                                              NewtonState& s) const {
+  PoseTable::Pose pose;
+  exactSlope(s, pose);
+  Pose exact;
+  poseAt(model_, lineTime(model_.state(), s.line), exact);
+  std::copy(exact.c, exact.c + 3, pose.c);
+  std::copy(exact.q, exact.q + 4, pose.q);
+  std::copy(exact.r, exact.r + 9, pose.r);
+  return newtonStep<M>(params, p, pose, acceptStep, s);
+}
+
+inline ImageResult LineScanProjector::exactResult(const NewtonState& s) const {
   ImageResult out;
   out.line = s.line;
   out.sample = s.sample;
-  out.achievedPrecisionPx = kCurvatureBound * s.lastStep * s.lastStep;
+  out.achievedPrecisionPx = exactCurvature_ * s.lastStep * s.lastStep;
   out.iterations = static_cast<int>(s.evaluations);
   out.status = PointStatus::ok;
   return out;
@@ -290,14 +305,7 @@ bool LineScanProjector::solveExact(const typename M::Params& params, const doubl
   Outcome o = Outcome::running;
   for (int e = 0; e < std::min(maxEvaluations, kMaxColdEvaluations) && o == Outcome::running;
        ++e) {
-    PoseTable::Pose pose;
-    exactSlope(s, pose);
-    Pose exact;
-    poseAt(model_, lineTime(model_.state(), s.line), exact);
-    std::copy(exact.c, exact.c + 3, pose.c);
-    std::copy(exact.q, exact.q + 4, pose.q);
-    std::copy(exact.r, exact.r + 9, pose.r);
-    o = newtonStep<M>(params, p, pose, acceptStep, s);
+    o = exactEvaluation<M>(params, p, acceptStep, s);
   }
   if (o != Outcome::converged) return false;
   out = exactResult(s);

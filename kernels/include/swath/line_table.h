@@ -59,6 +59,11 @@ struct LineTable {
   double fitLine0 = 0.0;
   double fitScale = 0.0;
   std::array<double, 6> fitQuadratic{};
+  /// The exact search's start (exactSearchStartOf): per node interval j, the exact model's
+  /// root less the table's at the interval's middle, divided by tau (1 - tau) there (empty:
+  /// none). The table interpolates the pose linearly, so its root is off the exact one by
+  /// about tau (1 - tau) times the pose's curvature over the interval.
+  std::vector<double> rootCorrection;
 };
 
 /// The table model of the residual and its derivative in the line, on lane type T (double
@@ -215,6 +220,19 @@ inline bool tableRootStart(const LineTable& t, const double x[3], double& line) 
   if (!std::isfinite(l)) return false;
   line = clampToTable(t, l);
   return true;
+}
+
+/// Where the exact search starts from the table's root `line` (a line of the table): the root
+/// moved by its interval's LineTable::rootCorrection times tau (1 - tau), tau the line's
+/// fraction of the interval; `line` itself without corrections. On images whose nodes are
+/// several lines apart the exact search's first Newton step is then small enough to be its
+/// last (the acceptance rule of the engine's line_scan_projector.h) far more often.
+inline double exactSearchStart(const LineTable& t, double line) {
+  if (t.rootCorrection.empty()) return line;
+  const double f = (line - t.lambda0) * t.invLineStep;
+  const double j = tableIntervalOf(f, static_cast<double>(t.rootCorrection.size()) - 1.0);
+  const double tau = f - j;
+  return line + tau * (1.0 - tau) * t.rootCorrection[static_cast<std::size_t>(j)];
 }
 
 /// Steps of the table's Newton before its line is taken as it is.

@@ -324,6 +324,55 @@ TEST_P(Projector, FittedFirstGuessAndLooseToleranceTakeOneEvaluation) {
   EXPECT_LE(looseEvaluations, tightEvaluations);
 }
 
+// The cold search's start (LineTable::rootCorrection, measured once per model) is closer to
+// the exact root than the table's own root: within the tight acceptance step (1e-4 lines) for
+// at least as many points, and where the table is off by more than 1e-3 lines (CTX's 2049
+// nodes 8 lines apart, the synthetic orbits) by at most a third as much at worst. The
+// curvature the model measures for its acceptance rule (exactCurvature) is what keeps the
+// answers from the closer start within the secant's (ColdSearchOnTheModelsPoseIsTheExactSecantsRoot:
+// on the synthetic orbits, whose residual curves 14 times the projector's bound in parts, a
+// first step of 1e-4 lines left 2.7e-10 px with the bound alone).
+TEST_P(Projector, CorrectedStartIsCloserToTheRootThanTheTables) {
+  SWATH_REQUIRE_SHARED();
+  const LineScanModel m = model();
+  const LineScanProjector projector(m);
+  const std::vector<GroundPoint> points = groundGrid(m, 60);
+  ASSERT_GT(points.size(), 3000u);
+  ASSERT_EQ(m.tables().rootCorrection.size(), m.tables().nodes.size() - 1);
+  double worstTable = 0.0, worstStart = 0.0;
+  std::size_t tableWithin = 0, startWithin = 0, compared = 0;
+  for (const GroundPoint& p : points) {
+    double root = 0.0, slope = 0.0;
+    if (!line_scan::tableRoot(m.tables(), p.x, root, slope, line_scan::kTableAcceptStep)) {
+      continue;
+    }
+    const ImageResult exact = m.groundToImage(p.x[0], p.x[1], p.x[2]);
+    ASSERT_EQ(exact.status, PointStatus::ok);
+    // Points whose root is beyond the table are not the start's concern.
+    if (exact.line < line_scan::tableFirstLine(m.tables()) ||
+        exact.line > line_scan::tableLastLine(m.tables())) {
+      continue;
+    }
+    ++compared;
+    const double start = line_scan::exactSearchStart(m.tables(), root);
+    worstTable = std::max(worstTable, std::abs(root - exact.line));
+    worstStart = std::max(worstStart, std::abs(start - exact.line));
+    tableWithin += std::abs(root - exact.line) <= LineScanProjector::kAcceptStepPx;
+    startWithin += std::abs(start - exact.line) <= LineScanProjector::kAcceptStepPx;
+  }
+  std::printf("%s: %zu points; start within %.2e lines of the root (table %.2e), within 1e-4 "
+              "for %zu (table %zu); measured curvature %.2e per line (bound %.0e)\n",
+              GetParam().c_str(), compared, worstStart, worstTable, startWithin, tableWithin,
+              m.exactCurvature(), LineScanProjector::kCurvatureBound);
+  ASSERT_GT(compared, 2000u);
+  EXPECT_GE(startWithin, tableWithin);
+  if (worstTable > 1.0e-3) {
+    EXPECT_LE(worstStart, worstTable / 3.0);
+  }
+  EXPECT_GT(m.exactCurvature(), 0.0);
+  EXPECT_GE(projector.exactCurvature(), m.exactCurvature());
+}
+
 TEST_P(Projector, PointsBeyondTheTableAreOutsideTheImage) {
   SWATH_REQUIRE_SHARED();
   const LineScanModel m = model();

@@ -195,9 +195,16 @@ class LineScanModel {
   /// The pose as piecewise polynomials of the line over the look-up table's lines, built once
   /// (engine/src/sensors/line_scan_projector.h): groundToImage's fast cold search.
   const line_scan::PoseTable& poseTable() const { return *poseTable_; }
+  /// The relative curvature (per line) of the residual one exact Newton evaluation of the
+  /// cold search leaves, measured once along the image (0 before): what its acceptance rule
+  /// takes, where it exceeds the projector's own bound.
+  double exactCurvature() const { return exactCurvature_; }
 
  private:
   void buildTables();
+  /// The cold search's start (LineTable::rootCorrection) and exactCurvature(): after the
+  /// pose table.
+  void calibrateExactSearch();
 
   LineScanState state_;
   Grid positionGrid_;
@@ -208,6 +215,7 @@ class LineScanModel {
   Tables tables_;
   /// Shared by copies: it depends on the state only, which a model never changes.
   std::shared_ptr<const line_scan::PoseTable> poseTable_;
+  double exactCurvature_ = 0.0;
 };
 
 }  // namespace swath
