@@ -225,19 +225,24 @@ void groundToImageChunk(const line_scan::LineScanProjector& projector, const Lin
                                       {dq[0], dq[1], dq[2], dq[3]}};
   const line_scan::LineProjectionsOut projections{{u[0], u[1]}, {du[0], du[1]}, seen};
   for (int e = 0; e < evaluations && searching > 0; ++e) {
+    // The lines' pieces of the pose table first, their rows fetched while the pose lanes run
+    // the model's exact poses; then the pose table's slopes there (exactSlope's halves).
     for (std::size_t a = 0; a < searching; ++a) {
       const std::size_t k = active[a];
       times[a] = line_scan::lineTime(st, states[k].line);
-      // The pose table's slopes at the line, the model's exact pose from the pose lanes.
-      line_scan::PoseTable::Pose slopes;
-      projector.exactSlope(states[k], slopes);
-      for (int j = 0; j < 3; ++j) dc[j][a] = slopes.dc[j];
-      for (int j = 0; j < 4; ++j) dq[j][a] = slopes.dq[j];
+      projector.locateExact(states[k]);
+      projector.poses().prefetchSlope(states[k].piece);
       x[0][a] = ground.x[first + k];
       x[1][a] = ground.y[first + k];
       x[2][a] = ground.z[first + k];
     }
     interpolatePosesBatch(m.poseEphemeris(), {times, searching}, poses);
+    for (std::size_t a = 0; a < searching; ++a) {
+      line_scan::PoseTable::Pose slopes;
+      projector.slopeAtLocated(states[active[a]], slopes);
+      for (int j = 0; j < 3; ++j) dc[j][a] = slopes.dc[j];
+      for (int j = 0; j < 4; ++j) dq[j][a] = slopes.dq[j];
+    }
     line_scan::projectAlongLinesBatch(moving, x[0], x[1], x[2], m.tables().viewSide,
                                       projector.focalScale(), projections, searching);
     if constexpr (M::kClosedForm == distortion::ClosedForm::remove) {

@@ -101,6 +101,13 @@ class PoseTable {
   /// The derivatives alone (dc, dq of `out`; the rest untouched): all the cold search, which
   /// takes the value from the model's own pose, needs.
   void evaluateSlope(std::size_t i, double line, Pose& out) const;
+  /// Asks the processor for what evaluateSlope(i, ...) reads (a hint, no effect on values):
+  /// a batch of points then waits for the pieces' rows once, not once a point.
+  void prefetchSlope(std::size_t i) const {
+    const Piece& p = pieces_[i];
+    __builtin_prefetch(&p.centre);
+    for (int k = 0; k < kDegree; ++k) __builtin_prefetch(p.slope[k]);
+  }
 
   /// The pose at firstLine() and at lastLine(), evaluated once: where every point beyond
   /// the table is classified.
@@ -243,6 +250,10 @@ class LineScanProjector {
   /// The pose table's derivatives at s.line (s.piece located there), for the model's exact
   /// pose, which the caller writes into c, q and r.
   void exactSlope(NewtonState& s, PoseTable::Pose& pose) const;
+  /// exactSlope in two halves, for batches that locate every point's piece first (and fetch
+  /// its rows while other work runs): s.piece located at s.line, then the derivatives there.
+  void locateExact(NewtonState& s) const;
+  void slopeAtLocated(const NewtonState& s, PoseTable::Pose& pose) const;
   /// One Newton evaluation at s.line with the pose there: the projection, the distortion,
   /// the step, the trust region, the table's ends and the acceptance rule.
   template <class M>

@@ -75,7 +75,16 @@ void LineScanProjector::beginNewton(const typename M::Params& params, bool cold,
 }
 
 inline void LineScanProjector::exactSlope(NewtonState& s, PoseTable::Pose& pose) const {
+  locateExact(s);
+  slopeAtLocated(s, pose);
+}
+
+inline void LineScanProjector::locateExact(NewtonState& s) const {
   s.piece = poses_.locate(s.line, s.piece);
+}
+
+inline void LineScanProjector::slopeAtLocated(const NewtonState& s,
+                                              PoseTable::Pose& pose) const {
   if (s.line == poses_.firstLine()) {
     pose = poses_.firstPose();
   } else if (s.line == poses_.lastLine()) {
