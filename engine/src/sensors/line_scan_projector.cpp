@@ -205,9 +205,11 @@ void PoseTable::evaluateSlope(std::size_t i, double line, Pose& out) const {
 double LineScanProjector::acceptStepFor(double tolerancePx) const {
   // The remainder within a tenth of the tolerance: a margin for the curvature bound.
   const double step = std::sqrt(0.1 * std::max(tolerancePx, 0.0) / exactCurvature_);
-  // The tightest step: kAcceptStepPx at the bound of the file comment (exactly: the factor is
-  // 1 there).
-  const double tight = kAcceptStepPx * std::sqrt(kCurvatureBound / exactCurvature_);
+  // The tightest step: kAcceptStepPx at the bound of the file comment (the scalar face asks
+  // once a point: no second square root there).
+  const double tight = exactCurvature_ == kCurvatureBound
+                           ? kAcceptStepPx
+                           : kAcceptStepPx * std::sqrt(kCurvatureBound / exactCurvature_);
   // NaN (a NaN tolerance) compares false: the tight step.
   return step > tight ? std::min(step, kMaxAcceptStepPx) : tight;
 }
