@@ -165,7 +165,8 @@ void store(std::size_t i, const ImageResult& r, LineSampleOut pixels, std::span<
 /// groundToImageAny of points [first, first + count): the cold search as passes across the
 /// chunk's points, one Newton evaluation a pass for the points still searching (compacted
 /// after each pass): the table's root of every point by the table lanes (tableRootsBatch:
-/// tableRoot's bits), then per pass the line times and the pose table's slopes, the model's
+/// tableRoot's bits; beginExact corrects it as exactSearchStart), then per pass the line times
+/// and the pose table's pieces (their slopes once the poses are in), the model's
 /// poses by the pose lanes (interpolatePosesBatch: poseAt's bits), the projection through
 /// them by the projection lanes (projectAlongLinesBatch: project's bits), the detector curve
 /// at the starting samples by the curve lanes (detectorCurvesBatch: curveAt's bits) and the
