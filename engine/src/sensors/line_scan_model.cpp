@@ -247,7 +247,6 @@ void LineScanModel::buildTables() {
       }
     }
   }
-
 }
 
 void LineScanModel::calibrateExactSearch() {
