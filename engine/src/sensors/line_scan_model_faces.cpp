@@ -165,7 +165,8 @@ void store(std::size_t i, const ImageResult& r, LineSampleOut pixels, std::span<
 /// groundToImageAny of points [first, first + count): the cold search as passes across the
 /// chunk's points, one Newton evaluation a pass for the points still searching (compacted
 /// after each pass): the table's root of every point by the table lanes (tableRootsBatch:
-/// tableRoot's bits), then per pass the line times and the pose table's slopes, the model's
+/// tableRoot's bits; beginExact corrects it as exactSearchStart), then per pass the line times
+/// and the pose table's pieces (their slopes once the poses are in), the model's
 /// poses by the pose lanes (interpolatePosesBatch: poseAt's bits), the projection through
 /// them by the projection lanes (projectAlongLinesBatch: project's bits), the detector curve
 /// at the starting samples by the curve lanes (detectorCurvesBatch: curveAt's bits) and the
@@ -200,7 +201,7 @@ void groundToImageChunk(const line_scan::LineScanProjector& projector, const Lin
   }
   const int evaluations = std::min({o.maxIterations, kMaxFastEvaluations,
                                     Projector::kMaxColdEvaluations});
-  const double acceptStep = Projector::acceptStepFor(o.tolerancePx);
+  const double acceptStep = projector.acceptStepFor(o.tolerancePx);
   const LineScanState& st = m.state();
   double times[kChunk];
   double c[3][kChunk];
@@ -225,19 +226,24 @@ void groundToImageChunk(const line_scan::LineScanProjector& projector, const Lin
                                       {dq[0], dq[1], dq[2], dq[3]}};
   const line_scan::LineProjectionsOut projections{{u[0], u[1]}, {du[0], du[1]}, seen};
   for (int e = 0; e < evaluations && searching > 0; ++e) {
+    // The lines' pieces of the pose table first, their rows fetched while the pose lanes run
+    // the model's exact poses; then the pose table's slopes there (exactSlope's halves).
     for (std::size_t a = 0; a < searching; ++a) {
       const std::size_t k = active[a];
       times[a] = line_scan::lineTime(st, states[k].line);
-      // The pose table's slopes at the line, the model's exact pose from the pose lanes.
-      line_scan::PoseTable::Pose slopes;
-      projector.exactSlope(states[k], slopes);
-      for (int j = 0; j < 3; ++j) dc[j][a] = slopes.dc[j];
-      for (int j = 0; j < 4; ++j) dq[j][a] = slopes.dq[j];
+      projector.locateExact(states[k]);
+      projector.poses().prefetchSlope(states[k].piece);
       x[0][a] = ground.x[first + k];
       x[1][a] = ground.y[first + k];
       x[2][a] = ground.z[first + k];
     }
     interpolatePosesBatch(m.poseEphemeris(), {times, searching}, poses);
+    for (std::size_t a = 0; a < searching; ++a) {
+      line_scan::PoseTable::Pose slopes;
+      projector.slopeAtLocated(states[active[a]], slopes);
+      for (int j = 0; j < 3; ++j) dc[j][a] = slopes.dc[j];
+      for (int j = 0; j < 4; ++j) dq[j][a] = slopes.dq[j];
+    }
     line_scan::projectAlongLinesBatch(moving, x[0], x[1], x[2], m.tables().viewSide,
                                       projector.focalScale(), projections, searching);
     if constexpr (M::kClosedForm == distortion::ClosedForm::remove) {
@@ -275,7 +281,7 @@ void groundToImageChunk(const line_scan::LineScanProjector& projector, const Lin
   for (std::size_t k = 0; k < count; ++k) {
     const std::size_t i = first + k;
     if (outcome[k] == Projector::Outcome::converged) {
-      const ImageResult r = Projector::exactResult(states[k]);
+      const ImageResult r = projector.exactResult(states[k]);
       if (r.achievedPrecisionPx <= o.tolerancePx) {
         store(i, r, pixels, precision, status, iterations, summary);
         continue;
