@@ -49,27 +49,6 @@ void finish(const MaskOf<T>& invalid, Solution<T>& out) {
   out.residual = select(keep, out.residual, nan);
 }
 
-/// Newton for F(p) = t from a model's own approximate inverse `start(tx, ty, x, y)`, which
-/// returns the lanes it covers; the others start as solveFromIdentity (newton_solver.h)
-/// does. Each lane's start depends on its own t alone (the generic start runs only for
-/// vectors that need it).
-template <class T, class Map, class Jacobian, class Start>
-Solution<T> solveFromModelStart(const Map& map, const Jacobian& jacobian, const Start& start,
-                                const T& tx, const T& ty, const SolveOptions& options) {
-  T x;
-  T y;
-  const auto covered = start(tx, ty, x, y);
-  if (anyOf(!covered)) {
-    T ix = tx;
-    T iy = ty;
-    Point2<T> f = map(ix, iy);
-    startNearIdentity(map, tx, ty, ix, iy, f, options);
-    x = select(covered, x, ix);
-    y = select(covered, y, iy);
-  }
-  return solveNewton2d(map, jacobian, tx, ty, x, y, map(x, y), options);
-}
-
 }  // namespace detail
 
 /// Distorted (dx, dy) -> undistorted, on the lanes of T.
@@ -109,7 +88,7 @@ Solution<T> applyLanes(const typename M::Params& p, T ux, T uy, const SolveOptio
   } else if constexpr (requires { M::distortLanes(p, ux, uy, options); }) {
     out = M::distortLanes(p, ux, uy, options);
   } else if constexpr (requires(T& x) { M::distortStart(p, ux, uy, x, x); }) {
-    out = detail::solveFromModelStart(
+    out = solveFromStart(
         [&p](const T& x, const T& y) { return M::undistort(p, x, y); },
         [&p](const T& x, const T& y) { return M::undistortJacobian(p, x, y); },
         [&p](const T& tx, const T& ty, T& x, T& y) { return M::distortStart(p, tx, ty, x, y); },

@@ -7,7 +7,9 @@
 ///     remove (closed form):  f = 1 + px dx + py dy,  pc = d f,  e = pc - (x0, y0),
 ///                            r2 = |e|^2,  u = pc - (k0 + k1 r2) e
 ///                            (no radial term where r2 <= 1e-6 mm^2, as in ISIS)
-///     apply:                 Newton on the 2-D map (newton_solver.h).
+///     apply:                 Newton on the 2-D map (newton_solver.h), from the fitted
+///                            approximate inverse (fitted_inverse_2d.h, distortStart) inside
+///                            its domain, from u refined by fixed-point steps beyond it.
 ///
 /// Coefficients: 4 or 6, [px, py, x0, y0, (k0, k1)]: the perspective factors px, py (mm^-1) and
 /// the centre x0, y0 (mm) of `optical_distortion.lunarorbiter`, then the first two values of the
@@ -15,6 +17,7 @@
 /// Coordinates in mm; the focal length is not used.
 
 #include <swath/distortion.h>
+#include <swath/distortion/fitted_inverse_2d.h>
 #include <swath/distortion/lanes.h>
 #include <swath/distortion/model_support.h>
 
@@ -45,10 +48,23 @@ struct LunarOrbiter {
     double y0;
     double k0;
     double k1;
+    /// apply's start, fitted once per model. Degree 5: for the Lunar Orbiter HRC it reaches
+    /// 84 mm from the centre (the bench square's 50 mm; degree 6 95 mm, 7 terms more, where
+    /// the map itself is some 20 products and sums).
+    FittedInverse2d<5> inverse;
   };
 
   static Params params(std::span<const double> c, double /*focalLengthMm*/) {
-    return {c[0], c[1], c[2], c[3], coefficientOr(c, 4), coefficientOr(c, 5)};
+    Params p{c[0], c[1], c[2], c[3], coefficientOr(c, 4), coefficientOr(c, 5), {}};
+    p.inverse = fitInverse2d<5>([&p](double x, double y) { return undistort(p, x, y); },
+                             [&p](double x, double y) { return undistortJacobian(p, x, y); });
+    return p;
+  }
+
+  /// Apply's start (direction.h): the fitted inverse; returns the lanes it covers.
+  template <class T>
+  static MaskOf<T> distortStart(const Params& p, const T& ux, const T& uy, T& x, T& y) {
+    return p.inverse.start(ux, uy, x, y);
   }
 
   template <class T>

@@ -162,4 +162,26 @@ Solution<T> solveFromIdentity(const Map& map, const Jacobian& jacobian, const T&
   return solveNewton2d(map, jacobian, tx, ty, x, y, f, options);
 }
 
+/// Newton for F(p) = t from an approximate inverse `start(tx, ty, x, y)` (a model's own, or
+/// a fitted one: fitted_inverse_2d.h), which returns the lanes it covers; the others start
+/// as solveFromIdentity does. Each lane's start depends on its own t alone (the generic start
+/// runs only for vectors that need it).
+template <class T, class Map, class Jacobian, class Start>
+Solution<T> solveFromStart(const Map& map, const Jacobian& jacobian, const Start& start,
+                           const T& tx, const T& ty, const SolveOptions& options) {
+  T x;
+  T y;
+  const auto covered = start(tx, ty, x, y);
+  if (anyOf(!covered)) {
+    T ix = tx;
+    T iy = ty;
+    Point2<T> f = map(ix, iy);
+    startNearIdentity(map, tx, ty, ix, iy, f, options);
+    if (!anyOf(covered)) return solveNewton2d(map, jacobian, tx, ty, ix, iy, f, options);
+    x = select(covered, x, ix);
+    y = select(covered, y, iy);
+  }
+  return solveNewton2d(map, jacobian, tx, ty, x, y, map(x, y), options);
+}
+
 }  // namespace swath::distortion

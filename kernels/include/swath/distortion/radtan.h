@@ -15,11 +15,14 @@
 ///                           k2 s^4 / f^4), on its principal branch (radial_inverse.h: one
 ///                           division a step instead of a 2-D Newton's map, Jacobian and
 ///                           solve); beyond the branch end (k1 < 0) a point is `outOfDomain`.
+///                           Otherwise the 2-D Newton starts from the fitted approximate
+///                           inverse (fitted_inverse_2d.h) inside its domain.
 ///
 /// Coefficients: 5, [k1, k2, p1, p2, k3], all unitless. Coordinates in mm; f in mm. The
 /// Jacobian d d / d u equals the Jacobian of the normalised map (f cancels).
 
 #include <swath/distortion.h>
+#include <swath/distortion/fitted_inverse_2d.h>
 #include <swath/distortion/lanes.h>
 #include <swath/distortion/model_support.h>
 #include <swath/distortion/newton_solver.h>
@@ -57,14 +60,20 @@ struct RadTan {
     double invFocalLengthMm;
     bool radialOnly;  ///< p1 = p2 = k3 = 0: remove by the radial inverse
     OddRadialPolynomial radial;  ///< g of the file comment (when radialOnly)
+    /// The 2-D remove's start (when not radialOnly), of TRANSVERSE's degree (its cubic and
+    /// quintic terms in r are alike): 8.1 mm on the strong synthetic camera of the tests.
+    FittedInverse2d<6> inverse;
   };
 
   static Params params(std::span<const double> c, double focalLengthMm) {
-    Params p{c[0], c[1], c[2], c[3], c[4], focalLengthMm, 1.0 / focalLengthMm, false, {}};
+    Params p{c[0], c[1], c[2], c[3], c[4], focalLengthMm, 1.0 / focalLengthMm, false, {}, {}};
     p.radialOnly = p.p1 == 0.0 && p.p2 == 0.0 && p.k3 == 0.0;
     if (p.radialOnly) {
       const double f2 = focalLengthMm * focalLengthMm;
       p.radial = makeOddRadialPolynomial(1.0, p.k1 / f2, p.k2 / (f2 * f2));
+    } else {
+      p.inverse = fitInverse2d<6>([&p](double x, double y) { return distort(p, x, y); },
+                               [&p](double x, double y) { return distortJacobian(p, x, y); });
     }
     return p;
   }
@@ -116,9 +125,11 @@ struct RadTan {
       out.y = dy * scale;
       return out;
     }
-    return solveFromIdentity([&p](const T& x, const T& y) { return distort(p, x, y); },
-                             [&p](const T& x, const T& y) { return distortJacobian(p, x, y); },
-                             dx, dy, options);
+    return solveFromStart(
+        [&p](const T& x, const T& y) { return distort(p, x, y); },
+        [&p](const T& x, const T& y) { return distortJacobian(p, x, y); },
+        [&p](const T& tx, const T& ty, T& x, T& y) { return p.inverse.start(tx, ty, x, y); }, dx,
+        dy, options);
   }
 };
 

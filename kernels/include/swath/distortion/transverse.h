@@ -5,7 +5,9 @@
 ///
 ///     apply (closed form):  dx = sum_i cx[i] m_i(ux, uy),  dy = sum_i cy[i] m_i(ux, uy),
 ///                           m = (1, x, y, x^2, x y, y^2, x^3, x^2 y, x y^2, y^3)
-///     remove:               Newton on the 2-D map (newton_solver.h), from d as the guess,
+///     remove:               Newton on the 2-D map (newton_solver.h), from the fitted
+///                           approximate inverse (fitted_inverse_2d.h) inside its domain,
+///                           from d refined by fixed-point steps beyond it,
 ///                           with the map and its Jacobian in nested (Horner) form in x and
 ///                           y (hornerMap): every term, no branch on a zero coefficient, 18
 ///                           products and 18 sums a map instead of the monomials' 7 and up
@@ -17,6 +19,7 @@
 /// singular everywhere: remove returns its guess with status `singular` (QUIRKS D8).
 
 #include <swath/distortion.h>
+#include <swath/distortion/fitted_inverse_2d.h>
 #include <swath/distortion/lanes.h>
 #include <swath/distortion/model_support.h>
 #include <swath/distortion/newton_solver.h>
@@ -43,6 +46,9 @@ struct Transverse {
   struct Params {
     std::array<double, 10> cx;
     std::array<double, 10> cy;
+    /// remove's start, fitted once per model. Degree 6: for MDIS it reaches 7.8 mm, over the
+    /// detector (7.2 mm); degree 5 reaches 4.7 mm, degree 7 11.7 mm at 8 more terms.
+    FittedInverse2d<6> inverse;
   };
 
   static Params params(std::span<const double> c, double /*focalLengthMm*/) {
@@ -51,6 +57,8 @@ struct Transverse {
       p.cx[i] = c[i];
       p.cy[i] = c[10 + i];
     }
+    p.inverse = fitInverse2d<6>([&p](double x, double y) { return hornerMap(p, x, y); },
+                             [&p](double x, double y) { return hornerJacobian(p, x, y); });
     return p;
   }
 
@@ -144,9 +152,11 @@ struct Transverse {
   template <class T>
   static Solution<T> undistortLanes(const Params& p, const T& dx, const T& dy,
                                     const SolveOptions& options) {
-    return solveFromIdentity([&p](const T& x, const T& y) { return hornerMap(p, x, y); },
-                             [&p](const T& x, const T& y) { return hornerJacobian(p, x, y); },
-                             dx, dy, options);
+    return solveFromStart(
+        [&p](const T& x, const T& y) { return hornerMap(p, x, y); },
+        [&p](const T& x, const T& y) { return hornerJacobian(p, x, y); },
+        [&p](const T& tx, const T& ty, T& x, T& y) { return p.inverse.start(tx, ty, x, y); }, dx,
+        dy, options);
   }
 };
 
