@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <sstream>
 #include <string>
 #include <variant>
 #include <vector>
@@ -96,8 +97,10 @@ TYPED_TEST(FittedStartTest, IsWithinAHundredthOfThePrecisionOverItsSquare) {
     worst = std::max({worst, std::abs(x - p.x), std::abs(y - p.y)});
   }
   EXPECT_LE(worst, FitLimits::kFitError);
-  RecordProperty("half_width_mm", std::to_string(this->fit().halfWidth));
-  RecordProperty("worst_start_error_mm", std::to_string(worst));
+  std::ostringstream text;
+  text << std::scientific << worst;
+  this->RecordProperty("half_width_mm", std::to_string(this->fit().halfWidth));
+  this->RecordProperty("worst_start_error_mm", text.str());
 }
 
 // Inside the square every point stops after the one Newton step that proves convergence;

@@ -100,8 +100,17 @@ TYPED_TEST(DistortionModelTest, InverseUndoesForwardOverTheDetector) {
 /// The share of the detector's points whose iterative direction stops after one Newton step.
 /// RADTAN's test camera is strongly distorted (9 % radially at its corners, where the
 /// fixed-point start of newton_solver.h contracts by only about 0.27 a step): 10 % there.
+/// TRANSVERSE's fitted start (fitted_inverse_2d.h) covers MDIS's whole detector: every point.
 template <class M>
-constexpr double kOneStepShare = std::is_same_v<M, distortion::RadTan> ? 0.10 : 0.95;
+constexpr double kOneStepShare = std::is_same_v<M, distortion::RadTan>       ? 0.10
+                                 : std::is_same_v<M, distortion::Transverse> ? 1.0
+                                                                             : 0.95;
+
+/// The most Newton steps a point of the detector takes.
+template <class M>
+constexpr int kMostSteps = std::is_same_v<M, distortion::RadTan>       ? 3
+                           : std::is_same_v<M, distortion::Transverse> ? 1
+                                                                       : 2;
 
 // The iterative direction starts where points converge at once (issue 12: a closed-form
 // approximate inverse as the start): over the detector at the default tolerances, every point
@@ -118,7 +127,7 @@ TYPED_TEST(DistortionModelTest, IterativeDirectionConvergesInOneOrTwoSteps) {
     oneStep += s.iterations <= 1 ? 1 : 0;
     worst = std::max(worst, s.iterations);
   }
-  EXPECT_LE(worst, (std::is_same_v<M, distortion::RadTan> ? 3 : 2));
+  EXPECT_LE(worst, kMostSteps<M>);
   EXPECT_GE(oneStep, kOneStepShare<M> * points) << oneStep << " of " << points << " in one step";
   this->RecordProperty("one_step_fraction", std::to_string(double(oneStep) / points));
   this->RecordProperty("worst_iterations", std::to_string(worst));
