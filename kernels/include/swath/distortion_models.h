@@ -14,8 +14,9 @@
 ///     coefficient order, units and which direction is closed form.
 ///  3. Only if the generic Newton solver is not the best inverse, give it `distortLanes` or
 ///     `undistortLanes` (see radial.h); or keep the solver but give it a closed-form
-///     approximate inverse to start from, `distortStart` (see kaguya_lism.h). direction.h picks
-///     either up by itself.
+///     approximate inverse to start from, `distortStart` (see kaguya_lism.h; or one fitted
+///     once per model, fitted_inverse_2d.h, as lunar_orbiter.h). direction.h picks either up
+///     by itself.
 ///  4. Include it below and append it to DistortionModels, in enum order (a static_assert
 ///     checks the order).
 ///  5. Add its reference set to the tests' expectations if the reference has one; the typed

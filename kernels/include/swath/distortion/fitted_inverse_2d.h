@@ -28,7 +28,7 @@
 /// The degree D is each model's (transverse.h, radtan.h, lunar_orbiter.h say why), fixed at
 /// compile time so that the evaluation unrolls: a degree more reaches farther (about by the
 /// factor (1e-8 / error)^(1 / (D + 1))) and costs D + 2 more products and sums a coordinate.
-/// Fit cost, once per model built: 1.3 to 2 ms (a few thousand exact solves).
+/// Fit cost, once per model built: 1.7 to 2.6 ms (a few thousand exact solves; docs/simd.md).
 ///
 /// Each lane's start depends on its own t alone, so the batch equals the one-point face bit
 /// for bit.
@@ -56,7 +56,7 @@ struct FitLimits {
 };
 
 /// The fit of a degree (its coefficients in the order of FittedInverse2d::qx), as
-/// fitInverse2d computes it.
+/// fitPolynomial2d computes it.
 struct FittedPolynomial2d {
   bool fitted = false;
   double centerX = 0.0;
