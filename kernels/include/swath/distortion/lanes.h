@@ -54,12 +54,6 @@ MaskOf<T> everyLane() {
   return zero == zero;
 }
 
-/// A mask with no lane set.
-template <class T>
-MaskOf<T> noLane() {
-  return !everyLane<T>();
-}
-
 /// c ? a : b, lane by lane.
 inline double select(bool c, double a, double b) { return c ? a : b; }
 

@@ -152,20 +152,23 @@ Solution<T> solveNewton2d(const Map& map, const Jacobian& jacobian, const T& tx,
     const auto singular = active && !(absOf(det) > options.singularRatio * scale);
     status = select(singular, statusLane<T>(PointStatus::singular), status);
     const auto moving = active && !singular;
-    // Kantorovich's proof of an unclamped step (NewtonBound), from the iterate before it.
-    auto proven = noLane<T>();
-    if (bounded) {
+    const T fromX = x;
+    const T fromY = y;
+    x = select(moving, T(x - sx), x);
+    y = select(moving, T(y - sy), y);
+    auto converged = moving && (length <= options.precision ||
+                                length <= roundingFloor(T(absOf(x) + absOf(y))));
+    // Kantorovich's proof of an unclamped step (NewtonBound), from the iterate before it;
+    // only where a lane needs it (the default precision rarely does).
+    if (bounded && anyOf(moving && !converged)) {
       const T rowX = absOf(j.yy) + absOf(j.xy);
       const T rowY = absOf(j.yx) + absOf(j.xx);
       const T beta = select(rowX > rowY, rowX, rowY) * absOf(invDet);
       const T h = beta * bound.lipschitz * length;
-      proven = !far && h <= 0.5 && T(2.0 * h * length) <= options.precision &&
-               T(maxAbs(x, y) + 2.0 * length) <= bound.reach;
+      converged = converged || (moving && !far && h <= 0.5 &&
+                                T(2.0 * h * length) <= options.precision &&
+                                T(maxAbs(fromX, fromY) + 2.0 * length) <= bound.reach);
     }
-    x = select(moving, T(x - sx), x);
-    y = select(moving, T(y - sy), y);
-    const auto converged = moving && (length <= options.precision ||
-                                      length <= roundingFloor(T(absOf(x) + absOf(y))) || proven);
     status = select(converged, ok, status);
     active = moving && !converged;
     f = map(x, y);

@@ -466,9 +466,12 @@ Solution<T> invertOddRadialRatio(const OddRadialPolynomial& g, const T& q, const
     const T next = rho - r / slope;
     const T nextS = next * t;
     const T step = absOf(T(next - rho)) * t;
-    const auto done = active && slope > 0.0 && next >= 0.0 && nextS <= g.sMax &&
-                      (step <= options.precision || step <= roundingFloor(nextS) ||
-                       g.provenWithin(step, nextS, options.precision));
+    const auto admissible = active && slope > 0.0 && next >= 0.0 && nextS <= g.sMax;
+    auto done = admissible && (step <= options.precision || step <= roundingFloor(nextS));
+    // Newton's bound only where a lane needs it (the default precision rarely does).
+    if (anyOf(admissible && !done)) {
+      done = done || (admissible && g.provenWithin(step, nextS, options.precision));
+    }
     rho = select(done, next, rho);
     iterations = select(done, splat<T>(1.0), iterations);
     active = active && !done;
@@ -495,9 +498,11 @@ Solution<T> invertOddRadialRatio(const OddRadialPolynomial& g, const T& q, const
       const auto moving = active && !exact;
       rho = select(moving, next, rho);
       const T rhoS = rho * t;
+      auto converged = step <= options.precision || step <= roundingFloor(rhoS);
       // Newton's bound holds for Newton's steps only, not for a bisection's.
-      const auto converged = step <= options.precision || step <= roundingFloor(rhoS) ||
-                             (inside && g.provenWithin(step, rhoS, options.precision));
+      if (anyOf(moving && !converged)) {
+        converged = converged || (inside && g.provenWithin(step, rhoS, options.precision));
+      }
       active = moving && !converged;
     }
   }
