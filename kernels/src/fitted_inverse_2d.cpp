@@ -8,8 +8,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <cstddef>
+#include <limits>
+#include <numbers>
 #include <vector>
 
 namespace swath::distortion {
@@ -18,6 +19,9 @@ namespace {
 using Map = std::function<Point2<double>(double, double)>;
 using Jacobian = std::function<Jacobian2<double>(double, double)>;
 using Fit = FitLimits;
+
+/// fitOn's error where a solve fails or the fit is not finite.
+constexpr double kNoFit = std::numeric_limits<double>::infinity();
 
 /// The largest entry of |J(p) - J(0)| over a grid of the square [-r, r]^2 about p = 0.
 double slopeChange(const Jacobian& jacobian, const Jacobian2<double>& j0, double r) {
@@ -90,14 +94,14 @@ double fitOn(const Map& map, const Jacobian& jacobian, int d, double h, FittedPo
       const double ty = fit.centerY + h * nodes[k];
       double x = 0.0;
       double y = 0.0;
-      if (!invertExactly(map, jacobian, tx, ty, x, y)) return INFINITY;
+      if (!invertExactly(map, jacobian, tx, ty, x, y)) return kNoFit;
       a.row(row) = monomials(nodes[i], nodes[k], d);
       b(row, 0) = x - tx;
       b(row, 1) = y - ty;
     }
   }
   const Eigen::MatrixXd q = a.colPivHouseholderQr().solve(b);
-  if (!q.allFinite()) return INFINITY;
+  if (!q.allFinite()) return kNoFit;
   double worst = 0.0;
   auto check = [&](double u, double v) {
     const double tx = fit.centerX + h * u;
@@ -106,20 +110,21 @@ double fitOn(const Map& map, const Jacobian& jacobian, int d, double h, FittedPo
     double y = 0.0;
     if (!invertExactly(map, jacobian, tx, ty, x, y)) return false;
     const Eigen::RowVectorXd m = monomials(u, v, d);
-    const double e = std::max(std::abs(tx + m.dot(q.col(0)) - x), std::abs(ty + m.dot(q.col(1)) - y));
+    const double e =
+        std::max(std::abs(tx + m.dot(q.col(0)) - x), std::abs(ty + m.dot(q.col(1)) - y));
     if (!(e <= worst)) worst = e;
     return true;
   };
   for (int i = 0; i < Fit::kCheck; ++i) {
     for (int k = 0; k < Fit::kCheck; ++k) {
       if (!check(-1.0 + 2.0 * i / (Fit::kCheck - 1), -1.0 + 2.0 * k / (Fit::kCheck - 1))) {
-        return INFINITY;
+        return kNoFit;
       }
     }
   }
   for (int i = 0; i < n; ++i) {
     for (int k = 0; k < n; ++k) {
-      if (!check(nodes[i], nodes[k])) return INFINITY;
+      if (!check(nodes[i], nodes[k])) return kNoFit;
     }
   }
   for (Eigen::Index k = 0; k < terms; ++k) {

@@ -261,6 +261,7 @@ void LineScanModel::calibrateExactSearch() {
   //    1.4e-2 on parts of USGSCSM's synthetic orbits, which the bound did not hold for).
   constexpr double kProbeStep = 1.0e-2;
   Tables& t = tables_;
+  // None while measuring: the probes below must start exactly where beginExact is told.
   t.rootCorrection.clear();
   const std::size_t intervals = t.nodes.size() - 1;
   std::vector<double> correction(intervals, 0.0);

@@ -205,19 +205,17 @@ void PoseTable::evaluateSlope(std::size_t i, double line, Pose& out) const {
 double LineScanProjector::acceptStepFor(double tolerancePx) const {
   // The remainder within a tenth of the tolerance: a margin for the curvature bound.
   const double step = std::sqrt(0.1 * std::max(tolerancePx, 0.0) / exactCurvature_);
-  // The tightest step: kAcceptStepPx at the bound of the file comment (the scalar face asks
-  // once a point: no second square root there).
-  const double tight = exactCurvature_ == kCurvatureBound
-                           ? kAcceptStepPx
-                           : kAcceptStepPx * std::sqrt(kCurvatureBound / exactCurvature_);
   // NaN (a NaN tolerance) compares false: the tight step.
-  return step > tight ? std::min(step, kMaxAcceptStepPx) : tight;
+  return step > tightAcceptStep_ ? std::min(step, kMaxAcceptStepPx) : tightAcceptStep_;
 }
 
 LineScanProjector::LineScanProjector(const LineScanModel& model)
     : model_(model),
       poses_(model.poseTable()),
-      exactCurvature_(std::max(kCurvatureBound, model.exactCurvature())) {
+      exactCurvature_(std::max(kCurvatureBound, model.exactCurvature())),
+      // kAcceptStepPx at the file comment's bound (sqrt(1) is 1 exactly), less where the
+      // model curves more.
+      tightAcceptStep_(kAcceptStepPx * std::sqrt(kCurvatureBound / exactCurvature_)) {
   const LineScanState& st = model.state();
   focalScale_ = st.interior.focalLengthMm * st.zDirection;
   const FocalPlaneAffine& a = model.focalPlane();

@@ -33,10 +33,10 @@
 // 3e-5 per line on CTX, 6e-5 on Kaguya TC, 3e-4 to 5e-4 on LRO NAC; along the sample the
 // distortion's own curvature, 2e-5 per pixel for CTX's radial. With a bound of
 // kCurvatureBound = 1e-3, a last step of at most kAcceptStepPx = 1e-4 px leaves less than
-// 1e-11 px. The cold search on the model's own pose (solveExact) takes the larger of that bound
-// and twice the curvature measured once per model (LineScanModel::exactCurvature: USGSCSM's
-// synthetic orbits curve up to 1.4e-2 per line in parts). A step that would cross into another piece is not accepted (the pose's slope
-// jumps there): the next evaluation is in the piece of the root. Along s the curvature costs
+// 1e-11 px. The cold search on the model's own pose (solveExact) takes the larger of that
+// bound and twice the curvature measured once per model (LineScanModel::exactCurvature:
+// USGSCSM's synthetic orbits curve up to 1.4e-2 per line in parts). A step that would cross
+// into another piece is not accepted (the pose's slope jumps there): the next evaluation is in the piece of the root. Along s the curvature costs
 // no pose: the sample is re-solved on the line-linearised equations until its own step is at
 // most kAcceptStepPx (inner iterations, a few flops each), from the detector's tabulated
 // sample (Tables::detectorSample) on a cold start: one inner iteration an evaluation.
@@ -291,6 +291,7 @@ class LineScanProjector {
   const PoseTable& poses_;  ///< the model's (LineScanModel::poseTable)
   double focalScale_;  ///< f zDirection
   double exactCurvature_;
+  double tightAcceptStep_;  ///< acceptStepFor's least step: the tolerance of 1e-10 px
   /// d(image line)/d(distorted focal x, y) and d(sample)/d(...), of pixelFromFocal.
   double lineDx_, lineDy_, sampleDx_, sampleDy_;
 };

@@ -329,9 +329,10 @@ TEST_P(Projector, FittedFirstGuessAndLooseToleranceTakeOneEvaluation) {
 // at least as many points, and where the table is off by more than 1e-3 lines (CTX's 2049
 // nodes 8 lines apart, the synthetic orbits) by at most a third as much at worst. The
 // curvature the model measures for its acceptance rule (exactCurvature) is what keeps the
-// answers from the closer start within the secant's (ColdSearchOnTheModelsPoseIsTheExactSecantsRoot:
-// on the synthetic orbits, whose residual curves 14 times the projector's bound in parts, a
-// first step of 1e-4 lines left 2.7e-10 px with the bound alone).
+// answers from the closer start within the secant's
+// (ColdSearchOnTheModelsPoseIsTheExactSecantsRoot: on the synthetic orbits, whose residual
+// curves 14 times the projector's bound in parts, a first step of 1e-4 lines left 2.7e-10 px
+// with the bound alone).
 TEST_P(Projector, CorrectedStartIsCloserToTheRootThanTheTables) {
   SWATH_REQUIRE_SHARED();
   const LineScanModel m = model();

@@ -18,10 +18,10 @@
 /// frozen iterate is then far closer than `precision` to the root. Where the model gives a
 /// NewtonBound, a lane also stops at a step that Kantorovich's theorem proves to leave the
 /// iterate within `precision` of the root: at a precision far below the start's error (the
-/// frame camera's 1e-10 mm), the first step instead of a second one that only measures it. It is accepted (`ok`) when
-/// its residual |F(p) - t| is at most `tolerance`. A lane whose Jacobian is singular stops at
-/// the latest iterate with status `singular` (QUIRKS D8); one that has not stopped after
-/// `maxIterations` steps is `notConverged`.
+/// frame camera's 1e-10 mm), the first step instead of a second one that only measures it.
+/// It is accepted (`ok`) when its residual |F(p) - t| is at most `tolerance`. A lane whose
+/// Jacobian is singular stops at the latest iterate with status `singular` (QUIRKS D8); one
+/// that has not stopped after `maxIterations` steps is `notConverged`.
 ///
 /// The singularity test is scale-aware: |det J| <= singularRatio * (|Jxx Jyy| + |Jxy Jyx|), i.e.
 /// the determinant has cancelled to (almost) nothing relative to its own terms. An absolute test
