@@ -2,6 +2,7 @@
 #include <swath/ellipsoid.h>
 #include <swath/error.h>
 #include <swath/focal_plane_batch.h>
+#include <swath/frame_projection_batch.h>
 #include <swath/jitter.h>
 #include <swath/pinhole_projection_batch.h>
 #include <swath/ray_intersection_batch.h>
@@ -312,6 +313,13 @@ BatchSummary FrameModel::groundToImage(XyzIn ground, LineSampleOut pixels,
   const std::size_t n = status.size();
   checkBatchSizes("FrameModel::groundToImage", n, ground, pixels);
   checkSizes("FrameModel::groundToImage", n, 1, precisionPx.size());
+  if (!hasJitter_ && precisionPx.empty()) {
+    // The common call: every step of a point in registers, one pass (imageChunk's bits).
+    const FrameProjection projection{state_.positionM.data(), &bodyToCamera_,
+                                     state_.interior.focalLengthMm, &distortion_, solve_,
+                                     &affine_};
+    return projectFrameBatch(projection, ground, pixels, status);
+  }
   for (std::size_t first = 0; first < n; first += kChunk) {
     imageChunk(first, std::min(kChunk, n - first), ground, pixels, precisionPx, status);
   }

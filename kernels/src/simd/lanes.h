@@ -15,6 +15,7 @@
 #include <swath/distortion/newton_solver.h>
 #include <swath/distortion_models.h>
 #include <swath/focal_plane.h>
+#include <swath/frame_projection_batch.h>
 #include <swath/geo_transform.h>
 #include <swath/jitter.h>
 #include <swath/line_projection.h>
@@ -115,6 +116,10 @@ void removeDistortion(const DistortionModel& model, const double* inX, const dou
 void applyDistortion(const DistortionModel& model, const double* inX, const double* inY,
                      double* outX, double* outY, PointStatus* status, std::size_t n,
                      const distortion::SolveOptions& options);
+
+/// projectFramePoint per point (frame_projection_batch.h).
+void projectFrame(const FrameProjection& p, const double* x, const double* y, const double* z,
+                  double* line, double* sample, PointStatus* status, std::size_t n);
 
 /// line_scan::tableRoot per point (line_table_batch.h): its line, or NaN where it has none.
 void tableRoots(const line_scan::LineTable& t, const double* x, const double* y,
