@@ -158,6 +158,72 @@ HWY_INLINE void IntervalRange(const EphemerisSamples& e, const double* times, st
   last = std::max(interval(low), interval(high));
 }
 
+/// Points per block of the fast path: the block's intervals, powers of tau and form addresses
+/// are computed first (a pass across vectors), then its polynomials. Per vector, the address
+/// of a row waits on the division, the rounding and the address arithmetic, and the outputs
+/// on the rows' loads and the polynomial: one vector's chain is longer than the processor's
+/// window holds, so vector after vector it was latency-bound; split into passes, the
+/// polynomials' loads find their addresses already in memory.
+inline constexpr std::size_t kBlockPoints = 64;
+
+/// Each point of a block by EvaluateVector's arithmetic (the same bits), its tau, tau^2 and
+/// tau^4 at power[0..2][p] and its coefficients at form[p], into x, y, z. On AVX2 (four
+/// points a vector, a row one vector) the four points' (x, y, z, -) go from registers into
+/// one vector per coordinate by shuffles; elsewhere through memory (LoadInterleaved4).
+template <int Order>
+HWY_INLINE void EvaluateBlock(const double* const* form, const double (*power)[kBlockPoints],
+                              double* HWY_RESTRICT x, double* HWY_RESTRICT y,
+                              double* HWY_RESTRICT z) {
+  const Dd d;
+  constexpr std::size_t kLanes = hn::MaxLanes(Dd());
+  const std::size_t lanes = hn::Lanes(d);
+#if HWY_TARGET != HWY_SCALAR  // (no interleaving shuffles there)
+  if constexpr (kLanes == 4 && kRowParts == 1) {
+    const D4 d4;
+    constexpr int kPairs = Order / 2;
+    const auto point = [&](std::size_t p) {
+      const auto t = hn::Set(d4, power[0][p]);
+      const auto t2 = hn::Set(d4, power[1][p]);
+      const auto t4 = hn::Set(d4, power[2][p]);
+      const double* row = form[p];
+      hn::Vec<D4> pair[kPairs];
+      for (int q = 0; q < kPairs; ++q) {
+        pair[q] = hn::Add(hn::LoadU(d4, row + 6 * q), hn::Mul(hn::LoadU(d4, row + 6 * q + 3), t));
+      }
+      hn::Vec<D4> sum = pair[0];
+      if constexpr (kPairs >= 2) sum = hn::Add(sum, hn::Mul(pair[1], t2));
+      if constexpr (kPairs == 3) sum = hn::Add(sum, hn::Mul(pair[2], t4));
+      if constexpr (kPairs == 4) {
+        sum = hn::Add(sum, hn::Mul(hn::Add(pair[2], hn::Mul(pair[3], t2)), t4));
+      }
+      return sum;
+    };
+    for (std::size_t i = 0; i < kBlockPoints; i += 4) {
+      const auto r0 = point(i), r1 = point(i + 1), r2 = point(i + 2), r3 = point(i + 3);
+      const auto xz01 = hn::InterleaveLower(d4, r0, r1), xz23 = hn::InterleaveLower(d4, r2, r3);
+      const auto yw01 = hn::InterleaveUpper(d4, r0, r1), yw23 = hn::InterleaveUpper(d4, r2, r3);
+      hn::StoreU(hn::ConcatLowerLower(d4, xz23, xz01), d4, x + i);
+      hn::StoreU(hn::ConcatLowerLower(d4, yw23, yw01), d4, y + i);
+      hn::StoreU(hn::ConcatUpperUpper(d4, xz23, xz01), d4, z + i);
+    }
+    return;
+  }
+#endif
+  {
+    HWY_ALIGN double powers[3][kMaxLanes];
+    HWY_ALIGN double result[kMaxLanes][4];
+    for (std::size_t i = 0; i < kBlockPoints; i += lanes) {
+      for (int k = 0; k < 3; ++k) std::copy_n(power[k] + i, lanes, powers[k]);
+      EvaluateVector<Order, kLanes>(form + i, powers, result);
+      Vd vx, vy, vz, unused;
+      hn::LoadInterleaved4(d, &result[0][0], vx, vy, vz, unused);
+      hn::StoreU(vx, d, x + i);
+      hn::StoreU(vy, d, y + i);
+      hn::StoreU(vz, d, z + i);
+    }
+  }
+}
+
 /// The whole batch at one order limit (a template parameter, so that the polynomials unroll
 /// and stay in registers).
 template <int Order>
@@ -167,7 +233,7 @@ HWY_INLINE void LagrangeAtOrder(const EphemerisSamples& e, const double* HWY_RES
                                 std::size_t n) {
   const Dd d;
   constexpr std::size_t kLanes = hn::MaxLanes(Dd());
-  static_assert(kLanes <= kMaxLanes);
+  static_assert(kLanes <= kMaxLanes && kBlockPoints % kLanes == 0);
   const std::size_t lanes = hn::Lanes(d);
   const Vd start = hn::Set(d, e.startTime), spacing = hn::Set(d, e.delTime);
   const Vd lastInterval = hn::Set(d, static_cast<double>(e.count - 2)), zero = hn::Zero(d);
@@ -186,13 +252,6 @@ HWY_INLINE void LagrangeAtOrder(const EphemerisSamples& e, const double* HWY_RES
   std::copy(last, last + 3, lastSample);
   // A point left to the one-point path evaluates zeros in the vector pass (then overwritten).
   static const double kZeroForm[kLagrangePowerFormSize + 1] = {};
-  HWY_ALIGN double interval[kMaxLanes];
-  HWY_ALIGN double fraction[kMaxLanes];
-  HWY_ALIGN double power[3][kMaxLanes];
-  HWY_ALIGN double result[kMaxLanes][4];
-  double scratch[kMaxLanes][kLagrangePowerFormSize + 1] = {};
-  const double* form[kMaxLanes];
-  bool alone[kMaxLanes];
   // The fast path's form addresses: table + 192 interval (bytes), from the bits of the
   // interval plus 2^52, which are 2^52's plus the interval (a whole number below 2^52 sits in
   // the low bits of the mantissa), in unsigned arithmetic modulo 2^64.
@@ -203,42 +262,44 @@ HWY_INLINE void LagrangeAtOrder(const EphemerisSamples& e, const double* HWY_RES
   const auto formOffset = hn::Set(du, reinterpret_cast<std::uint64_t>(forms.table()) -
                                           std::uint64_t{0x4330000000000000} * 192);
   const Vd lastIndexV = hn::Set(d, lastIndex);
-  HWY_ALIGN std::uint64_t formAddress[kMaxLanes];
-  for (std::size_t i = 0; i < n; i += lanes) {
-    const std::size_t count = std::min(lanes, n - i);
+
+  // Each lane's fractional index, interval and powers of tau, as the scalar face's stencil
+  // takes them.
+  struct Taus {
+    Vd fractionalIndex, clamped, tau, tau2, tau4;
+  };
+  const auto taus = [&](Vd t) {
+    Taus r;
+    r.fractionalIndex = hn::Div(hn::Sub(t, start), spacing);
+    r.clamped = hn::Trunc(r.fractionalIndex);
+    r.clamped = hn::IfThenElse(hn::Lt(r.clamped, lastInterval), r.clamped, lastInterval);
+    r.clamped = hn::IfThenElse(hn::Gt(r.clamped, zero), r.clamped, zero);
+    r.tau = hn::Sub(r.fractionalIndex, r.clamped);
+    r.tau2 = hn::Mul(r.tau, r.tau);
+    r.tau4 = hn::Mul(r.tau2, r.tau2);
+    return r;
+  };
+
+  // One vector of points [i, i + count) (count <= lanes), each lane inside the data by the
+  // power form, the others by the scalar face's Lagrange form.
+  HWY_ALIGN double interval[kMaxLanes];
+  HWY_ALIGN double fraction[kMaxLanes];
+  HWY_ALIGN double power[3][kMaxLanes];
+  HWY_ALIGN double result[kMaxLanes][4];
+  double scratch[kMaxLanes][kLagrangePowerFormSize + 1] = {};
+  const double* form[kMaxLanes];
+  bool alone[kMaxLanes];
+  const auto oneVector = [&](std::size_t i, std::size_t count) {
     const Vd t = count == lanes ? hn::LoadU(d, times + i) : LoadPadded(d, times + i, count);
-    const Vd fractionalIndex = hn::Div(hn::Sub(t, start), spacing);
-    Vd clamped = hn::Trunc(fractionalIndex);
-    clamped = hn::IfThenElse(hn::Lt(clamped, lastInterval), clamped, lastInterval);
-    clamped = hn::IfThenElse(hn::Gt(clamped, zero), clamped, zero);
-    hn::Store(clamped, d, interval);
-    hn::Store(fractionalIndex, d, fraction);
-    const Vd tau = hn::Sub(fractionalIndex, clamped);
-    const Vd tau2 = hn::Mul(tau, tau);
-    hn::Store(tau, d, power[0]);
-    hn::Store(tau2, d, power[1]);
-    hn::Store(hn::Mul(tau2, tau2), d, power[2]);
+    const Taus v = taus(t);
+    hn::Store(v.clamped, d, interval);
+    hn::Store(v.fractionalIndex, d, fraction);
+    hn::Store(v.tau, d, power[0]);
+    hn::Store(v.tau2, d, power[1]);
+    hn::Store(v.tau4, d, power[2]);
     // Read the powers back from memory: one broadcasting load each (a load port), where g++
     // would otherwise broadcast from registers with a lane permute each (the shuffle port).
     asm volatile("" : : "r"(&power[0][0]) : "memory");
-    if (whole && count == lanes &&
-        hn::AllTrue(d, hn::And(hn::Ge(fractionalIndex, zero), hn::Le(fractionalIndex, lastIndexV)))) {
-      const auto bits = hn::BitCast(du, hn::Add(clamped, twoTo52));
-      hn::Store(hn::Add(hn::Add(hn::ShiftLeft<7>(bits), hn::ShiftLeft<6>(bits)), formOffset),
-                du, formAddress);
-      for (std::size_t p = 0; p < lanes; ++p) {
-        form[p] = reinterpret_cast<const double*>(formAddress[p]);
-      }
-      EvaluateVector<Order, kLanes>(form, power, result);
-      Vd vx, vy, vz, unused;
-      hn::LoadInterleaved4(d, &result[0][0], vx, vy, vz, unused);
-      hn::StoreU(vx, d, x + i);
-      hn::StoreU(vy, d, y + i);
-      hn::StoreU(vz, d, z + i);
-      static_assert(static_cast<int>(PointStatus::ok) == 0);
-      std::memset(static_cast<void*>(status + i), 0, lanes * sizeof(PointStatus));
-      continue;
-    }
     bool anyAlone = false;
     for (std::size_t p = 0; p < lanes; ++p) {
       // Inside the data (0 <= tau <= 1) the power form; beyond it, extrapolating, and for
@@ -275,7 +336,7 @@ HWY_INLINE void LagrangeAtOrder(const EphemerisSamples& e, const double* HWY_RES
       if (hn::AllTrue(d, ok)) {
         static_assert(static_cast<int>(PointStatus::ok) == 0);
         std::memset(static_cast<void*>(status + i), 0, lanes * sizeof(PointStatus));
-        continue;
+        return;
       }
     }
     for (std::size_t p = 0; p < count; ++p) {
@@ -285,7 +346,39 @@ HWY_INLINE void LagrangeAtOrder(const EphemerisSamples& e, const double* HWY_RES
       status[i + p] = closedFormStatus(std::isfinite(times[i + p]),
                                        finite3(result[p][0], result[p][1], result[p][2]));
     }
+  };
+
+  // Blocks whose times all lie inside the data, with the whole table: first every vector's
+  // powers and form addresses, then the polynomials (EvaluateBlock), finite by construction
+  // (lagrangePowerForm), so the statuses are one memset. Any other block vector by vector.
+  HWY_ALIGN double blockPower[3][kBlockPoints];
+  HWY_ALIGN std::uint64_t blockForm[kBlockPoints];
+  std::size_t i = 0;
+  if (whole) {
+    for (; i + kBlockPoints <= n; i += kBlockPoints) {
+      auto inside = hn::FirstN(d, lanes);
+      for (std::size_t k = 0; k < kBlockPoints; k += lanes) {
+        const Taus v = taus(hn::LoadU(d, times + i + k));
+        hn::Store(v.tau, d, blockPower[0] + k);
+        hn::Store(v.tau2, d, blockPower[1] + k);
+        hn::Store(v.tau4, d, blockPower[2] + k);
+        inside = hn::And(inside, hn::And(hn::Ge(v.fractionalIndex, zero),
+                                         hn::Le(v.fractionalIndex, lastIndexV)));
+        const auto bits = hn::BitCast(du, hn::Add(v.clamped, twoTo52));
+        hn::Store(hn::Add(hn::Add(hn::ShiftLeft<7>(bits), hn::ShiftLeft<6>(bits)), formOffset),
+                  du, blockForm + k);
+      }
+      if (hn::AllTrue(d, inside)) {
+        EvaluateBlock<Order>(reinterpret_cast<const double* const*>(blockForm), blockPower,
+                             x + i, y + i, z + i);
+        static_assert(static_cast<int>(PointStatus::ok) == 0);
+        std::memset(static_cast<void*>(status + i), 0, kBlockPoints * sizeof(PointStatus));
+      } else {
+        for (std::size_t k = 0; k < kBlockPoints; k += lanes) oneVector(i + k, lanes);
+      }
+    }
   }
+  for (; i < n; i += lanes) oneVector(i, std::min(lanes, n - i));
 }
 
 void LagrangeInterp3(const EphemerisSamples& e, const double* HWY_RESTRICT times,
