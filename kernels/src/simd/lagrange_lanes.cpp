@@ -39,6 +39,22 @@ inline constexpr std::size_t kRowLanes = hn::MaxLanes(D4());
 inline constexpr std::size_t kRowParts = 4 / kRowLanes;
 static_assert(kRowParts * kRowLanes == 4);
 
+/// A power form as the lanes read it: c_m's (x, y, z, 0) at row 4 m, each row 32-byte
+/// aligned in a table, so that no row's load spans two cache lines (lagrangePowerForm's rows
+/// of three put 3 of every 8 across a line boundary).
+inline constexpr std::size_t kRowStride = 4;
+inline constexpr std::size_t kFormDoubles = kRowStride * kLagrangeMaxOrder;
+
+/// lagrangePowerForm's rows of three as rows of four, into `form` (kFormDoubles, zeroed).
+HWY_INLINE bool PowerFormRows(const EphemerisSamples& e, int index, double* form) {
+  double packed[kLagrangePowerFormSize];
+  const bool usable = lagrangePowerForm(e.count, e.values, index, e.orderLimit, packed);
+  for (int m = 0; m < kLagrangeMaxOrder; ++m) {
+    for (int c = 0; c < 3; ++c) form[kRowStride * m + c] = packed[3 * m + c];
+  }
+  return usable;
+}
+
 /// sum_j weight[j] * sample (first + j), in increasing j, for one point's `used` samples.
 HWY_INLINE void CombineOne(const double* weight, std::size_t weightStride, int used,
                            const double* const* rows, double* result) {
@@ -56,8 +72,8 @@ HWY_INLINE void CombineOne(const double* weight, std::size_t weightStride, int u
 
 /// Each point's interval polynomial at its tau, by Estrin's scheme (pairs c_2q + c_2q+1 tau,
 /// then powers tau^2 and tau^4: three dependent products and sums, not Order). form[p] is
-/// point p's coefficients (lagrange_power_form.h; c_m loaded as (x, y, z, c_m+1's x), the
-/// fourth lane discarded); power[0..2][p] its tau, tau^2 and tau^4.
+/// point p's coefficients (rows of four, PowerFormRows: c_m loaded as (x, y, z, 0));
+/// power[0..2][p] its tau, tau^2 and tau^4.
 template <int Order, std::size_t kPoints>
 HWY_INLINE void EvaluateVector(const double* const* form,
                                const double (*power)[kMaxLanes], double (*result)[4]) {
@@ -71,7 +87,7 @@ HWY_INLINE void EvaluateVector(const double* const* form,
       const double* row = form[p] + k * kRowLanes;
       hn::Vec<D4> pair[kPairs];
       for (int q = 0; q < kPairs; ++q) {
-        pair[q] = hn::Add(hn::LoadU(d4, row + 6 * q), hn::Mul(hn::LoadU(d4, row + 6 * q + 3), t));
+        pair[q] = hn::Add(hn::LoadU(d4, row + 8 * q), hn::Mul(hn::LoadU(d4, row + 8 * q + 4), t));
       }
       hn::Vec<D4> sum = pair[0];
       if constexpr (kPairs >= 2) sum = hn::Add(sum, hn::Mul(pair[1], t2));
@@ -92,40 +108,39 @@ class PowerForms {
   PowerForms(const EphemerisSamples& e, int first, int count, std::size_t points)
       : e_(e), first_(first) {
     if (count <= 0 || static_cast<std::size_t>(count) > points) return;
-    // One double more: the last coefficient's vector reads it as its discarded fourth lane.
-    forms_.assign(static_cast<std::size_t>(count) * kLagrangePowerFormSize + 1, 0.0);
+    // Three doubles of padding: the table starts at the storage's first 32-byte boundary.
+    storage_.assign(static_cast<std::size_t>(count) * kFormDoubles + 3, 0.0);
+    const auto address = reinterpret_cast<std::uintptr_t>(storage_.data());
+    table_ = storage_.data() + ((32 - address % 32) % 32) / sizeof(double);
     usable_.resize(static_cast<std::size_t>(count));
     allUsable_ = true;
     for (int k = 0; k < count; ++k) {
-      usable_[k] = lagrangePowerForm(e.count, e.values, first + k, e.orderLimit,
-                                     forms_.data() + k * kLagrangePowerFormSize);
+      usable_[k] = PowerFormRows(e, first + k, table_ + k * kFormDoubles);
       allUsable_ = allUsable_ && usable_[k];
     }
   }
 
   /// A table of every interval, each usable: a time inside the data finds its form at
-  /// table() + 24 interval, and its value is finite (lagrangePowerForm).
+  /// table() + 32 interval, and its value is finite (lagrangePowerForm).
   bool whole() const {
     return allUsable_ && first_ == 0 &&
            usable_.size() == static_cast<std::size_t>(e_.count - 1);
   }
-  const double* table() const { return forms_.data(); }
+  const double* table() const { return table_; }
 
   /// Interval `index`'s power form, or nullptr where lagrangePowerForm refuses it; `scratch`
   /// holds it when there is no table.
   const double* at(int index, double* scratch) const {
-    if (forms_.empty()) {
-      return lagrangePowerForm(e_.count, e_.values, index, e_.orderLimit, scratch) ? scratch
-                                                                                    : nullptr;
-    }
+    if (table_ == nullptr) return PowerFormRows(e_, index, scratch) ? scratch : nullptr;
     const std::size_t k = static_cast<std::size_t>(index - first_);
-    return usable_[k] ? forms_.data() + k * kLagrangePowerFormSize : nullptr;
+    return usable_[k] ? table_ + k * kFormDoubles : nullptr;
   }
 
  private:
   const EphemerisSamples& e_;
   int first_;
-  std::vector<double> forms_;
+  std::vector<double> storage_;
+  double* table_ = nullptr;
   std::vector<char> usable_;
   bool allUsable_ = false;
 };
@@ -188,7 +203,7 @@ HWY_INLINE void EvaluateBlock(const double* const* form, const double (*power)[k
       const double* row = form[p];
       hn::Vec<D4> pair[kPairs];
       for (int q = 0; q < kPairs; ++q) {
-        pair[q] = hn::Add(hn::LoadU(d4, row + 6 * q), hn::Mul(hn::LoadU(d4, row + 6 * q + 3), t));
+        pair[q] = hn::Add(hn::LoadU(d4, row + 8 * q), hn::Mul(hn::LoadU(d4, row + 8 * q + 4), t));
       }
       hn::Vec<D4> sum = pair[0];
       if constexpr (kPairs >= 2) sum = hn::Add(sum, hn::Mul(pair[1], t2));
@@ -251,16 +266,16 @@ HWY_INLINE void LagrangeAtOrder(const EphemerisSamples& e, const double* HWY_RES
   const double* last = e.values + 3 * static_cast<std::size_t>(e.count - 1);
   std::copy(last, last + 3, lastSample);
   // A point left to the one-point path evaluates zeros in the vector pass (then overwritten).
-  static const double kZeroForm[kLagrangePowerFormSize + 1] = {};
-  // The fast path's form addresses: table + 192 interval (bytes), from the bits of the
+  static const double kZeroForm[kFormDoubles] = {};
+  // The fast path's form addresses: table + 256 interval (bytes), from the bits of the
   // interval plus 2^52, which are 2^52's plus the interval (a whole number below 2^52 sits in
   // the low bits of the mantissa), in unsigned arithmetic modulo 2^64.
   const hn::RebindToUnsigned<Dd> du;
-  static_assert(kLagrangePowerFormSize * sizeof(double) == 192);
+  static_assert(kFormDoubles * sizeof(double) == 256);
   const bool whole = forms.whole();
   const Vd twoTo52 = hn::Set(d, 0x1p52);
   const auto formOffset = hn::Set(du, reinterpret_cast<std::uint64_t>(forms.table()) -
-                                          std::uint64_t{0x4330000000000000} * 192);
+                                          std::uint64_t{0x4330000000000000} * 256);
   const Vd lastIndexV = hn::Set(d, lastIndex);
 
   // Each lane's fractional index, interval and powers of tau, as the scalar face's stencil
@@ -286,7 +301,7 @@ HWY_INLINE void LagrangeAtOrder(const EphemerisSamples& e, const double* HWY_RES
   HWY_ALIGN double fraction[kMaxLanes];
   HWY_ALIGN double power[3][kMaxLanes];
   HWY_ALIGN double result[kMaxLanes][4];
-  double scratch[kMaxLanes][kLagrangePowerFormSize + 1] = {};
+  HWY_ALIGN double scratch[kMaxLanes][kFormDoubles] = {};
   const double* form[kMaxLanes];
   bool alone[kMaxLanes];
   const auto oneVector = [&](std::size_t i, std::size_t count) {
@@ -365,8 +380,7 @@ HWY_INLINE void LagrangeAtOrder(const EphemerisSamples& e, const double* HWY_RES
         inside = hn::And(inside, hn::And(hn::Ge(v.fractionalIndex, zero),
                                          hn::Le(v.fractionalIndex, lastIndexV)));
         const auto bits = hn::BitCast(du, hn::Add(v.clamped, twoTo52));
-        hn::Store(hn::Add(hn::Add(hn::ShiftLeft<7>(bits), hn::ShiftLeft<6>(bits)), formOffset),
-                  du, blockForm + k);
+        hn::Store(hn::Add(hn::ShiftLeft<8>(bits), formOffset), du, blockForm + k);
       }
       if (hn::AllTrue(d, inside)) {
         EvaluateBlock<Order>(reinterpret_cast<const double* const*>(blockForm), blockPower,
