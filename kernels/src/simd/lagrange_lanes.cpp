@@ -181,6 +181,10 @@ HWY_INLINE void IntervalRange(const EphemerisSamples& e, const double* times, st
 /// polynomials' loads find their addresses already in memory.
 inline constexpr std::size_t kBlockPoints = 64;
 
+/// Batches from this many points prefetch their outputs (LagrangeAtOrder): 786 kB of x, y
+/// and z, more than a core's L2 holds on the machines measured.
+inline constexpr std::size_t kPrefetchFrom = std::size_t{1} << 15;
+
 /// Each point of a block by EvaluateVector's arithmetic (the same bits), its tau, tau^2 and
 /// tau^4 at power[0..2][p] and its coefficients at form[p], into x, y, z. On AVX2 (four
 /// points a vector, a row one vector) the four points' (x, y, z, -) go from registers into
@@ -369,6 +373,12 @@ HWY_INLINE void LagrangeAtOrder(const EphemerisSamples& e, const double* HWY_RES
   HWY_ALIGN double blockPower[3][kBlockPoints];
   HWY_ALIGN std::uint64_t blockForm[kBlockPoints];
   std::size_t i = 0;
+  // The outputs' cache lines four blocks ahead (x, y and z: 24 bytes a point), where the batch
+  // is larger than L2 holds: the hardware's prefetchers follow the times, read, but a store
+  // that misses waits for its line and the store queue fills (1e6 points, AVX2: 4.9 against
+  // 3.9 ns a point with these). Below that size they only cost instructions (3 %).
+  constexpr std::size_t kPrefetchPoints = 4 * kBlockPoints;
+  const bool prefetch = n >= kPrefetchFrom;
   if (whole) {
     for (; i + kBlockPoints <= n; i += kBlockPoints) {
       auto inside = hn::FirstN(d, lanes);
@@ -383,6 +393,13 @@ HWY_INLINE void LagrangeAtOrder(const EphemerisSamples& e, const double* HWY_RES
         hn::Store(hn::Add(hn::ShiftLeft<8>(bits), formOffset), du, blockForm + k);
       }
       if (hn::AllTrue(d, inside)) {
+        if (prefetch && i + kPrefetchPoints + kBlockPoints <= n) {
+          for (std::size_t k = 0; k < kBlockPoints; k += 64 / sizeof(double)) {
+            __builtin_prefetch(x + i + kPrefetchPoints + k, 1);
+            __builtin_prefetch(y + i + kPrefetchPoints + k, 1);
+            __builtin_prefetch(z + i + kPrefetchPoints + k, 1);
+          }
+        }
         EvaluateBlock<Order>(reinterpret_cast<const double* const*>(blockForm), blockPower,
                              x + i, y + i, z + i);
         static_assert(static_cast<int>(PointStatus::ok) == 0);
