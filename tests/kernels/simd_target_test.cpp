@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 
 #include "bitwise.h"
 #include "distortion_test_cameras.h"
@@ -228,6 +229,57 @@ TEST(SimdTarget, LagrangeAgreesWithTheScalarFaceUnderEveryTarget) {
       }
     }
     first = false;
+  });
+}
+
+// A batch whose table covers every interval runs blocks of times that all lie inside the data
+// in two passes (every vector's powers and form addresses, then the polynomials, on AVX2 with
+// the coordinates transposed in registers; lagrange_lanes.cpp), and any other block vector by
+// vector. Both give the bits of slices smaller than the table (vector by vector only), under
+// every target: whole blocks, blocks with one point beyond the data or NaN, a tail, and a
+// batch large enough to prefetch its outputs (2^15 points and more).
+TEST(SimdTarget, LagrangeBlocksGiveTheVectorPathsBitsUnderEveryTarget) {
+  const int count = 40;
+  std::vector<double> values;
+  for (int k = 0; k < count; ++k) {
+    const double t = 10.0 + 0.5 * k;
+    values.insert(values.end(), {3.4e6 * std::cos(1e-2 * t), -2e5 * std::sin(3e-2 * t), t * t});
+  }
+  const EquallySpacedSamples samples{values, count, 3, 10.0, 0.5};
+  const double end = 10.0 + 0.5 * (count - 1);
+  test::forEachSimdTarget([&](const std::string& target) {
+    for (std::size_t n : {std::size_t{64 * 6 + 9}, std::size_t{40000}}) {
+      auto t = test::uniform(n, 10.0, end, n);
+      t[70] = end + 1.0;
+      t[200] = kNaN;
+      t[n - 1] = end;
+      for (int order : {2, 4, 6, 8}) {
+        SCOPED_TRACE(::testing::Message() << target << ", " << n << " points, order " << order);
+        std::vector<double> x(n), y(n), z(n), sx(n), sy(n), sz(n);
+        std::vector<PointStatus> st(n), sst(n);
+        lagrangeInterpBatch(samples, t, order, {x, y, z}, st);
+        constexpr std::size_t kSlice = 16;  // fewer points than the 39 intervals: no table
+        for (std::size_t b = 0; b < n; b += kSlice) {
+          const std::size_t e = std::min(n, b + kSlice);
+          const auto cut = [&](std::vector<double>& v) { return std::span(v).subspan(b, e - b); };
+          lagrangeInterpBatch(samples, std::span<const double>(t).subspan(b, e - b), order,
+                              {cut(sx), cut(sy), cut(sz)}, std::span(sst).subspan(b, e - b));
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+          ASSERT_TRUE(sameBits(sx[i], x[i])) << "point " << i << ", t " << t[i];
+          ASSERT_TRUE(sameBits(sy[i], y[i])) << "point " << i << ", t " << t[i];
+          ASSERT_TRUE(sameBits(sz[i], z[i])) << "point " << i << ", t " << t[i];
+          ASSERT_EQ(sst[i], st[i]) << "point " << i;
+          if (i % 97 != 0 || !(t[i] <= end)) continue;
+          double e[3];
+          lagrangeInterp(count, values.data(), 10.0, 0.5, t[i], 3, order, e);
+          ASSERT_LE(std::abs(x[i] - e[0]), 1e-12 * std::abs(e[0])) << "point " << i;
+          ASSERT_LE(std::abs(y[i] - e[1]), 1e-12 * std::abs(e[1])) << "point " << i;
+          ASSERT_LE(std::abs(z[i] - e[2]), 1e-12 * std::abs(e[2])) << "point " << i;
+        }
+        EXPECT_EQ(st[200], PointStatus::invalidInput);
+      }
+    }
   });
 }
 
