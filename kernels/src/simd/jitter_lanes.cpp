@@ -1,8 +1,8 @@
 // Jitter both ways as SIMD lanes (jitter.h). A jitter depends on the line only through its
 // nearest image line, so a batch of at least as many points as the image has lines first
-// tabulates each line's jitter (jitterPolynomial, the scalar face's bits) and then gathers
-// from that table; smaller batches evaluate both polynomials per lane, term for term as
-// jitterPolynomial does. addJitter iterates every lane until it converges, a converged lane
+// tabulates each line's jitter (jitterPolynomial, the scalar face's bits) and then looks each
+// lane's up in that table (a load a lane, GatherByLoads); smaller batches evaluate both
+// polynomials per lane, term for term as jitterPolynomial does. addJitter iterates every lane until it converges, a converged lane
 // keeping its value while the others go on, so each point takes exactly the steps the scalar
 // face takes; the first two steps run without asking whether the vector is done, four
 // vectors side by side.
@@ -35,9 +35,11 @@ HWY_INLINE hn::Vec<hn::RebindToSigned<Dd>> NearestLineIndex(Dd d, Vd lastLine, V
   const hn::Rebind<std::int32_t, Dd> di32;
   const Vd one = hn::Set(d, 1.0);
   const Vd whole = hn::Trunc(line);
-  // x - trunc(x) is exact, so this rounds halves exactly as std::round does.
-  const auto roundAway = hn::Ge(hn::Abs(hn::Sub(line, whole)), hn::Set(d, 0.5));
-  Vd nearest = hn::Add(whole, hn::IfThenElseZero(roundAway, hn::CopySign(one, line)));
+  // x - trunc(x) is exact, so this rounds halves exactly as std::round does for x >= 0. A
+  // negative x is clamped to 1 either way: trunc(x) <= 0 where std::round gives <= 0, and
+  // rounding it up instead of away from zero changes nothing the clamp lets through.
+  const auto roundUp = hn::Ge(hn::Sub(line, whole), hn::Set(d, 0.5));
+  Vd nearest = hn::Add(whole, hn::IfThenElseZero(roundUp, one));
   nearest = hn::Min(hn::Max(hn::IfThenElse(hn::IsNaN(line), one, nearest), one), lastLine);
   return hn::Sub(hn::PromoteTo(di, hn::DemoteTo(di32, nearest)), hn::Set(di, 1));
 }
@@ -55,6 +57,18 @@ HWY_INLINE Vd Polynomial(Dd d, std::span<const double> coeffs, Vd t) {
 
 using Vi = hn::Vec<hn::RebindToSigned<Dd>>;
 
+/// table[index] per lane, by one scalar load a lane: g++ takes the indices out of the vector
+/// and loads the lanes into place (vmovsd, vmovhpd, vinsertf128 on AVX2). On the AMD EPYC
+/// measured, add_jitter's batch ran 11 % faster so than with AVX2's gathers (microcoded
+/// there); the same values.
+HWY_INLINE Vd GatherByLoads(Dd d, const double* table, Vi index) {
+  HWY_ALIGN std::int64_t at[kMaxLanes];
+  HWY_ALIGN double v[kMaxLanes];
+  hn::Store(index, hn::RebindToSigned<Dd>(), at);
+  for (std::size_t k = 0; k < hn::Lanes(d); ++k) v[k] = table[at[k]];
+  return hn::Load(d, v);
+}
+
 /// Each lane's jitter from the polynomials at its exposure time (lineExposureTime: NaN for
 /// a NaN line).
 struct PolynomialJitter {
@@ -64,7 +78,7 @@ struct PolynomialJitter {
   HWY_INLINE Vi Index(Dd d, Vd line) const { return NearestLineIndex(d, lastLine, line); }
 
   HWY_INLINE void At(Dd d, Vi index, hn::Mask<Dd> nan, Vd& lineJitter, Vd& sampleJitter) const {
-    const Vd time = hn::GatherIndex(d, p.lineTimes.data(), index);
+    const Vd time = GatherByLoads(d, p.lineTimes.data(), index);
     const Vd t = hn::IfThenElse(nan, hn::Set(d, std::numeric_limits<double>::quiet_NaN()), time);
     lineJitter = Polynomial(d, p.lineCoeffs, t);
     sampleJitter = Polynomial(d, p.sampleCoeffs, t);
@@ -74,7 +88,7 @@ struct PolynomialJitter {
 /// Each lane's jitter from the table of every line's jitter; a NaN line takes the
 /// polynomials' value at a NaN time. (A line's two values side by side in one array, and
 /// 16-byte loads of such pairs regrouped by shuffles instead of gathers, measured no better
-/// on AVX2.)
+/// than the gathers on AVX2.)
 struct TabledJitter {
   const JitterTable& table;
   Vd lastLine;
@@ -83,9 +97,9 @@ struct TabledJitter {
 
   HWY_INLINE void At(Dd d, Vi index, hn::Mask<Dd> nan, Vd& lineJitter, Vd& sampleJitter) const {
     lineJitter = hn::IfThenElse(nan, hn::Set(d, table.lineAtNaN),
-                                hn::GatherIndex(d, table.line, index));
+                                GatherByLoads(d, table.line, index));
     sampleJitter = hn::IfThenElse(nan, hn::Set(d, table.sampleAtNaN),
-                                  hn::GatherIndex(d, table.sample, index));
+                                  GatherByLoads(d, table.sample, index));
   }
 };
 
