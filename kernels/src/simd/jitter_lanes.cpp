@@ -2,10 +2,10 @@
 // nearest image line, so a batch of at least as many points as the image has lines first
 // tabulates each line's jitter (jitterPolynomial, the scalar face's bits) and then looks each
 // lane's up in that table (a load a lane, GatherByLoads); smaller batches evaluate both
-// polynomials per lane, term for term as jitterPolynomial does. addJitter iterates every lane until it converges, a converged lane
-// keeping its value while the others go on, so each point takes exactly the steps the scalar
-// face takes; the first two steps run without asking whether the vector is done, four
-// vectors side by side.
+// polynomials per lane, term for term as jitterPolynomial does. addJitter iterates every
+// lane until it converges, a converged lane keeping its value while the others go on, so each
+// point takes exactly the steps the scalar face takes; the first two steps run without asking
+// whether the vector is done, four vectors side by side.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "simd/jitter_lanes.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
