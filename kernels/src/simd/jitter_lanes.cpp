@@ -27,21 +27,18 @@ HWY_BEFORE_NAMESPACE();
 namespace swath::simd::HWY_NAMESPACE {
 
 /// The index of the image line nearest to `line` (halves away from zero, as std::round),
-/// clamped to [0, lines - 1], `lastLine` being lines (below 2^31); 0 for a NaN line. The
-/// conversion goes through 32-bit integers, which AVX2 converts in one instruction (doubles
-/// to 64-bit integers it does not have).
-HWY_INLINE hn::Vec<hn::RebindToSigned<Dd>> NearestLineIndex(Dd d, Vd lastLine, Vd line) {
-  const hn::RebindToSigned<Dd> di;
-  const hn::Rebind<std::int32_t, Dd> di32;
+/// clamped to [0, lines - 1], `lastLine` being lines (below 2^31), as a double (a whole
+/// number); `nanIndex` for a NaN line.
+HWY_INLINE Vd NearestLineIndex(Dd d, Vd lastLine, Vd nanIndex, Vd line) {
   const Vd one = hn::Set(d, 1.0);
   const Vd whole = hn::Trunc(line);
   // x - trunc(x) is exact, so this rounds halves exactly as std::round does for x >= 0. A
   // negative x is clamped to 1 either way: trunc(x) <= 0 where std::round gives <= 0, and
   // rounding it up instead of away from zero changes nothing the clamp lets through.
   const auto roundUp = hn::Ge(hn::Sub(line, whole), hn::Set(d, 0.5));
-  Vd nearest = hn::Add(whole, hn::IfThenElseZero(roundUp, one));
-  nearest = hn::Min(hn::Max(hn::IfThenElse(hn::IsNaN(line), one, nearest), one), lastLine);
-  return hn::Sub(hn::PromoteTo(di, hn::DemoteTo(di32, nearest)), hn::Set(di, 1));
+  const Vd nearest = hn::Add(whole, hn::IfThenElseZero(roundUp, one));
+  const Vd index = hn::Sub(hn::Min(hn::Max(nearest, one), lastLine), one);
+  return hn::IfThenElse(hn::IsNaN(line), nanIndex, index);
 }
 
 /// jitterPolynomial per lane: sum of coeffs[size - k] t^k, k = 1..size, in that order.
@@ -55,16 +52,16 @@ HWY_INLINE Vd Polynomial(Dd d, std::span<const double> coeffs, Vd t) {
   return value;
 }
 
-using Vi = hn::Vec<hn::RebindToSigned<Dd>>;
-
-/// table[index] per lane, by one scalar load a lane: g++ takes the indices out of the vector
-/// and loads the lanes into place (vmovsd, vmovhpd, vinsertf128 on AVX2). On the AMD EPYC
-/// measured, add_jitter's batch ran 11 % faster so than with AVX2's gathers (microcoded
-/// there); the same values.
-HWY_INLINE Vd GatherByLoads(Dd d, const double* table, Vi index) {
-  HWY_ALIGN std::int64_t at[kMaxLanes];
+/// table[index] per lane (whole numbers below 2^31), by one scalar load a lane: the indices
+/// as 32-bit integers (AVX2 converts doubles to them in one instruction, to 64-bit ones not at
+/// all) through memory, and g++ loads the lanes into place (vmovsd, vmovhpd, vinsertf128 on
+/// AVX2). On the AMD EPYC measured, add_jitter's batch ran 11 % faster so than with AVX2's
+/// gathers (microcoded there); the same values.
+HWY_INLINE Vd GatherByLoads(Dd d, const double* table, Vd index) {
+  const hn::Rebind<std::int32_t, Dd> di32;
+  HWY_ALIGN std::int32_t at[kMaxLanes];
   HWY_ALIGN double v[kMaxLanes];
-  hn::Store(index, hn::RebindToSigned<Dd>(), at);
+  hn::Store(hn::DemoteTo(di32, index), di32, at);
   for (std::size_t k = 0; k < hn::Lanes(d); ++k) v[k] = table[at[k]];
   return hn::Load(d, v);
 }
@@ -75,9 +72,12 @@ struct PolynomialJitter {
   const JitterParams& p;
   Vd lastLine;
 
-  HWY_INLINE Vi Index(Dd d, Vd line) const { return NearestLineIndex(d, lastLine, line); }
+  /// A NaN line's time is NaN (At), read from line 0.
+  HWY_INLINE Vd Index(Dd d, Vd line) const {
+    return NearestLineIndex(d, lastLine, hn::Zero(d), line);
+  }
 
-  HWY_INLINE void At(Dd d, Vi index, hn::Mask<Dd> nan, Vd& lineJitter, Vd& sampleJitter) const {
+  HWY_INLINE void At(Dd d, Vd index, hn::Mask<Dd> nan, Vd& lineJitter, Vd& sampleJitter) const {
     const Vd time = GatherByLoads(d, p.lineTimes.data(), index);
     const Vd t = hn::IfThenElse(nan, hn::Set(d, std::numeric_limits<double>::quiet_NaN()), time);
     lineJitter = Polynomial(d, p.lineCoeffs, t);
@@ -86,20 +86,22 @@ struct PolynomialJitter {
 };
 
 /// Each lane's jitter from the table of every line's jitter; a NaN line takes the
-/// polynomials' value at a NaN time. (A line's two values side by side in one array, and
-/// 16-byte loads of such pairs regrouped by shuffles instead of gathers, measured no better
-/// than the gathers on AVX2.)
+/// polynomials' value at a NaN time (the table's entry after the last line's, so that no
+/// lane needs a select). (A line's two values side by side in one array, and 16-byte loads
+/// of such pairs regrouped by shuffles instead of gathers, measured no better than the
+/// gathers on AVX2.)
 struct TabledJitter {
   const JitterTable& table;
   Vd lastLine;
 
-  HWY_INLINE Vi Index(Dd d, Vd line) const { return NearestLineIndex(d, lastLine, line); }
+  /// A NaN line's jitter is the table's entry after the last line's.
+  HWY_INLINE Vd Index(Dd d, Vd line) const {
+    return NearestLineIndex(d, lastLine, lastLine, line);
+  }
 
-  HWY_INLINE void At(Dd d, Vi index, hn::Mask<Dd> nan, Vd& lineJitter, Vd& sampleJitter) const {
-    lineJitter = hn::IfThenElse(nan, hn::Set(d, table.lineAtNaN),
-                                GatherByLoads(d, table.line, index));
-    sampleJitter = hn::IfThenElse(nan, hn::Set(d, table.sampleAtNaN),
-                                  GatherByLoads(d, table.sample, index));
+  HWY_INLINE void At(Dd d, Vd index, hn::Mask<Dd>, Vd& lineJitter, Vd& sampleJitter) const {
+    lineJitter = GatherByLoads(d, table.line, index);
+    sampleJitter = GatherByLoads(d, table.sample, index);
   }
 };
 
@@ -164,7 +166,6 @@ template <std::size_t K, class Jitter>
 HWY_INLINE void AddJitterLanes(Dd d, const Jitter& jitter, Vd tolerance, int maxIts,
                                const Vd* line, const Vd* sample, Vd* currentLine,
                                Vd* currentSample, hn::Mask<Dd>* converged) {
-  const hn::RebindToSigned<Dd> di;
   Vd jl[K], js[K];
   for (std::size_t k = 0; k < K; ++k) {
     jl[k] = js[k] = hn::Zero(d);
@@ -181,13 +182,13 @@ HWY_INLINE void AddJitterLanes(Dd d, const Jitter& jitter, Vd tolerance, int max
     }
   }
   for (std::size_t k = 0; k < K; ++k) {
-    Vi heldIndex = hn::Zero(di);
+    Vd heldIndex = hn::Zero(d);
     bool held = false;  // jl, js are the jitter of heldIndex, no lane NaN
     for (int iteration = unchecked; iteration < maxIts && !hn::AllTrue(d, converged[k]);
          ++iteration) {
-      const Vi index = jitter.Index(d, currentLine[k]);
+      const Vd index = jitter.Index(d, currentLine[k]);
       const auto nan = hn::IsNaN(currentLine[k]);
-      if (!held || !hn::AllTrue(di, hn::Eq(index, heldIndex)) || !hn::AllFalse(d, nan)) {
+      if (!held || !hn::AllTrue(d, hn::Eq(index, heldIndex)) || !hn::AllFalse(d, nan)) {
         jitter.At(d, index, nan, jl[k], js[k]);
         heldIndex = index;
         held = hn::AllFalse(d, nan);
@@ -286,15 +287,17 @@ class JitterTableFor {
   JitterTableFor(const JitterParams& p, std::size_t n) {
     const std::size_t lines = p.lineTimes.size();
     if (n < lines) return;
-    values_.resize(2 * lines);
+    values_.resize(2 * (lines + 1));
+    double* line = values_.data();
+    double* sample = line + lines + 1;
     for (std::size_t i = 0; i < lines; ++i) {
-      values_[i] = jitterPolynomial(p.lineCoeffs, p.lineTimes[i]);
-      values_[lines + i] = jitterPolynomial(p.sampleCoeffs, p.lineTimes[i]);
+      line[i] = jitterPolynomial(p.lineCoeffs, p.lineTimes[i]);
+      sample[i] = jitterPolynomial(p.sampleCoeffs, p.lineTimes[i]);
     }
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    table_ = JitterTable{values_.data(), values_.data() + lines,
-                         jitterPolynomial(p.lineCoeffs, nan),
-                         jitterPolynomial(p.sampleCoeffs, nan)};
+    line[lines] = jitterPolynomial(p.lineCoeffs, nan);
+    sample[lines] = jitterPolynomial(p.sampleCoeffs, nan);
+    table_ = JitterTable{line, sample};
   }
 
   /// The table, or nullptr when the batch is too small for one.

@@ -77,13 +77,11 @@ void intersectAlongRays(const RaySurface& surface, const InflatedSurface& inflat
                         double* x, double* y, double* z, double* precision, PointStatus* status,
                         std::size_t n);
 
-/// Every image line's jitter (jitterPolynomial at its exposure time), and the polynomials'
+/// Every image line's jitter (jitterPolynomial at its exposure time), then the polynomials'
 /// value at a NaN time, for batches that look them up instead of evaluating.
 struct JitterTable {
-  const double* line;    ///< one value per image line
-  const double* sample;  ///< one value per image line
-  double lineAtNaN;
-  double sampleAtNaN;
+  const double* line;    ///< one value per image line, then the value at a NaN time
+  const double* sample;  ///< one value per image line, then the value at a NaN time
 };
 
 /// removeJitterPoint per point; p.lineTimes must not be empty.
