@@ -172,6 +172,43 @@ TEST(SimdTarget, JitterBothWaysGivesTheScalarBitsUnderEveryTarget) {
   });
 }
 
+// A NaN line beside a finite sample (mixedInputs pairs NaN with NaN): its jitter is the
+// polynomials' at a NaN time, which the table keeps after the last line's, so its sample
+// comes out NaN too; and a NaN sample beside a finite line. Both ways, from the table (1500
+// points, 1024 lines) and from the polynomials (9 points), under every target.
+TEST(SimdTarget, JitterOfANaNLineBesideAFiniteSampleIsTheScalarFacesUnderEveryTarget) {
+  const std::vector<double> lineCoeffs = {1e-9, -2e-6, 4e-3}, sampleCoeffs = {-3e-9, 1e-6, 2e-3};
+  std::vector<double> lineTimes(1024);
+  for (std::size_t i = 0; i < lineTimes.size(); ++i) lineTimes[i] = 0.01 * static_cast<double>(i);
+  const JitterParams p{lineCoeffs, sampleCoeffs, lineTimes};
+  test::forEachSimdTarget([&](const std::string& target) {
+    for (std::size_t n : {9, 1500}) {
+      SCOPED_TRACE(::testing::Message() << target << ", " << n << " points");
+      auto line = test::uniform(n, -5.0, 1030.0, n), sample = test::uniform(n, 0.0, 2048.0, n + 1);
+      for (std::size_t i = 0; i < n; i += 3) line[i] = kNaN;
+      for (std::size_t i = 1; i < n; i += 5) sample[i] = kNaN;
+      std::vector<double> r0(n), r1(n), a0(n), a1(n);
+      std::vector<PointStatus> st(n), ast(n);
+      removeJitterBatch(p, {line, sample}, {r0, r1}, st);
+      addJitterBatch(p, {line, sample}, 1e-9, 5, {a0, a1}, ast);
+      for (std::size_t i = 0; i < n; ++i) {
+        double e0, e1;
+        removeJitterPoint(p, line[i], sample[i], e0, e1);
+        ASSERT_TRUE(sameBits(e0, r0[i])) << "point " << i;
+        ASSERT_TRUE(sameBits(e1, r1[i])) << "point " << i;
+        ASSERT_EQ(st[i], closedFormStatus(finite2(line[i], sample[i]), finite2(e0, e1)));
+        const bool converged = addJitterPoint(p, line[i], sample[i], 1e-9, 5, e0, e1);
+        ASSERT_TRUE(sameBits(e0, a0[i])) << "point " << i;
+        ASSERT_TRUE(sameBits(e1, a1[i])) << "point " << i;
+        ASSERT_EQ(ast[i], !finite2(line[i], sample[i]) ? PointStatus::invalidInput
+                          : converged                 ? PointStatus::ok
+                                                      : PointStatus::notConverged);
+      }
+      EXPECT_TRUE(std::isnan(r1[0])) << "a NaN line's sample";
+    }
+  });
+}
+
 // Lagrange at every order limit (odd ones lowered), on ephemerides from 2 samples (order 2
 // only) to 40, at times inside, at and beyond both ends (the lower orders near the ends, the
 // last sample read), NaN, infinite and huge: the scalar face's bits and statuses.
