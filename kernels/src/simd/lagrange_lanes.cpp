@@ -178,8 +178,9 @@ HWY_INLINE void IntervalRange(const EphemerisSamples& e, const double* times, st
 /// of a row waits on the division, the rounding and the address arithmetic, and the outputs
 /// on the rows' loads and the polynomial: one vector's chain is longer than the processor's
 /// window holds, so vector after vector it was latency-bound; split into passes, the
-/// polynomials' loads find their addresses already in memory.
-inline constexpr std::size_t kBlockPoints = 64;
+/// polynomials' loads find their addresses already in memory. 32 points: as fast as 64 on
+/// 3e4 points, 4 to 10 % faster on 1e6 (128: slower; AVX2).
+inline constexpr std::size_t kBlockPoints = 32;
 
 /// Batches from this many points prefetch their outputs (LagrangeAtOrder): 786 kB of x, y
 /// and z, more than a core's L2 holds on the machines measured.
@@ -375,8 +376,9 @@ HWY_INLINE void LagrangeAtOrder(const EphemerisSamples& e, const double* HWY_RES
   std::size_t i = 0;
   // The outputs' cache lines four blocks ahead (x, y and z: 24 bytes a point), where the batch
   // is larger than L2 holds: the hardware's prefetchers follow the times, read, but a store
-  // that misses waits for its line and the store queue fills (1e6 points, AVX2: 4.9 against
-  // 3.9 ns a point with these). Below that size they only cost instructions (3 %).
+  // that misses waits for its line and the store queue fills (1e6 points, AVX2, blocks of
+  // 64: 4.9 against 3.9 ns a point with these; two to eight blocks ahead alike). Below that
+  // size they only cost instructions (3 %).
   constexpr std::size_t kPrefetchPoints = 4 * kBlockPoints;
   const bool prefetch = n >= kPrefetchFrom;
   if (whole) {
