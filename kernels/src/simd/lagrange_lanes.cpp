@@ -70,32 +70,41 @@ HWY_INLINE void CombineOne(const double* weight, std::size_t weightStride, int u
   for (std::size_t k = 0; k < kRowParts; ++k) hn::Store(sum[k], d4, result + k * kRowLanes);
 }
 
-/// Each point's interval polynomial at its tau, by Estrin's scheme (pairs c_2q + c_2q+1 tau,
-/// then powers tau^2 and tau^4: three dependent products and sums, not Order). form[p] is
-/// point p's coefficients (rows of four, PowerFormRows: c_m loaded as (x, y, z, 0));
-/// power[0..2][p] its tau, tau^2 and tau^4.
+/// One row part's polynomial at tau, by Estrin's scheme (pairs c_2q + c_2q+1 tau, then powers
+/// tau^2 and tau^4: three dependent products and sums, not Order); `row` is c_0's first lane
+/// in rows of four (PowerFormRows). Both evaluations below use it: the same bits.
+template <int Order>
+HWY_INLINE hn::Vec<D4> PowerFormAt(const double* row, hn::Vec<D4> t, hn::Vec<D4> t2,
+                                   hn::Vec<D4> t4) {
+  const D4 d4;
+  constexpr int kPairs = Order / 2;
+  hn::Vec<D4> pair[kPairs];
+  for (int q = 0; q < kPairs; ++q) {
+    pair[q] = hn::Add(hn::LoadU(d4, row + 8 * q), hn::Mul(hn::LoadU(d4, row + 8 * q + 4), t));
+  }
+  hn::Vec<D4> sum = pair[0];
+  if constexpr (kPairs >= 2) sum = hn::Add(sum, hn::Mul(pair[1], t2));
+  if constexpr (kPairs == 3) sum = hn::Add(sum, hn::Mul(pair[2], t4));
+  if constexpr (kPairs == 4) {
+    sum = hn::Add(sum, hn::Mul(hn::Add(pair[2], hn::Mul(pair[3], t2)), t4));
+  }
+  return sum;
+}
+
+/// Each point's interval polynomial at its tau (PowerFormAt). form[p] is point p's
+/// coefficients (rows of four, PowerFormRows: c_m loaded as (x, y, z, 0)); power[0..2][p] its
+/// tau, tau^2 and tau^4.
 template <int Order, std::size_t kPoints>
 HWY_INLINE void EvaluateVector(const double* const* form,
                                const double (*power)[kMaxLanes], double (*result)[4]) {
   const D4 d4;
-  constexpr int kPairs = Order / 2;
   for (std::size_t p = 0; p < kPoints; ++p) {
     const auto t = hn::Set(d4, power[0][p]);
     const auto t2 = hn::Set(d4, power[1][p]);
     const auto t4 = hn::Set(d4, power[2][p]);
     for (std::size_t k = 0; k < kRowParts; ++k) {
-      const double* row = form[p] + k * kRowLanes;
-      hn::Vec<D4> pair[kPairs];
-      for (int q = 0; q < kPairs; ++q) {
-        pair[q] = hn::Add(hn::LoadU(d4, row + 8 * q), hn::Mul(hn::LoadU(d4, row + 8 * q + 4), t));
-      }
-      hn::Vec<D4> sum = pair[0];
-      if constexpr (kPairs >= 2) sum = hn::Add(sum, hn::Mul(pair[1], t2));
-      if constexpr (kPairs == 3) sum = hn::Add(sum, hn::Mul(pair[2], t4));
-      if constexpr (kPairs == 4) {
-        sum = hn::Add(sum, hn::Mul(hn::Add(pair[2], hn::Mul(pair[3], t2)), t4));
-      }
-      hn::Store(sum, d4, result[p] + k * kRowLanes);
+      hn::Store(PowerFormAt<Order>(form[p] + k * kRowLanes, t, t2, t4), d4,
+                result[p] + k * kRowLanes);
     }
   }
 }
@@ -186,7 +195,7 @@ inline constexpr std::size_t kBlockPoints = 32;
 /// and z, more than a core's L2 holds on the machines measured.
 inline constexpr std::size_t kPrefetchFrom = std::size_t{1} << 15;
 
-/// Each point of a block by EvaluateVector's arithmetic (the same bits), its tau, tau^2 and
+/// Each point of a block by PowerFormAt, as EvaluateVector (the same bits), its tau, tau^2 and
 /// tau^4 at power[0..2][p] and its coefficients at form[p], into x, y, z. On AVX2 (four
 /// points a vector, a row one vector) the four points' (x, y, z, -) go from registers into
 /// one vector per coordinate by shuffles; elsewhere through memory (LoadInterleaved4).
@@ -200,23 +209,9 @@ HWY_INLINE void EvaluateBlock(const double* const* form, const double (*power)[k
 #if HWY_TARGET != HWY_SCALAR  // (no interleaving shuffles there)
   if constexpr (kLanes == 4 && kRowParts == 1) {
     const D4 d4;
-    constexpr int kPairs = Order / 2;
     const auto point = [&](std::size_t p) {
-      const auto t = hn::Set(d4, power[0][p]);
-      const auto t2 = hn::Set(d4, power[1][p]);
-      const auto t4 = hn::Set(d4, power[2][p]);
-      const double* row = form[p];
-      hn::Vec<D4> pair[kPairs];
-      for (int q = 0; q < kPairs; ++q) {
-        pair[q] = hn::Add(hn::LoadU(d4, row + 8 * q), hn::Mul(hn::LoadU(d4, row + 8 * q + 4), t));
-      }
-      hn::Vec<D4> sum = pair[0];
-      if constexpr (kPairs >= 2) sum = hn::Add(sum, hn::Mul(pair[1], t2));
-      if constexpr (kPairs == 3) sum = hn::Add(sum, hn::Mul(pair[2], t4));
-      if constexpr (kPairs == 4) {
-        sum = hn::Add(sum, hn::Mul(hn::Add(pair[2], hn::Mul(pair[3], t2)), t4));
-      }
-      return sum;
+      return PowerFormAt<Order>(form[p], hn::Set(d4, power[0][p]), hn::Set(d4, power[1][p]),
+                                hn::Set(d4, power[2][p]));
     };
     for (std::size_t i = 0; i < kBlockPoints; i += 4) {
       const auto r0 = point(i), r1 = point(i + 1), r2 = point(i + 2), r3 = point(i + 3);
