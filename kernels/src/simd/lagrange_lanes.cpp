@@ -188,7 +188,7 @@ HWY_INLINE void IntervalRange(const EphemerisSamples& e, const double* times, st
 /// on the rows' loads and the polynomial: one vector's chain is longer than the processor's
 /// window holds, so vector after vector it was latency-bound; split into passes, the
 /// polynomials' loads find their addresses already in memory. 32 points: as fast as 64 on
-/// 3e4 points, 4 to 10 % faster on 1e6 (128: slower; AVX2).
+/// 3e4 points, 5 to 10 % faster on 1e6 (128: slower; AVX2).
 inline constexpr std::size_t kBlockPoints = 32;
 
 /// Batches from this many points prefetch their outputs (LagrangeAtOrder): 786 kB of x, y
