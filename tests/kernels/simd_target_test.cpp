@@ -209,6 +209,34 @@ TEST(SimdTarget, JitterOfANaNLineBesideAFiniteSampleIsTheScalarFacesUnderEveryTa
   });
 }
 
+// Points that take more than the unchecked steps finish one by one (jitter_lanes.cpp); here
+// every iterate after the first step lies on a half line (1.5, 2.5, 1.25, 1.5, ...: the
+// jitter is the line time, 0.5, 1.5 and 0.25 on the three lines), so the nearest line's
+// rounding of halves decides each later step, and the cycle never converges.
+TEST(SimdTarget, AddJitterRoundsHalfLinesInItsLaterStepsAsTheScalarFaceUnderEveryTarget) {
+  const std::vector<double> lineCoeffs = {1.0}, sampleCoeffs = {0.0};
+  const std::vector<double> lineTimes = {0.5, 1.5, 0.25};
+  const JitterParams p{lineCoeffs, sampleCoeffs, lineTimes};
+  test::forEachSimdTarget([&](const std::string& target) {
+    const std::size_t n = 40;
+    std::vector<double> line(n, 1.0), sample(n, 10.0);
+    for (int maxIts : {3, 4, 7}) {
+      SCOPED_TRACE(::testing::Message() << target << ", maxIts " << maxIts);
+      std::vector<double> r0(n), r1(n);
+      std::vector<PointStatus> st(n);
+      addJitterBatch(p, {line, sample}, 1e-9, maxIts, {r0, r1}, st);
+      double e0, e1;
+      const bool converged = addJitterPoint(p, 1.0, 10.0, 1e-9, maxIts, e0, e1);
+      EXPECT_FALSE(converged);
+      for (std::size_t i = 0; i < n; ++i) {
+        ASSERT_TRUE(sameBits(e0, r0[i])) << "point " << i;
+        ASSERT_TRUE(sameBits(e1, r1[i])) << "point " << i;
+        ASSERT_EQ(st[i], PointStatus::notConverged) << "point " << i;
+      }
+    }
+  });
+}
+
 // Lagrange at every order limit (odd ones lowered), on ephemerides from 2 samples (order 2
 // only) to 40, at times inside, at and beyond both ends (the lower orders near the ends, the
 // last sample read), NaN, infinite and huge: the scalar face's bits and statuses.

@@ -5,7 +5,8 @@
 // polynomials per lane, term for term as jitterPolynomial does. addJitter iterates every
 // lane until it converges, a converged lane keeping its value while the others go on, so each
 // point takes exactly the steps the scalar face takes; the first two steps run without asking
-// whether the vector is done, four vectors side by side.
+// whether the vector is done, four vectors side by side, and the points not converged then
+// finish one by one.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "simd/jitter_lanes.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
@@ -18,6 +19,7 @@
 #include <swath/simd_target.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -39,6 +41,25 @@ HWY_INLINE Vd NearestLineIndex(Dd d, Vd lastLine, Vd nanIndex, Vd line) {
   const Vd nearest = hn::Add(whole, hn::IfThenElseZero(roundUp, one));
   const Vd index = hn::Sub(hn::Min(hn::Max(nearest, one), lastLine), one);
   return hn::IfThenElse(hn::IsNaN(line), nanIndex, index);
+}
+
+/// Polynomial for one time, the same operations (the same value).
+inline double PolynomialOne(std::span<const double> coeffs, double t) {
+  double value = 0.0;
+  double power = t;
+  for (std::size_t k = 1; k <= coeffs.size(); ++k) {
+    value = value + coeffs[coeffs.size() - k] * power;
+    power = power * t;
+  }
+  return value;
+}
+
+/// NearestLineIndex for one line, the same operations (the same value).
+inline double NearestLineIndexOne(double lastLine, double nanIndex, double line) {
+  if (std::isnan(line)) return nanIndex;
+  const double whole = std::trunc(line);
+  const double nearest = whole + ((line - whole) >= 0.5 ? 1.0 : 0.0);
+  return std::min(std::max(nearest, 1.0), lastLine) - 1.0;
 }
 
 /// jitterPolynomial per lane: sum of coeffs[size - k] t^k, k = 1..size, in that order.
@@ -83,6 +104,15 @@ struct PolynomialJitter {
     lineJitter = Polynomial(d, p.lineCoeffs, t);
     sampleJitter = Polynomial(d, p.sampleCoeffs, t);
   }
+
+  /// Index and At for one line.
+  HWY_INLINE void One(double line, double& lineJitter, double& sampleJitter) const {
+    const double last = hn::GetLane(lastLine);
+    const auto k = static_cast<std::size_t>(NearestLineIndexOne(last, 0.0, line));
+    const double t = std::isnan(line) ? line : p.lineTimes[k];
+    lineJitter = PolynomialOne(p.lineCoeffs, t);
+    sampleJitter = PolynomialOne(p.sampleCoeffs, t);
+  }
 };
 
 /// Each lane's jitter from the table of every line's jitter; a NaN line takes the
@@ -102,6 +132,14 @@ struct TabledJitter {
   HWY_INLINE void At(Dd d, Vd index, hn::Mask<Dd>, Vd& lineJitter, Vd& sampleJitter) const {
     lineJitter = GatherByLoads(d, table.line, index);
     sampleJitter = GatherByLoads(d, table.sample, index);
+  }
+
+  /// Index and At for one line.
+  HWY_INLINE void One(double line, double& lineJitter, double& sampleJitter) const {
+    const double last = hn::GetLane(lastLine);
+    const auto k = static_cast<std::size_t>(NearestLineIndexOne(last, last, line));
+    lineJitter = table.line[k];
+    sampleJitter = table.sample[k];
   }
 };
 
@@ -154,14 +192,17 @@ HWY_INLINE void AddJitterStep(Vd tolerance, Vd line, Vd sample, Vd jl, Vd js, Vd
 /// bench's image), then at the third unless the second crossed one again (the jitter changes
 /// by about 1e-3 line from one line to the next). Steps past a lane's convergence leave it as
 /// it is, so the count changes no value, only the work: measured on AVX2, two (then the
-/// checked loop for the vectors with a point that changed line) beat three and one.
+/// points that changed line one by one; before, the checked loop for their vectors) beat
+/// three and one.
 inline constexpr int kUncheckedSteps = 2;
 
-/// addJitterPoint per lane for K vectors at once; converged[k] says which lanes reached the
-/// tolerance. The unchecked steps run the K vectors' chains side by side (each step waits on
-/// the previous one's nearest line and look-up: one vector alone is latency-bound); then each
-/// vector goes on alone, where an iterate whose lanes all keep their nearest line (and none
-/// is NaN) keeps its jitter: the same values, without looking them up again.
+/// addJitterPoint per lane for K vectors at once (used for the batch's last vectors, K = 1:
+/// AddJitterWith's groups finish their late points one by one); converged[k] says which lanes
+/// reached the tolerance. The unchecked steps run the K vectors' chains side by side (each
+/// step waits on the previous one's nearest line and look-up: one vector alone is
+/// latency-bound); then each vector goes on alone, where an iterate whose lanes all keep their
+/// nearest line (and none is NaN) keeps its jitter: the same values, without looking them up
+/// again.
 template <std::size_t K, class Jitter>
 HWY_INLINE void AddJitterLanes(Dd d, const Jitter& jitter, Vd tolerance, int maxIts,
                                const Vd* line, const Vd* sample, Vd* currentLine,
@@ -202,6 +243,21 @@ HWY_INLINE void AddJitterLanes(Dd d, const Jitter& jitter, Vd tolerance, int max
 /// Vectors whose chains run side by side (AddJitterLanes).
 inline constexpr std::size_t kInterleavedVectors = 4;
 
+/// Points left to finish one by one, at most (AddJitterWith).
+inline constexpr std::size_t kPendingPoints = 512;
+
+/// AddJitterStep for one point not yet converged; returns whether it converges here (then
+/// its iterate stays as it was).
+HWY_INLINE bool AddJitterStepOne(double tolerance, double line, double sample, double jl,
+                                 double js, double& currentLine, double& currentSample) {
+  const double dl = currentLine - jl;
+  const double ds = currentSample - js;
+  if (std::abs(dl - line) < tolerance && std::abs(ds - sample) < tolerance) return true;
+  currentLine = (line + currentLine) - dl;
+  currentSample = (sample + currentSample) - ds;
+  return false;
+}
+
 template <class Jitter>
 void AddJitterWith(const Jitter& jitter, const double* line, const double* sample,
                    double tolerance, int maxIts, double* outLine, double* outSample,
@@ -231,19 +287,69 @@ void AddJitterWith(const Jitter& jitter, const double* line, const double* sampl
     }
   };
   constexpr std::size_t K = kInterleavedVectors;
+  const int unchecked = std::min(maxIts, kUncheckedSteps);
+  // Points with a lane not converged after the unchecked steps (a quarter of the bench's:
+  // those whose first step crossed a half line), finished one by one from their outputs so
+  // far (AddJitterStepOne): independent points, where a vector's further steps were one
+  // chain behind a branch that went either way (about 7 in 10 of the bench's vectors).
+  std::size_t pendingAt[kPendingPoints];
+  std::size_t pending = 0;
+  const auto finishPending = [&] {
+    for (std::size_t k = 0; k < pending; ++k) {
+      const std::size_t j = pendingAt[k];
+      const double l = line[j], s = sample[j];
+      double cl = outLine[j], cs = outSample[j];
+      bool converged = false;
+      for (int iteration = unchecked; iteration < maxIts && !converged; ++iteration) {
+        double jl, js;
+        jitter.One(cl, jl, js);
+        converged = AddJitterStepOne(tolerance, l, s, jl, js, cl, cs);
+      }
+      outLine[j] = cl;
+      outSample[j] = cs;
+      status[j] = !finite2(l, s) ? PointStatus::invalidInput
+                  : converged    ? PointStatus::ok
+                                 : PointStatus::notConverged;
+    }
+    pending = 0;
+  };
   std::size_t i = 0;
   for (; i + K * lanes <= n; i += K * lanes) {
-    Vd l[K], s[K], jl[K], js[K];
+    Vd l[K], s[K], cl[K], cs[K];
     hn::Mask<Dd> converged[K];
     for (std::size_t k = 0; k < K; ++k) {
       l[k] = hn::LoadU(d, line + i + k * lanes);
       s[k] = hn::LoadU(d, sample + i + k * lanes);
+      cl[k] = l[k];
+      cs[k] = s[k];
+      converged[k] = hn::FirstN(d, 0);
     }
-    AddJitterLanes<K>(d, jitter, tol, maxIts, l, s, jl, js, converged);
+    for (int iteration = 0; iteration < unchecked; ++iteration) {
+      for (std::size_t k = 0; k < K; ++k) {
+        Vd jl, js;
+        jitter.At(d, jitter.Index(d, cl[k]), hn::IsNaN(cl[k]), jl, js);
+        AddJitterStep(tol, l[k], s[k], jl, js, cl[k], cs[k], converged[k]);
+      }
+    }
+    // Every lane's outputs and status ok; a lane not converged (or not finite: such a lane
+    // never converges) joins the pending points, without a branch, whose finish overwrites.
     for (std::size_t k = 0; k < K; ++k) {
-      finish(i + k * lanes, lanes, l[k], s[k], jl[k], js[k], converged[k]);
+      const std::size_t at = i + k * lanes;
+      hn::StoreU(cl[k], d, outLine + at);
+      hn::StoreU(cs[k], d, outSample + at);
+      static_assert(static_cast<int>(PointStatus::ok) == 0);
+      std::memset(static_cast<void*>(status + at), 0, lanes * sizeof(PointStatus));
+      const auto done = hn::And(converged[k], hn::And(hn::IsFinite(l[k]), hn::IsFinite(s[k])));
+      std::uint8_t bits[kMaxLanes / 8] = {};
+      hn::StoreMaskBits(d, hn::Not(done), bits);
+      for (std::size_t p = 0; p < lanes; ++p) {
+        pendingAt[pending] = at + p;
+        pending += (bits[p / 8] >> (p % 8)) & 1u;
+      }
     }
+    if (pending + K * lanes > kPendingPoints) finishPending();
   }
+  finishPending();
   for (; i < n; i += lanes) {
     const std::size_t count = std::min(lanes, n - i);
     const Vd l = count == lanes ? hn::LoadU(d, line + i) : LoadPadded(d, line + i, count);
