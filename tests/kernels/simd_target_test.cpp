@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 
 #include "bitwise.h"
 #include "distortion_test_cameras.h"
@@ -171,6 +172,71 @@ TEST(SimdTarget, JitterBothWaysGivesTheScalarBitsUnderEveryTarget) {
   });
 }
 
+// A NaN line beside a finite sample (mixedInputs pairs NaN with NaN): its jitter is the
+// polynomials' at a NaN time, which the table keeps after the last line's, so its sample
+// comes out NaN too; and a NaN sample beside a finite line. Both ways, from the table (1500
+// points, 1024 lines) and from the polynomials (9 points), under every target.
+TEST(SimdTarget, JitterOfANaNLineBesideAFiniteSampleIsTheScalarFacesUnderEveryTarget) {
+  const std::vector<double> lineCoeffs = {1e-9, -2e-6, 4e-3}, sampleCoeffs = {-3e-9, 1e-6, 2e-3};
+  std::vector<double> lineTimes(1024);
+  for (std::size_t i = 0; i < lineTimes.size(); ++i) lineTimes[i] = 0.01 * static_cast<double>(i);
+  const JitterParams p{lineCoeffs, sampleCoeffs, lineTimes};
+  test::forEachSimdTarget([&](const std::string& target) {
+    for (std::size_t n : {9, 1500}) {
+      SCOPED_TRACE(::testing::Message() << target << ", " << n << " points");
+      auto line = test::uniform(n, -5.0, 1030.0, n), sample = test::uniform(n, 0.0, 2048.0, n + 1);
+      for (std::size_t i = 0; i < n; i += 3) line[i] = kNaN;
+      for (std::size_t i = 1; i < n; i += 5) sample[i] = kNaN;
+      std::vector<double> r0(n), r1(n), a0(n), a1(n);
+      std::vector<PointStatus> st(n), ast(n);
+      removeJitterBatch(p, {line, sample}, {r0, r1}, st);
+      addJitterBatch(p, {line, sample}, 1e-9, 5, {a0, a1}, ast);
+      for (std::size_t i = 0; i < n; ++i) {
+        double e0, e1;
+        removeJitterPoint(p, line[i], sample[i], e0, e1);
+        ASSERT_TRUE(sameBits(e0, r0[i])) << "point " << i;
+        ASSERT_TRUE(sameBits(e1, r1[i])) << "point " << i;
+        ASSERT_EQ(st[i], closedFormStatus(finite2(line[i], sample[i]), finite2(e0, e1)));
+        const bool converged = addJitterPoint(p, line[i], sample[i], 1e-9, 5, e0, e1);
+        ASSERT_TRUE(sameBits(e0, a0[i])) << "point " << i;
+        ASSERT_TRUE(sameBits(e1, a1[i])) << "point " << i;
+        ASSERT_EQ(ast[i], !finite2(line[i], sample[i]) ? PointStatus::invalidInput
+                          : converged                 ? PointStatus::ok
+                                                      : PointStatus::notConverged);
+      }
+      EXPECT_TRUE(std::isnan(r1[0])) << "a NaN line's sample";
+    }
+  });
+}
+
+// Points that take more than the unchecked steps finish one by one (jitter_lanes.cpp); here
+// every iterate after the first step lies on a half line (1.5, 2.5, 1.25, 1.5, ...: the
+// jitter is the line time, 0.5, 1.5 and 0.25 on the three lines), so the nearest line's
+// rounding of halves decides each later step, and the cycle never converges.
+TEST(SimdTarget, AddJitterRoundsHalfLinesInItsLaterStepsAsTheScalarFaceUnderEveryTarget) {
+  const std::vector<double> lineCoeffs = {1.0}, sampleCoeffs = {0.0};
+  const std::vector<double> lineTimes = {0.5, 1.5, 0.25};
+  const JitterParams p{lineCoeffs, sampleCoeffs, lineTimes};
+  test::forEachSimdTarget([&](const std::string& target) {
+    const std::size_t n = 40;
+    std::vector<double> line(n, 1.0), sample(n, 10.0);
+    for (int maxIts : {3, 4, 7}) {
+      SCOPED_TRACE(::testing::Message() << target << ", maxIts " << maxIts);
+      std::vector<double> r0(n), r1(n);
+      std::vector<PointStatus> st(n);
+      addJitterBatch(p, {line, sample}, 1e-9, maxIts, {r0, r1}, st);
+      double e0, e1;
+      const bool converged = addJitterPoint(p, 1.0, 10.0, 1e-9, maxIts, e0, e1);
+      EXPECT_FALSE(converged);
+      for (std::size_t i = 0; i < n; ++i) {
+        ASSERT_TRUE(sameBits(e0, r0[i])) << "point " << i;
+        ASSERT_TRUE(sameBits(e1, r1[i])) << "point " << i;
+        ASSERT_EQ(st[i], PointStatus::notConverged) << "point " << i;
+      }
+    }
+  });
+}
+
 // Lagrange at every order limit (odd ones lowered), on ephemerides from 2 samples (order 2
 // only) to 40, at times inside, at and beyond both ends (the lower orders near the ends, the
 // last sample read), NaN, infinite and huge: the scalar face's bits and statuses.
@@ -228,6 +294,57 @@ TEST(SimdTarget, LagrangeAgreesWithTheScalarFaceUnderEveryTarget) {
       }
     }
     first = false;
+  });
+}
+
+// A batch whose table covers every interval runs blocks of times that all lie inside the data
+// in two passes (every vector's powers and form addresses, then the polynomials, on AVX2 with
+// the coordinates transposed in registers; lagrange_lanes.cpp), and any other block vector by
+// vector. Both give the bits of slices smaller than the table (vector by vector only), under
+// every target: whole blocks, blocks with one point beyond the data or NaN, a tail, and a
+// batch large enough to prefetch its outputs (2^15 points and more).
+TEST(SimdTarget, LagrangeBlocksGiveTheVectorPathsBitsUnderEveryTarget) {
+  const int count = 40;
+  std::vector<double> values;
+  for (int k = 0; k < count; ++k) {
+    const double t = 10.0 + 0.5 * k;
+    values.insert(values.end(), {3.4e6 * std::cos(1e-2 * t), -2e5 * std::sin(3e-2 * t), t * t});
+  }
+  const EquallySpacedSamples samples{values, count, 3, 10.0, 0.5};
+  const double end = 10.0 + 0.5 * (count - 1);
+  test::forEachSimdTarget([&](const std::string& target) {
+    for (std::size_t n : {std::size_t{64 * 6 + 9}, std::size_t{40000}}) {
+      auto t = test::uniform(n, 10.0, end, n);
+      t[70] = end + 1.0;
+      t[200] = kNaN;
+      t[n - 1] = end;
+      for (int order : {2, 4, 6, 8}) {
+        SCOPED_TRACE(::testing::Message() << target << ", " << n << " points, order " << order);
+        std::vector<double> x(n), y(n), z(n), sx(n), sy(n), sz(n);
+        std::vector<PointStatus> st(n), sst(n);
+        lagrangeInterpBatch(samples, t, order, {x, y, z}, st);
+        constexpr std::size_t kSlice = 16;  // fewer points than the 39 intervals: no table
+        for (std::size_t b = 0; b < n; b += kSlice) {
+          const std::size_t e = std::min(n, b + kSlice);
+          const auto cut = [&](std::vector<double>& v) { return std::span(v).subspan(b, e - b); };
+          lagrangeInterpBatch(samples, std::span<const double>(t).subspan(b, e - b), order,
+                              {cut(sx), cut(sy), cut(sz)}, std::span(sst).subspan(b, e - b));
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+          ASSERT_TRUE(sameBits(sx[i], x[i])) << "point " << i << ", t " << t[i];
+          ASSERT_TRUE(sameBits(sy[i], y[i])) << "point " << i << ", t " << t[i];
+          ASSERT_TRUE(sameBits(sz[i], z[i])) << "point " << i << ", t " << t[i];
+          ASSERT_EQ(sst[i], st[i]) << "point " << i;
+          if (i % 97 != 0 || !(t[i] <= end)) continue;
+          double e[3];
+          lagrangeInterp(count, values.data(), 10.0, 0.5, t[i], 3, order, e);
+          ASSERT_LE(std::abs(x[i] - e[0]), 1e-12 * std::abs(e[0])) << "point " << i;
+          ASSERT_LE(std::abs(y[i] - e[1]), 1e-12 * std::abs(e[1])) << "point " << i;
+          ASSERT_LE(std::abs(z[i] - e[2]), 1e-12 * std::abs(e[2])) << "point " << i;
+        }
+        EXPECT_EQ(st[200], PointStatus::invalidInput);
+      }
+    }
   });
 }
 

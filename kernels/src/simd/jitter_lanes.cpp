@@ -1,11 +1,12 @@
 // Jitter both ways as SIMD lanes (jitter.h). A jitter depends on the line only through its
 // nearest image line, so a batch of at least as many points as the image has lines first
-// tabulates each line's jitter (jitterPolynomial, the scalar face's bits) and then gathers
-// from that table; smaller batches evaluate both polynomials per lane, term for term as
-// jitterPolynomial does. addJitter iterates every lane until it converges, a converged lane
-// keeping its value while the others go on, so each point takes exactly the steps the scalar
-// face takes; the first two steps run without asking whether the vector is done, four
-// vectors side by side.
+// tabulates each line's jitter (jitterPolynomial, the scalar face's bits) and then looks each
+// lane's up in that table (a load a lane, GatherByLoads); smaller batches evaluate both
+// polynomials per lane, term for term as jitterPolynomial does. addJitter iterates every
+// lane until it converges, a converged lane keeping its value while the others go on, so each
+// point takes exactly the steps the scalar face takes; the first two steps run without asking
+// whether the vector is done, four vectors side by side, and the points not converged then
+// finish one by one.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "simd/jitter_lanes.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
@@ -18,6 +19,7 @@
 #include <swath/simd_target.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -27,19 +29,37 @@ HWY_BEFORE_NAMESPACE();
 namespace swath::simd::HWY_NAMESPACE {
 
 /// The index of the image line nearest to `line` (halves away from zero, as std::round),
-/// clamped to [0, lines - 1], `lastLine` being lines (below 2^31); 0 for a NaN line. The
-/// conversion goes through 32-bit integers, which AVX2 converts in one instruction (doubles
-/// to 64-bit integers it does not have).
-HWY_INLINE hn::Vec<hn::RebindToSigned<Dd>> NearestLineIndex(Dd d, Vd lastLine, Vd line) {
-  const hn::RebindToSigned<Dd> di;
-  const hn::Rebind<std::int32_t, Dd> di32;
+/// clamped to [0, lines - 1], `lastLine` being lines (below 2^31), as a double (a whole
+/// number); `nanIndex` for a NaN line.
+HWY_INLINE Vd NearestLineIndex(Dd d, Vd lastLine, Vd nanIndex, Vd line) {
   const Vd one = hn::Set(d, 1.0);
   const Vd whole = hn::Trunc(line);
-  // x - trunc(x) is exact, so this rounds halves exactly as std::round does.
-  const auto roundAway = hn::Ge(hn::Abs(hn::Sub(line, whole)), hn::Set(d, 0.5));
-  Vd nearest = hn::Add(whole, hn::IfThenElseZero(roundAway, hn::CopySign(one, line)));
-  nearest = hn::Min(hn::Max(hn::IfThenElse(hn::IsNaN(line), one, nearest), one), lastLine);
-  return hn::Sub(hn::PromoteTo(di, hn::DemoteTo(di32, nearest)), hn::Set(di, 1));
+  // x - trunc(x) is exact, so this rounds halves exactly as std::round does for x >= 0. A
+  // negative x is clamped to 1 either way: trunc(x) <= 0 where std::round gives <= 0, and
+  // rounding it up instead of away from zero changes nothing the clamp lets through.
+  const auto roundUp = hn::Ge(hn::Sub(line, whole), hn::Set(d, 0.5));
+  const Vd nearest = hn::Add(whole, hn::IfThenElseZero(roundUp, one));
+  const Vd index = hn::Sub(hn::Min(hn::Max(nearest, one), lastLine), one);
+  return hn::IfThenElse(hn::IsNaN(line), nanIndex, index);
+}
+
+/// Polynomial for one time, the same operations (the same value).
+inline double PolynomialOne(std::span<const double> coeffs, double t) {
+  double value = 0.0;
+  double power = t;
+  for (std::size_t k = 1; k <= coeffs.size(); ++k) {
+    value = value + coeffs[coeffs.size() - k] * power;
+    power = power * t;
+  }
+  return value;
+}
+
+/// NearestLineIndex for one line, the same operations (the same value).
+inline double NearestLineIndexOne(double lastLine, double nanIndex, double line) {
+  if (std::isnan(line)) return nanIndex;
+  const double whole = std::trunc(line);
+  const double nearest = whole + ((line - whole) >= 0.5 ? 1.0 : 0.0);
+  return std::min(std::max(nearest, 1.0), lastLine) - 1.0;
 }
 
 /// jitterPolynomial per lane: sum of coeffs[size - k] t^k, k = 1..size, in that order.
@@ -53,7 +73,19 @@ HWY_INLINE Vd Polynomial(Dd d, std::span<const double> coeffs, Vd t) {
   return value;
 }
 
-using Vi = hn::Vec<hn::RebindToSigned<Dd>>;
+/// table[index] per lane (whole numbers below 2^31), by one scalar load a lane: the indices
+/// as 32-bit integers (AVX2 converts doubles to them in one instruction, to 64-bit ones not at
+/// all) through memory, and g++ loads the lanes into place (vmovsd, vmovhpd, vinsertf128 on
+/// AVX2). On the AMD EPYC measured, add_jitter's batch ran 11 % faster so than with AVX2's
+/// gathers (microcoded there); the same values.
+HWY_INLINE Vd GatherByLoads(Dd d, const double* table, Vd index) {
+  const hn::Rebind<std::int32_t, Dd> di32;
+  HWY_ALIGN std::int32_t at[kMaxLanes];
+  HWY_ALIGN double v[kMaxLanes];
+  hn::Store(hn::DemoteTo(di32, index), di32, at);
+  for (std::size_t k = 0; k < hn::Lanes(d); ++k) v[k] = table[at[k]];
+  return hn::Load(d, v);
+}
 
 /// Each lane's jitter from the polynomials at its exposure time (lineExposureTime: NaN for
 /// a NaN line).
@@ -61,31 +93,53 @@ struct PolynomialJitter {
   const JitterParams& p;
   Vd lastLine;
 
-  HWY_INLINE Vi Index(Dd d, Vd line) const { return NearestLineIndex(d, lastLine, line); }
+  /// A NaN line's time is NaN (At), read from line 0.
+  HWY_INLINE Vd Index(Dd d, Vd line) const {
+    return NearestLineIndex(d, lastLine, hn::Zero(d), line);
+  }
 
-  HWY_INLINE void At(Dd d, Vi index, hn::Mask<Dd> nan, Vd& lineJitter, Vd& sampleJitter) const {
-    const Vd time = hn::GatherIndex(d, p.lineTimes.data(), index);
+  HWY_INLINE void At(Dd d, Vd index, hn::Mask<Dd> nan, Vd& lineJitter, Vd& sampleJitter) const {
+    const Vd time = GatherByLoads(d, p.lineTimes.data(), index);
     const Vd t = hn::IfThenElse(nan, hn::Set(d, std::numeric_limits<double>::quiet_NaN()), time);
     lineJitter = Polynomial(d, p.lineCoeffs, t);
     sampleJitter = Polynomial(d, p.sampleCoeffs, t);
   }
+
+  /// Index and At for one line.
+  HWY_INLINE void One(double line, double& lineJitter, double& sampleJitter) const {
+    const double last = hn::GetLane(lastLine);
+    const auto k = static_cast<std::size_t>(NearestLineIndexOne(last, 0.0, line));
+    const double t = std::isnan(line) ? line : p.lineTimes[k];
+    lineJitter = PolynomialOne(p.lineCoeffs, t);
+    sampleJitter = PolynomialOne(p.sampleCoeffs, t);
+  }
 };
 
 /// Each lane's jitter from the table of every line's jitter; a NaN line takes the
-/// polynomials' value at a NaN time. (A line's two values side by side in one array, and
-/// 16-byte loads of such pairs regrouped by shuffles instead of gathers, measured no better
-/// on AVX2.)
+/// polynomials' value at a NaN time (the table's entry after the last line's, so that no
+/// lane needs a select). (A line's two values side by side in one array, and 16-byte loads
+/// of such pairs regrouped by shuffles instead of gathers, measured no better than the
+/// gathers on AVX2.)
 struct TabledJitter {
   const JitterTable& table;
   Vd lastLine;
 
-  HWY_INLINE Vi Index(Dd d, Vd line) const { return NearestLineIndex(d, lastLine, line); }
+  /// A NaN line's jitter is the table's entry after the last line's.
+  HWY_INLINE Vd Index(Dd d, Vd line) const {
+    return NearestLineIndex(d, lastLine, lastLine, line);
+  }
 
-  HWY_INLINE void At(Dd d, Vi index, hn::Mask<Dd> nan, Vd& lineJitter, Vd& sampleJitter) const {
-    lineJitter = hn::IfThenElse(nan, hn::Set(d, table.lineAtNaN),
-                                hn::GatherIndex(d, table.line, index));
-    sampleJitter = hn::IfThenElse(nan, hn::Set(d, table.sampleAtNaN),
-                                  hn::GatherIndex(d, table.sample, index));
+  HWY_INLINE void At(Dd d, Vd index, hn::Mask<Dd>, Vd& lineJitter, Vd& sampleJitter) const {
+    lineJitter = GatherByLoads(d, table.line, index);
+    sampleJitter = GatherByLoads(d, table.sample, index);
+  }
+
+  /// Index and At for one line.
+  HWY_INLINE void One(double line, double& lineJitter, double& sampleJitter) const {
+    const double last = hn::GetLane(lastLine);
+    const auto k = static_cast<std::size_t>(NearestLineIndexOne(last, last, line));
+    lineJitter = table.line[k];
+    sampleJitter = table.sample[k];
   }
 };
 
@@ -138,19 +192,21 @@ HWY_INLINE void AddJitterStep(Vd tolerance, Vd line, Vd sample, Vd jl, Vd js, Vd
 /// bench's image), then at the third unless the second crossed one again (the jitter changes
 /// by about 1e-3 line from one line to the next). Steps past a lane's convergence leave it as
 /// it is, so the count changes no value, only the work: measured on AVX2, two (then the
-/// checked loop for the vectors with a point that changed line) beat three and one.
+/// points that changed line one by one; before, the checked loop for their vectors) beat
+/// three and one.
 inline constexpr int kUncheckedSteps = 2;
 
-/// addJitterPoint per lane for K vectors at once; converged[k] says which lanes reached the
-/// tolerance. The unchecked steps run the K vectors' chains side by side (each step waits on
-/// the previous one's nearest line and look-up: one vector alone is latency-bound); then each
-/// vector goes on alone, where an iterate whose lanes all keep their nearest line (and none
-/// is NaN) keeps its jitter: the same values, without looking them up again.
+/// addJitterPoint per lane for K vectors at once (used for the batch's last vectors, K = 1:
+/// AddJitterWith's groups finish their late points one by one); converged[k] says which lanes
+/// reached the tolerance. The unchecked steps run the K vectors' chains side by side (each
+/// step waits on the previous one's nearest line and look-up: one vector alone is
+/// latency-bound); then each vector goes on alone, where an iterate whose lanes all keep their
+/// nearest line (and none is NaN) keeps its jitter: the same values, without looking them up
+/// again.
 template <std::size_t K, class Jitter>
 HWY_INLINE void AddJitterLanes(Dd d, const Jitter& jitter, Vd tolerance, int maxIts,
                                const Vd* line, const Vd* sample, Vd* currentLine,
                                Vd* currentSample, hn::Mask<Dd>* converged) {
-  const hn::RebindToSigned<Dd> di;
   Vd jl[K], js[K];
   for (std::size_t k = 0; k < K; ++k) {
     jl[k] = js[k] = hn::Zero(d);
@@ -167,13 +223,13 @@ HWY_INLINE void AddJitterLanes(Dd d, const Jitter& jitter, Vd tolerance, int max
     }
   }
   for (std::size_t k = 0; k < K; ++k) {
-    Vi heldIndex = hn::Zero(di);
+    Vd heldIndex = hn::Zero(d);
     bool held = false;  // jl, js are the jitter of heldIndex, no lane NaN
     for (int iteration = unchecked; iteration < maxIts && !hn::AllTrue(d, converged[k]);
          ++iteration) {
-      const Vi index = jitter.Index(d, currentLine[k]);
+      const Vd index = jitter.Index(d, currentLine[k]);
       const auto nan = hn::IsNaN(currentLine[k]);
-      if (!held || !hn::AllTrue(di, hn::Eq(index, heldIndex)) || !hn::AllFalse(d, nan)) {
+      if (!held || !hn::AllTrue(d, hn::Eq(index, heldIndex)) || !hn::AllFalse(d, nan)) {
         jitter.At(d, index, nan, jl[k], js[k]);
         heldIndex = index;
         held = hn::AllFalse(d, nan);
@@ -186,6 +242,21 @@ HWY_INLINE void AddJitterLanes(Dd d, const Jitter& jitter, Vd tolerance, int max
 
 /// Vectors whose chains run side by side (AddJitterLanes).
 inline constexpr std::size_t kInterleavedVectors = 4;
+
+/// Points left to finish one by one, at most (AddJitterWith).
+inline constexpr std::size_t kPendingPoints = 512;
+
+/// AddJitterStep for one point not yet converged; returns whether it converges here (then
+/// its iterate stays as it was).
+HWY_INLINE bool AddJitterStepOne(double tolerance, double line, double sample, double jl,
+                                 double js, double& currentLine, double& currentSample) {
+  const double dl = currentLine - jl;
+  const double ds = currentSample - js;
+  if (std::abs(dl - line) < tolerance && std::abs(ds - sample) < tolerance) return true;
+  currentLine = (line + currentLine) - dl;
+  currentSample = (sample + currentSample) - ds;
+  return false;
+}
 
 template <class Jitter>
 void AddJitterWith(const Jitter& jitter, const double* line, const double* sample,
@@ -216,19 +287,69 @@ void AddJitterWith(const Jitter& jitter, const double* line, const double* sampl
     }
   };
   constexpr std::size_t K = kInterleavedVectors;
+  const int unchecked = std::min(maxIts, kUncheckedSteps);
+  // Points with a lane not converged after the unchecked steps (a quarter of the bench's:
+  // those whose first step crossed a half line), finished one by one from their outputs so
+  // far (AddJitterStepOne): independent points, where a vector's further steps were one
+  // chain behind a branch that went either way (about 7 in 10 of the bench's vectors).
+  std::size_t pendingAt[kPendingPoints];
+  std::size_t pending = 0;
+  const auto finishPending = [&] {
+    for (std::size_t k = 0; k < pending; ++k) {
+      const std::size_t j = pendingAt[k];
+      const double l = line[j], s = sample[j];
+      double cl = outLine[j], cs = outSample[j];
+      bool converged = false;
+      for (int iteration = unchecked; iteration < maxIts && !converged; ++iteration) {
+        double jl, js;
+        jitter.One(cl, jl, js);
+        converged = AddJitterStepOne(tolerance, l, s, jl, js, cl, cs);
+      }
+      outLine[j] = cl;
+      outSample[j] = cs;
+      status[j] = !finite2(l, s) ? PointStatus::invalidInput
+                  : converged    ? PointStatus::ok
+                                 : PointStatus::notConverged;
+    }
+    pending = 0;
+  };
   std::size_t i = 0;
   for (; i + K * lanes <= n; i += K * lanes) {
-    Vd l[K], s[K], jl[K], js[K];
+    Vd l[K], s[K], cl[K], cs[K];
     hn::Mask<Dd> converged[K];
     for (std::size_t k = 0; k < K; ++k) {
       l[k] = hn::LoadU(d, line + i + k * lanes);
       s[k] = hn::LoadU(d, sample + i + k * lanes);
+      cl[k] = l[k];
+      cs[k] = s[k];
+      converged[k] = hn::FirstN(d, 0);
     }
-    AddJitterLanes<K>(d, jitter, tol, maxIts, l, s, jl, js, converged);
+    for (int iteration = 0; iteration < unchecked; ++iteration) {
+      for (std::size_t k = 0; k < K; ++k) {
+        Vd jl, js;
+        jitter.At(d, jitter.Index(d, cl[k]), hn::IsNaN(cl[k]), jl, js);
+        AddJitterStep(tol, l[k], s[k], jl, js, cl[k], cs[k], converged[k]);
+      }
+    }
+    // Every lane's outputs and status ok; a lane not converged (or not finite: such a lane
+    // never converges) joins the pending points, without a branch, whose finish overwrites.
     for (std::size_t k = 0; k < K; ++k) {
-      finish(i + k * lanes, lanes, l[k], s[k], jl[k], js[k], converged[k]);
+      const std::size_t at = i + k * lanes;
+      hn::StoreU(cl[k], d, outLine + at);
+      hn::StoreU(cs[k], d, outSample + at);
+      static_assert(static_cast<int>(PointStatus::ok) == 0);
+      std::memset(static_cast<void*>(status + at), 0, lanes * sizeof(PointStatus));
+      const auto done = hn::And(converged[k], hn::And(hn::IsFinite(l[k]), hn::IsFinite(s[k])));
+      std::uint8_t bits[kMaxLanes / 8] = {};
+      hn::StoreMaskBits(d, hn::Not(done), bits);
+      for (std::size_t p = 0; p < lanes; ++p) {
+        pendingAt[pending] = at + p;
+        pending += (bits[p / 8] >> (p % 8)) & 1u;
+      }
     }
+    if (pending + K * lanes > kPendingPoints) finishPending();
   }
+  finishPending();
   for (; i < n; i += lanes) {
     const std::size_t count = std::min(lanes, n - i);
     const Vd l = count == lanes ? hn::LoadU(d, line + i) : LoadPadded(d, line + i, count);
@@ -272,15 +393,17 @@ class JitterTableFor {
   JitterTableFor(const JitterParams& p, std::size_t n) {
     const std::size_t lines = p.lineTimes.size();
     if (n < lines) return;
-    values_.resize(2 * lines);
+    values_.resize(2 * (lines + 1));
+    double* line = values_.data();
+    double* sample = line + lines + 1;
     for (std::size_t i = 0; i < lines; ++i) {
-      values_[i] = jitterPolynomial(p.lineCoeffs, p.lineTimes[i]);
-      values_[lines + i] = jitterPolynomial(p.sampleCoeffs, p.lineTimes[i]);
+      line[i] = jitterPolynomial(p.lineCoeffs, p.lineTimes[i]);
+      sample[i] = jitterPolynomial(p.sampleCoeffs, p.lineTimes[i]);
     }
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    table_ = JitterTable{values_.data(), values_.data() + lines,
-                         jitterPolynomial(p.lineCoeffs, nan),
-                         jitterPolynomial(p.sampleCoeffs, nan)};
+    line[lines] = jitterPolynomial(p.lineCoeffs, nan);
+    sample[lines] = jitterPolynomial(p.sampleCoeffs, nan);
+    table_ = JitterTable{line, sample};
   }
 
   /// The table, or nullptr when the batch is too small for one.
