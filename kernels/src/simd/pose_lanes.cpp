@@ -16,6 +16,7 @@
 #include <swath/pose_batch.h>
 #include <swath/simd_target.h>
 
+#include <algorithm>
 #include <cstdint>
 
 HWY_BEFORE_NAMESPACE();
@@ -212,6 +213,99 @@ HWY_INLINE void Combine8(Dd d, const Stencil8& s, const double* values, Vd out[N
   AccumulateRows<N, true>(d, s, rows, out);
 }
 
+#if HWY_TARGET != HWY_SCALAR
+/// Four lanes: each lane's sum with the node's components as the vector's lanes (a quaternion
+/// is one row of four, a position three and the next node's first, unused), its weight j
+/// broadcast from the stencil: the same products and sums in the same order as combine, with
+/// no shuffle per node value (the transposed rows took eight a group of four values); one
+/// transpose of the four sums at the end. The rows of lane k start at rows[k].
+constexpr bool kSumsByLane = hn::MaxLanes(Dd()) == 4;
+
+/// a, b, c, e: rows of four; v[u] = (a_u, b_u, c_u, e_u).
+HWY_INLINE void Transpose4(Dd d, Vd a, Vd b, Vd c, Vd e, Vd v[4]) {
+  const Vd ab0 = hn::InterleaveLower(d, a, b), ab1 = hn::InterleaveUpper(d, a, b);
+  const Vd ce0 = hn::InterleaveLower(d, c, e), ce1 = hn::InterleaveUpper(d, c, e);
+  v[0] = hn::ConcatLowerLower(d, ce0, ab0);
+  v[1] = hn::ConcatLowerLower(d, ce1, ab1);
+  v[2] = hn::ConcatUpperUpper(d, ce0, ab0);
+  v[3] = hn::ConcatUpperUpper(d, ce1, ab1);
+}
+
+/// combine<3> and combine<4> of lane k: sum_j weight_j row_j in increasing j, from -0 over the
+/// used slots where masked (as Combine8); one broadcast of each weight where the quaternions
+/// share the positions' stencil.
+template <bool kMaskedP, bool kMaskedQ, bool kShared>
+HWY_INLINE void LaneSums(Dd d, const Stencil8& sp, const Stencil8& sq, std::size_t k,
+                         const double* positionRows, const double* quatRows, Vd& c, Vd& q) {
+  c = hn::Set(d, -0.0);
+  q = c;
+  const auto add = [&](bool masked, const Stencil8& s, int j, Vd weight, Vd row, Vd& sum) {
+    const Vd term = hn::Mul(weight, row);
+    if (masked) {
+      sum = hn::IfThenElse(hn::MaskFromVec(hn::Set(d, s.used[j][k])), hn::Add(sum, term), sum);
+    } else {
+      sum = j == 0 ? term : hn::Add(sum, term);
+    }
+  };
+#pragma GCC unroll 8
+  for (int j = 0; j < 8; ++j) {
+    const Vd wp = hn::Set(d, sp.weight[j][k]);
+    const Vd wq = kShared ? wp : hn::Set(d, sq.weight[j][k]);
+    add(kMaskedP, sp, j, wp, hn::LoadU(d, positionRows + 3 * j), c);
+    add(kMaskedQ, sq, j, wq, hn::LoadU(d, quatRows + 4 * j), q);
+  }
+}
+
+/// Combine8 of the positions and the quaternions on four lanes by LaneSums. `tail`: the
+/// positions' last eight nodes and a zero, for the windows that end at the last node (a row of
+/// four would read past it).
+template <bool kMaskedP, bool kMaskedQ, bool kShared>
+HWY_INLINE void CombineByLanes(Dd d, const Stencil8& sp, const Stencil8& sq,
+                               const PoseEphemeris& e, const double* tail, Vd c[3], Vd q[4]) {
+  HWY_ALIGN double firstP[kMaxLanes];
+  HWY_ALIGN double firstQ[kMaxLanes];
+  hn::Store(sp.firstNode, d, firstP);
+  if (!kShared) hn::Store(sq.firstNode, d, firstQ);
+  Vd sumC[4], sumQ[4];
+  for (std::size_t k = 0; k < 4; ++k) {
+    const std::int64_t nodeP = static_cast<std::int64_t>(firstP[k]);
+    const std::int64_t nodeQ = kShared ? nodeP : static_cast<std::int64_t>(firstQ[k]);
+    const double* positionRows =
+        nodeP == e.positionGrid.nodes - 8 ? tail : e.positions + nodeP * 3;
+    LaneSums<kMaskedP, kMaskedQ, kShared>(d, sp, sq, k, positionRows, e.quats + nodeQ * 4,
+                                          sumC[k], sumQ[k]);
+  }
+  Vd v[4];
+  Transpose4(d, sumC[0], sumC[1], sumC[2], sumC[3], v);
+  for (int i = 0; i < 3; ++i) c[i] = v[i];
+  Transpose4(d, sumQ[0], sumQ[1], sumQ[2], sumQ[3], q);
+}
+
+/// CombineByLanes with the masks and the sharing known at compile time.
+HWY_INLINE void PoseSumsByLanes(Dd d, const Stencil8& sp, const Stencil8& sq,
+                                const PoseEphemeris& e, const double* tail, Vd c[3], Vd q[4]) {
+  if (e.sharedStencil) {
+    if (sp.everySlotUsed) {
+      CombineByLanes<false, false, true>(d, sp, sp, e, tail, c, q);
+    } else {
+      CombineByLanes<true, true, true>(d, sp, sp, e, tail, c, q);
+    }
+  } else if (sp.everySlotUsed) {
+    if (sq.everySlotUsed) {
+      CombineByLanes<false, false, false>(d, sp, sq, e, tail, c, q);
+    } else {
+      CombineByLanes<false, true, false>(d, sp, sq, e, tail, c, q);
+    }
+  } else if (sq.everySlotUsed) {
+    CombineByLanes<true, false, false>(d, sp, sq, e, tail, c, q);
+  } else {
+    CombineByLanes<true, true, false>(d, sp, sq, e, tail, c, q);
+  }
+}
+#else
+constexpr bool kSumsByLane = false;
+#endif
+
 /// matrixFromQuat, term for term.
 HWY_INLINE void MatrixFromQuat(Dd d, const Vd q[4], Vd r[9]) {
   const Vd x = q[0], y = q[1], z = q[2], w = q[3];
@@ -244,6 +338,11 @@ void InterpolatePoses(const PoseEphemeris& e, const double* HWY_RESTRICT times,
       for (int j = 0; j < 4; ++j) out.q[j][k] = q[j];
     }
   };
+  // The positions' last eight nodes and a zero (CombineByLanes).
+  HWY_ALIGN double positionTail[8 * 3 + 1] = {};
+  if (kSumsByLane && e.positionGrid.nodes >= 8) {
+    std::copy_n(e.positions + 3 * (e.positionGrid.nodes - 8), 8 * 3, positionTail);
+  }
   std::size_t i = 0;
   for (; i + lanes <= n; i += lanes) {
     const Vd t = hn::LoadU(d, times + i);
@@ -270,8 +369,15 @@ void InterpolatePoses(const PoseEphemeris& e, const double* HWY_RESTRICT times,
       continue;
     }
     Vd c[3], q[4], r[9];
-    Combine8<3>(d, sp, e.positions, c);
-    Combine8<4>(d, sq, e.quats, q);
+#if HWY_TARGET != HWY_SCALAR
+    if constexpr (kSumsByLane) {
+      PoseSumsByLanes(d, sp, sq, e, positionTail, c, q);
+    } else
+#endif
+    {
+      Combine8<3>(d, sp, e.positions, c);
+      Combine8<4>(d, sq, e.quats, q);
+    }
     MatrixFromQuat(d, q, r);
     for (int k = 0; k < 3; ++k) hn::StoreU(c[k], d, out.c[k] + i);
     for (int j = 0; j < 9; ++j) hn::StoreU(r[j], d, out.r[j] + i);
