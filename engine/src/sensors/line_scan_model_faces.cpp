@@ -23,6 +23,7 @@
 #include <swath/sensors/line_scan_model.h>
 
 #include <algorithm>
+#include <bit>
 #include <cstdint>
 #include <string>
 #include <type_traits>
@@ -44,6 +45,22 @@ void count(BatchSummary& s, std::size_t i, PointStatus st) {
     s.firstFailureIndex = i;
     s.firstFailureStatus = st;
   }
+}
+
+/// Whether any of n values is NaN or infinite, by a loop that g++ vectorises on the baseline
+/// target (no 64-bit comparison there): v - v is +0, all bits clear, only where v is finite.
+bool anyNonFinite(const double* values, std::size_t n) {
+  std::uint64_t any = 0;
+  for (std::size_t k = 0; k < n; ++k) any |= std::bit_cast<std::uint64_t>(values[k] - values[k]);
+  return any != 0;
+}
+
+/// Whether any of n statuses is not ok, by a loop without a branch a status.
+bool anyNotOk(const PointStatus* statuses, std::size_t n) {
+  static_assert(static_cast<int>(PointStatus::ok) == 0);
+  std::uint8_t any = 0;
+  for (std::size_t k = 0; k < n; ++k) any |= static_cast<std::uint8_t>(statuses[k]);
+  return any != 0;
 }
 
 /// Points imageToGroundBatch stages at a time: the chunk's twenty SoA arrays (pose, focal
@@ -89,7 +106,14 @@ void imageToGroundChunk(const LineScanModel& m, const RaySurface& surface, std::
       XyzIn{{dir[0], count}, {dir[1], count}, {dir[2], count}},
       oneHeight ? heights : heights.subspan(first, count), ground.subview(first, count),
       chunkPrecision, status.subspan(first, count));
-  // The scalar face's answers where it stops before the intersection.
+  // The scalar face's answers where it stops before the intersection (most chunks have none:
+  // loops that g++ vectorises find out).
+  if (!anyNonFinite(pixels.line.data() + first, count) &&
+      !anyNonFinite(pixels.sample.data() + first, count) &&
+      !anyNonFinite(oneHeight ? heights.data() : heights.data() + first, oneHeight ? 1 : count) &&
+      !anyNotOk(distortionStatus, count)) {
+    return;
+  }
   for (std::size_t k = 0; k < count; ++k) {
     const std::size_t i = first + k;
     PointStatus failed = PointStatus::ok;

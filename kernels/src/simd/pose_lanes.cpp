@@ -74,11 +74,10 @@ HWY_INLINE bool Stencil8At(Dd d, const LagrangeGrid& g, Vd time, Stencil8& s) {
   const Vd tau = hn::Sub(f, index);
   Vd w8[8];
   LagrangeWeightLanes<8>(d, tau, w8);
+  // Stored before the test: kept in registers across it, they were spilled and copied.
+  for (int j = 0; j < 8; ++j) hn::Store(w8[j], d, s.weight[j]);
   s.everySlotUsed = hn::AllTrue(d, interior);
-  if (s.everySlotUsed) {
-    for (int j = 0; j < 8; ++j) hn::Store(w8[j], d, s.weight[j]);
-    return true;
-  }
+  if (s.everySlotUsed) return true;
   // Orders 6, 4, 2 at the first three intervals (their stencils start at node 0, the window's
   // first) and at the last three (they end at the last node, the window's last).
   Vd w2[2], w4[4], w6[6];
@@ -267,6 +266,7 @@ HWY_INLINE void CombineByLanes(Dd d, const Stencil8& sp, const Stencil8& sq,
   hn::Store(sp.firstNode, d, firstP);
   if (!kShared) hn::Store(sq.firstNode, d, firstQ);
   Vd sumC[4], sumQ[4];
+#pragma GCC unroll 4
   for (std::size_t k = 0; k < 4; ++k) {
     const std::int64_t nodeP = static_cast<std::int64_t>(firstP[k]);
     const std::int64_t nodeQ = kShared ? nodeP : static_cast<std::int64_t>(firstQ[k]);
