@@ -19,13 +19,16 @@ using test::sameBits;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// Node values of a smooth curve: an orbit-like circle for positions, a slowly turning,
-/// not normalised quaternion for attitudes.
-std::vector<double> nodeValues(const LagrangeGrid& g, int components) {
+/// not normalised quaternion for attitudes. `flat`: the positions' third component is zero
+/// (an equatorial orbit), -0 at the two first and two last nodes and 0 between, so that the
+/// sums of the lowest orders at either end are -0, which the batch must keep.
+std::vector<double> nodeValues(const LagrangeGrid& g, int components, bool flat = false) {
   std::vector<double> v;
   for (int k = 0; k < g.nodes; ++k) {
     const double t = g.t0 + k * g.dt;
     if (components == 3) {
-      v.insert(v.end(), {3.4e6 * std::cos(1e-3 * t), 3.4e6 * std::sin(1e-3 * t), 2e4 * t});
+      const double z = flat ? (k < 2 || k >= g.nodes - 2 ? -0.0 : 0.0) : 2e4 * t;
+      v.insert(v.end(), {3.4e6 * std::cos(1e-3 * t), 3.4e6 * std::sin(1e-3 * t), z});
     } else {
       v.insert(v.end(), {0.3 + 1e-3 * t, -0.2 + 2e-4 * t * t, 0.5 - 3e-3 * t,
                          1.1 * std::cos(2e-3 * t)});
@@ -70,6 +73,7 @@ TEST(PoseBatch, InterpolatePosesGivesTheScalarBitsUnderEveryTarget) {
     LagrangeGrid positions;
     LagrangeGrid quats;
     bool shared;
+    bool flat = false;
   };
   const Case cases[] = {
       {"shared stencil", {40, -12.0, 0.7, 8}, {40, -12.0, 0.7, 8}, true},
@@ -80,11 +84,16 @@ TEST(PoseBatch, InterpolatePosesGivesTheScalarBitsUnderEveryTarget) {
       // positions have 13 nodes).
       {"eight and thirteen nodes", {8, -2.0, 0.9, 8}, {13, -2.5, 0.6, 8}, false},
       {"thirteen nodes, order capped at 6", {13, -2.0, 0.9, 6}, {13, -2.0, 0.9, 6}, true},
+      // CTX's grids: a short one for positions (its unused slots weighted +0), a long one for
+      // attitudes; and the same with a zero component (masked instead).
+      {"thirteen and forty nodes", {13, -2.0, 0.9, 8}, {40, -2.5, 0.3, 8}, false},
+      {"thirteen and forty nodes, a zero component", {13, -2.0, 0.9, 8}, {40, -2.5, 0.3, 8},
+       false, true},
   };
   test::forEachSimdTarget([&](const std::string&) {
     for (const Case& k : cases) {
       SCOPED_TRACE(k.name);
-      const std::vector<double> positions = nodeValues(k.positions, 3);
+      const std::vector<double> positions = nodeValues(k.positions, 3, k.flat);
       const std::vector<double> quats = nodeValues(k.quats, 4);
       const PoseEphemeris e{k.positions, positions.data(), k.quats, quats.data(), k.shared};
       const double span = k.positions.dt * k.positions.nodes;

@@ -17,7 +17,9 @@
 #include <swath/simd_target.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 
 HWY_BEFORE_NAMESPACE();
 namespace swath::simd::HWY_NAMESPACE {
@@ -58,7 +60,13 @@ HWY_INLINE void LagrangeWeightLanes(Dd d, Vd tau, Vd weight[O]) {
 /// stencilAt on every lane, in a window of eight nodes inside the grid. False when the grid
 /// has fewer than eight nodes or caps the order below 8 (the engine's grids never do): those
 /// take the scalar face.
-HWY_INLINE bool Stencil8At(Dd d, const LagrangeGrid& g, Vd time, Stencil8& s) {
+///
+/// `zeroUnused`: a lane's unused slots get the weight +0 instead, and every slot counts as
+/// used. Exact where every node value is finite and not zero: a product with weight +0 is then
+/// +-0, and +-0 terms before a lane's first non-zero product (which it has: its weights are
+/// not all zero) or after it (the sum is then non-zero or +0) leave the sum's bits alone.
+HWY_INLINE bool Stencil8At(Dd d, const LagrangeGrid& g, Vd time, Stencil8& s,
+                           bool zeroUnused = false) {
   if (g.nodes < 8 || g.orderLimit < 8) return false;
   const Vd f = hn::Div(hn::Sub(time, hn::Set(d, g.t0)), hn::Set(d, g.dt));
   // clampedIndex: clamped, then truncated (the caller keeps non-finite times out).
@@ -89,9 +97,11 @@ HWY_INLINE bool Stencil8At(Dd d, const LagrangeGrid& g, Vd time, Stencil8& s) {
   const hn::Mask<Dd> atStart[3] = {intervalIs(0), intervalIs(1), intervalIs(2)};
   const hn::Mask<Dd> atEnd[3] = {intervalIs(last), intervalIs(last - 1), intervalIs(last - 2)};
   const Vd* lower[3] = {w2, w4, w6};
+#pragma GCC unroll 8
   for (int slot = 0; slot < 8; ++slot) {
-    Vd w = w8[slot];
+    Vd w = hn::Load(d, s.weight[slot]);  // not w8's registers: they stay dead, not spilled
     auto unused = hn::Lt(index, zero);  // none
+#pragma GCC unroll 3
     for (int k = 0; k < 3; ++k) {
       const int order = 2 * k + 2;
       if (slot < order) {
@@ -105,10 +115,35 @@ HWY_INLINE bool Stencil8At(Dd d, const LagrangeGrid& g, Vd time, Stencil8& s) {
         unused = hn::Or(unused, atEnd[k]);
       }
     }
-    hn::Store(w, d, s.weight[slot]);
-    hn::Store(hn::VecFromMask(d, hn::Not(unused)), d, s.used[slot]);
+    if (zeroUnused) {
+      hn::Store(hn::IfThenZeroElse(unused, w), d, s.weight[slot]);
+    } else {
+      hn::Store(w, d, s.weight[slot]);
+      hn::Store(hn::VecFromMask(d, hn::Not(unused)), d, s.used[slot]);
+    }
   }
+  s.everySlotUsed = zeroUnused;
   return true;
+}
+
+/// Whether a grid's nodes are few enough to look at once a call (at most 32) and every value
+/// is finite and not zero: Stencil8At's zeroUnused is then exact.
+HWY_INLINE bool FewNonZeroNodes(Dd d, const LagrangeGrid& g, const double* values,
+                                 int components) {
+  if (g.nodes > 32) return false;
+  const std::size_t n = static_cast<std::size_t>(g.nodes * components);
+  const Vd largest = hn::Set(d, std::numeric_limits<double>::max());
+  auto ok = hn::Eq(hn::Zero(d), hn::Zero(d));
+  std::size_t k = 0;
+  for (; k + hn::Lanes(d) <= n; k += hn::Lanes(d)) {
+    const Vd a = hn::Abs(hn::LoadU(d, values + k));
+    ok = hn::And(ok, hn::And(hn::Gt(a, hn::Zero(d)), hn::Le(a, largest)));
+  }
+  bool all = hn::AllTrue(d, ok);
+  for (; k < n; ++k) {
+    all &= std::abs(values[k]) > 0.0 && std::abs(values[k]) <= std::numeric_limits<double>::max();
+  }
+  return all;
 }
 
 /// The values at whole-number offsets (below 2^52) by a bit cast (as lane_vector-inl.h's
@@ -343,6 +378,10 @@ void InterpolatePoses(const PoseEphemeris& e, const double* HWY_RESTRICT times,
   if (kSumsByLane && e.positionGrid.nodes >= 8) {
     std::copy_n(e.positions + 3 * (e.positionGrid.nodes - 8), 8 * 3, positionTail);
   }
+  // Unused position slots weighted +0 rather than masked where that is exact (the positions
+  // of a short grid lie near its ends in most vectors: CTX's have 13 nodes); only where the
+  // quaternions have their own stencil, which keeps its masks.
+  const bool zeroUnused = !e.sharedStencil && FewNonZeroNodes(d, e.positionGrid, e.positions, 3);
   std::size_t i = 0;
   for (; i + lanes <= n; i += lanes) {
     const Vd t = hn::LoadU(d, times + i);
@@ -361,7 +400,7 @@ void InterpolatePoses(const PoseEphemeris& e, const double* HWY_RESTRICT times,
     }
     Stencil8 sp, ownQuatStencil;
     const bool vectorised =
-        hn::AllTrue(d, hn::IsFinite(t)) && Stencil8At(d, e.positionGrid, t, sp) &&
+        hn::AllTrue(d, hn::IsFinite(t)) && Stencil8At(d, e.positionGrid, t, sp, zeroUnused) &&
         (e.sharedStencil || Stencil8At(d, e.quatGrid, t, ownQuatStencil));
     const Stencil8& sq = e.sharedStencil ? sp : ownQuatStencil;
     if (!vectorised) {
