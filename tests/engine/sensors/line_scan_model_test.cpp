@@ -616,6 +616,37 @@ TEST(LineScanSynthetic, ConvergesWhereTheReferenceSecantFails) {
   EXPECT_GE(referenceFailures, 6);
 }
 
+// The batch's points the scalar face stops before the intersection (non-finite line, sample
+// or height): its NaN point, NaN precision and invalidInput, in chunks among good points and
+// in chunks without any, with one height and with heights per point.
+TEST(LineScanSynthetic, BatchGivesTheScalarAnswersForNonFiniteInputs) {
+  const LineScanModel model(syntheticOrbit({}));
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const std::size_t n = 700;
+  Pixels px = randomPixels(model, n);
+  std::vector<double> heights(n, 100.0);
+  px.line[3] = kNaN;
+  px.sample[130] = kInf;
+  px.line[400] = -kInf;
+  heights[650] = kNaN;
+  for (const std::vector<double>& h : {heights, std::vector<double>{100.0},
+                                       std::vector<double>{kNaN}}) {
+    std::vector<double> x(n), y(n), z(n), precision(n);
+    std::vector<PointStatus> status(n);
+    model.imageToGroundBatch({px.line, px.sample}, h, {x, y, z}, precision, status);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double height = h[h.size() == 1 ? 0 : i];
+      const GroundResult g = model.imageToGround(px.line[i], px.sample[i], height);
+      ASSERT_EQ(std::memcmp(&g.xyzM[0], &x[i], sizeof(double)), 0) << i;
+      ASSERT_EQ(std::memcmp(&g.xyzM[1], &y[i], sizeof(double)), 0) << i;
+      ASSERT_EQ(std::memcmp(&g.xyzM[2], &z[i], sizeof(double)), 0) << i;
+      ASSERT_EQ(std::memcmp(&g.achievedPrecisionM, &precision[i], sizeof(double)), 0) << i;
+      ASSERT_EQ(g.status, status[i]) << i;
+    }
+  }
+}
+
 TEST(LineScanSynthetic, StatusesForBadInputAndRaysThatMiss) {
   const LineScanModel model(syntheticOrbit({}));
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
