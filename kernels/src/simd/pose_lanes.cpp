@@ -16,7 +16,10 @@
 #include <swath/pose_batch.h>
 #include <swath/simd_target.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 
 HWY_BEFORE_NAMESPACE();
 namespace swath::simd::HWY_NAMESPACE {
@@ -57,7 +60,13 @@ HWY_INLINE void LagrangeWeightLanes(Dd d, Vd tau, Vd weight[O]) {
 /// stencilAt on every lane, in a window of eight nodes inside the grid. False when the grid
 /// has fewer than eight nodes or caps the order below 8 (the engine's grids never do): those
 /// take the scalar face.
-HWY_INLINE bool Stencil8At(Dd d, const LagrangeGrid& g, Vd time, Stencil8& s) {
+///
+/// `zeroUnused`: a lane's unused slots get the weight +0 instead, and every slot counts as
+/// used. Exact where every node value is finite and not zero: a product with weight +0 is then
+/// +-0, and +-0 terms before a lane's first non-zero product (which it has: its weights are
+/// not all zero) or after it (the sum is then non-zero or +0) leave the sum's bits alone.
+HWY_INLINE bool Stencil8At(Dd d, const LagrangeGrid& g, Vd time, Stencil8& s,
+                           bool zeroUnused = false) {
   if (g.nodes < 8 || g.orderLimit < 8) return false;
   const Vd f = hn::Div(hn::Sub(time, hn::Set(d, g.t0)), hn::Set(d, g.dt));
   // clampedIndex: clamped, then truncated (the caller keeps non-finite times out).
@@ -73,11 +82,10 @@ HWY_INLINE bool Stencil8At(Dd d, const LagrangeGrid& g, Vd time, Stencil8& s) {
   const Vd tau = hn::Sub(f, index);
   Vd w8[8];
   LagrangeWeightLanes<8>(d, tau, w8);
+  // Stored before the test: kept in registers across it, they were spilled and copied.
+  for (int j = 0; j < 8; ++j) hn::Store(w8[j], d, s.weight[j]);
   s.everySlotUsed = hn::AllTrue(d, interior);
-  if (s.everySlotUsed) {
-    for (int j = 0; j < 8; ++j) hn::Store(w8[j], d, s.weight[j]);
-    return true;
-  }
+  if (s.everySlotUsed) return true;
   // Orders 6, 4, 2 at the first three intervals (their stencils start at node 0, the window's
   // first) and at the last three (they end at the last node, the window's last).
   Vd w2[2], w4[4], w6[6];
@@ -89,9 +97,11 @@ HWY_INLINE bool Stencil8At(Dd d, const LagrangeGrid& g, Vd time, Stencil8& s) {
   const hn::Mask<Dd> atStart[3] = {intervalIs(0), intervalIs(1), intervalIs(2)};
   const hn::Mask<Dd> atEnd[3] = {intervalIs(last), intervalIs(last - 1), intervalIs(last - 2)};
   const Vd* lower[3] = {w2, w4, w6};
+#pragma GCC unroll 8
   for (int slot = 0; slot < 8; ++slot) {
-    Vd w = w8[slot];
+    Vd w = hn::Load(d, s.weight[slot]);  // not w8's registers: they stay dead, not spilled
     auto unused = hn::Lt(index, zero);  // none
+#pragma GCC unroll 3
     for (int k = 0; k < 3; ++k) {
       const int order = 2 * k + 2;
       if (slot < order) {
@@ -105,10 +115,35 @@ HWY_INLINE bool Stencil8At(Dd d, const LagrangeGrid& g, Vd time, Stencil8& s) {
         unused = hn::Or(unused, atEnd[k]);
       }
     }
-    hn::Store(w, d, s.weight[slot]);
-    hn::Store(hn::VecFromMask(d, hn::Not(unused)), d, s.used[slot]);
+    if (zeroUnused) {
+      hn::Store(hn::IfThenZeroElse(unused, w), d, s.weight[slot]);
+    } else {
+      hn::Store(w, d, s.weight[slot]);
+      hn::Store(hn::VecFromMask(d, hn::Not(unused)), d, s.used[slot]);
+    }
   }
+  s.everySlotUsed = zeroUnused;
   return true;
+}
+
+/// Whether a grid's nodes are few enough to look at once a call (at most 32) and every value
+/// is finite and not zero: Stencil8At's zeroUnused is then exact.
+HWY_INLINE bool FewNonZeroNodes(Dd d, const LagrangeGrid& g, const double* values,
+                                 int components) {
+  if (g.nodes > 32) return false;
+  const std::size_t n = static_cast<std::size_t>(g.nodes * components);
+  const Vd largest = hn::Set(d, std::numeric_limits<double>::max());
+  auto ok = hn::Eq(hn::Zero(d), hn::Zero(d));
+  std::size_t k = 0;
+  for (; k + hn::Lanes(d) <= n; k += hn::Lanes(d)) {
+    const Vd a = hn::Abs(hn::LoadU(d, values + k));
+    ok = hn::And(ok, hn::And(hn::Gt(a, hn::Zero(d)), hn::Le(a, largest)));
+  }
+  bool all = hn::AllTrue(d, ok);
+  for (; k < n; ++k) {
+    all &= std::abs(values[k]) > 0.0 && std::abs(values[k]) <= std::numeric_limits<double>::max();
+  }
+  return all;
 }
 
 /// The values at whole-number offsets (below 2^52) by a bit cast (as lane_vector-inl.h's
@@ -212,6 +247,100 @@ HWY_INLINE void Combine8(Dd d, const Stencil8& s, const double* values, Vd out[N
   AccumulateRows<N, true>(d, s, rows, out);
 }
 
+#if HWY_TARGET != HWY_SCALAR
+/// Four lanes: each lane's sum with the node's components as the vector's lanes (a quaternion
+/// is one row of four, a position three and the next node's first, unused), its weight j
+/// broadcast from the stencil: the same products and sums in the same order as combine, with
+/// no shuffle per node value (the transposed rows took eight a group of four values); one
+/// transpose of the four sums at the end. The rows of lane k start at rows[k].
+constexpr bool kSumsByLane = hn::MaxLanes(Dd()) == 4;
+
+/// a, b, c, e: rows of four; v[u] = (a_u, b_u, c_u, e_u).
+HWY_INLINE void Transpose4(Dd d, Vd a, Vd b, Vd c, Vd e, Vd v[4]) {
+  const Vd ab0 = hn::InterleaveLower(d, a, b), ab1 = hn::InterleaveUpper(d, a, b);
+  const Vd ce0 = hn::InterleaveLower(d, c, e), ce1 = hn::InterleaveUpper(d, c, e);
+  v[0] = hn::ConcatLowerLower(d, ce0, ab0);
+  v[1] = hn::ConcatLowerLower(d, ce1, ab1);
+  v[2] = hn::ConcatUpperUpper(d, ce0, ab0);
+  v[3] = hn::ConcatUpperUpper(d, ce1, ab1);
+}
+
+/// combine<3> and combine<4> of lane k: sum_j weight_j row_j in increasing j, from -0 over the
+/// used slots where masked (as Combine8); one broadcast of each weight where the quaternions
+/// share the positions' stencil.
+template <bool kMaskedP, bool kMaskedQ, bool kShared>
+HWY_INLINE void LaneSums(Dd d, const Stencil8& sp, const Stencil8& sq, std::size_t k,
+                         const double* positionRows, const double* quatRows, Vd& c, Vd& q) {
+  c = hn::Set(d, -0.0);
+  q = c;
+  const auto add = [&](bool masked, const Stencil8& s, int j, Vd weight, Vd row, Vd& sum) {
+    const Vd term = hn::Mul(weight, row);
+    if (masked) {
+      sum = hn::IfThenElse(hn::MaskFromVec(hn::Set(d, s.used[j][k])), hn::Add(sum, term), sum);
+    } else {
+      sum = j == 0 ? term : hn::Add(sum, term);
+    }
+  };
+#pragma GCC unroll 8
+  for (int j = 0; j < 8; ++j) {
+    const Vd wp = hn::Set(d, sp.weight[j][k]);
+    const Vd wq = kShared ? wp : hn::Set(d, sq.weight[j][k]);
+    add(kMaskedP, sp, j, wp, hn::LoadU(d, positionRows + 3 * j), c);
+    add(kMaskedQ, sq, j, wq, hn::LoadU(d, quatRows + 4 * j), q);
+  }
+}
+
+/// Combine8 of the positions and the quaternions on four lanes by LaneSums. `tail`: the
+/// positions' last eight nodes and a zero, for the windows that end at the last node (a row of
+/// four would read past it).
+template <bool kMaskedP, bool kMaskedQ, bool kShared>
+HWY_INLINE void CombineByLanes(Dd d, const Stencil8& sp, const Stencil8& sq,
+                               const PoseEphemeris& e, const double* tail, Vd c[3], Vd q[4]) {
+  HWY_ALIGN double firstP[kMaxLanes];
+  HWY_ALIGN double firstQ[kMaxLanes];
+  hn::Store(sp.firstNode, d, firstP);
+  if (!kShared) hn::Store(sq.firstNode, d, firstQ);
+  Vd sumC[4], sumQ[4];
+#pragma GCC unroll 4
+  for (std::size_t k = 0; k < 4; ++k) {
+    const std::int64_t nodeP = static_cast<std::int64_t>(firstP[k]);
+    const std::int64_t nodeQ = kShared ? nodeP : static_cast<std::int64_t>(firstQ[k]);
+    const double* positionRows =
+        nodeP == e.positionGrid.nodes - 8 ? tail : e.positions + nodeP * 3;
+    LaneSums<kMaskedP, kMaskedQ, kShared>(d, sp, sq, k, positionRows, e.quats + nodeQ * 4,
+                                          sumC[k], sumQ[k]);
+  }
+  Vd v[4];
+  Transpose4(d, sumC[0], sumC[1], sumC[2], sumC[3], v);
+  for (int i = 0; i < 3; ++i) c[i] = v[i];
+  Transpose4(d, sumQ[0], sumQ[1], sumQ[2], sumQ[3], q);
+}
+
+/// CombineByLanes with the masks and the sharing known at compile time.
+HWY_INLINE void PoseSumsByLanes(Dd d, const Stencil8& sp, const Stencil8& sq,
+                                const PoseEphemeris& e, const double* tail, Vd c[3], Vd q[4]) {
+  if (e.sharedStencil) {
+    if (sp.everySlotUsed) {
+      CombineByLanes<false, false, true>(d, sp, sp, e, tail, c, q);
+    } else {
+      CombineByLanes<true, true, true>(d, sp, sp, e, tail, c, q);
+    }
+  } else if (sp.everySlotUsed) {
+    if (sq.everySlotUsed) {
+      CombineByLanes<false, false, false>(d, sp, sq, e, tail, c, q);
+    } else {
+      CombineByLanes<false, true, false>(d, sp, sq, e, tail, c, q);
+    }
+  } else if (sq.everySlotUsed) {
+    CombineByLanes<true, false, false>(d, sp, sq, e, tail, c, q);
+  } else {
+    CombineByLanes<true, true, false>(d, sp, sq, e, tail, c, q);
+  }
+}
+#else
+constexpr bool kSumsByLane = false;
+#endif
+
 /// matrixFromQuat, term for term.
 HWY_INLINE void MatrixFromQuat(Dd d, const Vd q[4], Vd r[9]) {
   const Vd x = q[0], y = q[1], z = q[2], w = q[3];
@@ -244,6 +373,15 @@ void InterpolatePoses(const PoseEphemeris& e, const double* HWY_RESTRICT times,
       for (int j = 0; j < 4; ++j) out.q[j][k] = q[j];
     }
   };
+  // The positions' last eight nodes and a zero (CombineByLanes).
+  HWY_ALIGN double positionTail[8 * 3 + 1] = {};
+  if (kSumsByLane && e.positionGrid.nodes >= 8) {
+    std::copy_n(e.positions + 3 * (e.positionGrid.nodes - 8), 8 * 3, positionTail);
+  }
+  // Unused position slots weighted +0 rather than masked where that is exact (the positions
+  // of a short grid lie near its ends in most vectors: CTX's have 13 nodes); only where the
+  // quaternions have their own stencil, which keeps its masks.
+  const bool zeroUnused = !e.sharedStencil && FewNonZeroNodes(d, e.positionGrid, e.positions, 3);
   std::size_t i = 0;
   for (; i + lanes <= n; i += lanes) {
     const Vd t = hn::LoadU(d, times + i);
@@ -262,7 +400,7 @@ void InterpolatePoses(const PoseEphemeris& e, const double* HWY_RESTRICT times,
     }
     Stencil8 sp, ownQuatStencil;
     const bool vectorised =
-        hn::AllTrue(d, hn::IsFinite(t)) && Stencil8At(d, e.positionGrid, t, sp) &&
+        hn::AllTrue(d, hn::IsFinite(t)) && Stencil8At(d, e.positionGrid, t, sp, zeroUnused) &&
         (e.sharedStencil || Stencil8At(d, e.quatGrid, t, ownQuatStencil));
     const Stencil8& sq = e.sharedStencil ? sp : ownQuatStencil;
     if (!vectorised) {
@@ -270,8 +408,15 @@ void InterpolatePoses(const PoseEphemeris& e, const double* HWY_RESTRICT times,
       continue;
     }
     Vd c[3], q[4], r[9];
-    Combine8<3>(d, sp, e.positions, c);
-    Combine8<4>(d, sq, e.quats, q);
+#if HWY_TARGET != HWY_SCALAR
+    if constexpr (kSumsByLane) {
+      PoseSumsByLanes(d, sp, sq, e, positionTail, c, q);
+    } else
+#endif
+    {
+      Combine8<3>(d, sp, e.positions, c);
+      Combine8<4>(d, sq, e.quats, q);
+    }
     MatrixFromQuat(d, q, r);
     for (int k = 0; k < 3; ++k) hn::StoreU(c[k], d, out.c[k] + i);
     for (int j = 0; j < 9; ++j) hn::StoreU(r[j], d, out.r[j] + i);
