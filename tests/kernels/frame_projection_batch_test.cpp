@@ -55,7 +55,9 @@ class FrameProjectionTest : public ::testing::Test {
     rotationMatrixFromQuatXyzw(q, tilt);
     for (int row = 0; row < 3; ++row) {
       for (int col = 0; col < 3; ++col) {
-        for (int k = 0; k < 3; ++k) bodyToCamera_[3 * row + col] += tilt[3 * row + k] * down[3 * k + col];
+        for (int k = 0; k < 3; ++k) {
+          bodyToCamera_[3 * row + col] += tilt[3 * row + k] * down[3 * k + col];
+        }
       }
     }
     setSumming(1.0);

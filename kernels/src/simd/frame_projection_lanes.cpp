@@ -19,6 +19,7 @@
 #include <swath/simd_target.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <variant>
 
@@ -42,11 +43,12 @@ HWY_FLATTEN void ProjectWithModel(const FrameProjection& p, const typename M::Pa
   const std::size_t lanes = laneCount<N>();
   const std::array<double, 9>& r = *p.bodyToCamera;
   const DetectorParams& det = p.affine->detector;
-  // A summing factor that is a power of two divides exactly as its reciprocal multiplies
-  // (both are the correctly rounded quotient): a product instead of a division, the same bits.
+  // A summing factor that is a power of two with a finite reciprocal divides exactly as that
+  // reciprocal multiplies (both give the correctly rounded quotient): a product instead of a
+  // division, the same bits.
   const auto exactReciprocal = [](double v) {
     int exponent = 0;
-    return std::isfinite(v) && std::frexp(v, &exponent) == 0.5;
+    return std::isfinite(v) && std::frexp(v, &exponent) == 0.5 && std::isfinite(1.0 / v);
   };
   const bool multiply =
       exactReciprocal(p.affine->sampleDivisor) && exactReciprocal(p.affine->lineDivisor);
@@ -77,7 +79,8 @@ HWY_FLATTEN void ProjectWithModel(const FrameProjection& p, const typename M::Pa
     const T centredLine = (det.iTransL[0] + det.iTransL[1] * d.x) + det.iTransL[2] * d.y;
     const T sampleOffset = (centredSample + det.sampleOrigin) - det.startingSample;
     const T lineOffset = (centredLine + det.lineOrigin) - det.startingLine;
-    const T s = multiply ? T(sampleOffset * sampleScale) : T(sampleOffset / p.affine->sampleDivisor);
+    const T s =
+        multiply ? T(sampleOffset * sampleScale) : T(sampleOffset / p.affine->sampleDivisor);
     const T l = multiply ? T(lineOffset * lineScale) : T(lineOffset / p.affine->lineDivisor);
     // The view's status first, then the distortion's; a pixel only where it is ok.
     const T code = select(finite,

@@ -237,6 +237,11 @@ void expectBatchEqualsScalarAndThreads(const FrameModel& model) {
     Batch back(n);
     model.groundToImage(executor, XyzIn{out.x, out.y, out.z}, LineSampleOut{back.line, back.sample},
                         back.precision, back.status);
+    // Without a precision output: the one-pass projection (frame_projection_batch.h) where
+    // there is no jitter, the same pixels and statuses.
+    Batch bare(n);
+    model.groundToImage(executor, XyzIn{out.x, out.y, out.z}, LineSampleOut{bare.line, bare.sample},
+                        {}, bare.status);
     for (std::size_t i = 0; i < n; i += (threads == 1 ? 1 : 7)) {
       const GroundPoint p = model.imageToGround(in.line[i], in.sample[i], in.height[i]);
       ASSERT_TRUE(sameBits(p.x, out.x[i])) << i;
@@ -249,6 +254,9 @@ void expectBatchEqualsScalarAndThreads(const FrameModel& model) {
       ASSERT_TRUE(sameBits(q.sample, back.sample[i])) << i;
       ASSERT_TRUE(sameBits(q.achievedPrecisionPx, back.precision[i])) << i;
       ASSERT_EQ(q.status, back.status[i]) << i;
+      ASSERT_TRUE(sameBits(q.line, bare.line[i])) << i;
+      ASSERT_TRUE(sameBits(q.sample, bare.sample[i])) << i;
+      ASSERT_EQ(q.status, bare.status[i]) << i;
     }
     EXPECT_EQ(out.status[7], PointStatus::invalidInput);
   }
