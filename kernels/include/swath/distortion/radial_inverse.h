@@ -20,6 +20,9 @@
 /// kPolynomialDegree interpolating g^-1(t) / t at Chebyshev nodes of q, over the widest range
 /// [0, polynomialEnd) (shrinking by 10 % from the table's end) on which it is within
 /// kPolynomialError of g^-1 (checked on a fine sample): no table look-up, a few products.
+/// Inside it, an inner polynomial of degree kInnerDegree fitted the same way over its own,
+/// smaller range (where the distortion is within about 1 % of the linear term, as on real
+/// detectors): 5 terms instead of 11, and fewer live values.
 /// Beyond it, where g has a branch end (gMax finite), a second polynomial rho = B(z) in
 /// z = sqrt(1 - q / gMax^2), which follows the square-root singularity of g^-1 at gMax (s is
 /// analytic in z there), out to gMax (checked out to the table's end). Where neither holds, a cubic Hermite
@@ -53,30 +56,63 @@
 
 namespace swath::distortion {
 
+namespace detail {
+
+/// Estrin's levels from `level[0, Count)` up, in place, `power` the square of the previous
+/// level's: pairs level[2k] + power level[2k + 1], an odd last entry carried up. Unrolled by
+/// the templates (no loop for the compiler to keep or not, whatever the inlining around it).
+template <std::size_t Count, class T, std::size_t N>
+T estrinLevels(std::array<T, N>& level, const T& power) {
+  if constexpr (Count == 1) {
+    return level[0];
+  } else {
+    [&]<std::size_t... K>(std::index_sequence<K...>) {
+      ((level[K] = level[2 * K] + power * level[2 * K + 1]), ...);
+    }(std::make_index_sequence<Count / 2>{});
+    if constexpr (Count % 2 == 1) level[Count / 2] = level[Count - 1];
+    if constexpr ((Count + 1) / 2 == 1) {
+      return level[0];
+    } else {
+      return estrinLevels<(Count + 1) / 2>(level, T(power * power));
+    }
+  }
+}
+
+}  // namespace detail
+
 /// sum_k c[k] x^k by Estrin's scheme (pairs, then pairs of pairs): the same products and sums
 /// as Horner's rule but a chain of log2 of the degree steps instead of the degree, which is
 /// what a latency-bound solver waits on.
 template <class T, std::size_t M>
 T polynomialAt(const std::array<double, M>& c, const T& x) {
   static_assert(M >= 1 && M <= 16);
-  std::array<T, (M + 1) / 2> level{};
-  for (std::size_t k = 0; k < M / 2; ++k) level[k] = c[2 * k] + x * c[2 * k + 1];
+  constexpr std::size_t kFirst = (M + 1) / 2;
+  // Every entry is written before it is read (no zeroing: once inlined three times over,
+  // g++ zeroed it with a rep stos whose stores the vector loads then waited on).
+  std::array<T, kFirst> level;
+  [&]<std::size_t... K>(std::index_sequence<K...>) {
+    ((level[K] = c[2 * K] + x * c[2 * K + 1]), ...);
+  }(std::make_index_sequence<M / 2>{});
   if constexpr (M % 2 == 1) level[M / 2] = splat<T>(c[M - 1]);
-  T power = x * x;
-  std::size_t count = (M + 1) / 2;
-  while (count > 1) {
-    for (std::size_t k = 0; k < count / 2; ++k) level[k] = level[2 * k] + power * level[2 * k + 1];
-    if (count % 2 == 1) level[count / 2] = level[count - 1];
-    count = (count + 1) / 2;
-    if (count > 1) power = power * power;
+  if constexpr (kFirst == 1) {
+    return level[0];
+  } else {
+    return detail::estrinLevels<kFirst>(level, T(x * x));
   }
-  return level[0];
 }
 
 /// g, the end of its principal branch and the start table, computed once per model.
 struct OddRadialPolynomial {
   static constexpr int kStartIntervals = 128;
   static constexpr int kPolynomialDegree = 10;
+  /// The inner polynomial's degree: 5 terms, where the distortion is within about 1 % of the
+  /// linear term (DAWNFC 38 mm, KPLO ShadowCam 27 mm, CAHVOR's strong synthetic set 6.8 mm).
+  static constexpr int kInnerDegree = 4;
+  /// The least range (mm) of the inner polynomial: a detector's half-diagonal. One that
+  /// covers less runs through most vectors of a detector's points, which then evaluate it
+  /// beside the outer one and cost more than the inner ones save (CAHVOR's strong synthetic
+  /// set, 6.9 mm of its 17 mm, took 20 % more instructions; CTX's 13.9 mm, its line 17.5).
+  static constexpr double kInnerReachMm = 20.0;
   static constexpr int kBranchDegree = 12;
   /// The polynomial start's largest error in s (mm): a hundredth of the default precision, so
   /// that the first Newton step (about that long) proves convergence, and leaves the iterate
@@ -101,6 +137,10 @@ struct OddRadialPolynomial {
   double polynomialEndSquared = 0.0;
   /// P(q) = sum_k polynomial[k] q^k, q = t^2: rho = s / t.
   std::array<double, kPolynomialDegree + 1> polynomial{};
+  /// The inner polynomial start covers t < innerEnd (0: none), inside [0, polynomialEnd).
+  double innerEndSquared = 0.0;
+  /// I(q) = sum_k inner[k] q^k: rho = s / t, where q < innerEndSquared.
+  std::array<double, kInnerDegree + 1> inner{};
   bool branchFitted = false;  ///< B covers polynomialEnd <= t <= gMax
   double invGMaxSquared = 0.0;  ///< 1 / gMax^2
   /// B(z) = sum_k branch[k] z^k, z = sqrt(1 - q / gMax^2): rho = s / t.
@@ -148,8 +188,22 @@ struct OddRadialPolynomial {
   }
 
   /// The start of rho = s / t for g(s) = t, 0 < t = sqrt(q) finite (s inside [0, sMax]).
+  /// A lane inside the inner polynomial's range takes I(q), any other the outer starts (P,
+  /// then B or the table); each is evaluated only for vectors with a lane that takes it, and
+  /// a lane's start depends on its own q alone, so the batch gives the one-point face's bits.
   template <class T>
   T ratioStart(const T& q, const T& t) const {
+    if (!(innerEndSquared > 0.0)) return outerStartsOf(q, t);
+    const auto inInner = q < innerEndSquared;
+    if (allOf(inInner)) return polynomialAt(inner, q);
+    T rho = outerStartsOf(q, t);
+    if (anyOf(inInner)) rho = select(inInner, T(polynomialAt(inner, q)), rho);
+    return rho;
+  }
+
+  /// The start beyond the inner polynomial: P, then B or the table.
+  template <class T>
+  T outerStartsOf(const T& q, const T& t) const {
     if (polynomialEnd > 0.0) {
       const T rho = polynomialAt(polynomial, q);
       const auto inPolynomial = q < polynomialEndSquared;
@@ -275,9 +329,8 @@ void solveSmallSystem(std::array<std::array<double, M>, M>& a, std::array<double
 /// Fits P of the file comment on [0, end): interpolation of g^-1(t) / t at Chebyshev nodes of
 /// z = t^2 / end^2 in [0, 1]; returns its largest error in s on a fine sample of t, or
 /// infinity when the fit failed.
-inline double fitPolynomial(const OddRadialPolynomial& g, double end,
-                            std::array<double, OddRadialPolynomial::kPolynomialDegree + 1>& out) {
-  constexpr std::size_t m = OddRadialPolynomial::kPolynomialDegree + 1;
+template <std::size_t m>
+double fitPolynomial(const OddRadialPolynomial& g, double end, std::array<double, m>& out) {
   const double qEnd = end * end;
   std::array<std::array<double, m>, m> a{};
   std::array<double, m> b{};
@@ -312,6 +365,21 @@ inline void fitPolynomialStart(OddRadialPolynomial& g) {
       g.polynomial = p;
       g.polynomialEnd = end;
       g.polynomialEndSquared = end * end;
+      return;
+    }
+  }
+}
+
+/// The inner polynomial start (degree kInnerDegree) over the widest range, shrinking by 10 %
+/// from the outer polynomial's end, that meets kPolynomialError; none when that range is
+/// below kInnerReachMm (or the outer covers nothing).
+inline void fitInnerStart(OddRadialPolynomial& g) {
+  if (!(g.polynomialEnd >= OddRadialPolynomial::kInnerReachMm)) return;
+  std::array<double, OddRadialPolynomial::kInnerDegree + 1> p{};
+  for (double end = g.polynomialEnd; end >= OddRadialPolynomial::kInnerReachMm; end *= 0.9) {
+    if (fitPolynomial(g, end, p) <= OddRadialPolynomial::kPolynomialError) {
+      g.inner = p;
+      g.innerEndSquared = end * end;
       return;
     }
   }
@@ -425,6 +493,7 @@ inline OddRadialPolynomial makeOddRadialPolynomial(double c0, double c1, double 
   g.invC0 = 1.0 / c0;
   detail::fitStart(g);
   detail::fitPolynomialStart(g);
+  detail::fitInnerStart(g);
   detail::fitBranchStart(g);
   detail::fitQuadraticBound(g);
   return g;
