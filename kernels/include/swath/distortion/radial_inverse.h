@@ -21,8 +21,8 @@
 /// [0, polynomialEnd) (shrinking by 10 % from the table's end) on which it is within
 /// kPolynomialError of g^-1 (checked on a fine sample): no table look-up, a few products.
 /// Inside it, an inner polynomial of degree kInnerDegree fitted the same way over its own,
-/// smaller range (where the distortion is within about 1 % of the linear term, as on real
-/// detectors): 5 terms instead of 11, and fewer live values.
+/// smaller range (where the distortion is within about 1 % of the linear term), kept where
+/// that range holds a detector (kInnerReachMm): 5 terms instead of 11, fewer live values.
 /// Beyond it, where g has a branch end (gMax finite), a second polynomial rho = B(z) in
 /// z = sqrt(1 - q / gMax^2), which follows the square-root singularity of g^-1 at gMax (s is
 /// analytic in z there), out to gMax (checked out to the table's end). Where neither holds, a cubic Hermite
@@ -105,8 +105,9 @@ T polynomialAt(const std::array<double, M>& c, const T& x) {
 struct OddRadialPolynomial {
   static constexpr int kStartIntervals = 128;
   static constexpr int kPolynomialDegree = 10;
-  /// The inner polynomial's degree: 5 terms, where the distortion is within about 1 % of the
-  /// linear term (DAWNFC 38 mm, KPLO ShadowCam 27 mm, CAHVOR's strong synthetic set 6.8 mm).
+  /// The inner polynomial's degree: 5 terms, which reach where the distortion is about 1 % of
+  /// the linear term (DAWNFC 38 mm, KPLO ShadowCam 26 mm; CAHVOR's strong synthetic set 6.9
+  /// mm, below kInnerReachMm: none).
   static constexpr int kInnerDegree = 4;
   /// The least range (mm) of the inner polynomial: a detector's half-diagonal. One that
   /// covers less runs through most vectors of a detector's points, which then evaluate it
