@@ -138,7 +138,7 @@ struct OddRadialPolynomial {
   double polynomialEndSquared = 0.0;
   /// P(q) = sum_k polynomial[k] q^k, q = t^2: rho = s / t.
   std::array<double, kPolynomialDegree + 1> polynomial{};
-  /// The inner polynomial start covers t < innerEnd (0: none), inside [0, polynomialEnd).
+  /// The inner polynomial start covers q = t^2 < innerEndSquared (0: none), inside the outer.
   double innerEndSquared = 0.0;
   /// I(q) = sum_k inner[k] q^k: rho = s / t, where q < innerEndSquared.
   std::array<double, kInnerDegree + 1> inner{};
