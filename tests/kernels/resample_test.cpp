@@ -9,6 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include "bitwise.h"
+#include "simd_targets.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -294,6 +297,67 @@ TEST(Resample, BatchEqualsPerPointAndWritesNodata) {
   std::vector<float> shortOut(3);
   EXPECT_THROW(resampleBatch(ResampleMethod::nearest, w, LineSampleIn{l, s}, shortOut, 0.0f),
                Error);
+}
+
+TEST(Resample, BilinearBatchGivesThePerPointBitsUnderEveryTarget) {
+  const int lines = 37, samples = 53;
+  std::vector<float> px =
+      imageOf(lines, samples, [](double l, double s) { return 1e3 + l * 0.7 - s * s * 0.01; });
+  px[5 * samples + 7] = std::numeric_limits<float>::quiet_NaN();
+  px[36 * samples + 52] = std::numeric_limits<float>::quiet_NaN();  // the last pixel
+  // The whole image, and a window of it (rows 4 to 29, columns 6 to 45) read through a stride.
+  const ImageWindow whole = ImageWindow::whole(px, lines, samples);
+  const ImageWindow window = [&] {
+    ImageWindow w = whole;
+    w.firstLine = 4;
+    w.firstSample = 6;
+    w.rows = 26;
+    w.columns = 40;
+    w.pixels = px.data() + 4 * samples + 6;
+    return w;
+  }();
+  Lcg rnd;
+  test::forEachSimdTarget([&](const std::string&) {
+    for (std::size_t n : {0, 1, 3, 4, 5, 17, 1000}) {
+      SCOPED_TRACE(n);
+      std::vector<double> l(n), s(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        l[i] = -1.0 + rnd() * (lines + 2.0);
+        s[i] = -1.0 + rnd() * (samples + 2.0);
+      }
+      // Pixel centres (zero weights beside a nodata pixel), the edges, outside, NaN.
+      if (n > 4) {
+        l[0] = 5.5;
+        s[0] = 6.5;  // pixel (5, 6), with (5, 7) beside it at weight 0
+        l[1] = 5.5;
+        s[1] = 7.5;
+        l[2] = 0.0;
+        s[2] = samples;
+        l[3] = lines;
+        s[3] = 0.25;
+        l[4] = std::nan("");
+      }
+      if (n > 16) {
+        l[16] = lines + 1e-9;
+        s[15] = -1e-300;
+      }
+      for (const ImageWindow* w : {&whole, &window}) {
+        std::vector<float> out(n, 7.0f);
+        resampleBatch(ResampleMethod::bilinear, *w, LineSampleIn{l, s}, out, -9999.0f);
+        for (std::size_t i = 0; i < n; ++i) {
+          const double v = resampleAt<ResampleMethod::bilinear>(*w, l[i], s[i]);
+          const float want = std::isnan(v) ? -9999.0f : static_cast<float>(v);
+          ASSERT_TRUE(test::sameBits(want, out[i])) << "point " << i << ": " << want << " "
+                                                    << out[i];
+        }
+        if (n > 4) {
+          EXPECT_NE(out[0], -9999.0f);  // beside the nodata pixel, not needing it
+          EXPECT_EQ(out[1], -9999.0f);  // on it
+          EXPECT_EQ(out[4], -9999.0f);
+        }
+      }
+    }
+  });
 }
 
 }  // namespace

@@ -214,23 +214,9 @@ inline double resampleAt(ResampleMethod method, const ImageWindow& window, doubl
 }
 
 /// Resamples every point of `pixels` into `out` (as float), writing `nodata` where the result
-/// is NaN. The method is chosen once, outside the loop. Throws swath::Error (INVALID_USE) only
-/// when the lengths disagree.
-inline void resampleBatch(ResampleMethod method, const ImageWindow& window, LineSampleIn pixels,
-                          std::span<float> out, float nodata) {
-  checkBatchSizes("resampleBatch", out.size(), pixels);
-  const auto run = [&]<ResampleMethod m>() {
-    const auto [line, sample] = pixels.arrays();
-    for (std::size_t i = 0; i < out.size(); ++i) {
-      const double v = resampleAt<m>(window, line[i], sample[i]);
-      out[i] = std::isnan(v) ? nodata : static_cast<float>(v);
-    }
-  };
-  switch (method) {
-    case ResampleMethod::nearest: run.template operator()<ResampleMethod::nearest>(); break;
-    case ResampleMethod::bilinear: run.template operator()<ResampleMethod::bilinear>(); break;
-    case ResampleMethod::cubic: run.template operator()<ResampleMethod::cubic>(); break;
-  }
-}
+/// is NaN: resampleAt's values, bilinear as SIMD lanes (the same bits under every target).
+/// Throws swath::Error (INVALID_USE) only when the lengths disagree.
+void resampleBatch(ResampleMethod method, const ImageWindow& window, LineSampleIn pixels,
+                   std::span<float> out, float nodata);
 
 }  // namespace swath

@@ -23,6 +23,7 @@
 #include <swath/point_status.h>
 #include <swath/pose_batch.h>
 #include <swath/ray_intersection.h>
+#include <swath/resample.h>
 
 #include <cstddef>
 
@@ -114,6 +115,11 @@ void removeDistortion(const DistortionModel& model, const double* inX, const dou
 void applyDistortion(const DistortionModel& model, const double* inX, const double* inY,
                      double* outX, double* outY, PointStatus* status, std::size_t n,
                      const distortion::SolveOptions& options);
+
+/// resampleAt<bilinear> per point into float, `nodata` where it is NaN; the window's pixel
+/// offsets (stride times rows) must fit an int32.
+void resampleBilinear(const ImageWindow& window, const double* line, const double* sample,
+                      float* out, float nodata, std::size_t n);
 
 /// projectFramePoint per point (frame_projection_batch.h).
 void projectFrame(const FrameProjection& p, const double* x, const double* y, const double* z,
