@@ -3,8 +3,8 @@
 // default precision of the exact inverse over its square, so that a point there stops after
 // one Newton step; points beyond it take the generic start, and the batch still gives the
 // one-point face's bits and statuses under every SIMD target.
+#include "distortion_batch_bits.h"
 #include "distortion_test_cameras.h"
-#include "simd_targets.h"
 
 #include <swath/distortion_batch.h>
 #include <swath/distortion_models.h>
@@ -13,7 +13,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <random>
 #include <sstream>
 #include <string>
@@ -128,13 +127,6 @@ TYPED_TEST(FittedStartTest, PointsInsideTakeOneNewtonStepAndBeyondItTheGenericSt
 // starts would show as different steps), under every SIMD target.
 TYPED_TEST(FittedStartTest, BatchAcrossTheSquaresEdgeGivesTheScalarBits) {
   using M = TypeParam;
-  SolveOptions tight;
-  tight.precision = 1e-12;
-  tight.tolerance = 1e-12;
-  SolveOptions one;
-  one.maxIterations = 1;
-  SolveOptions two;
-  two.maxIterations = 2;
   std::vector<double> x, y;
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(-1.3, 1.3);
@@ -142,24 +134,8 @@ TYPED_TEST(FittedStartTest, BatchAcrossTheSquaresEdgeGivesTheScalarBits) {
     x.push_back(this->fit().centerX + this->fit().halfWidth * u(rng));
     y.push_back(this->fit().centerY + this->fit().halfWidth * u(rng));
   }
-  const std::size_t n = x.size();
-  test::forEachSimdTarget([&](const std::string& target) {
-    for (const SolveOptions& options : {SolveOptions{}, tight, one, two}) {
-      std::vector<double> ox(n), oy(n);
-      std::vector<PointStatus> st(n);
-      if constexpr (M::kClosedForm == distortion::ClosedForm::apply) {
-        removeDistortionBatch(this->model_, XyIn{x, y}, XyOut{ox, oy}, st, options);
-      } else {
-        applyDistortionBatch(this->model_, XyIn{x, y}, XyOut{ox, oy}, st, options);
-      }
-      for (std::size_t i = 0; i < n; ++i) {
-        const DistortionPoint p = solve<M>(this->model_, x[i], y[i], options);
-        ASSERT_EQ(st[i], p.status) << target << ", point " << i;
-        ASSERT_EQ(std::memcmp(&ox[i], &p.x, sizeof p.x), 0) << target << ", point " << i;
-        ASSERT_EQ(std::memcmp(&oy[i], &p.y, sizeof p.y), 0) << target << ", point " << i;
-      }
-    }
-  });
+  test::expectBatchGivesTheOnePointBits(
+      this->model_, M::kClosedForm == distortion::ClosedForm::apply, x, y);
 }
 
 // MESSENGER MDIS's detector lies inside TRANSVERSE's fitted square: one step everywhere.

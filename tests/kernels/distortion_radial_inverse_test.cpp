@@ -1,7 +1,7 @@
 // The radial inverse (radial_inverse.h) stops a Newton step once Newton's own error bound
 // proves the iterate within the precision: at the frame camera's 1e-10 mm, the fitted starts
 // need one step, and every answer is still within the precision of the exact root.
-#include "simd_targets.h"
+#include "distortion_batch_bits.h"
 
 #include <swath/distortion/radial_inverse.h>
 #include <swath/distortion_batch.h>
@@ -11,7 +11,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <numbers>
 #include <random>
 #include <string>
@@ -121,13 +120,6 @@ TEST(RadialInverse, InnerPolynomialIsWithinAHundredthOfThePrecisionOverItsRange)
 // default tolerances, the tight ones and capped at one and two Newton steps, under every SIMD
 // target: DAWNFC remove (radial) and KPLO ShadowCam apply (along y).
 TEST(RadialInverse, BatchAcrossTheInnerEdgeGivesTheScalarBits) {
-  SolveOptions tight;
-  tight.precision = 1e-12;
-  tight.tolerance = 1e-12;
-  SolveOptions one;
-  one.maxIterations = 1;
-  SolveOptions two;
-  two.maxIterations = 2;
   const DistortionModel dawn(DAWNFC, std::vector<double>{9.2e-6}, 150.08);
   const DistortionModel kplo(KPLOSHADOWCAM, std::vector<double>{-1.741e-5}, 699.275);
   for (const bool remove : {true, false}) {
@@ -148,25 +140,7 @@ TEST(RadialInverse, BatchAcrossTheInnerEdgeGivesTheScalarBits) {
       x.push_back(remove ? r * std::cos(a) : 3.0 * std::cos(a));
       y.push_back(remove ? r * std::sin(a) : std::copysign(r, std::sin(a)));
     }
-    const std::size_t n = x.size();
-    test::forEachSimdTarget([&](const std::string& target) {
-      for (const SolveOptions& options : {SolveOptions{}, tight, one, two}) {
-        std::vector<double> ox(n), oy(n);
-        std::vector<PointStatus> st(n);
-        if (remove) {
-          removeDistortionBatch(model, XyIn{x, y}, XyOut{ox, oy}, st, options);
-        } else {
-          applyDistortionBatch(model, XyIn{x, y}, XyOut{ox, oy}, st, options);
-        }
-        for (std::size_t i = 0; i < n; ++i) {
-          const DistortionPoint p = remove ? removeDistortionPoint(model, x[i], y[i], options)
-                                           : applyDistortionPoint(model, x[i], y[i], options);
-          ASSERT_EQ(st[i], p.status) << target << ", point " << i;
-          ASSERT_EQ(std::memcmp(&ox[i], &p.x, sizeof p.x), 0) << target << ", point " << i;
-          ASSERT_EQ(std::memcmp(&oy[i], &p.y, sizeof p.y), 0) << target << ", point " << i;
-        }
-      }
-    });
+    test::expectBatchGivesTheOnePointBits(model, remove, x, y);
   }
 }
 

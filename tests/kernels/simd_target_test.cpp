@@ -51,6 +51,17 @@ TEST(SimdTarget, UnknownOrMissingTargetsAreRefusedByName) {
   }
 }
 
+/// An ephemeris of `count` samples of (x, y, z) from t = 10 s every 0.5 s: a smooth orbit-like
+/// curve for the Lagrange tests.
+std::vector<double> testEphemeris(int count) {
+  std::vector<double> values;
+  for (int k = 0; k < count; ++k) {
+    const double t = 10.0 + 0.5 * k;
+    values.insert(values.end(), {3.4e6 * std::cos(1e-2 * t), -2e5 * std::sin(3e-2 * t), t * t});
+  }
+  return values;
+}
+
 /// Inputs with every kind of point: ordinary, NaN, infinite, huge, exact halves of lines.
 std::vector<double> mixedInputs(std::size_t n, double lo, double hi, std::uint64_t seed) {
   auto v = test::uniform(n, lo, hi, seed);
@@ -250,11 +261,7 @@ TEST(SimdTarget, LagrangeAgreesWithTheScalarFaceUnderEveryTarget) {
   test::forEachSimdTarget([&](const std::string& target) {
     std::size_t run = 0;
     for (int count : {2, 3, 5, 9, 40}) {
-      std::vector<double> values;
-      for (int k = 0; k < count; ++k) {
-        const double t = 10.0 + 0.5 * k;
-        values.insert(values.end(), {3.4e6 * std::cos(1e-2 * t), -2e5 * std::sin(3e-2 * t), t * t});
-      }
+      const std::vector<double> values = testEphemeris(count);
       const EquallySpacedSamples samples{values, count, 3, 10.0, 0.5};
       const double end = 10.0 + 0.5 * (count - 1);
       for (int order : {2, 3, 4, 6, 7, 8, 12}) {
@@ -305,11 +312,7 @@ TEST(SimdTarget, LagrangeAgreesWithTheScalarFaceUnderEveryTarget) {
 // batch large enough to prefetch its outputs (2^15 points and more).
 TEST(SimdTarget, LagrangeBlocksGiveTheVectorPathsBitsUnderEveryTarget) {
   const int count = 40;
-  std::vector<double> values;
-  for (int k = 0; k < count; ++k) {
-    const double t = 10.0 + 0.5 * k;
-    values.insert(values.end(), {3.4e6 * std::cos(1e-2 * t), -2e5 * std::sin(3e-2 * t), t * t});
-  }
+  const std::vector<double> values = testEphemeris(count);
   const EquallySpacedSamples samples{values, count, 3, 10.0, 0.5};
   const double end = 10.0 + 0.5 * (count - 1);
   test::forEachSimdTarget([&](const std::string& target) {

@@ -36,10 +36,11 @@
 // 1e-11 px. The cold search on the model's own pose (solveExact) takes the larger of that
 // bound and twice the curvature measured once per model (LineScanModel::exactCurvature:
 // USGSCSM's synthetic orbits curve up to 1.4e-2 per line in parts). A step that would cross
-// into another piece is not accepted (the pose's slope jumps there): the next evaluation is in the piece of the root. Along s the curvature costs
-// no pose: the sample is re-solved on the line-linearised equations until its own step is at
-// most kAcceptStepPx (inner iterations, a few flops each), from the detector's tabulated
-// sample (Tables::detectorSample) on a cold start: one inner iteration an evaluation.
+// into another piece is not accepted (the pose's slope jumps there): the next evaluation is
+// in the piece of the root. Along s the curvature costs no pose: the sample is re-solved on
+// the line-linearised equations until its own step is at most kAcceptStepPx (inner
+// iterations, a few flops each), from the detector's tabulated sample
+// (Tables::detectorSample) on a cold start: one inner iteration an evaluation.
 //
 // Every point is computed from its own guess, whatever thread runs it: a pipeline that keeps
 // its chain of guesses per tile gets the same output for any thread count.

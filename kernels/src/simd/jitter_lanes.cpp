@@ -43,17 +43,6 @@ HWY_INLINE Vd NearestLineIndex(Dd d, Vd lastLine, Vd nanIndex, Vd line) {
   return hn::IfThenElse(hn::IsNaN(line), nanIndex, index);
 }
 
-/// Polynomial for one time, the same operations (the same value).
-inline double PolynomialOne(std::span<const double> coeffs, double t) {
-  double value = 0.0;
-  double power = t;
-  for (std::size_t k = 1; k <= coeffs.size(); ++k) {
-    value = value + coeffs[coeffs.size() - k] * power;
-    power = power * t;
-  }
-  return value;
-}
-
 /// NearestLineIndex for one line, the same operations (the same value).
 inline double NearestLineIndexOne(double lastLine, double nanIndex, double line) {
   if (std::isnan(line)) return nanIndex;
@@ -105,13 +94,11 @@ struct PolynomialJitter {
     sampleJitter = Polynomial(d, p.sampleCoeffs, t);
   }
 
-  /// Index and At for one line.
+  /// Index and At for one line: the scalar face's (jitter.h), the same values.
   HWY_INLINE void One(double line, double& lineJitter, double& sampleJitter) const {
-    const double last = hn::GetLane(lastLine);
-    const auto k = static_cast<std::size_t>(NearestLineIndexOne(last, 0.0, line));
-    const double t = std::isnan(line) ? line : p.lineTimes[k];
-    lineJitter = PolynomialOne(p.lineCoeffs, t);
-    sampleJitter = PolynomialOne(p.sampleCoeffs, t);
+    const double t = lineExposureTime(p.lineTimes, line);
+    lineJitter = jitterPolynomial(p.lineCoeffs, t);
+    sampleJitter = jitterPolynomial(p.sampleCoeffs, t);
   }
 };
 

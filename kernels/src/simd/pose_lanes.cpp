@@ -155,6 +155,19 @@ HWY_INLINE Vd GatherAt(Dd d, const double* values, Vd offset) {
   return hn::GatherIndex(d, values, index);
 }
 
+#if HWY_TARGET != HWY_SCALAR
+/// a, b, c, e: rows of four; v[u] = (a_u, b_u, c_u, e_u).
+HWY_INLINE void Transpose4(Dd d, Vd a, Vd b, Vd c, Vd e, Vd v[4]) {
+  const Vd ab0 = hn::InterleaveLower(d, a, b), ab1 = hn::InterleaveUpper(d, a, b);
+  const Vd ce0 = hn::InterleaveLower(d, c, e), ce1 = hn::InterleaveUpper(d, c, e);
+  v[0] = hn::ConcatLowerLower(d, ce0, ab0);
+  v[1] = hn::ConcatLowerLower(d, ce1, ab1);
+  v[2] = hn::ConcatUpperUpper(d, ce0, ab0);
+  v[3] = hn::ConcatUpperUpper(d, ce1, ab1);
+}
+
+#endif
+
 /// The stencil's values from `m` on, across lanes: v[u] holds, lane by lane, the (m + u)-th of
 /// the 8 N values (node (m + u) / N, component (m + u) % N) from each lane's first node, for u
 /// below the group's size (the lanes, or one where they gather). Two and four lanes load each
@@ -183,14 +196,8 @@ struct StencilRows {
   HWY_INLINE void load(Dd d, int m, Vd v[]) const {
 #if HWY_TARGET != HWY_SCALAR
     if constexpr (kGroup == 4) {
-      const Vd a = hn::LoadU(d, row_[0] + m), b = hn::LoadU(d, row_[1] + m);
-      const Vd c = hn::LoadU(d, row_[2] + m), e = hn::LoadU(d, row_[3] + m);
-      const Vd ab0 = hn::InterleaveLower(d, a, b), ab1 = hn::InterleaveUpper(d, a, b);
-      const Vd ce0 = hn::InterleaveLower(d, c, e), ce1 = hn::InterleaveUpper(d, c, e);
-      v[0] = hn::ConcatLowerLower(d, ce0, ab0);
-      v[1] = hn::ConcatLowerLower(d, ce1, ab1);
-      v[2] = hn::ConcatUpperUpper(d, ce0, ab0);
-      v[3] = hn::ConcatUpperUpper(d, ce1, ab1);
+      Transpose4(d, hn::LoadU(d, row_[0] + m), hn::LoadU(d, row_[1] + m),
+                 hn::LoadU(d, row_[2] + m), hn::LoadU(d, row_[3] + m), v);
       return;
     } else if constexpr (kGroup == 2) {
       const Vd a = hn::LoadU(d, row_[0] + m), b = hn::LoadU(d, row_[1] + m);
@@ -254,16 +261,6 @@ HWY_INLINE void Combine8(Dd d, const Stencil8& s, const double* values, Vd out[N
 /// no shuffle per node value (the transposed rows took eight a group of four values); one
 /// transpose of the four sums at the end. The rows of lane k start at rows[k].
 constexpr bool kSumsByLane = hn::MaxLanes(Dd()) == 4;
-
-/// a, b, c, e: rows of four; v[u] = (a_u, b_u, c_u, e_u).
-HWY_INLINE void Transpose4(Dd d, Vd a, Vd b, Vd c, Vd e, Vd v[4]) {
-  const Vd ab0 = hn::InterleaveLower(d, a, b), ab1 = hn::InterleaveUpper(d, a, b);
-  const Vd ce0 = hn::InterleaveLower(d, c, e), ce1 = hn::InterleaveUpper(d, c, e);
-  v[0] = hn::ConcatLowerLower(d, ce0, ab0);
-  v[1] = hn::ConcatLowerLower(d, ce1, ab1);
-  v[2] = hn::ConcatUpperUpper(d, ce0, ab0);
-  v[3] = hn::ConcatUpperUpper(d, ce1, ab1);
-}
 
 /// combine<3> and combine<4> of lane k: sum_j weight_j row_j in increasing j, from -0 over the
 /// used slots where masked (as Combine8); one broadcast of each weight where the quaternions

@@ -57,10 +57,10 @@ void ResampleBilinear(const ImageWindow& w, const double* HWY_RESTRICT line,
   const Vd stride = hn::Set(d, static_cast<double>(w.stride));
   const Vd nan = hn::NaN(d);
   const Vd nodataV = hn::Set(d, static_cast<double>(nodata));
-  // The term w v where the weight is not zero; a zero weight's term is left out (0 v would
-  // turn a nodata pixel the point does not need into NaN).
-  const auto term = [&](Vd weight, Vd value) {
-    return hn::IfThenElseZero(hn::Ne(weight, zero), hn::Mul(weight, value));
+  // sum + w v where the weight is not zero, else sum: a zero weight's term is left out, as
+  // resampleAt skips it (0 v would turn a nodata pixel the point does not need into NaN).
+  const auto accumulate = [&](Vd sum, Vd weight, Vd value) {
+    return hn::IfThenElse(hn::Ne(weight, zero), hn::Add(sum, hn::Mul(weight, value)), sum);
   };
   const auto pixel = [&](Vd rowOffset, Vd column) {
     const auto index = hn::DemoteTo(di, hn::Add(rowOffset, column));
@@ -81,12 +81,9 @@ void ResampleBilinear(const ImageWindow& w, const double* HWY_RESTRICT line,
     for (int r = 0; r < 2; ++r) {
       const Vd rowWeight = r == 0 ? rows.weightFirst : rows.weightSecond;
       const Vd rowOffset = hn::Mul(r == 0 ? rows.first : rows.second, stride);
-      const Vd rowSum0 = hn::Add(zero, term(cols.weightFirst, pixel(rowOffset, cols.first)));
-      const Vd rowSum = hn::IfThenElse(
-          hn::Ne(cols.weightSecond, zero),
-          hn::Add(rowSum0, hn::Mul(cols.weightSecond, pixel(rowOffset, cols.second))), rowSum0);
-      sum = hn::IfThenElse(hn::Ne(rowWeight, zero), hn::Add(sum, hn::Mul(rowWeight, rowSum)),
-                           sum);
+      Vd rowSum = accumulate(zero, cols.weightFirst, pixel(rowOffset, cols.first));
+      rowSum = accumulate(rowSum, cols.weightSecond, pixel(rowOffset, cols.second));
+      sum = accumulate(sum, rowWeight, rowSum);
     }
     // nodata where the value is NaN (a float's round trip through double is exact).
     const Vd value = hn::IfThenElse(inside, sum, nan);
