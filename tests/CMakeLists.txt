@@ -27,8 +27,10 @@ foreach(layer kernels io engine workloads)
   gtest_discover_tests(swath_${layer}_tests DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS ${layer})
 endforeach()
-# The engine's tests reach its private headers (the line-scan projector) by their part's name.
+# The engine's tests reach its private headers (the line-scan projector) by their part's name,
+# the kernels' tests theirs (the thread memo).
 target_include_directories(swath_engine_tests PRIVATE ${CMAKE_SOURCE_DIR}/engine/src)
+target_include_directories(swath_kernels_tests PRIVATE ${CMAKE_SOURCE_DIR}/kernels/src)
 # In-process soaks (memory across repeated runs): their own executable, the label `soak`.
 file(GLOB_RECURSE soak_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/engine/*_soak_test.cpp")
 add_executable(swath_soak_tests ${soak_tests})

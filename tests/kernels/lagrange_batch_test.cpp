@@ -90,6 +90,36 @@ TEST(LagrangeBatch, SlicingDoesNotChangeTheBits) {
   }
 }
 
+// A thread keeps the table of every interval for its next batch over equal samples
+// (kernels/src/thread_memo.h): samples changed in place, at the same address, must be seen.
+TEST(LagrangeBatch, SamplesChangedInPlaceBetweenBatchesAreSeen) {
+  const int count = 50;
+  const double t0 = 10.0, dt = 2.0;
+  auto values = orbitSamples(count, t0, dt);
+  const EquallySpacedSamples samples{values, count, 3, t0, dt};
+  const auto times = test::uniform(400, t0, t0 + (count - 1) * dt, 9);
+  const std::size_t n = times.size();
+  std::vector<double> x(n), y(n), z(n);
+  std::vector<PointStatus> st(n);
+  const auto expectSeed = [&](const char* when) {
+    ASSERT_TRUE(lagrangeInterpBatch(samples, times, 8, {x, y, z}, st).allOk()) << when;
+    for (std::size_t i = 0; i < n; ++i) {
+      double e[3];
+      lagrangeInterp(count, values.data(), t0, dt, times[i], 3, 8, e);
+      const double got[3] = {x[i], y[i], z[i]};
+      for (int c = 0; c < 3; ++c) {
+        ASSERT_LE(std::abs(got[c] - e[c]), 1e-12 * std::abs(e[c])) << when << " " << i;
+      }
+    }
+  };
+  expectSeed("first batch");
+  expectSeed("the same samples again");
+  for (double& v : values) v *= 1.5;
+  expectSeed("after the samples were scaled in place");
+  values[3 * 20 + 2] += 1e4;
+  expectSeed("after one sample moved");
+}
+
 // Where a stencil holds a non-finite or huge sample the power form is refused and the seed's
 // Lagrange form decides: its NaNs, infinities and statuses, bit for bit; elsewhere 1e-12.
 TEST(LagrangeBatch, NonFiniteAndHugeSamplesKeepTheSeedResults) {

@@ -15,6 +15,7 @@
 
 #include "simd/lane_loops-inl.h"
 #include "simd/lanes.h"
+#include "thread_memo.h"
 
 #include <swath/simd_target.h>
 
@@ -374,14 +375,31 @@ HWY_EXPORT(AddJitter);
 namespace {
 
 /// Every line's jitter, when a batch of `n` points is worth it: tabulating costs one
-/// polynomial per line, each point saves one (remove) or several (add).
+/// polynomial per line, each point saves one (remove) or several (add). The thread keeps the
+/// table for its next batch over the same polynomials and lines (thread_memo.h).
 class JitterTableFor {
  public:
   JitterTableFor(const JitterParams& p, std::size_t n) {
     const std::size_t lines = p.lineTimes.size();
     if (n < lines) return;
-    values_.resize(2 * (lines + 1));
-    double* line = values_.data();
+    thread_local ThreadMemo<std::vector<double>> memo;
+    const std::vector<double>& values =
+        memo.get({p.lineCoeffs, p.sampleCoeffs, p.lineTimes}, 2 * (lines + 1), unkept_,
+                 [&](std::vector<double>& table) { Tabulate(p, table); });
+    table_ = JitterTable{values.data(), values.data() + lines + 1};
+    tabled_ = true;
+  }
+
+  /// The table, or nullptr when the batch is too small for one.
+  const JitterTable* get() const { return tabled_ ? &table_ : nullptr; }
+
+ private:
+  /// Each line's jitter, then the polynomials' value at a NaN time: line jitters, then sample
+  /// jitters, lines + 1 of each.
+  static void Tabulate(const JitterParams& p, std::vector<double>& values) {
+    const std::size_t lines = p.lineTimes.size();
+    values.resize(2 * (lines + 1));
+    double* line = values.data();
     double* sample = line + lines + 1;
     for (std::size_t i = 0; i < lines; ++i) {
       line[i] = jitterPolynomial(p.lineCoeffs, p.lineTimes[i]);
@@ -390,15 +408,11 @@ class JitterTableFor {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     line[lines] = jitterPolynomial(p.lineCoeffs, nan);
     sample[lines] = jitterPolynomial(p.sampleCoeffs, nan);
-    table_ = JitterTable{line, sample};
   }
 
-  /// The table, or nullptr when the batch is too small for one.
-  const JitterTable* get() const { return values_.empty() ? nullptr : &table_; }
-
- private:
-  std::vector<double> values_;
+  std::vector<double> unkept_;
   JitterTable table_{};
+  bool tabled_ = false;
 };
 
 }  // namespace

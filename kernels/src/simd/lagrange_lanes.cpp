@@ -1,7 +1,8 @@
 // Lagrange interpolation of an equally spaced ephemeris (lagrange.h) as SIMD lanes. Each
-// interval's polynomial is rewritten once per batch in powers of tau (lagrange_power_form.h:
-// a table of the intervals the batch's times fall in, or each point's own for a batch with
-// fewer points than intervals); then per vector of times: each lane's fractional index,
+// interval's polynomial is rewritten in powers of tau (lagrange_power_table.h: a table of every
+// interval, which the thread keeps for its next batch over the same samples; for a batch with
+// fewer points than intervals, a table of those its times fall in, or each point's own); then
+// per vector of times: each lane's fractional index,
 // interval and tau across points, and point by point the polynomial by Estrin's scheme, a row
 // of coefficients (x, y, z, 0) as one vector. Not the scalar face's bits: the same polynomial
 // in another basis, within a few ulps of the samples' magnitude (1e-12 relative, the issue's
@@ -21,7 +22,7 @@
 #include <swath/lagrange.h>
 #include <swath/simd_target.h>
 
-#include "lagrange_power_form.h"
+#include "lagrange_power_table.h"
 
 #include <algorithm>
 #include <cmath>
@@ -39,21 +40,8 @@ inline constexpr std::size_t kRowLanes = hn::MaxLanes(D4());
 inline constexpr std::size_t kRowParts = 4 / kRowLanes;
 static_assert(kRowParts * kRowLanes == 4);
 
-/// A power form as the lanes read it: c_m's (x, y, z, 0) at row 4 m, each row 32-byte
-/// aligned in a table, so that no row's load spans two cache lines (lagrangePowerForm's rows
-/// of three put 3 of every 8 across a line boundary).
-inline constexpr std::size_t kRowStride = 4;
-inline constexpr std::size_t kFormDoubles = kRowStride * kLagrangeMaxOrder;
-
-/// lagrangePowerForm's rows of three as rows of four, into `form` (kFormDoubles, zeroed).
-HWY_INLINE bool PowerFormRows(const EphemerisSamples& e, int index, double* form) {
-  double packed[kLagrangePowerFormSize];
-  const bool usable = lagrangePowerForm(e.count, e.values, index, e.orderLimit, packed);
-  for (int m = 0; m < kLagrangeMaxOrder; ++m) {
-    for (int c = 0; c < 3; ++c) form[kRowStride * m + c] = packed[3 * m + c];
-  }
-  return usable;
-}
+inline constexpr std::size_t kFormDoubles = kLagrangeFormDoubles;
+static_assert(kLagrangeRowStride == 4);
 
 /// sum_j weight[j] * sample (first + j), in increasing j, for one point's `used` samples.
 HWY_INLINE void CombineOne(const double* weight, std::size_t weightStride, int used,
@@ -109,49 +97,39 @@ HWY_INLINE void EvaluateVector(const double* const* form,
   }
 }
 
-/// The power forms of the intervals a batch's times fall in: a table of the intervals
-/// [first, first + count) when the batch has at least as many points, else each point's own,
-/// computed as it comes (the same function either way, so the same bits whatever the slicing).
+/// The power forms of the intervals a batch's times fall in: the thread's table of every
+/// interval when the batch has at least as many points (wholeLagrangePowerTable, given by the
+/// caller), else a table of the intervals [first, first + count) when it has at least as many
+/// points as those, else each point's own, computed as it comes (the same function every way,
+/// so the same bits whatever the slicing).
 class PowerForms {
  public:
-  PowerForms(const EphemerisSamples& e, int first, int count, std::size_t points)
-      : e_(e), first_(first) {
-    if (count <= 0 || static_cast<std::size_t>(count) > points) return;
-    // Three doubles of padding: the table starts at the storage's first 32-byte boundary.
-    storage_.assign(static_cast<std::size_t>(count) * kFormDoubles + 3, 0.0);
-    const auto address = reinterpret_cast<std::uintptr_t>(storage_.data());
-    table_ = storage_.data() + ((32 - address % 32) % 32) / sizeof(double);
-    usable_.resize(static_cast<std::size_t>(count));
-    allUsable_ = true;
-    for (int k = 0; k < count; ++k) {
-      usable_[k] = PowerFormRows(e, first + k, table_ + k * kFormDoubles);
-      allUsable_ = allUsable_ && usable_[k];
-    }
+  PowerForms(const EphemerisSamples& e, const LagrangePowerTable* whole, int first, int count,
+             std::size_t points)
+      : e_(e), table_(whole) {
+    if (table_ != nullptr || count <= 0 || static_cast<std::size_t>(count) > points) return;
+    local_ = LagrangePowerTable(e.count, e.values, e.orderLimit, first, count);
+    table_ = &local_;
   }
 
-  /// A table of every interval, each usable: a time inside the data finds its form at
-  /// table() + 32 interval, and its value is finite (lagrangePowerForm).
-  bool whole() const {
-    return allUsable_ && first_ == 0 &&
-           usable_.size() == static_cast<std::size_t>(e_.count - 1);
-  }
-  const double* table() const { return table_; }
+  /// A table of every interval, each usable (LagrangePowerTable::wholeAndUsable).
+  bool whole() const { return table_ != nullptr && table_->wholeAndUsable(); }
+  const double* table() const { return table_ != nullptr ? table_->data() : nullptr; }
 
   /// Interval `index`'s power form, or nullptr where lagrangePowerForm refuses it; `scratch`
   /// holds it when there is no table.
   const double* at(int index, double* scratch) const {
-    if (table_ == nullptr) return PowerFormRows(e_, index, scratch) ? scratch : nullptr;
-    const std::size_t k = static_cast<std::size_t>(index - first_);
-    return usable_[k] ? table_ + k * kFormDoubles : nullptr;
+    if (table_ == nullptr) {
+      return lagrangePowerFormRows(e_.count, e_.values, index, e_.orderLimit, scratch) ? scratch
+                                                                                      : nullptr;
+    }
+    return table_->at(index);
   }
 
  private:
   const EphemerisSamples& e_;
-  int first_;
-  std::vector<double> storage_;
-  double* table_ = nullptr;
-  std::vector<char> usable_;
-  bool allUsable_ = false;
+  const LagrangePowerTable* table_;
+  LagrangePowerTable local_;
 };
 
 /// The intervals [first, last] that the batch's finite times fall in (first > last if none).
@@ -242,7 +220,8 @@ HWY_INLINE void EvaluateBlock(const double* const* form, const double (*power)[k
 /// The whole batch at one order limit (a template parameter, so that the polynomials unroll
 /// and stay in registers).
 template <int Order>
-HWY_INLINE void LagrangeAtOrder(const EphemerisSamples& e, const double* HWY_RESTRICT times,
+HWY_INLINE void LagrangeAtOrder(const EphemerisSamples& e, const LagrangePowerTable* wholeTable,
+                                const double* HWY_RESTRICT times,
                                 double* HWY_RESTRICT x, double* HWY_RESTRICT y,
                                 double* HWY_RESTRICT z, PointStatus* HWY_RESTRICT status,
                                 std::size_t n) {
@@ -260,7 +239,7 @@ HWY_INLINE void LagrangeAtOrder(const EphemerisSamples& e, const double* HWY_RES
   if (n < static_cast<std::size_t>(e.count - 1)) {
     IntervalRange(e, times, n, firstInterval, lastIntervalUsed);
   }
-  const PowerForms forms(e, firstInterval, lastIntervalUsed - firstInterval + 1, n);
+  const PowerForms forms(e, wholeTable, firstInterval, lastIntervalUsed - firstInterval + 1, n);
   // The last sample has no next x to fill its fourth lane: read it from a padded copy.
   HWY_ALIGN double lastSample[4] = {};
   const double* last = e.values + 3 * static_cast<std::size_t>(e.count - 1);
@@ -409,14 +388,15 @@ HWY_INLINE void LagrangeAtOrder(const EphemerisSamples& e, const double* HWY_RES
   for (; i < n; i += lanes) oneVector(i, std::min(lanes, n - i));
 }
 
-void LagrangeInterp3(const EphemerisSamples& e, const double* HWY_RESTRICT times,
+void LagrangeInterp3(const EphemerisSamples& e, const LagrangePowerTable* whole,
+                     const double* HWY_RESTRICT times,
                      double* HWY_RESTRICT x, double* HWY_RESTRICT y, double* HWY_RESTRICT z,
                      PointStatus* HWY_RESTRICT status, std::size_t n) {
   switch (e.orderLimit) {
-    case 2: LagrangeAtOrder<2>(e, times, x, y, z, status, n); break;
-    case 4: LagrangeAtOrder<4>(e, times, x, y, z, status, n); break;
-    case 6: LagrangeAtOrder<6>(e, times, x, y, z, status, n); break;
-    default: LagrangeAtOrder<8>(e, times, x, y, z, status, n); break;
+    case 2: LagrangeAtOrder<2>(e, whole, times, x, y, z, status, n); break;
+    case 4: LagrangeAtOrder<4>(e, whole, times, x, y, z, status, n); break;
+    case 6: LagrangeAtOrder<6>(e, whole, times, x, y, z, status, n); break;
+    default: LagrangeAtOrder<8>(e, whole, times, x, y, z, status, n); break;
   }
 }
 
@@ -431,7 +411,14 @@ HWY_EXPORT(LagrangeInterp3);
 void lagrangeInterp3(const EphemerisSamples& e, const double* times, double* x, double* y,
                      double* z, PointStatus* status, std::size_t n) {
   applySimdEnvironment();
-  HWY_DYNAMIC_DISPATCH(LagrangeInterp3)(e, times, x, y, z, status, n);
+  // A batch of at least as many points as intervals reads every interval's form from this
+  // thread's table, built once for its slices over the same samples.
+  LagrangePowerTable unkept;
+  const LagrangePowerTable* whole =
+      n >= static_cast<std::size_t>(e.count - 1)
+          ? &wholeLagrangePowerTable(e.count, e.values, e.orderLimit, unkept)
+          : nullptr;
+  HWY_DYNAMIC_DISPATCH(LagrangeInterp3)(e, whole, times, x, y, z, status, n);
 }
 
 }  // namespace swath::simd
