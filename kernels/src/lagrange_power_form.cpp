@@ -39,25 +39,28 @@ constexpr PowerBasis kPowerBasis = makePowerBasis();
 
 }  // namespace
 
-bool lagrangePowerForm(int numTime, const double* values, int index, int orderLimit,
-                       double* form) noexcept {
+bool lagrangePowerFormRows(int numTime, const double* values, int components, int index,
+                           int orderLimit, double* rows) noexcept {
   // Beyond this a coefficient (up to 160 times the samples) could overflow where the
   // Lagrange form does not.
   constexpr double kLargestSample = 1e290;
-  for (int k = 0; k < kLagrangePowerFormSize; ++k) form[k] = 0.0;
+  constexpr int kStride = static_cast<int>(kPowerFormRowStride);
+  for (std::size_t k = 0; k < kPowerFormDoubles; ++k) rows[k] = 0.0;
   const int order = lagrangeOrderAt(numTime, index, orderLimit);
-  const double* stencil = values + 3 * static_cast<long>(index - order / 2 + 1);
-  for (int k = 0; k < 3 * order; ++k) {
+  const double* stencil = values + components * static_cast<long>(index - order / 2 + 1);
+  for (int k = 0; k < components * order; ++k) {
     if (!(std::abs(stencil[k]) <= kLargestSample)) return false;
   }
   const auto& basis = kPowerBasis.basis[order / 2 - 1];
-  // Samples outermost: 3 order independent sums (long double spills through memory at many
-  // cycles an access: 1.4 us an interval; doubles 20 times less). Each c_m is within
-  // 8 eps sum_j |basis| |sample| of the exact sum, so the polynomial within 1.5e-13 of the
-  // largest sample at |tau| <= 1 (160 of the bound above), typically a few ulps.
+  // Samples outermost: independent sums (long double spills through memory at many cycles an
+  // access: 1.4 us an interval; doubles 20 times less). Each c_m is within 8 eps sum_j |basis|
+  // |sample| of the exact sum, so the polynomial within 1.5e-13 of the largest sample at
+  // |tau| <= 1 (160 of the bound above), typically a few ulps.
   for (int j = 0; j < order; ++j) {
     for (int m = 0; m < order; ++m) {
-      for (int c = 0; c < 3; ++c) form[3 * m + c] += basis[m][j] * stencil[3 * j + c];
+      for (int c = 0; c < components; ++c) {
+        rows[kStride * m + c] += basis[m][j] * stencil[components * j + c];
+      }
     }
   }
   return true;

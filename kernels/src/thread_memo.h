@@ -1,8 +1,9 @@
 #pragma once
 /// A thread's last few tables built from some arrays of doubles, each given again while later
-/// calls pass arrays equal to its own. For the batch faces that tabulate their inputs (an ephemeris' power
-/// forms, an image's jitter per line) and are called slice by slice with the same inputs, as
-/// the executor's threads call them: without it each slice pays the whole table again.
+/// calls pass arrays equal to its own. For the batch faces that tabulate their inputs (an
+/// ephemeris' power forms, an image's jitter per line) and are called slice by slice with the
+/// same inputs, as the executor's threads call them: without it each slice pays the whole
+/// table again.
 
 #include <array>
 #include <cstddef>

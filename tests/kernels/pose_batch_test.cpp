@@ -1,11 +1,15 @@
 // The pose kernels (pose_batch.h) under every SIMD target: the scalar face's bits
 // (pose_interpolation.h) for times inside the grid, near its ends (lower orders), outside it
-// and NaN, with a shared stencil and with separate grids for positions and attitudes.
+// and NaN, with a shared stencil and with separate grids for positions and attitudes, from the
+// Lagrange weights and from the grids' power forms.
 #include <gtest/gtest.h>
 #include <swath/pose_batch.h>
+#include <swath/power_form_table.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "bitwise.h"
@@ -92,37 +96,93 @@ TEST(PoseBatch, InterpolatePosesGivesTheScalarBitsUnderEveryTarget) {
   };
   test::forEachSimdTarget([&](const std::string&) {
     for (const Case& k : cases) {
-      SCOPED_TRACE(k.name);
-      const std::vector<double> positions = nodeValues(k.positions, 3, k.flat);
-      const std::vector<double> quats = nodeValues(k.quats, 4);
-      const PoseEphemeris e{k.positions, positions.data(), k.quats, quats.data(), k.shared};
-      const double span = k.positions.dt * k.positions.nodes;
-      for (std::size_t n : {0, 1, 3, 4, 5, 8, 9, 17, 1500}) {
-        SCOPED_TRACE(n);
-        // Mostly inside the grid, some beyond either end, a NaN every few points.
-        auto times = test::uniform(n, k.positions.t0 - 0.1 * span, k.positions.t0 + 1.1 * span,
-                                   n + 3);
-        for (std::size_t i = 5; i < n; i += 37) times[i] = kNaN;
-        expectScalarBits(e, times);
-        // Whole vectors inside the interior, the vector path everywhere.
-        auto inside = test::uniform(n, k.positions.t0 + 4 * k.positions.dt,
-                                    k.positions.t0 + (k.positions.nodes - 5) * k.positions.dt,
-                                    n + 4);
-        expectScalarBits(e, inside);
-        // Runs of one time (the pixels of one image line), inside, near the ends, beyond
-        // them, NaN, and 0 beside -0: each run's pose is its first point's.
-        std::vector<double> runs;
-        const double runTimes[] = {inside.empty() ? 0.0 : inside[0], k.positions.t0,
-                                   k.positions.t0 - 0.05 * span, kNaN, 0.0, -0.0, 0.0,
-                                   k.positions.t0 + 0.5 * span};
-        for (std::size_t r = 0; r < n && runs.size() < n; ++r) {
-          runs.insert(runs.end(), std::min<std::size_t>(1 + r * 3 % 11, n - runs.size()),
-                      runTimes[r % std::size(runTimes)]);
+      for (bool byForms : {false, true}) {
+        SCOPED_TRACE(std::string(k.name) + (byForms ? ", power forms" : ", Lagrange weights"));
+        const std::vector<double> positions = nodeValues(k.positions, 3, k.flat);
+        const std::vector<double> quats = nodeValues(k.quats, 4);
+        PoseEphemeris e{k.positions, positions.data(), k.quats, quats.data(), k.shared};
+        const PowerFormTable positionForms(k.positions.nodes, positions.data(), 3,
+                                           k.positions.orderLimit, 0, k.positions.nodes - 1);
+        const PowerFormTable quatForms(k.quats.nodes, quats.data(), 4, k.quats.orderLimit, 0,
+                                       k.quats.nodes - 1);
+        if (byForms) {
+          ASSERT_TRUE(positionForms.wholeAndUsable() && quatForms.wholeAndUsable());
+          e.positionForms = positionForms.data();
+          e.quatForms = quatForms.data();
         }
-        expectScalarBits(e, runs);
+        const double span = k.positions.dt * k.positions.nodes;
+        for (std::size_t n : {0, 1, 3, 4, 5, 8, 9, 17, 1500}) {
+          SCOPED_TRACE(n);
+          // Mostly inside the grid, some beyond either end, a NaN every few points.
+          auto times = test::uniform(n, k.positions.t0 - 0.1 * span, k.positions.t0 + 1.1 * span,
+                                     n + 3);
+          for (std::size_t i = 5; i < n; i += 37) times[i] = kNaN;
+          expectScalarBits(e, times);
+          // Whole vectors inside the interior, the vector path everywhere.
+          auto inside = test::uniform(n, k.positions.t0 + 4 * k.positions.dt,
+                                      k.positions.t0 + (k.positions.nodes - 5) * k.positions.dt,
+                                      n + 4);
+          expectScalarBits(e, inside);
+          // Runs of one time (the pixels of one image line), inside, near the ends, beyond
+          // them, NaN, and 0 beside -0: each run's pose is its first point's.
+          std::vector<double> runs;
+          const double runTimes[] = {inside.empty() ? 0.0 : inside[0], k.positions.t0,
+                                     k.positions.t0 - 0.05 * span, kNaN, 0.0, -0.0, 0.0,
+                                     k.positions.t0 + 0.5 * span};
+          for (std::size_t r = 0; r < n && runs.size() < n; ++r) {
+            runs.insert(runs.end(), std::min<std::size_t>(1 + r * 3 % 11, n - runs.size()),
+                        runTimes[r % std::size(runTimes)]);
+          }
+          expectScalarBits(e, runs);
+        }
+        // Both grids' nodes and their ends exactly, and a hair beyond them.
+        std::vector<double> edges;
+        for (const LagrangeGrid* g : {&k.positions, &k.quats}) {
+          const double last = g->t0 + (g->nodes - 1) * g->dt;
+          for (int node = 0; node < g->nodes; ++node) edges.push_back(g->t0 + node * g->dt);
+          edges.insert(edges.end(), {std::nextafter(g->t0, -1e9), std::nextafter(last, 1e9)});
+        }
+        expectScalarBits(e, edges);
       }
     }
   });
+}
+
+// Inside its grids, the pose from the power forms is the Lagrange weights' pose to rounding:
+// the same polynomial in another basis (positions within 1e-15 of their magnitude here, the
+// matrices within 1e-15).
+TEST(PoseBatch, PowerFormsGiveTheLagrangeWeightsPoseToRounding) {
+  for (const bool shared : {true, false}) {
+    const LagrangeGrid positionGrid{13, -2.0, 0.9, 8};
+    const LagrangeGrid quatGrid = shared ? positionGrid : LagrangeGrid{40, -2.5, 0.3, 8};
+    const std::vector<double> positions = nodeValues(positionGrid, 3);
+    const std::vector<double> quats = nodeValues(quatGrid, 4);
+    const PoseEphemeris weights{positionGrid, positions.data(), quatGrid, quats.data(), shared};
+    const PowerFormTable positionForms(13, positions.data(), 3, 8, 0, 12);
+    const PowerFormTable quatForms(quatGrid.nodes, quats.data(), 4, 8, 0, quatGrid.nodes - 1);
+    PoseEphemeris forms = weights;
+    forms.positionForms = positionForms.data();
+    forms.quatForms = quatForms.data();
+    const double last = positionGrid.t0 + 12 * positionGrid.dt;
+    double worstPosition = 0.0, worstMatrix = 0.0;
+    for (double t : test::uniform(5000, positionGrid.t0, last, 21)) {
+      double c[3], q[4], r[9], fc[3], fq[4], fr[9];
+      interpolatePose(weights, t, c, q, r);
+      interpolatePose(forms, t, fc, fq, fr);
+      for (int i = 0; i < 3; ++i) worstPosition = std::max(worstPosition, std::abs(c[i] - fc[i]));
+      for (int j = 0; j < 9; ++j) worstMatrix = std::max(worstMatrix, std::abs(r[j] - fr[j]));
+    }
+    EXPECT_LE(worstPosition, 1e-15 * 3.4e6) << shared;
+    EXPECT_GT(worstPosition, 0.0) << "the forms were not used";
+    EXPECT_LE(worstMatrix, 1e-15) << shared;
+    // Beyond the grid (extrapolating) both take the weights: the same bits.
+    for (double t : {positionGrid.t0 - 0.5, last + 0.5}) {
+      double c[3], q[4], r[9], fc[3], fq[4], fr[9];
+      interpolatePose(weights, t, c, q, r);
+      interpolatePose(forms, t, fc, fq, fr);
+      for (int i = 0; i < 3; ++i) EXPECT_TRUE(sameBits(c[i], fc[i])) << t;
+    }
+  }
 }
 
 TEST(PoseBatch, BodyLooksGiveTheScalarBitsUnderEveryTarget) {

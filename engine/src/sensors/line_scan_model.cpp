@@ -75,6 +75,17 @@ LineScanModel::LineScanModel(LineScanState state)
   quatGrid_ = makeGrid(state_.quatsXyzw.size(), 4, state_.t0QuatS, state_.dtQuatS, "quaternions");
   sharedStencil_ = positionGrid_.nodes == quatGrid_.nodes && positionGrid_.t0 == quatGrid_.t0 &&
                    positionGrid_.dt == quatGrid_.dt;
+  auto forms = std::make_shared<PoseForms>();
+  if (positionGrid_.nodes >= 2 && quatGrid_.nodes >= 2) {
+    forms->positions = PowerFormTable(positionGrid_.nodes, state_.positionsM.data(), 3,
+                                      positionGrid_.orderLimit, 0, positionGrid_.nodes - 1);
+    forms->quats = PowerFormTable(quatGrid_.nodes, state_.quatsXyzw.data(), 4,
+                                  quatGrid_.orderLimit, 0, quatGrid_.nodes - 1);
+    if (!forms->positions.wholeAndUsable() || !forms->quats.wholeAndUsable()) {
+      forms = std::make_shared<PoseForms>();  // both or neither: the Lagrange weights
+    }
+  }
+  poseForms_ = std::move(forms);
   if (!affine_.focalFromPixelDefined) badState("the focal-plane-to-pixel map is singular");
   buildTables();
   poseTable_ = std::make_shared<const line_scan::PoseTable>(

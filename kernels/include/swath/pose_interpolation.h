@@ -3,6 +3,8 @@
 /// it (USGSCSM's lagrangeInterp rule on positions and on quaternions, then the quaternion's
 /// matrix): the scalar face of pose_batch.h, which computes the same operations on lanes.
 
+#include <swath/power_form_table.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -138,13 +140,30 @@ inline void matrixFromQuat(const double q[4], double r[9]) {
 
 /// A pose ephemeris: positions (3 values a node) and quaternions (x, y, z, w) on their grids.
 /// `sharedStencil`: the quaternions take the positions' stencil (same nodes, t0 and dt).
+/// `positionForms`, `quatForms`: each grid's power forms (power_form_table.h: a whole, usable
+/// table's data()), both or neither; a time inside a grid then takes that grid's polynomial in
+/// powers of tau instead of the Lagrange weights (the same polynomial, to a few ulps, at about
+/// half the operations), one outside it (extrapolating) the weights.
 struct PoseEphemeris {
   LagrangeGrid positionGrid;
   const double* positions = nullptr;
   LagrangeGrid quatGrid;
   const double* quats = nullptr;
   bool sharedStencil = false;
+  const double* positionForms = nullptr;
+  const double* quatForms = nullptr;
 };
+
+/// Where `time` lies inside grid g (0 <= (time - t0) / dt <= nodes - 1) and g has power
+/// forms: its value there (four columns) into `out`, true; else false.
+inline bool powerFormAt(const LagrangeGrid& g, const double* forms, double time, double out[4]) {
+  if (forms == nullptr) return false;
+  const double f = (time - g.t0) / g.dt;
+  if (!(f >= 0.0 && f <= static_cast<double>(g.nodes - 1))) return false;
+  const int index = clampedIndex(f, g.nodes - 2);
+  evaluatePowerForm(forms + kPowerFormDoubles * static_cast<std::size_t>(index), f - index, out);
+  return true;
+}
 
 /// The interpolated position c, quaternion q and body-from-sensor matrix r (row-major, from q)
 /// at `time`; all quiet NaN (one bit pattern) at a NaN or infinite time, whose weights would
@@ -158,12 +177,21 @@ inline void interpolatePose(const PoseEphemeris& e, double time, double c[3], do
     std::fill_n(r, 9, kNaN);
     return;
   }
-  const Stencil sp = stencilAt(e.positionGrid, time);
-  combine<3>(sp, e.positions, c);
-  if (e.sharedStencil) {
-    combine<4>(sp, e.quats, q);
+  double c4[4];
+  Stencil sp;
+  const bool positionsByForms = powerFormAt(e.positionGrid, e.positionForms, time, c4);
+  if (positionsByForms) {
+    std::copy_n(c4, 3, c);
   } else {
-    combine<4>(stencilAt(e.quatGrid, time), e.quats, q);
+    sp = stencilAt(e.positionGrid, time);
+    combine<3>(sp, e.positions, c);
+  }
+  if (!powerFormAt(e.quatGrid, e.quatForms, time, q)) {
+    if (!e.sharedStencil) {
+      combine<4>(stencilAt(e.quatGrid, time), e.quats, q);
+    } else {
+      combine<4>(positionsByForms ? stencilAt(e.positionGrid, time) : sp, e.quats, q);
+    }
   }
   matrixFromQuat(q, r);
 }

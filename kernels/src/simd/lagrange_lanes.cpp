@@ -1,5 +1,5 @@
 // Lagrange interpolation of an equally spaced ephemeris (lagrange.h) as SIMD lanes. Each
-// interval's polynomial is rewritten in powers of tau (lagrange_power_table.h: a table of every
+// interval's polynomial is rewritten in powers of tau (power_form_table.h: a table of every
 // interval, which the thread keeps for its next batch over the same samples; for a batch with
 // fewer points than intervals, a table of those its times fall in, or each point's own); then
 // per vector of times: each lane's fractional index,
@@ -20,15 +20,18 @@
 
 #include <swath/batch_status.h>
 #include <swath/lagrange.h>
+#include <swath/power_form_table.h>
 #include <swath/simd_target.h>
 
-#include "lagrange_power_table.h"
+#include "lagrange_power_form.h"
+#include "thread_memo.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <span>
 #include <vector>
 
 HWY_BEFORE_NAMESPACE();
@@ -40,8 +43,8 @@ inline constexpr std::size_t kRowLanes = hn::MaxLanes(D4());
 inline constexpr std::size_t kRowParts = 4 / kRowLanes;
 static_assert(kRowParts * kRowLanes == 4);
 
-inline constexpr std::size_t kFormDoubles = kLagrangeFormDoubles;
-static_assert(kLagrangeRowStride == 4);
+inline constexpr std::size_t kFormDoubles = kPowerFormDoubles;
+static_assert(kPowerFormRowStride == 4);
 
 /// sum_j weight[j] * sample (first + j), in increasing j, for one point's `used` samples.
 HWY_INLINE void CombineOne(const double* weight, std::size_t weightStride, int used,
@@ -98,21 +101,21 @@ HWY_INLINE void EvaluateVector(const double* const* form,
 }
 
 /// The power forms of the intervals a batch's times fall in: the thread's table of every
-/// interval when the batch has at least as many points (wholeLagrangePowerTable, given by the
+/// interval when the batch has at least as many points (wholePowerFormTable, given by the
 /// caller), else a table of the intervals [first, first + count) when it has at least as many
 /// points as those, else each point's own, computed as it comes (the same function every way,
 /// so the same bits whatever the slicing).
 class PowerForms {
  public:
-  PowerForms(const EphemerisSamples& e, const LagrangePowerTable* whole, int first, int count,
+  PowerForms(const EphemerisSamples& e, const PowerFormTable* whole, int first, int count,
              std::size_t points)
       : e_(e), table_(whole) {
     if (table_ != nullptr || count <= 0 || static_cast<std::size_t>(count) > points) return;
-    local_ = LagrangePowerTable(e.count, e.values, e.orderLimit, first, count);
+    local_ = PowerFormTable(e.count, e.values, 3, e.orderLimit, first, count);
     table_ = &local_;
   }
 
-  /// A table of every interval, each usable (LagrangePowerTable::wholeAndUsable).
+  /// A table of every interval, each usable (PowerFormTable::wholeAndUsable).
   bool whole() const { return table_ != nullptr && table_->wholeAndUsable(); }
   const double* table() const { return table_ != nullptr ? table_->data() : nullptr; }
 
@@ -120,7 +123,7 @@ class PowerForms {
   /// holds it when there is no table.
   const double* at(int index, double* scratch) const {
     if (table_ == nullptr) {
-      return lagrangePowerFormRows(e_.count, e_.values, index, e_.orderLimit, scratch) ? scratch
+      return lagrangePowerFormRows(e_.count, e_.values, 3, index, e_.orderLimit, scratch) ? scratch
                                                                                       : nullptr;
     }
     return table_->at(index);
@@ -128,8 +131,8 @@ class PowerForms {
 
  private:
   const EphemerisSamples& e_;
-  const LagrangePowerTable* table_;
-  LagrangePowerTable local_;
+  const PowerFormTable* table_;
+  PowerFormTable local_;
 };
 
 /// The intervals [first, last] that the batch's finite times fall in (first > last if none).
@@ -220,7 +223,7 @@ HWY_INLINE void EvaluateBlock(const double* const* form, const double (*power)[k
 /// The whole batch at one order limit (a template parameter, so that the polynomials unroll
 /// and stay in registers).
 template <int Order>
-HWY_INLINE void LagrangeAtOrder(const EphemerisSamples& e, const LagrangePowerTable* wholeTable,
+HWY_INLINE void LagrangeAtOrder(const EphemerisSamples& e, const PowerFormTable* wholeTable,
                                 const double* HWY_RESTRICT times,
                                 double* HWY_RESTRICT x, double* HWY_RESTRICT y,
                                 double* HWY_RESTRICT z, PointStatus* HWY_RESTRICT status,
@@ -388,7 +391,7 @@ HWY_INLINE void LagrangeAtOrder(const EphemerisSamples& e, const LagrangePowerTa
   for (; i < n; i += lanes) oneVector(i, std::min(lanes, n - i));
 }
 
-void LagrangeInterp3(const EphemerisSamples& e, const LagrangePowerTable* whole,
+void LagrangeInterp3(const EphemerisSamples& e, const PowerFormTable* whole,
                      const double* HWY_RESTRICT times,
                      double* HWY_RESTRICT x, double* HWY_RESTRICT y, double* HWY_RESTRICT z,
                      PointStatus* HWY_RESTRICT status, std::size_t n) {
@@ -408,15 +411,32 @@ namespace swath::simd {
 
 HWY_EXPORT(LagrangeInterp3);
 
+namespace {
+
+/// The table of every interval of the samples, kept by the calling thread for its next batch
+/// over equal samples (thread_memo.h), or built into `unkept` where too large to keep.
+const PowerFormTable& WholePowerFormTable(const EphemerisSamples& e, PowerFormTable& unkept) {
+  thread_local ThreadMemo<PowerFormTable> memo;
+  const double order = e.orderLimit;
+  const std::size_t intervals = static_cast<std::size_t>(e.count - 1);
+  const std::span<const double> values(e.values, 3 * static_cast<std::size_t>(e.count));
+  return memo.get({values, std::span(&order, 1)}, intervals * (kPowerFormDoubles + 1), unkept,
+                  [&](PowerFormTable& table) {
+                    table = PowerFormTable(e.count, e.values, 3, e.orderLimit, 0, e.count - 1);
+                  });
+}
+
+}  // namespace
+
 void lagrangeInterp3(const EphemerisSamples& e, const double* times, double* x, double* y,
                      double* z, PointStatus* status, std::size_t n) {
   applySimdEnvironment();
   // A batch of at least as many points as intervals reads every interval's form from this
   // thread's table, built once for its slices over the same samples.
-  LagrangePowerTable unkept;
-  const LagrangePowerTable* whole =
+  PowerFormTable unkept;
+  const PowerFormTable* whole =
       n >= static_cast<std::size_t>(e.count - 1)
-          ? &wholeLagrangePowerTable(e.count, e.values, e.orderLimit, unkept)
+          ? &WholePowerFormTable(e, unkept)
           : nullptr;
   HWY_DYNAMIC_DISPATCH(LagrangeInterp3)(e, whole, times, x, y, z, status, n);
 }

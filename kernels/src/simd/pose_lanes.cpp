@@ -1,6 +1,8 @@
-// The pose of pose_interpolation.h as SIMD lanes across points: each lane's Lagrange stencil
-// (order 8, and 6, 4, 2 near the grid's ends: the same products in the same order), the nodes'
-// values loaded as rows and transposed, the quaternion's matrix, and the look of a
+// The pose of pose_interpolation.h as SIMD lanes across points: each lane's interval
+// polynomials in powers of tau where the ephemeris has them (its rows by point, then
+// de-interleaved), else its Lagrange stencil (order 8, and 6, 4, 2 near the grid's ends: the
+// same products in the same order), the nodes' values loaded as rows and transposed; the
+// quaternion's matrix, and the look of a
 // focal-plane point through each lane's matrix. No FMA (as every lane file), so every target
 // gives the scalar face's bits. Grids of fewer than eight nodes or that cap the order, and
 // vectors with a non-finite time, take the scalar face.
@@ -356,6 +358,99 @@ HWY_INLINE void MatrixFromQuat(Dd d, const Vd q[4], Vd r[9]) {
   r[8] = hn::Mul(hn::Add(hn::Add(hn::Sub(hn::Neg(xx), yy), zz), ww), inv);
 }
 
+// A row of a power form (power_form_table.h): one vector of four on AVX2 and wider, two on
+// 128 bits, four on the scalar target.
+using D4 = hn::CappedTag<double, 4>;
+inline constexpr std::size_t kRowLanes = hn::MaxLanes(D4());
+inline constexpr std::size_t kRowParts = 4 / kRowLanes;
+static_assert(kRowParts * kRowLanes == 4 && kPowerFormRowStride == 4);
+
+/// evaluatePowerForm's columns [k * kRowLanes, (k + 1) * kRowLanes) of `rows` at tau: its
+/// operations in its order.
+HWY_INLINE hn::Vec<D4> PowerFormPart(const double* rows, hn::Vec<D4> t, hn::Vec<D4> t2,
+                                     hn::Vec<D4> t4) {
+  const D4 d4;
+  const auto pair = [&](std::size_t m) {
+    return hn::Add(hn::LoadU(d4, rows + 4 * m), hn::Mul(hn::LoadU(d4, rows + 4 * m + 4), t));
+  };
+  const auto low = hn::Add(pair(0), hn::Mul(pair(2), t2));
+  const auto high = hn::Add(pair(4), hn::Mul(pair(6), t2));
+  return hn::Add(low, hn::Mul(high, t4));
+}
+
+/// Each lane's interval of grid g and its tau, for times inside the grid (powerFormAt's).
+struct FormStencil {
+  HWY_ALIGN std::int64_t offset[kMaxLanes];  // doubles from the table's start
+  HWY_ALIGN double tau[3][kMaxLanes];         // tau, tau^2, tau^4
+};
+
+/// powerFormAt's interval and tau on every lane; false unless every lane lies inside g.
+HWY_INLINE bool FormStencilAt(Dd d, const LagrangeGrid& g, Vd time, FormStencil& s) {
+  const Vd f = hn::Div(hn::Sub(time, hn::Set(d, g.t0)), hn::Set(d, g.dt));
+  const auto inside = hn::And(hn::Ge(f, hn::Zero(d)),
+                              hn::Le(f, hn::Set(d, static_cast<double>(g.nodes - 1))));
+  if (!hn::AllTrue(d, inside)) return false;
+  const Vd top = hn::Set(d, static_cast<double>(g.nodes - 2));
+  const Vd index = hn::Trunc(hn::IfThenElse(hn::Lt(f, top), f, top));  // clampedIndex
+  const Vd tau = hn::Sub(f, index);
+  const Vd tau2 = hn::Mul(tau, tau);
+  hn::Store(tau, d, s.tau[0]);
+  hn::Store(tau2, d, s.tau[1]);
+  hn::Store(hn::Mul(tau2, tau2), d, s.tau[2]);
+  // The index's bits plus 2^52's, less 2^52's, are the index (a whole number below 2^52 sits
+  // in the mantissa's low bits): AVX2 has no conversion of doubles to 64-bit integers.
+  const hn::RebindToSigned<Dd> di;
+  const Vd twoTo52 = hn::Set(d, 0x1p52);
+  const auto whole = hn::Sub(hn::BitCast(di, hn::Add(index, twoTo52)), hn::BitCast(di, twoTo52));
+  static_assert(kPowerFormDoubles == 32);
+  hn::Store(hn::ShiftLeft<5>(whole), di, s.offset);
+  return true;
+}
+
+/// Each lane's value of a grid's forms at its stencil, four columns, by points: results in
+/// rows of four (one point each) de-interleaved into one vector a column. On four lanes
+/// (AVX2: a row is one vector) the rows go by a transpose in registers; elsewhere through
+/// memory.
+/// (A template, so that the branch for the other widths is discarded.)
+template <class D>
+HWY_INLINE void FormsAt(D d, const double* forms, const FormStencil& s, hn::Vec<D> out[4]) {
+  const D4 d4;
+#if HWY_TARGET != HWY_SCALAR
+  if constexpr (hn::MaxLanes(D()) == 4 && kRowParts == 1) {
+    const auto row = [&](std::size_t p) {
+      return PowerFormPart(forms + s.offset[p], hn::Set(d4, s.tau[0][p]),
+                           hn::Set(d4, s.tau[1][p]), hn::Set(d4, s.tau[2][p]));
+    };
+    Transpose4(d, row(0), row(1), row(2), row(3), out);
+    return;
+  }
+#endif
+  HWY_ALIGN double result[kMaxLanes][4];
+  for (std::size_t p = 0; p < hn::Lanes(d); ++p) {
+    const double* rows = forms + s.offset[p];
+    const auto t = hn::Set(d4, s.tau[0][p]);
+    const auto t2 = hn::Set(d4, s.tau[1][p]);
+    const auto t4 = hn::Set(d4, s.tau[2][p]);
+    for (std::size_t k = 0; k < kRowParts; ++k) {
+      hn::Store(PowerFormPart(rows + k * kRowLanes, t, t2, t4), d4, result[p] + k * kRowLanes);
+    }
+  }
+  hn::LoadInterleaved4(d, &result[0][0], out[0], out[1], out[2], out[3]);
+}
+
+/// A vector of poses from the grids' power forms; false (nothing computed) unless every lane
+/// lies inside both grids.
+HWY_INLINE bool PoseFromForms(Dd d, const PoseEphemeris& e, Vd time, Vd c[3], Vd q[4]) {
+  FormStencil sp, ownQuatStencil;
+  if (!FormStencilAt(d, e.positionGrid, time, sp)) return false;
+  if (!e.sharedStencil && !FormStencilAt(d, e.quatGrid, time, ownQuatStencil)) return false;
+  Vd c4[4];
+  FormsAt(d, e.positionForms, sp, c4);
+  for (int k = 0; k < 3; ++k) c[k] = c4[k];
+  FormsAt(d, e.quatForms, e.sharedStencil ? sp : ownQuatStencil, q);
+  return true;
+}
+
 void InterpolatePoses(const PoseEphemeris& e, const double* HWY_RESTRICT times,
                       const PosesOut& out, std::size_t n) {
   const Dd d;
@@ -392,6 +487,22 @@ void InterpolatePoses(const PoseEphemeris& e, const double* HWY_RESTRICT times,
       for (int j = 0; j < 9; ++j) hn::StoreU(hn::Set(d, out.r[j][i - 1]), d, out.r[j] + i);
       if (keepQuats) {
         for (int j = 0; j < 4; ++j) hn::StoreU(hn::Set(d, out.q[j][i - 1]), d, out.q[j] + i);
+      }
+      continue;
+    }
+    if (e.positionForms != nullptr && e.quatForms != nullptr) {
+      // Every lane inside both grids by their forms; a vector with a lane outside either (or
+      // a non-finite time), point by point as the scalar face decides.
+      Vd c[3], q[4], r[9];
+      if (!PoseFromForms(d, e, t, c, q)) {
+        for (std::size_t k = i; k < i + lanes; ++k) scalarAt(k);
+        continue;
+      }
+      MatrixFromQuat(d, q, r);
+      for (int k = 0; k < 3; ++k) hn::StoreU(c[k], d, out.c[k] + i);
+      for (int j = 0; j < 9; ++j) hn::StoreU(r[j], d, out.r[j] + i);
+      if (keepQuats) {
+        for (int j = 0; j < 4; ++j) hn::StoreU(q[j], d, out.q[j] + i);
       }
       continue;
     }

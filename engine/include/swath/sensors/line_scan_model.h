@@ -186,8 +186,11 @@ class LineScanModel {
   bool sharedStencil() const { return sharedStencil_; }
   /// The positions and attitudes with their grids, as the pose kernels read them.
   PoseEphemeris poseEphemeris() const {
-    return {positionGrid_, state_.positionsM.data(), quatGrid_, state_.quatsXyzw.data(),
-            sharedStencil_};
+    PoseEphemeris e{positionGrid_, state_.positionsM.data(), quatGrid_, state_.quatsXyzw.data(),
+                    sharedStencil_};
+    e.positionForms = poseForms_->positions.data();
+    e.quatForms = poseForms_->quats.data();
+    return e;
   }
   const FocalPlaneAffine& focalPlane() const { return affine_; }
   const DistortionModel& distortion() const { return distortion_; }
@@ -213,7 +216,13 @@ class LineScanModel {
   FocalPlaneAffine affine_;
   DistortionModel distortion_;
   Tables tables_;
-  /// Shared by copies: it depends on the state only, which a model never changes.
+  /// The pose grids' interval polynomials in powers of tau (kernels' power_form_table.h), or
+  /// two empty tables where a node's value is too large or not finite for them.
+  struct PoseForms {
+    PowerFormTable positions, quats;
+  };
+  /// Shared by copies: they depend on the state only, which a model never changes.
+  std::shared_ptr<const PoseForms> poseForms_;
   std::shared_ptr<const line_scan::PoseTable> poseTable_;
   double exactCurvature_ = 0.0;
 };
