@@ -58,7 +58,9 @@ void run(const OrthoArgs& a) {
   refuseDemOfAnotherBody(a.dem, model);
   const Progress progress = a.raster.progress();
   Executor executor = a.raster.executor();  // sets the block cache before any raster is read
-  const DemSurface dem = DemSurface::fromFile(a.dem, progress.scaled(0.0, 0.1));
+  // ortho reads heights and needs no bounds on them: the DEM is decoded once, by tiles.
+  const DemSurface dem =
+      DemSurface::fromFile(a.dem, progress.scaled(0.0, 0.1), DemOpening::heightsOnly);
   OrthoSummary r;
   try {
     r = writeOrthoimage(model, a.image, dem, a.out, options, executor, progress.scaled(0.1, 1.0));

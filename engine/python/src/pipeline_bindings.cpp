@@ -205,7 +205,8 @@ py::dict ortho(const py::handle& isd, const py::handle& imageArgument, const py:
   PythonProgress progress(std::move(progressCallback));
   const OrthoSummary r = runReleased(progress, [&] {
     const Progress p = progress.progress();
-    const DemSurface dem = DemSurface::fromFile(demPath, p.scaled(0.0, 0.1));
+    const DemSurface dem =
+        DemSurface::fromFile(demPath, p.scaled(0.0, 0.1), DemOpening::heightsOnly);
     return writeOrthoimage(model.model, image, dem, out, options, executor, p.scaled(0.1, 1.0));
   });
   py::dict d;

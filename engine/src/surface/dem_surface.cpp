@@ -261,7 +261,8 @@ struct DemSurface::Tiles {
   }
 };
 
-DemSurface DemSurface::fromFile(const std::filesystem::path& path, const Progress& progress) {
+DemSurface DemSurface::fromFile(const std::filesystem::path& path, const Progress& progress,
+                                DemOpening opening) {
   constexpr const char* kFunction = "DemSurface::fromFile";
   RasterReader reader(path, SrsRequirement::required);
   const std::string name = path.string();
@@ -289,6 +290,9 @@ DemSurface DemSurface::fromFile(const std::filesystem::path& path, const Progres
   tiles->tilesAcross = (grid.width + kTileSize - 1) / kTileSize;
   tiles->tileCount = tiles->tilesAcross * ((grid.height + kTileSize - 1) / kTileSize);
 
+  if (opening == DemOpening::heightsOnly) {
+    return DemSurface(std::move(grid), path, std::move(tiles));
+  }
   // The range of heights and the steepest step, which the ray-DEM intersection brackets and
   // paces its rays with.
   const int rowsPerRead = static_cast<int>(std::clamp<std::size_t>(
@@ -332,9 +336,19 @@ void DemSurface::takeStatistics(HeightStatistics& statistics) {
   nodataNear_ = statistics.dilated(statistics.blockHasNodata);
   stepBlocksAcross_ = statistics.blocksAcross;
   stepBlocksDown_ = statistics.blocksDown;
+  hasStatistics_ = true;
+}
+
+void DemSurface::throwNoStatistics() const {
+  throw Error(Error::INVALID_USE,
+              "DEM " + source_.string() +
+                  " was opened for its heights only: its range of heights and slopes were not "
+                  "read",
+              "DemSurface");
 }
 
 double DemSurface::neighbourStepNearM(double line, double sample) const {
+  if (!hasStatistics_) throwNoStatistics();
   if (!(line >= 0.0 && line < grid_.height && sample >= 0.0 && sample < grid_.width)) {
     return largestNeighbourStepM_;
   }
@@ -346,6 +360,7 @@ double DemSurface::neighbourStepNearM(double line, double sample) const {
 }
 
 bool DemSurface::nodataNear(double line, double sample) const {
+  if (!hasStatistics_) throwNoStatistics();
   if (!(line >= 0.0 && line < grid_.height && sample >= 0.0 && sample < grid_.width)) {
     return true;
   }

@@ -12,6 +12,7 @@
 #include "scratch.h"
 
 #include <cmath>
+#include <functional>
 #include <random>
 #include <thread>
 #include <utility>
@@ -202,6 +203,47 @@ TEST(DemSurface, AFileReadByTilesGivesTheHeightsOfTheWholeDemInMemory) {
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(e.getMessage().find("tiled.tif"), std::string::npos) << e.getMessage();
+  }
+}
+
+TEST(DemSurface, AFileOpenedForHeightsOnlyGivesTheSameHeightsAndNoStatistics) {
+  const TiledDem d = writeTiledDem("heights_only.tif", 2 * DemSurface::kTileSize + 9,
+                                   DemSurface::kTileSize + 70);
+  const DemSurface file = DemSurface::fromFile(d.path, Progress::quiet(), DemOpening::heightsOnly);
+  const DemSurface memory(d.grid, d.heights);
+  EXPECT_FALSE(file.inMemory());
+  EXPECT_FALSE(file.hasStatistics());
+  EXPECT_TRUE(memory.hasStatistics());
+  EXPECT_TRUE(DemSurface::fromFile(d.path).hasStatistics());
+  DemSurface::Sampler heights = file.sampler();
+  for (const auto& [line, sample] : probePositions(d.grid)) {
+    expectSameHeight(heights.heightAtPixel(line, sample), memory.heightAtPixel(line, sample),
+                     line, sample);
+  }
+  const RasterWindow window{100, 30, 300, 250};
+  std::vector<float> a(window.pixelCount()), b(window.pixelCount());
+  file.readHeights(window, a);
+  memory.readHeights(window, b);
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (std::isnan(b[k])) {
+      EXPECT_TRUE(std::isnan(a[k])) << k;
+    } else {
+      EXPECT_EQ(a[k], b[k]) << k;
+    }
+  }
+  // The statistics were never read: asking for them is the caller's mistake, named.
+  for (const auto& ask : std::vector<std::function<double()>>{
+           [&] { return file.minHeightM(); }, [&] { return file.maxHeightM(); },
+           [&] { return file.largestNeighbourStepM(); },
+           [&] { return file.neighbourStepNearM(10.0, 10.0); },
+           [&] { return file.nodataNear(10.0, 10.0) ? 1.0 : 0.0; }}) {
+    try {
+      (void)ask();
+      ADD_FAILURE() << "no throw";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.getError(), Error::INVALID_USE);
+      EXPECT_NE(e.getMessage().find("heights_only.tif"), std::string::npos) << e.getMessage();
+    }
   }
 }
 

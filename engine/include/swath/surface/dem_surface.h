@@ -30,6 +30,18 @@
 
 namespace swath {
 
+/// What DemSurface::fromFile reads at open, besides the DEM's description.
+enum class DemOpening {
+  /// One pass over every height for the range of heights and the slopes (minHeightM to
+  /// nodataNear), which a ray-DEM intersection bounds its search with; it also proves every
+  /// block readable before any output is made.
+  statistics,
+  /// Nothing more: heights are read only as they are asked for, and the statistics' accessors
+  /// throw swath::Error (INVALID_USE). For a reader of heights that needs no bounds (ortho):
+  /// the DEM is then decoded once, not twice.
+  heightsOnly,
+};
+
 class DemSurface {
  public:
   /// Side of the tiles a file-backed DEM is read in, pixels (each tile holds one more row and
@@ -42,14 +54,16 @@ class DemSurface {
   /// Side of the blocks whose steepest neighbour step is kept (neighbourStepNearM), pixels.
   static constexpr int kStepBlockSize = 64;
 
-  /// Opens band 1 of the raster at `path` and reads it through once, by bands of rows, for its
-  /// range of heights (which also proves every block readable); heights are then read again,
-  /// by tiles, as they are asked for. Throws swath::Error (FILE_READ) naming the file when it
-  /// cannot be read, has no SRS or no geotransform, has a rotated geotransform, or an SRS that
-  /// is neither geographic nor projected; later reads that fail (the file changed or went
-  /// away) throw the same, from whichever call needed them.
+  /// Opens band 1 of the raster at `path` and, with DemOpening::statistics, reads it through
+  /// once, by bands of rows, for its range of heights (which also proves every block
+  /// readable); heights are then read again, by tiles, as they are asked for. Throws
+  /// swath::Error (FILE_READ) naming the file when it cannot be read, has no SRS or no
+  /// geotransform, has a rotated geotransform, or an SRS that is neither geographic nor
+  /// projected; later reads that fail (the file changed or went away) throw the same, from
+  /// whichever call needed them.
   static DemSurface fromFile(const std::filesystem::path& path,
-                             const Progress& progress = Progress::quiet());
+                             const Progress& progress = Progress::quiet(),
+                             DemOpening opening = DemOpening::statistics);
 
   /// A DEM already in memory (row-major, top row first). Throws swath::Error (INVALID_USE)
   /// when the sizes disagree or the geotransform is rotated or singular.
@@ -79,12 +93,15 @@ class DemSurface {
   /// centre of the top-left pixel is (0.5, 0.5)).
   double heightAtPixel(double line, double sample) const;
 
+  /// Whether the statistics below are at hand: false only for a DEM opened
+  /// DemOpening::heightsOnly, whose statistics' accessors throw swath::Error (INVALID_USE).
+  bool hasStatistics() const { return hasStatistics_; }
   /// Lowest and highest finite heights; both NaN when the DEM has none.
-  double minHeightM() const { return minHeightM_; }
-  double maxHeightM() const { return maxHeightM_; }
+  double minHeightM() const { return requireStatistics(minHeightM_); }
+  double maxHeightM() const { return requireStatistics(maxHeightM_); }
   /// The largest height difference between two finite neighbouring pixels, across or down
   /// (metres; 0 for a flat DEM): with the pixel size, a bound on the bilinear surface's slope.
-  double largestNeighbourStepM() const { return largestNeighbourStepM_; }
+  double largestNeighbourStepM() const { return requireStatistics(largestNeighbourStepM_); }
   /// The same bound near raster position (line, sample): the largest step between finite
   /// neighbours of which one lies within kStepBlockSize pixels of it (across or down), never
   /// more than largestNeighbourStepM. That figure itself off the raster or for NaN. One cliff
@@ -106,6 +123,11 @@ class DemSurface {
   DemSurface(DemGrid grid, std::filesystem::path source, std::unique_ptr<Tiles> tiles);
   struct HeightStatistics;
   void takeStatistics(HeightStatistics& statistics);
+  double requireStatistics(double value) const {
+    if (!hasStatistics_) throwNoStatistics();
+    return value;
+  }
+  [[noreturn]] void throwNoStatistics() const;
 
   DemGrid grid_;
   std::vector<float> heights_;  // in memory only
@@ -115,6 +137,7 @@ class DemSurface {
   double minHeightM_ = std::numeric_limits<double>::quiet_NaN();
   double maxHeightM_ = std::numeric_limits<double>::quiet_NaN();
   double largestNeighbourStepM_ = 0.0;
+  bool hasStatistics_ = false;
   // Per block of kStepBlockSize pixels, row-major: the largest step of any pair with a pixel
   // in the block or in one of its eight neighbours.
   std::vector<float> nearSteps_;
