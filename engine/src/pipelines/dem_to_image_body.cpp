@@ -58,11 +58,11 @@ MapToBody::MapToBody(const Srs& demSrs, const GeoTransform& gt, int width, int h
 void MapToBody::tile(int x0, int y0, int width, int height, std::span<const double> heightsM,
                      XyzOut out, OgrScratch& scratch) const {
   if (tables_) {
-    std::size_t i = 0;
+    const auto w = static_cast<std::size_t>(width);
     for (int r = 0; r < height; ++r) {
-      for (int c = 0; c < width; ++c, ++i) {
-        bodyFromTables(*tables_, y0 + r, x0 + c, heightsM[i], out.x[i], out.y[i], out.z[i]);
-      }
+      const std::size_t i = static_cast<std::size_t>(r) * w;
+      bodyFromTablesRow(*tables_, y0 + r, x0, w, heightsM.data() + i, out.x.data() + i,
+                        out.y.data() + i, out.z.data() + i);
     }
     return;
   }

@@ -38,6 +38,27 @@ inline void bodyFromTables(const SeparableTables& t, int row, int column, double
   y = u * t.sinLon[c];
 }
 
+/// bodyFromTables for `count` pixels of one row from `column0` on: the row's terms in locals
+/// and the columns' through pointers, the four arrays distinct (__restrict), so that the loop
+/// vectorises (a store through double* could otherwise alias the tables, which would be
+/// re-read at every pixel); the same operations in the same order, so the same bits.
+inline void bodyFromTablesRow(const SeparableTables& t, int row, int column0, std::size_t count,
+                              const double* __restrict heightsM, double* __restrict x,
+                              double* __restrict y, double* __restrict z) {
+  const auto r = static_cast<std::size_t>(row);
+  const double cosLat = t.cosLat[r], sinLat = t.sinLat[r];
+  const double radiusU = t.radiusU[r], radiusZ = t.radiusZ[r];
+  const double* const cosLon = t.cosLon.data() + column0;
+  const double* const sinLon = t.sinLon.data() + column0;
+  for (std::size_t c = 0; c < count; ++c) {
+    const double h = heightsM[c];
+    const double u = cosLat * (radiusU + h);
+    z[c] = sinLat * (radiusZ + h);
+    x[c] = u * cosLon[c];
+    y[c] = u * sinLon[c];
+  }
+}
+
 /// How a pipeline turns a DEM's pixels into body-fixed points. Shared by all threads; each
 /// thread keeps its own OGR transformation (OgrScratch), cloned under the clone mutex.
 class MapToBody {

@@ -6,6 +6,7 @@
 #include "dem_to_image_line_scan.h"
 #include "pipelines/outside_tile.h"
 #include "pipelines/part_output.h"
+#include "pipelines/solved_points.h"
 #include "pipelines/tile_writer.h"
 
 #include <swath/pipelines/orthoimage.h>
@@ -126,20 +127,21 @@ void exactImagePoints(const Plan& p, const Tile& t, Scratch& s) {
   const std::size_t n = t.pixelCount();
   // 3. Body-fixed points.
   if (p.separable) {
+    const auto w = static_cast<std::size_t>(t.width);
     for (int r = 0; r < t.height; ++r) {
-      for (int c = 0; c < t.width; ++c) {
-        const std::size_t i = static_cast<std::size_t>(r) * t.width + c;
-        dem_to_image::bodyFromTables(*p.separable, t.y0 + r, t.x0 + c, s.h[i], s.gx[i], s.gy[i],
-                                     s.gz[i]);
-      }
+      const std::size_t i = static_cast<std::size_t>(r) * w;
+      dem_to_image::bodyFromTablesRow(*p.separable, t.y0 + r, t.x0, w, s.h.data() + i,
+                                      s.gx.data() + i, s.gy.data() + i, s.gz.data() + i);
     }
   } else {
     if (!s.toBody) s.toBody.emplace(p.toBody->clone());
     s.toBody->transform(XyzIn{s.x, s.y, s.h}, XyzOut{s.gx, s.gy, s.gz}, s.status);
   }
   // A model without the line scanner's skipping of marked points sees no point there.
-  for (std::size_t i = 0; i < n; ++i) {
-    if (s.noHeight[i] == pipelines::kOutsideImage) s.gx[i] = kNaN;
+  {
+    const unsigned char* const marks = s.noHeight.data();
+    double* const gx = s.gx.data();
+    for (std::size_t i = 0; i < n; ++i) gx[i] = marks[i] == pipelines::kOutsideImage ? kNaN : gx[i];
   }
   // 4. Image coordinates. A line scanner's through dem2image's fast projector, warm-started
   // along the tile's rows (dem_to_image_line_scan.h): neighbouring ground points are seen by
@@ -156,11 +158,14 @@ BatchSummary orthoTile(const Plan& p, const Tile& t, Scratch& s, TileCounts& cou
   const GeoTransform& gt = p.grid.geoTransform;
   const auto outputWidth = static_cast<std::size_t>(p.grid.width);
 
-  // 1-2. Map coordinates of the pixel centres and the DEM's heights there.
-  for (int r = 0; r < t.height; ++r) {
-    for (int c = 0; c < t.width; ++c) {
-      const std::size_t i = static_cast<std::size_t>(r) * t.width + c;
-      mapFromPixel(gt, t.y0 + r + 0.5, t.x0 + c + 0.5, s.x[i], s.y[i]);
+  // 1-2. Map coordinates of the pixel centres (wanted by OGR's paths only: the separable
+  // tables take rows and columns) and the DEM's heights there.
+  if (!p.separable) {
+    for (int r = 0; r < t.height; ++r) {
+      for (int c = 0; c < t.width; ++c) {
+        const std::size_t i = static_cast<std::size_t>(r) * t.width + c;
+        mapFromPixel(gt, t.y0 + r + 0.5, t.x0 + c + 0.5, s.x[i], s.y[i]);
+      }
     }
   }
   if (p.onDemGrid) {
@@ -179,9 +184,9 @@ BatchSummary orthoTile(const Plan& p, const Tile& t, Scratch& s, TileCounts& cou
 
   {
     // Pointers in locals: a store through unsigned char may alias the vectors' fields.
-    const double* const heights = s.h.data();
-    unsigned char* const missingHeight = s.noHeight.data();
-    for (std::size_t i = 0; i < n; ++i) missingHeight[i] = std::isnan(heights[i]) ? 1 : 0;
+    const double* __restrict const heights = s.h.data();
+    unsigned char* __restrict const missingHeight = s.noHeight.data();
+    for (std::size_t i = 0; i < n; ++i) missingHeight[i] = heights[i] != heights[i] ? 1 : 0;
   }
   // Blocks no image pixel sees (outside_tile.h); the bounded-error mode's cells take a tile
   // whole or nothing.
@@ -198,7 +203,10 @@ BatchSummary orthoTile(const Plan& p, const Tile& t, Scratch& s, TileCounts& cou
                                                 smallest, s.outside);
   }
   std::size_t withHeight = 0;
-  for (std::size_t i = 0; i < n; ++i) withHeight += s.noHeight[i] != 1;
+  {
+    const unsigned char* const marks = s.noHeight.data();
+    for (std::size_t i = 0; i < n; ++i) withHeight += marks[i] != 1 ? 1 : 0;
+  }
   // 3-4. The bounded-error mode on the DEM's grid: body-fixed points and image coordinates
   // together, interpolated on a checked lattice (dem_to_image_approx.h).
   if (skipped == withHeight) {
@@ -221,34 +229,12 @@ BatchSummary orthoTile(const Plan& p, const Tile& t, Scratch& s, TileCounts& cou
 
   // The points that are resampled, and the box of image coordinates they need.
   BatchSummary summary;
-  std::size_t demNodata = 0;
-  double lineMin = std::numeric_limits<double>::infinity(), lineMax = -lineMin;
-  double sampleMin = lineMin, sampleMax = -lineMin;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (std::isnan(s.h[i])) {
-      ++demNodata;
-      s.line[i] = kNaN;
-      continue;
-    }
-    const PointStatus st = s.status[i];
-    ++summary.counts[static_cast<std::size_t>(st)];
-    if (st != PointStatus::ok) {
-      if (summary.firstFailureIndex == BatchSummary::kNoFailure) {
-        summary.firstFailureIndex = (t.y0 + i / t.width) * outputWidth + t.x0 + i % t.width;
-        summary.firstFailureStatus = st;
-      }
-      s.line[i] = kNaN;  // nodata, whatever the model left in the coordinates
-      continue;
-    }
-    const double l = s.line[i], sm = s.sample[i];
-    if (l >= 0.0 && l <= p.lines && sm >= 0.0 && sm <= p.samples) {
-      lineMin = std::min(lineMin, l);
-      lineMax = std::max(lineMax, l);
-      sampleMin = std::min(sampleMin, sm);
-      sampleMax = std::max(sampleMax, sm);
-    }
-  }
+  const std::size_t demNodata = pipelines::keepSolvedPoints(
+      s.h, s.status, s.line, t.x0, t.y0, t.width, outputWidth, summary);
   counts.demNodata += demNodata;
+  const pipelines::ImageBox box = pipelines::imageBoxOf(s.line, s.sample, p.lines, p.samples);
+  const double lineMin = box.lineMin, lineMax = box.lineMax;
+  const double sampleMin = box.sampleMin, sampleMax = box.sampleMax;
 
   // 5. The image's window for those points, and the resampling.
   const IndexRange rows = resampleSupport(p.method, lineMin, lineMax, p.lines);

@@ -28,8 +28,14 @@ constexpr std::size_t kPixelsPerRead = std::size_t{1} << 22;
 /// Nodata and every non-finite height become NaN. GDAL compares a Float32 band's nodata after
 /// conversion to the band's type; so does this.
 void nodataToNaN(std::span<float> heights, std::optional<float> nodata) {
-  for (float& h : heights) {
-    if (!std::isfinite(h) || (nodata && h == *nodata)) h = std::numeric_limits<float>::quiet_NaN();
+  // Branch-free, the nodata test out of the loop, so that it vectorises: |h| <= the largest
+  // float is false for infinities and NaN alike, and h == NaN (no nodata) for every h.
+  const float nd = nodata ? *nodata : std::numeric_limits<float>::quiet_NaN();
+  constexpr float kLargest = std::numeric_limits<float>::max();
+  constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
+  float* const h = heights.data();
+  for (std::size_t i = 0; i < heights.size(); ++i) {
+    h[i] = std::abs(h[i]) <= kLargest && h[i] != nd ? h[i] : kNaNf;
   }
 }
 
