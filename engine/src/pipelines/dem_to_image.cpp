@@ -190,14 +190,15 @@ DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::pa
     s.dem->read(1, window, s.heights);
     // Pointers in locals and no branch a pixel (a store through unsigned char may alias the
     // vectors' fields, which the loop would otherwise re-read at every pixel).
+    // The two tests joined by | rather than ||, so that the compiler makes no branch of them.
     std::size_t noHeight = 0;
     {
-      double* const heights = s.heights.data();
-      unsigned char* const missingHeight = s.noHeight.data();
+      double* __restrict const heights = s.heights.data();
+      unsigned char* __restrict const missingHeight = s.noHeight.data();
       const double nodata = demNodata ? *demNodata : kNaN;  // NaN: no height equals it
       for (std::size_t i = 0; i < n; ++i) {
         const double h = heights[i];
-        const bool missing = std::isnan(h) || h == nodata;
+        const bool missing = (h != h) | (h == nodata);
         missingHeight[i] = missing ? 1 : 0;
         heights[i] = missing ? kNaN : h;
         noHeight += missing ? 1 : 0;
@@ -242,11 +243,14 @@ DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::pa
       counts.skippedOutside += skipped;
     }
 
+    // The image's size and the nodata value in locals: stores through double* could alias
+    // the captured doubles, which would then be re-read at every pixel.
     std::size_t valid = 0, outside = 0, failed = 0;
     const unsigned char* const missingHeight = s.noHeight.data();
     const PointStatus* const pointStatus = s.status.data();
     double* const outLine = s.line.data();
     double* const outSample = s.sample.data();
+    const double imageLines = lines, imageSamples = samples, outNodata = nodataValue;
     for (std::size_t i = 0; i < n; ++i) {
       bool seen = false;
       if (!missingHeight[i]) {
@@ -264,13 +268,13 @@ DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::pa
           }
         } else {
           const double line = outLine[i], sample = outSample[i];
-          seen = line >= 0.0 && line <= lines && sample >= 0.0 && sample <= samples;
+          seen = line >= 0.0 && line <= imageLines && sample >= 0.0 && sample <= imageSamples;
           valid += seen ? 1 : 0;
           outside += seen ? 0 : 1;
         }
       }
-      outLine[i] = seen ? outLine[i] : nodataValue;
-      outSample[i] = seen ? outSample[i] : nodataValue;
+      outLine[i] = seen ? outLine[i] : outNodata;
+      outSample[i] = seen ? outSample[i] : outNodata;
     }
     // Counted here rather than in the loop: a counter in memory incremented pixel after pixel
     // is a chain of dependent loads and stores.
