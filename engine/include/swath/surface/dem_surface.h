@@ -5,11 +5,11 @@
 /// visits the DEM's pixel centres themselves, reads the DEM by blocks instead.
 ///
 /// Two kinds. A DEM built from heights in memory holds them whole. A DEM read from a file
-/// holds only its description and its range of heights: each thread that asks for heights
-/// keeps the last few tiles it needed (kTileSize pixels square, with one pixel of overlap so
-/// that a bilinear cell never straddles two), read through its own GDAL dataset and so through
-/// GDAL's block cache. Memory is a few megabytes a thread plus that cache, whatever the DEM's
-/// size.
+/// holds only its description and (unless opened DemOpening::heightsOnly) its range of heights
+/// and slopes: each thread that asks for heights keeps the last few tiles it needed (kTileSize
+/// pixels square, with one pixel of overlap so that a bilinear cell never straddles two), read
+/// through its own GDAL dataset and so through GDAL's block cache. Memory is a few megabytes a
+/// thread plus that cache, whatever the DEM's size.
 ///
 /// Heights are metres above the DEM SRS's own ellipsoid or sphere. Nodata pixels, and any
 /// non-finite height, are NaN: a height that needs one of them is NaN.
