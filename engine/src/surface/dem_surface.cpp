@@ -28,8 +28,14 @@ constexpr std::size_t kPixelsPerRead = std::size_t{1} << 22;
 /// Nodata and every non-finite height become NaN. GDAL compares a Float32 band's nodata after
 /// conversion to the band's type; so does this.
 void nodataToNaN(std::span<float> heights, std::optional<float> nodata) {
-  for (float& h : heights) {
-    if (!std::isfinite(h) || (nodata && h == *nodata)) h = std::numeric_limits<float>::quiet_NaN();
+  // Branch-free, the nodata test out of the loop, so that it vectorises: |h| <= the largest
+  // float is false for infinities and NaN alike, and h == NaN (no nodata) for every h.
+  const float nd = nodata ? *nodata : std::numeric_limits<float>::quiet_NaN();
+  constexpr float kLargest = std::numeric_limits<float>::max();
+  constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
+  float* const h = heights.data();
+  for (std::size_t i = 0; i < heights.size(); ++i) {
+    h[i] = std::abs(h[i]) <= kLargest && h[i] != nd ? h[i] : kNaNf;
   }
 }
 
@@ -261,7 +267,8 @@ struct DemSurface::Tiles {
   }
 };
 
-DemSurface DemSurface::fromFile(const std::filesystem::path& path, const Progress& progress) {
+DemSurface DemSurface::fromFile(const std::filesystem::path& path, const Progress& progress,
+                                DemOpening opening) {
   constexpr const char* kFunction = "DemSurface::fromFile";
   RasterReader reader(path, SrsRequirement::required);
   const std::string name = path.string();
@@ -289,6 +296,9 @@ DemSurface DemSurface::fromFile(const std::filesystem::path& path, const Progres
   tiles->tilesAcross = (grid.width + kTileSize - 1) / kTileSize;
   tiles->tileCount = tiles->tilesAcross * ((grid.height + kTileSize - 1) / kTileSize);
 
+  if (opening == DemOpening::heightsOnly) {
+    return DemSurface(std::move(grid), path, std::move(tiles));
+  }
   // The range of heights and the steepest step, which the ray-DEM intersection brackets and
   // paces its rays with.
   const int rowsPerRead = static_cast<int>(std::clamp<std::size_t>(
@@ -332,9 +342,19 @@ void DemSurface::takeStatistics(HeightStatistics& statistics) {
   nodataNear_ = statistics.dilated(statistics.blockHasNodata);
   stepBlocksAcross_ = statistics.blocksAcross;
   stepBlocksDown_ = statistics.blocksDown;
+  hasStatistics_ = true;
+}
+
+void DemSurface::throwNoStatistics() const {
+  throw Error(Error::INVALID_USE,
+              "DEM " + source_.string() +
+                  " was opened for its heights only: its range of heights and slopes were not "
+                  "read",
+              "DemSurface");
 }
 
 double DemSurface::neighbourStepNearM(double line, double sample) const {
+  if (!hasStatistics_) throwNoStatistics();
   if (!(line >= 0.0 && line < grid_.height && sample >= 0.0 && sample < grid_.width)) {
     return largestNeighbourStepM_;
   }
@@ -346,6 +366,7 @@ double DemSurface::neighbourStepNearM(double line, double sample) const {
 }
 
 bool DemSurface::nodataNear(double line, double sample) const {
+  if (!hasStatistics_) throwNoStatistics();
   if (!(line >= 0.0 && line < grid_.height && sample >= 0.0 && sample < grid_.width)) {
     return true;
   }
