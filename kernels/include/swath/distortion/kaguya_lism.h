@@ -35,6 +35,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <string_view>
 
@@ -63,12 +64,46 @@ struct KaguyaLism {
     double by, b0, b1, b2, b3;
     /// distortStart covers |u - (a0 + bx, b0 + by)| < startRadiusMm.
     double startRadiusMm;
+    /// 2 L, L a bound of |h''| over the radii the start's Newton step can reach
+    /// (startProofBound); infinity: nothing is proved.
+    double twiceCurvature;
+    /// roundingFloor of the largest such radius: what r1's rounding may add to its error.
+    double proofRounding;
   };
 
   static Params params(std::span<const double> c, double /*focalLengthMm*/) {
-    Params p{c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8], c[9], 0.0};
+    Params p{c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8], c[9], 0.0, 0.0, 0.0};
     p.startRadiusMm = startRadius(p);
+    startProofBound(p);
     return p;
+  }
+
+  /// Fills twiceCurvature and proofRounding. With v = w - r B(r), Bt = B + r B' and
+  /// C = 2 B' + r B'', h'' = 2 |Bt|^2 - 2 v . C - 2, so |h''| <= 2 + 2 |Bt|^2 + 2 |v| |C|; each
+  /// term is bounded by its coefficients' magnitudes at the radius R, |v| by R (1 + |B|). R
+  /// must hold the step's interval [r0 - 2 eta, r0 + 2 eta]: with rho < startRadiusMm,
+  /// r0 <= rho (1 + |B|), and Kantorovich's condition (below) keeps eta <= |h'(r0)| / (2 L),
+  /// |h'(r0)| <= 2 r0 + 2 |v| |Bt|. R = 2.5 startRadiusMm, checked against that reach.
+  static void startProofBound(Params& p) {
+    p.twiceCurvature = std::numeric_limits<double>::infinity();
+    if (!(p.startRadiusMm > 0.0)) return;
+    const double reach = 2.5 * p.startRadiusMm;
+    auto majorant = [reach](double c0, double c1, double c2) {
+      return std::abs(c0) + reach * (std::abs(c1) + reach * std::abs(c2));
+    };
+    const double b = std::hypot(majorant(p.a1, p.a2, p.a3), majorant(p.b1, p.b2, p.b3));
+    const double bt =
+        std::hypot(majorant(p.a1, 2.0 * p.a2, 3.0 * p.a3), majorant(p.b1, 2.0 * p.b2, 3.0 * p.b3));
+    const double c = std::hypot(majorant(2.0 * p.a2, 6.0 * p.a3, 0.0),
+                                majorant(2.0 * p.b2, 6.0 * p.b3, 0.0));
+    const double v = reach * (1.0 + b);
+    // 1 % above the bound, for its own rounding.
+    const double curvature = 1.01 * (2.0 + 2.0 * bt * bt + 2.0 * v * c);
+    const double r0 = p.startRadiusMm * (1.0 + b);
+    const double slope = 2.0 * r0 + 2.0 * (p.startRadiusMm + r0 * b) * bt;
+    if (!(r0 + slope / curvature <= reach)) return;
+    p.twiceCurvature = 2.0 * curvature;
+    p.proofRounding = roundingFloor(reach);
   }
 
   /// kappa of the file comment at radius r.
@@ -103,7 +138,13 @@ struct KaguyaLism {
   /// The Newton step h(r) / h'(r) of the file comment at radius r (0 where h' >= 0: only at
   /// the centre, where r = 0 is already the root).
   template <class T>
-  static T radiusStep(const Params& p, const T& wx, const T& wy, const T& r) {
+  struct RadiusStep {
+    T step;   ///< h(r) / h'(r), 0 where h' >= 0
+    T slope;  ///< h'(r)
+  };
+
+  template <class T>
+  static RadiusStep<T> radiusNewton(const Params& p, const T& wx, const T& wy, const T& r) {
     const T bx = p.a1 + r * (p.a2 + r * p.a3);
     const T by = p.b1 + r * (p.b2 + r * p.b3);
     const T vx = wx - r * bx;
@@ -113,15 +154,40 @@ struct KaguyaLism {
                             vy * (by + r * (p.b2 + 2.0 * p.b3 * r))) -
                     2.0 * r;
     // h' = -2 r (1 + O(kappa)) < 0 but at the centre.
-    return select(slope < 0.0, T(h / slope), splat<T>(0.0));
+    return {select(slope < 0.0, T(h / slope), splat<T>(0.0)), slope};
   }
 
-  /// r1 of the file comment: r0 = |w| - w . B(|w|), then one Newton step on h.
+  template <class T>
+  static T radiusStep(const Params& p, const T& wx, const T& wy, const T& r) {
+    return radiusNewton(p, wx, wy, r).step;
+  }
+
+  /// r0 = |w| - w . B(|w|) of the file comment.
+  template <class T>
+  static T firstOrderRadius(const Params& p, const T& wx, const T& wy, const T& rho) {
+    return rho - (wx * (p.a1 + rho * (p.a2 + rho * p.a3)) +
+                  wy * (p.b1 + rho * (p.b2 + rho * p.b3)));
+  }
+
+  /// r1 of the file comment: r0, then one Newton step on h.
   template <class T>
   static T startRadiusOf(const Params& p, const T& wx, const T& wy, const T& rho) {
-    const T r0 = rho - (wx * (p.a1 + rho * (p.a2 + rho * p.a3)) +
-                        wy * (p.b1 + rho * (p.b2 + rho * p.b3)));
+    const T r0 = firstOrderRadius(p, wx, wy, rho);
     return r0 - radiusStep(p, wx, wy, r0);
+  }
+
+  /// Lanes whose r1 = r0 - step is proved within `precision` of the root by Kantorovich's
+  /// theorem for that step: with eta = |step|, beta = 1 / |h'(r0)| and L >= |h''| on
+  /// [r0 - 2 eta, r0 + 2 eta], beta L eta <= 1/2 puts the root there and r1 within
+  /// 2 beta L eta^2 of it (newton_solver.h's NewtonBound, in one dimension); r1's own
+  /// rounding (proofRounding) is added. No division: both sides times |h'(r0)|.
+  template <class T>
+  static MaskOf<T> provenAtStart(const Params& p, const RadiusStep<T>& s, double precision) {
+    const double allowed = precision - p.proofRounding;
+    const T eta = absOf(s.step);
+    const T twiceLEta = p.twiceCurvature * eta;
+    const T magnitude = -s.slope;
+    return s.slope < 0.0 && twiceLEta <= magnitude && T(twiceLEta * eta) <= allowed * magnitude;
   }
 
   /// The apply start of the file comment in (x, y); returns the lanes it covers.
@@ -136,12 +202,8 @@ struct KaguyaLism {
     return rho < p.startRadiusMm;
   }
 
-  /// Apply. Where distortStart holds, Newton on the radius alone: from r1, steps r <- r -
-  /// h(r) / h'(r) until one is no longer than `precision` (mm; d moves by at most kappa times
-  /// as much), then d = w - r B(r), accepted when its residual |F(d) - u| (max norm) is within
-  /// `tolerance`; the iteration count is the steps after r1. One division a step and one
-  /// square root for the residual, where the 2-D Newton spent a map and a Jacobian (two square
-  /// roots and a division) and a 2-D solve. Elsewhere the generic 2-D Newton (newton_solver.h).
+  /// Apply. Where distortStart holds, Newton on the radius alone (radiusApply); elsewhere the
+  /// generic 2-D Newton (newton_solver.h), run only for vectors that have such a lane.
   template <class T>
   static Solution<T> distortLanes(const Params& p, const T& ux, const T& uy,
                                   const SolveOptions& options) {
@@ -149,20 +211,47 @@ struct KaguyaLism {
     const T wy = uy - (p.b0 + p.by);
     const T rho = sqrtOf(T(wx * wx + wy * wy));
     const auto covered = rho < p.startRadiusMm;
-    Solution<T> generic;
-    const bool anyGeneric = anyOf(!covered);
-    if (anyGeneric) {
-      generic = solveFromIdentity([&p](const T& x, const T& y) { return undistort(p, x, y); },
-                                  [&p](const T& x, const T& y) {
-                                    return undistortJacobian(p, x, y);
-                                  },
-                                  ux, uy, options);
-      if (!anyOf(covered)) return generic;
+    if (!anyOf(covered)) return genericApply(p, ux, uy, options);
+    Solution<T> out = radiusApply(p, ux, uy, wx, wy, rho, covered, options);
+    // The generic lanes after the others: nothing of theirs is live across radiusApply.
+    if (!allOf(covered)) {
+      const Solution<T> generic = genericApply(p, ux, uy, options);
+      out.x = select(covered, out.x, generic.x);
+      out.y = select(covered, out.y, generic.y);
+      out.residual = select(covered, out.residual, generic.residual);
+      out.iterations = select(covered, out.iterations, generic.iterations);
+      out.status = select(covered, out.status, generic.status);
     }
-    T r = startRadiusOf(p, wx, wy, rho);
-    T status = statusLane<T>(PointStatus::notConverged);
+    return out;
+  }
+
+  template <class T>
+  static Solution<T> genericApply(const Params& p, const T& ux, const T& uy,
+                                  const SolveOptions& options) {
+    return solveFromIdentity([&p](const T& x, const T& y) { return undistort(p, x, y); },
+                             [&p](const T& x, const T& y) { return undistortJacobian(p, x, y); },
+                             ux, uy, options);
+  }
+
+  /// Newton on the radius from r0. The start's step (r0 to r1) proves r1 where Kantorovich's
+  /// bound allows (provenAtStart: the bench square and the detector at the default precision),
+  /// which then takes no further step; other lanes step on from r1, r <- r - h(r) / h'(r),
+  /// until a step is no longer than `precision` (mm; d moves by at most kappa times as much).
+  /// Then d = w - r B(r), accepted when its residual |F(d) - u| (max norm) is within
+  /// `tolerance`; the iteration count is the steps after r1. One division a step and one
+  /// square root for the residual, where the 2-D Newton spent a map and a Jacobian (two square
+  /// roots and a division) and a 2-D solve.
+  template <class T>
+  static Solution<T> radiusApply(const Params& p, const T& ux, const T& uy, const T& wx,
+                                 const T& wy, const T& rho, const MaskOf<T>& covered,
+                                 const SolveOptions& options) {
+    const T r0 = firstOrderRadius(p, wx, wy, rho);
+    const RadiusStep<T> start = radiusNewton(p, wx, wy, r0);
+    T r = r0 - start.step;
+    const auto proven = covered && provenAtStart(p, start, options.precision);
+    T status = select(proven, statusLane<T>(PointStatus::ok), statusLane<T>(PointStatus::notConverged));
     T iterations = splat<T>(0.0);
-    auto active = covered;
+    auto active = covered && !proven;
     for (int iteration = 0; iteration < options.maxIterations && anyOf(active); ++iteration) {
       const T step = radiusStep(p, wx, wy, r);
       iterations = select(active, T(iterations + 1.0), iterations);
@@ -181,15 +270,7 @@ struct KaguyaLism {
                           !(residual <= options.tolerance ||
                             residual <= roundingFloor(T(absOf(ux) + absOf(uy))));
     status = select(rejected, statusLane<T>(PointStatus::notConverged), status);
-    Solution<T> out{x, y, residual, iterations, status};
-    if (anyGeneric) {
-      out.x = select(covered, out.x, generic.x);
-      out.y = select(covered, out.y, generic.y);
-      out.residual = select(covered, out.residual, generic.residual);
-      out.iterations = select(covered, out.iterations, generic.iterations);
-      out.status = select(covered, out.status, generic.status);
-    }
-    return out;
+    return {x, y, residual, iterations, status};
   }
 
   template <class T>
