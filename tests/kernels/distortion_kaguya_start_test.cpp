@@ -2,6 +2,7 @@
 // distortStart): close enough to the root that Newton stops after one step, used only where
 // the model says it holds, and the generic start beyond.
 #include "distortion_test_cameras.h"
+#include "simd_targets.h"
 
 #include <swath/distortion_batch.h>
 #include <swath/distortion_models.h>
@@ -10,7 +11,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -107,6 +110,102 @@ TEST(KaguyaLismStart, PointsBeyondItTakeTheGenericStart) {
     EXPECT_NEAR(back.x, ux[i], 1e-9);
     EXPECT_NEAR(back.y, uy[i], 1e-9);
   }
+}
+
+/// Points on a square grid of [-r, r]^2 inside the start's radius.
+std::vector<std::pair<double, double>> startGrid(const DistortionModel& model, double r, int n) {
+  const KaguyaLism::Params& p = paramsOf(model);
+  std::vector<std::pair<double, double>> points;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const double ux = -r + 2.0 * r * i / (n - 1);
+      const double uy = -r + 2.0 * r * j / (n - 1);
+      if (std::hypot(ux - (p.a0 + p.bx), uy - (p.b0 + p.by)) < p.startRadiusMm) {
+        points.emplace_back(ux, uy);
+      }
+    }
+  }
+  return points;
+}
+
+// At the default precision the start's own Newton step proves r1 over the whole bench square
+// (Kantorovich's bound, provenAtStart): no further step, and within the precision.
+TEST(KaguyaLismStart, ItsNewtonStepProvesTheBenchSquareAtTheDefaultPrecision) {
+  const DistortionModel model = test::cameraModel<KaguyaLism>();
+  SolveOptions exact;
+  exact.precision = 1e-13;
+  exact.tolerance = 1e-12;
+  double worst = 0.0;
+  for (const auto& [ux, uy] : startGrid(model, 22.0, 61)) {
+    const DistortionPoint d = applyDistortionPoint(model, ux, uy);
+    ASSERT_EQ(d.status, PointStatus::ok) << ux << ", " << uy;
+    EXPECT_EQ(d.iterations, 0) << ux << ", " << uy;
+    const DistortionPoint e = applyDistortionPoint(model, ux, uy, exact);
+    worst = std::max({worst, std::abs(d.x - e.x), std::abs(d.y - e.y)});
+  }
+  EXPECT_LE(worst, 1e-8);
+  RecordProperty("worst_error_mm", std::to_string(worst));
+}
+
+// What the proof promises, at every precision: a point that takes no step after r1 has its
+// radius within the precision of the exact one (plus rounding); tighter precisions prove
+// fewer points, and the others step on as before.
+TEST(KaguyaLismStart, ProvedRadiiAreWithinThePrecision) {
+  const DistortionModel model = test::cameraModel<KaguyaLism>();
+  SolveOptions exact;
+  exact.precision = 1e-13;
+  exact.tolerance = 1e-12;
+  const auto points = startGrid(model, 34.0, 81);
+  int provedAtDefault = 0;
+  int provedAtTightest = 0;
+  for (const double precision : {1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12}) {
+    SolveOptions options;
+    options.precision = precision;
+    int proved = 0;
+    for (const auto& [ux, uy] : points) {
+      const DistortionPoint d = applyDistortionPoint(model, ux, uy, options);
+      ASSERT_EQ(d.status, PointStatus::ok) << ux << ", " << uy << " at " << precision;
+      if (d.iterations != 0) continue;
+      ++proved;
+      const DistortionPoint e = applyDistortionPoint(model, ux, uy, exact);
+      EXPECT_LE(std::abs(std::hypot(d.x, d.y) - std::hypot(e.x, e.y)), precision + 1e-13)
+          << ux << ", " << uy << " at " << precision;
+    }
+    if (precision == 1e-6) provedAtDefault = proved;
+    if (precision == 1e-12) provedAtTightest = proved;
+  }
+  EXPECT_GE(provedAtDefault, static_cast<int>(0.99 * points.size()));
+  EXPECT_LT(provedAtTightest, provedAtDefault);
+}
+
+// A precision at which lanes of one vector split between proved and stepping: the batch
+// still gives the one-point face's bits and statuses under every target.
+TEST(KaguyaLismStart, BatchAcrossProvedAndSteppingLanesGivesTheScalarBits) {
+  const DistortionModel model = test::cameraModel<KaguyaLism>();
+  std::vector<double> ux, uy;
+  for (const auto& [x, y] : startGrid(model, 34.0, 41)) {
+    ux.push_back(x);
+    uy.push_back(y);
+  }
+  SolveOptions split;
+  split.precision = 1e-10;
+  int proved = 0;
+  for (std::size_t i = 0; i < ux.size(); ++i) {
+    proved += applyDistortionPoint(model, ux[i], uy[i], split).iterations == 0 ? 1 : 0;
+  }
+  ASSERT_GT(proved, 0);
+  ASSERT_LT(proved, static_cast<int>(ux.size()));
+  test::forEachSimdTarget([&](const std::string& target) {
+    std::vector<double> dx(ux.size()), dy(ux.size());
+    std::vector<PointStatus> status(ux.size());
+    applyDistortionBatch(model, XyIn{ux, uy}, XyOut{dx, dy}, status, split);
+    for (std::size_t i = 0; i < ux.size(); ++i) {
+      const DistortionPoint one = applyDistortionPoint(model, ux[i], uy[i], split);
+      ASSERT_EQ(status[i], one.status) << target << ", point " << i;
+      ASSERT_EQ(std::memcmp(&dx[i], &one.x, sizeof one.x), 0) << target << ", point " << i;
+      ASSERT_EQ(std::memcmp(&dy[i], &one.y, sizeof one.y), 0) << target << ", point " << i;
+    }
+  });
 }
 
 }  // namespace

@@ -64,9 +64,9 @@ struct KaguyaLism {
     double by, b0, b1, b2, b3;
     /// distortStart covers |u - (a0 + bx, b0 + by)| < startRadiusMm.
     double startRadiusMm;
-    /// 2 L, L a bound of |h''| over the radii the start's Newton step can reach
+    /// 4 L, L a bound of |h''| over the radii the start's Newton step can reach
     /// (startProofBound); infinity: nothing is proved.
-    double twiceCurvature;
+    double fourCurvature;
     /// roundingFloor of the largest such radius: what r1's rounding may add to its error.
     double proofRounding;
   };
@@ -78,14 +78,14 @@ struct KaguyaLism {
     return p;
   }
 
-  /// Fills twiceCurvature and proofRounding. With v = w - r B(r), Bt = B + r B' and
+  /// Fills fourCurvature and proofRounding. With v = w - r B(r), Bt = B + r B' and
   /// C = 2 B' + r B'', h'' = 2 |Bt|^2 - 2 v . C - 2, so |h''| <= 2 + 2 |Bt|^2 + 2 |v| |C|; each
   /// term is bounded by its coefficients' magnitudes at the radius R, |v| by R (1 + |B|). R
   /// must hold the step's interval [r0 - 2 eta, r0 + 2 eta]: with rho < startRadiusMm,
-  /// r0 <= rho (1 + |B|), and Kantorovich's condition (below) keeps eta <= |h'(r0)| / (2 L),
+  /// r0 <= rho (1 + |B|), and provenAtStart's condition keeps eta <= |h'(r0)| / (4 L),
   /// |h'(r0)| <= 2 r0 + 2 |v| |Bt|. R = 2.5 startRadiusMm, checked against that reach.
   static void startProofBound(Params& p) {
-    p.twiceCurvature = std::numeric_limits<double>::infinity();
+    p.fourCurvature = std::numeric_limits<double>::infinity();
     if (!(p.startRadiusMm > 0.0)) return;
     const double reach = 2.5 * p.startRadiusMm;
     auto majorant = [reach](double c0, double c1, double c2) {
@@ -101,8 +101,8 @@ struct KaguyaLism {
     const double curvature = 1.01 * (2.0 + 2.0 * bt * bt + 2.0 * v * c);
     const double r0 = p.startRadiusMm * (1.0 + b);
     const double slope = 2.0 * r0 + 2.0 * (p.startRadiusMm + r0 * b) * bt;
-    if (!(r0 + slope / curvature <= reach)) return;
-    p.twiceCurvature = 2.0 * curvature;
+    if (!(r0 + slope / (2.0 * curvature) <= reach)) return;
+    p.fourCurvature = 4.0 * curvature;
     p.proofRounding = roundingFloor(reach);
   }
 
@@ -177,17 +177,20 @@ struct KaguyaLism {
   }
 
   /// Lanes whose r1 = r0 - step is proved within `precision` of the root by Kantorovich's
-  /// theorem for that step: with eta = |step|, beta = 1 / |h'(r0)| and L >= |h''| on
-  /// [r0 - 2 eta, r0 + 2 eta], beta L eta <= 1/2 puts the root there and r1 within
-  /// 2 beta L eta^2 of it (newton_solver.h's NewtonBound, in one dimension); r1's own
-  /// rounding (proofRounding) is added. No division: both sides times |h'(r0)|.
+  /// theorem for that step: with eta = |step|, beta = 1 / |h'(r0)|, L >= |h''| on
+  /// [r0 - 2 eta, r0 + 2 eta] and k = beta L eta <= 1/2, the root lies within
+  /// t = eta (1 - sqrt(1 - 2 k)) / k <= 2 eta of r0 and r1 within t - eta of it
+  /// (newton_solver.h's NewtonBound, in one dimension). (t - eta) / eta is convex in k, 0 at
+  /// 0 and 0.1716 at 1/4, so k <= 1/4 gives t - eta <= 0.6863 k eta < 0.7 beta L eta^2.
+  /// r1's own rounding (proofRounding) is added. No division: both sides times |h'(r0)|.
   template <class T>
   static MaskOf<T> provenAtStart(const Params& p, const RadiusStep<T>& s, double precision) {
-    const double allowed = precision - p.proofRounding;
+    // 0.7 L eta^2 <= allowed |h'| as (4 L eta) eta <= (allowed / 0.175) |h'|.
+    const double allowed = (precision - p.proofRounding) / 0.175;
     const T eta = absOf(s.step);
-    const T twiceLEta = p.twiceCurvature * eta;
+    const T fourLEta = p.fourCurvature * eta;
     const T magnitude = -s.slope;
-    return s.slope < 0.0 && twiceLEta <= magnitude && T(twiceLEta * eta) <= allowed * magnitude;
+    return s.slope < 0.0 && fourLEta <= magnitude && T(fourLEta * eta) <= allowed * magnitude;
   }
 
   /// The apply start of the file comment in (x, y); returns the lanes it covers.
