@@ -20,10 +20,10 @@
 /// h(r) = |w - r B(r)|^2 - r^2 = 0. The start takes r0 = |w| - w . B(|w|) (first order in B),
 /// one Newton step on h (no square root: h and h' are polynomials in r), and d = w - r1 B(r1).
 /// d's error is the error of r1 times |B + r B'|, small itself: on Kaguya TC's detector below
-/// 1e-10 mm, so that Newton stops after its first step. No data-dependent
-/// branch, one square root and one division, against a map evaluation (a square root) per
-/// fixed-point step of newton_solver.h's generic start. Newton then goes on in r alone
-/// (distortLanes): d follows from r in closed form. It is used where
+/// 1e-10 mm. No data-dependent branch, one square root and one division, against a map
+/// evaluation (a square root) per fixed-point step of newton_solver.h's generic start. Where
+/// Kantorovich's bound on the start's own step proves r1 (provenAtStart) it is kept; else
+/// Newton goes on in r alone (radiusApply): d follows from r in closed form. It is used where
 /// kappa(|w|) = |B| + |w| |B'| (max over x and y) is at most kStartSlope, found once per model
 /// (startRadiusMm); other points take the generic start.
 
@@ -136,7 +136,7 @@ struct KaguyaLism {
   }
 
   /// The Newton step h(r) / h'(r) of the file comment at radius r (0 where h' >= 0: only at
-  /// the centre, where r = 0 is already the root).
+  /// the centre, where r = 0 is already the root), and h'(r) (radiusNewton).
   template <class T>
   struct RadiusStep {
     T step;   ///< h(r) / h'(r), 0 where h' >= 0
