@@ -147,9 +147,10 @@ TEST(KaguyaLismStart, ItsNewtonStepProvesTheBenchSquareAtTheDefaultPrecision) {
   RecordProperty("worst_error_mm", std::to_string(worst));
 }
 
-// What the proof promises, at every precision: a point that takes no step after r1 has its
-// radius within the precision of the exact one (plus rounding); tighter precisions prove
-// fewer points, and the others step on as before.
+// What the proof promises, at every precision: a point that takes no step after r1 has r1
+// within the precision of the root, so d = w - r B(r) within kappa <= kStartSlope times
+// that (max norm, plus rounding); tighter precisions prove fewer points, and the others step
+// on as before.
 TEST(KaguyaLismStart, ProvedRadiiAreWithinThePrecision) {
   const DistortionModel model = test::cameraModel<KaguyaLism>();
   SolveOptions exact;
@@ -168,7 +169,8 @@ TEST(KaguyaLismStart, ProvedRadiiAreWithinThePrecision) {
       if (d.iterations != 0) continue;
       ++proved;
       const DistortionPoint e = applyDistortionPoint(model, ux, uy, exact);
-      EXPECT_LE(std::abs(std::hypot(d.x, d.y) - std::hypot(e.x, e.y)), precision + 1e-13)
+      EXPECT_LE(std::max(std::abs(d.x - e.x), std::abs(d.y - e.y)),
+                KaguyaLism::kStartSlope * precision + 1e-13)
           << ux << ", " << uy << " at " << precision;
     }
     if (precision == 1e-6) provedAtDefault = proved;
