@@ -154,15 +154,19 @@ struct PoseEphemeris {
   const double* quatForms = nullptr;
 };
 
-/// Where `time` lies inside grid g (0 <= (time - t0) / dt <= nodes - 1) and g has power
-/// forms: its value there (four columns) into `out`, true; else false.
-inline bool powerFormAt(const LagrangeGrid& g, const double* forms, double time, double out[4]) {
-  if (forms == nullptr) return false;
+/// Where `time` lies inside grid g (0 <= f = (time - t0) / dt <= nodes - 1): its interval
+/// (clampedIndex) and tau = f - interval, true; else false.
+inline bool intervalInside(const LagrangeGrid& g, double time, int& index, double& tau) {
   const double f = (time - g.t0) / g.dt;
   if (!(f >= 0.0 && f <= static_cast<double>(g.nodes - 1))) return false;
-  const int index = clampedIndex(f, g.nodes - 2);
-  evaluatePowerForm(forms + kPowerFormDoubles * static_cast<std::size_t>(index), f - index, out);
+  index = clampedIndex(f, g.nodes - 2);
+  tau = f - index;
   return true;
+}
+
+/// Interval `index`'s power form at tau (four columns) into `out`.
+inline void powerFormAt(const double* forms, int index, double tau, double out[4]) {
+  evaluatePowerForm(forms + kPowerFormDoubles * static_cast<std::size_t>(index), tau, out);
 }
 
 /// The interpolated position c, quaternion q and body-from-sensor matrix r (row-major, from q)
@@ -177,21 +181,30 @@ inline void interpolatePose(const PoseEphemeris& e, double time, double c[3], do
     std::fill_n(r, 9, kNaN);
     return;
   }
-  double c4[4];
+  int index = 0;
+  double tau = 0.0;
+  const bool byForms = e.positionForms != nullptr && e.quatForms != nullptr;
+  const bool positionsByForms = byForms && intervalInside(e.positionGrid, time, index, tau);
   Stencil sp;
-  const bool positionsByForms = powerFormAt(e.positionGrid, e.positionForms, time, c4);
   if (positionsByForms) {
+    double c4[4];
+    powerFormAt(e.positionForms, index, tau, c4);
     std::copy_n(c4, 3, c);
   } else {
     sp = stencilAt(e.positionGrid, time);
     combine<3>(sp, e.positions, c);
   }
-  if (!powerFormAt(e.quatGrid, e.quatForms, time, q)) {
-    if (!e.sharedStencil) {
-      combine<4>(stencilAt(e.quatGrid, time), e.quats, q);
+  if (e.sharedStencil) {
+    // One grid: inside for both or for neither.
+    if (positionsByForms) {
+      powerFormAt(e.quatForms, index, tau, q);
     } else {
-      combine<4>(positionsByForms ? stencilAt(e.positionGrid, time) : sp, e.quats, q);
+      combine<4>(sp, e.quats, q);
     }
+  } else if (byForms && intervalInside(e.quatGrid, time, index, tau)) {
+    powerFormAt(e.quatForms, index, tau, q);
+  } else {
+    combine<4>(stencilAt(e.quatGrid, time), e.quats, q);
   }
   matrixFromQuat(q, r);
 }

@@ -1,11 +1,11 @@
 // The pose of pose_interpolation.h as SIMD lanes across points: each lane's interval
-// polynomials in powers of tau where the ephemeris has them (its rows by point, then
+// polynomials in powers of tau where the ephemeris has them (a point's rows as vectors, then
 // de-interleaved), else its Lagrange stencil (order 8, and 6, 4, 2 near the grid's ends: the
-// same products in the same order), the nodes' values loaded as rows and transposed; the
-// quaternion's matrix, and the look of a
-// focal-plane point through each lane's matrix. No FMA (as every lane file), so every target
-// gives the scalar face's bits. Grids of fewer than eight nodes or that cap the order, and
-// vectors with a non-finite time, take the scalar face.
+// same products in the same order) with the nodes' values loaded as rows and transposed; then
+// the quaternion's matrix, and the look of a focal-plane point through each lane's matrix. No
+// FMA (as every lane file), so every target gives the scalar face's bits. On the stencil's
+// path, grids of fewer than eight nodes or that cap the order take the scalar face; on either,
+// vectors with a non-finite time (or, with power forms, a time beyond a grid) do.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "simd/pose_lanes.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
