@@ -2,13 +2,13 @@
 // interval's polynomial is rewritten in powers of tau (power_form_table.h: a table of every
 // interval, which the thread keeps for its next batch over the same samples; for a batch with
 // fewer points than intervals, a table of those its times fall in, or each point's own); then
-// per vector of times: each lane's fractional index,
-// interval and tau across points, and point by point the polynomial by Estrin's scheme, a row
-// of coefficients (x, y, z, 0) as one vector. Not the scalar face's bits: the same polynomial
-// in another basis, within a few ulps of the samples' magnitude (1e-12 relative, the issue's
-// rule; tests/kernels/lagrange_batch_test.cpp). A time outside the data (extrapolation), NaN
-// or infinite, and an interval whose samples the power form refuses (non-finite, huge) take
-// the scalar face's Lagrange form in their lane alone: its bits, as before.
+// per vector of times: each lane's fractional index, interval and tau across points, and point
+// by point the polynomial by Estrin's scheme, a row of coefficients (x, y, z, 0) as one vector.
+// Not the scalar face's bits: the same polynomial in another basis, within a few ulps of the
+// samples' magnitude (1e-12 relative, the rule; tests/kernels/lagrange_batch_test.cpp).
+// A time outside the data (extrapolation), NaN or infinite, and an interval whose samples the
+// power form refuses (non-finite, huge) take the scalar face's Lagrange form in their lane
+// alone: its bits, as before.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "simd/lagrange_lanes.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
@@ -101,7 +101,7 @@ HWY_INLINE void EvaluateVector(const double* const* form,
 }
 
 /// The power forms of the intervals a batch's times fall in: the thread's table of every
-/// interval when the batch has at least as many points (wholePowerFormTable, given by the
+/// interval when the batch has at least as many points (WholePowerFormTable, given by the
 /// caller), else a table of the intervals [first, first + count) when it has at least as many
 /// points as those, else each point's own, computed as it comes (the same function every way,
 /// so the same bits whatever the slicing).
