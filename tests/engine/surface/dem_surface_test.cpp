@@ -164,6 +164,21 @@ void expectSameHeight(double fromFile, double inMemory, double line, double samp
   }
 }
 
+/// The heights of `window` read from the file and from memory: the same, NaN where nodata.
+void expectSameWindow(const DemSurface& file, const DemSurface& memory,
+                      const RasterWindow& window) {
+  std::vector<float> a(window.pixelCount()), b(window.pixelCount());
+  file.readHeights(window, a);
+  memory.readHeights(window, b);
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (std::isnan(b[k])) {
+      EXPECT_TRUE(std::isnan(a[k])) << k;
+    } else {
+      EXPECT_EQ(a[k], b[k]) << k;
+    }
+  }
+}
+
 TEST(DemSurface, AFileReadByTilesGivesTheHeightsOfTheWholeDemInMemory) {
   const TiledDem d = writeTiledDem("tiled.tif", 3 * DemSurface::kTileSize + 37, 2 * DemSurface::kTileSize + 5);
   const DemSurface file = DemSurface::fromFile(d.path);
@@ -186,16 +201,8 @@ TEST(DemSurface, AFileReadByTilesGivesTheHeightsOfTheWholeDemInMemory) {
 
   // A window across tiles, read both ways.
   const RasterWindow window{250, 200, 300, 120};
-  std::vector<float> a(window.pixelCount()), b(window.pixelCount());
-  file.readHeights(window, a);
-  memory.readHeights(window, b);
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    if (std::isnan(b[k])) {
-      EXPECT_TRUE(std::isnan(a[k])) << k;
-    } else {
-      EXPECT_EQ(a[k], b[k]) << k;
-    }
-  }
+  expectSameWindow(file, memory, window);
+  std::vector<float> a(window.pixelCount());
   EXPECT_THROW(file.readHeights(RasterWindow{d.grid.width - 10, 0, 11, 1}, std::span(a).first(11)), Error);
   EXPECT_THROW(file.readHeights(window, std::span(a).first(10)), Error);
   try {
@@ -220,17 +227,7 @@ TEST(DemSurface, AFileOpenedForHeightsOnlyGivesTheSameHeightsAndNoStatistics) {
     expectSameHeight(heights.heightAtPixel(line, sample), memory.heightAtPixel(line, sample),
                      line, sample);
   }
-  const RasterWindow window{100, 30, 300, 250};
-  std::vector<float> a(window.pixelCount()), b(window.pixelCount());
-  file.readHeights(window, a);
-  memory.readHeights(window, b);
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    if (std::isnan(b[k])) {
-      EXPECT_TRUE(std::isnan(a[k])) << k;
-    } else {
-      EXPECT_EQ(a[k], b[k]) << k;
-    }
-  }
+  expectSameWindow(file, memory, RasterWindow{100, 30, 300, 250});
   // The statistics were never read: asking for them is the caller's mistake, named.
   for (const auto& ask : std::vector<std::function<double()>>{
            [&] { return file.minHeightM(); }, [&] { return file.maxHeightM(); },
