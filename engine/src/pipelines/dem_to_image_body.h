@@ -26,22 +26,30 @@ struct SeparableTables {
 SeparableTables makeSeparableTables(const SeparableGeodeticGrid& grid, double semiMajorM,
                                     double semiMinorM);
 
-/// bodyFromGeodetic (ellipsoid.h) with the row's and column's trigonometry looked up: the same
-/// operations in the same order.
+/// bodyFromGeodetic (ellipsoid.h) from a row's terms (cos and sin of latitude, the radii) and a
+/// column's (cos and sin of longitude): the same operations in the same order.
+inline void bodyFromTerms(double cosLat, double sinLat, double radiusU, double radiusZ,
+                          double cosLon, double sinLon, double heightM, double& x, double& y,
+                          double& z) {
+  const double u = cosLat * (radiusU + heightM);
+  z = sinLat * (radiusZ + heightM);
+  x = u * cosLon;
+  y = u * sinLon;
+}
+
+/// bodyFromTerms with the row's and column's terms looked up.
 inline void bodyFromTables(const SeparableTables& t, int row, int column, double heightM,
                            double& x, double& y, double& z) {
   const auto r = static_cast<std::size_t>(row);
   const auto c = static_cast<std::size_t>(column);
-  const double u = t.cosLat[r] * (t.radiusU[r] + heightM);
-  z = t.sinLat[r] * (t.radiusZ[r] + heightM);
-  x = u * t.cosLon[c];
-  y = u * t.sinLon[c];
+  bodyFromTerms(t.cosLat[r], t.sinLat[r], t.radiusU[r], t.radiusZ[r], t.cosLon[c], t.sinLon[c],
+                heightM, x, y, z);
 }
 
 /// bodyFromTables for `count` pixels of one row from `column0` on: the row's terms in locals
 /// and the columns' through pointers, the four arrays distinct (__restrict), so that the loop
 /// vectorises (a store through double* could otherwise alias the tables, which would be
-/// re-read at every pixel); the same operations in the same order, so the same bits.
+/// re-read at every pixel); bodyFromTerms either way, so the same bits.
 inline void bodyFromTablesRow(const SeparableTables& t, int row, int column0, std::size_t count,
                               const double* __restrict heightsM, double* __restrict x,
                               double* __restrict y, double* __restrict z) {
@@ -51,11 +59,8 @@ inline void bodyFromTablesRow(const SeparableTables& t, int row, int column0, st
   const double* const cosLon = t.cosLon.data() + column0;
   const double* const sinLon = t.sinLon.data() + column0;
   for (std::size_t c = 0; c < count; ++c) {
-    const double h = heightsM[c];
-    const double u = cosLat * (radiusU + h);
-    z[c] = sinLat * (radiusZ + h);
-    x[c] = u * cosLon[c];
-    y[c] = u * sinLon[c];
+    bodyFromTerms(cosLat, sinLat, radiusU, radiusZ, cosLon[c], sinLon[c], heightsM[c], x[c],
+                  y[c], z[c]);
   }
 }
 
