@@ -68,11 +68,12 @@ bool cellAt(int width, int height, double line, double sample, Cell& c) {
   return true;
 }
 
-template <class HeightOf>
-double interpolate(const Cell& c, HeightOf at) {
-  const double top = lerp(at(c.i0, c.j0), at(c.i1, c.j0), c.fu);
+/// Bilinear in cell c, whose first corner (i0, j0) is at `corner`, the others `across` and
+/// `down` heights from it (0 where the cell is one pixel wide or high, at the raster's edge).
+double interpolate(const Cell& c, const float* corner, std::size_t across, std::size_t down) {
+  const double top = lerp(corner[0], corner[across], c.fu);
   if (c.fv == 0.0) return top;
-  return lerp(top, lerp(at(c.i0, c.j1), at(c.i1, c.j1), c.fu), c.fv);
+  return lerp(top, lerp(corner[down], corner[down + across], c.fu), c.fv);
 }
 
 void checkWindow(const DemGrid& grid, const RasterWindow& w, std::size_t outSize) {
@@ -239,6 +240,13 @@ struct DemSurface::Tiles {
       cache.slots[cache.current].lastUse = cache.clock;
       return cache.slots[cache.current];
     }
+    return otherTile(cache, key, tileX, tileY);
+  }
+
+  /// tile() for a tile other than the last one used: out of line, so that the common case
+  /// stays a few instructions.
+  [[gnu::noinline]] const TileCache::Slot& otherTile(TileCache& cache, long key, int tileX,
+                                                     int tileY) const {
     if (cache.slotOfTile.empty()) cache.slotOfTile.assign(static_cast<std::size_t>(tileCount), -1);
     const int held = cache.slotOfTile[static_cast<std::size_t>(key)];
     if (held >= 0) {
@@ -444,22 +452,38 @@ double DemSurface::Sampler::heightAt(double x, double y) {
 
 double DemSurface::Sampler::heightAtPixel(double line, double sample) {
   Cell c;
-  if (!cellAt(dem_->grid_.width, dem_->grid_.height, line, sample, c)) return kNaN;
-  if (!cache_) {
-    const float* h = dem_->heights_.data();
-    const auto width = static_cast<std::size_t>(dem_->grid_.width);
-    return interpolate(c, [&](int i, int j) {
-      return static_cast<double>(h[static_cast<std::size_t>(j) * width + static_cast<std::size_t>(i)]);
-    });
+  const double u = sample - 0.5;
+  const double v = line - 0.5;
+  if (u >= 0.0 && v >= 0.0 && u < dem_->grid_.width - 1 && v < dem_->grid_.height - 1) {
+    // Between pixel centres, as nearly every sample of a search is: cellAt's cell, without
+    // its clamps.
+    c.i0 = static_cast<int>(u);
+    c.j0 = static_cast<int>(v);
+    c.i1 = c.i0 + 1;
+    c.j1 = c.j0 + 1;
+    c.fu = u - c.i0;
+    c.fv = v - c.j0;
+  } else if (!cellAt(dem_->grid_.width, dem_->grid_.height, line, sample, c)) {
+    return kNaN;
   }
-  // i1 <= i0 + 1 and j1 <= j0 + 1: the tile of (i0, j0), with its extra row and column, holds
-  // all four.
-  const TileCache::Slot& t = dem_->tiles_->tile(*cache_, c.i0 / kTileSize, c.j0 / kTileSize);
-  return interpolate(c, [&](int i, int j) {
-    return static_cast<double>(
-        t.values[static_cast<std::size_t>(j - t.y0) * static_cast<std::size_t>(t.width) +
-                 static_cast<std::size_t>(i - t.x0)]);
-  });
+  // The cell's first corner: one address computed, not four.
+  const float* corner;
+  std::size_t rowStep;
+  if (!cache_) {
+    rowStep = static_cast<std::size_t>(dem_->grid_.width);
+    corner = dem_->heights_.data() + static_cast<std::size_t>(c.j0) * rowStep +
+             static_cast<std::size_t>(c.i0);
+  } else {
+    // i1 <= i0 + 1 and j1 <= j0 + 1: the tile of (i0, j0), with its extra row and column,
+    // holds all four. The indices are not negative: unsigned division is a shift.
+    const auto tileOf = [](int i) { return static_cast<int>(static_cast<unsigned>(i) / kTileSize); };
+    const TileCache::Slot& t = dem_->tiles_->tile(*cache_, tileOf(c.i0), tileOf(c.j0));
+    rowStep = static_cast<std::size_t>(t.width);
+    corner = t.values.data() + static_cast<std::size_t>(c.j0 - t.y0) * rowStep +
+             static_cast<std::size_t>(c.i0 - t.x0);
+  }
+  return interpolate(c, corner, static_cast<std::size_t>(c.i1 - c.i0),
+                     static_cast<std::size_t>(c.j1 - c.j0) * rowStep);
 }
 
 }  // namespace swath
