@@ -172,6 +172,13 @@ if(EXISTS "${SWATH_SHARED_DIR}/isds/ctx_isd.json")
                     --in ${cli_dir}/pixels.csv --out ${cli_dir}/no/such/dir/out.csv)
   swath_cli_test(camtest_sar "SAR, 64576 lines x 2367 samples.*ok \\(tolerance" camtest
                  ${SWATH_SHARED_DIR}/isds/orbitalSar.json --step 1024)
+  # A failure says why: a camera looking away from the Moon; jitter that steps line by line
+  # (two pixels see some points, none sees others).
+  swath_cli_test(camtest_no_ground "0 ok, 7575 without ground.*FAILED.*no pixel of the grid sees"
+                 camtest ${SWATH_SHARED_DIR}/isds/lohighcamera_isd.json)
+  swath_cli_test(camtest_jitter_steps
+                 "elsewhere +[0-9]+ points came back at another pixel.*FAILED.*came back to no pixel"
+                 camtest ${SWATH_SHARED_DIR}/isds/jitterFramer.json)
   swath_cli_test(info_projected "swath model +ready \\(projected image\\)" info
                  ${SWATH_SHARED_DIR}/isds/marsLineScanProj.json)
   # Push frame (issue 14): THEMIS VIS (flipped framelets), LRO WAC (summing 4).

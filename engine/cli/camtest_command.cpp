@@ -65,8 +65,9 @@ int runCamtest(const CamtestArgs& a) {
     }
     const double e = std::hypot(l2[i] - line[i], s2[i] - sample[i]);
     if (e > a.tolerance && seenAtBoth(model, line[i], sample[i], l2[i], s2[i], a, x[i], y[i], z[i])) {
-      // Overlapping push-frame framelets see the point twice; groundToImage returns the
-      // framelet whose centre is closer (QUIRKS S8), which is a right answer too.
+      // Two pixels see the point: overlapping push-frame framelets (groundToImage returns the
+      // framelet whose centre is closer, QUIRKS S8), or a frame camera's jitter, whose time
+      // steps from one line to the next (QUIRKS U4). The other pixel is a right answer too.
       ++elsewhere;
       continue;
     }
@@ -85,14 +86,20 @@ int runCamtest(const CamtestArgs& a) {
   std::printf("  groundToImage   %zu ok, %zu of the ground points not found again; %.1f ns/point\n",
               up.count(PointStatus::ok), lost, g2iNs);
   if (elsewhere > 0) {
-    std::printf("  elsewhere       %zu points came back in an overlapping framelet that sees "
-                "them within the tolerance\n",
+    std::printf("  elsewhere       %zu points came back at another pixel that sees them within "
+                "the tolerance (overlapping framelets, or jitter that steps line by line)\n",
                 elsewhere);
   }
   std::printf("  round trip      max %.3e px, mean %.3e px over %zu points\n", maxError,
               counted ? sumError / counted : 0.0, counted);
   const bool pass = counted > 0 && lost == 0 && maxError <= a.tolerance;
-  std::printf("  %s (tolerance %.0e px)\n", pass ? "ok" : "FAILED", a.tolerance);
+  // Why a failure failed, where the error alone does not say.
+  const char* why = counted == 0 && lost == 0 && down.count(PointStatus::ok) == 0
+                        ? ": no pixel of the grid sees the ground at this height (--height)"
+                    : lost > 0 ? ": some ground points came back to no pixel"
+                               : "";
+  std::printf("  %s (tolerance %.0e px)%s\n", pass ? "ok" : "FAILED", a.tolerance,
+              pass ? "" : why);
   return pass ? 0 : 1;
 }
 
