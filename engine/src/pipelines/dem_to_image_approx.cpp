@@ -11,7 +11,7 @@
 namespace swath::dem_to_image {
 namespace {
 
-constexpr int kStartCell = 16;
+constexpr int kStartCell = 32;
 constexpr int kSmallestCell = 4;
 // Four corners at two heights, then five checks: a row of the solver's block per cell.
 constexpr int kCornerSolves = 8;
@@ -89,8 +89,42 @@ bool measure(Cell& cell, int tileWidth, std::span<const double> heightsM,
   return true;
 }
 
+/// Where cell c goes: to `pending` (interpolated if its checks pass) when every pixel has a
+/// height; else, or when `split`, its four quarters each the same way, down to kSmallestCell;
+/// to `exact` (pixel by pixel) when it cannot be split further.
+void placeCell(Cell c, bool split, int tileWidth, std::span<const double> heightsM,
+               std::span<const unsigned char> noHeight, std::vector<Cell>& pending,
+               std::vector<Cell>& exact) {
+  if (!split && c.rows >= 2 && c.cols >= 2 && measure(c, tileWidth, heightsM, noHeight)) {
+    pending.push_back(c);
+    return;
+  }
+  if (c.rows / 2 < kSmallestCell || c.cols / 2 < kSmallestCell) {
+    exact.push_back(c);
+    return;
+  }
+  const int rTop = c.rows / 2, cLeft = c.cols / 2;
+  for (const auto& [r0, rows] : {std::pair{c.r0, rTop}, std::pair{c.r0 + rTop, c.rows - rTop}}) {
+    for (const auto& [c0, cols] :
+         {std::pair{c.c0, cLeft}, std::pair{c.c0 + cLeft, c.cols - cLeft}}) {
+      placeCell(Cell{r0, c0, rows, cols}, false, tileWidth, heightsM, noHeight, pending, exact);
+    }
+  }
+}
+
 bool nearEdge(double v, double extent, double margin) {
   return std::abs(v) < margin || std::abs(v - extent) < margin;
+}
+
+/// Whether every value between the corner values lo and hi stays farther than `margin` from
+/// both edges (0 and extent): all of them inside, or all beyond one edge. A billionth of a
+/// pixel more, for the rounding of the blend between the corners.
+bool clearOfEdge(const std::array<double, 4>& lo, const std::array<double, 4>& hi,
+                 double extent, double margin) {
+  const double least = std::min({lo[0], lo[1], lo[2], lo[3], hi[0], hi[1], hi[2], hi[3]});
+  const double most = std::max({lo[0], lo[1], lo[2], lo[3], hi[0], hi[1], hi[2], hi[3]});
+  const double pad = margin + 1e-9 * (std::abs(extent) + 1.0);
+  return (least >= pad && most <= extent - pad) || most <= -pad || least >= extent + pad;
 }
 
 }  // namespace
@@ -115,9 +149,8 @@ void approximateTile(const MapToBody& mapToBody, const ExactSolver& solver, int 
   std::vector<Cell> pending, exact;
   for (int r0 = 0; r0 < height; r0 += kStartCell) {
     for (int c0 = 0; c0 < width; c0 += kStartCell) {
-      Cell cell{r0, c0, std::min(kStartCell, height - r0), std::min(kStartCell, width - c0)};
-      const bool measured = measure(cell, width, heightsM, noHeight);
-      (measured && cell.rows >= 2 && cell.cols >= 2 ? pending : exact).push_back(cell);
+      const Cell cell{r0, c0, std::min(kStartCell, height - r0), std::min(kStartCell, width - c0)};
+      placeCell(cell, false, width, heightsM, noHeight, pending, exact);
     }
   }
 
@@ -168,7 +201,8 @@ void approximateTile(const MapToBody& mapToBody, const ExactSolver& solver, int 
       bool solved = true;
       for (std::size_t j = 0; j < kSolvesPerCell; ++j) solved &= s.status[base + j] == PointStatus::ok;
       if (!solved) {
-        exact.push_back(c);
+        // A corner or check without a solution (past the image's edge): smaller cells.
+        placeCell(c, true, width, heightsM, noHeight, next, exact);
         continue;
       }
       CellBlend blend;
@@ -191,22 +225,27 @@ void approximateTile(const MapToBody& mapToBody, const ExactSolver& solver, int 
         worst = std::max({worst, std::abs(l - s.line[base + j]), std::abs(sm - s.sample[base + j])});
       }
       if (!(worst <= accept)) {
-        if (c.rows / 2 >= kSmallestCell && c.cols / 2 >= kSmallestCell) {
-          const int rTop = c.rows / 2, cLeft = c.cols / 2;
-          for (const auto& [r0, rows] : {std::pair{c.r0, rTop}, std::pair{c.r0 + rTop, c.rows - rTop}}) {
-            for (const auto& [c0, cols] :
-                 {std::pair{c.c0, cLeft}, std::pair{c.c0 + cLeft, c.cols - cLeft}}) {
-              Cell child{r0, c0, rows, cols};
-              measure(child, width, heightsM, noHeight);
-              next.push_back(child);
-            }
-          }
-        } else {
-          exact.push_back(c);
-        }
+        placeCell(c, true, width, heightsM, noHeight, next, exact);
         continue;
       }
       counters.largestCheckedErrorPx = std::max(counters.largestCheckedErrorPx, worst);
+      // Multilinear in the pixel and its height, the blend stays between its eight corner
+      // values: a cell whose corners are all clear of the image's edges has no pixel near
+      // them, and its rows need no test a pixel.
+      if (clearOfEdge(blend.loLine, blend.hiLine, lines, thresholdPx) &&
+          clearOfEdge(blend.loSample, blend.hiSample, samples, thresholdPx)) {
+        for (int r = c.r0; r < c.r0 + c.rows; ++r) {
+          const CellBlend::Row row = blend.row(r);
+          const std::size_t first = static_cast<std::size_t>(r * width);
+          for (int col = c.c0; col < c.c0 + c.cols; ++col) {
+            const std::size_t i = first + static_cast<std::size_t>(col);
+            row.at(col, heightsM[i], pixels.line[i], pixels.sample[i]);
+            status[i] = PointStatus::ok;
+          }
+        }
+        counters.interpolated += static_cast<std::size_t>(c.rows * c.cols);
+        continue;
+      }
       for (int r = c.r0; r < c.r0 + c.rows; ++r) {
         const CellBlend::Row row = blend.row(r);
         for (int col = c.c0; col < c.c0 + c.cols; ++col) {

@@ -2,7 +2,7 @@
 // dem2image's bounded-error mode (--error-threshold PX, gdalwarp's -et): exact solutions on a
 // lattice of cells in each tile, interpolated in between, with the bound checked, not assumed.
 //
-// A cell is a block of DEM pixels (16 x 16 to start with). Its four corner pixels are solved
+// A cell is a block of DEM pixels (32 x 32 to start with). Its four corner pixels are solved
 // exactly at the lowest and the highest DEM height inside the cell; a pixel's image point is
 // the bilinear blend of the corners at each of the two heights, then the linear blend between
 // the two by its own height (a DEM pixel's image point moves along a nearly straight line as
@@ -10,8 +10,9 @@
 // (its centre, its lowest and highest, two quarter points) are solved exactly at their own
 // heights, and the cell is accepted only when all five are within half the threshold, in line
 // and in sample; otherwise it is split in four and tried again, down to 4 x 4 pixels, below
-// which it is solved exactly pixel by pixel. Also solved exactly, pixel by pixel: cells with a
-// DEM nodata pixel or a corner without a solution, and every interpolated pixel within the
+// which it is solved exactly pixel by pixel. So are cells with a DEM nodata pixel or a corner
+// or check without a solution (split first, the same way: a hole or the image's edge costs
+// the cells around it, not the whole start cell), and every interpolated pixel within the
 // threshold of the image's edge (so that the nodata mask is the exact one).
 //
 // The check samples a cell, it does not bound it mathematically: tests compare whole rasters

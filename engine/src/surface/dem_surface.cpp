@@ -476,7 +476,9 @@ double DemSurface::Sampler::heightAtPixel(double line, double sample) {
   } else {
     // i1 <= i0 + 1 and j1 <= j0 + 1: the tile of (i0, j0), with its extra row and column,
     // holds all four. The indices are not negative: unsigned division is a shift.
-    const auto tileOf = [](int i) { return static_cast<int>(static_cast<unsigned>(i) / kTileSize); };
+    const auto tileOf = [](int i) {
+      return static_cast<int>(static_cast<unsigned>(i) / kTileSize);
+    };
     const TileCache::Slot& t = dem_->tiles_->tile(*cache_, tileOf(c.i0), tileOf(c.j0));
     rowStep = static_cast<std::size_t>(t.width);
     corner = t.values.data() + static_cast<std::size_t>(c.j0 - t.y0) * rowStep +

@@ -559,6 +559,31 @@ TEST(DemToImage, BoundedErrorModeIsThreadCountIndependent) {
       std::memcmp(one.sample.data(), three.sample.data(), one.sample.size() * sizeof(double)), 0);
 }
 
+// A DEM hole costs the smallest cell around it (4 x 4 pixels solved one by one), not the
+// whole cell the lattice starts from: cells with nodata are split before they are given up.
+TEST(DemToImage, BoundedErrorModeSolvesOnlyTheSmallestCellAroundAHoleExactly) {
+  SWATH_REQUIRE_SHARED();
+  const fs::path dir = freshDir();
+  const SyntheticDem dem = demFor(ctx(), ctxEllipsoidEqc(), 300, 280);
+  std::vector<float> holed = dem.heightsM;
+  const std::size_t hole = 150 * static_cast<std::size_t>(dem.grid.width) + 141;
+  holed[hole] = kDemNodata;
+  writeDem(dir / "whole.tif", dem.grid, dem.heightsM, kDemNodata);
+  writeDem(dir / "holed.tif", dem.grid, holed, kDemNodata);
+  DemToImageOptions options;
+  options.errorThresholdPx = 0.05;
+  const DemToImageSummary whole = run(ctx(), dir / "whole.tif", dir / "whole_lut.tif", 1, options);
+  const DemToImageSummary withHole =
+      run(ctx(), dir / "holed.tif", dir / "holed_lut.tif", 1, options);
+  EXPECT_EQ(withHole.demNodata, 1u);
+  EXPECT_EQ(withHole.valid + 1, whole.valid);
+  EXPECT_GT(whole.interpolated, whole.valid / 2);
+  EXPECT_GT(whole.interpolated, withHole.interpolated);
+  EXPECT_LE(whole.interpolated - withHole.interpolated, 16u);
+  const Lut lut = readLut(dir / "holed_lut.tif");
+  EXPECT_TRUE(std::isnan(lut.line[hole]));
+}
+
 TEST(DemToImage, BoundedErrorModeRefusesANegativeThreshold) {
   SWATH_REQUIRE_SHARED();
   const fs::path dir = freshDir();
