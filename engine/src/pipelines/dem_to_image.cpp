@@ -30,6 +30,7 @@ constexpr std::size_t kMinTilePixels = 65536;
 
 struct Scratch {
   std::vector<double> heights, x, y, z, line, sample;
+  std::vector<float> floatHeights;  // the DEM's window as read, when floats hold its type
   std::vector<PointStatus> status;
   std::vector<unsigned char> noHeight;
   dem_to_image::MapToBody::OgrScratch ogr;
@@ -113,6 +114,11 @@ DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::pa
                                           options.mapToBody == MapToBodyPath::ogr);
   summary.separableGrid = mapToBody.separable();
   const std::optional<double> demNodata = dem.nodata(1);
+  // Heights a float holds exactly are read as floats and widened below: GDAL's conversion to
+  // double costs more than the read itself.
+  const std::string demType = dem.bandTypeName(1);
+  const bool floatHeights = demType == "Byte" || demType == "Int8" || demType == "UInt16" ||
+                            demType == "Int16" || demType == "Float32";
 
   RasterSpec spec;
   spec.width = width;
@@ -187,7 +193,13 @@ DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::pa
     const RasterWindow window{tile.x0, tile.y0, tile.width, tile.height};
     const RasterWindow outWindow{tile.x0, partTile.y0, tile.width, tile.height};
     if (!s.dem) s.dem.emplace(demPath);
-    s.dem->read(1, window, s.heights);
+    if (floatHeights) {
+      s.floatHeights.resize(n);
+      s.dem->read(1, window, s.floatHeights);
+      std::copy(s.floatHeights.begin(), s.floatHeights.end(), s.heights.begin());
+    } else {
+      s.dem->read(1, window, s.heights);
+    }
     // Pointers in locals and no branch a pixel (a store through unsigned char may alias the
     // vectors' fields, which the loop would otherwise re-read at every pixel).
     // The two tests joined by | rather than ||, so that the compiler makes no branch of them.
