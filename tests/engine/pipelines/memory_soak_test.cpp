@@ -100,8 +100,13 @@ TEST(MemorySoak, RepeatedPipelineRunsKeepTheResidentSet) {
   // arenas reach their working size in the first rounds.
   constexpr int kWarmUpRounds = 4;
   constexpr int kMeasuredRounds = 16;
-  for (int i = 0; i < kWarmUpRounds; ++i) round();
-  const long baseline = residentKiB();
+  // The baseline: the larger reading of the last two warm-up rounds. One reading can fall an
+  // arena's few MB below the working size (seen under load: 12.5 MB, then 16 MB every round).
+  long baseline = 0;
+  for (int i = 0; i < kWarmUpRounds; ++i) {
+    round();
+    if (i >= kWarmUpRounds - 2) baseline = std::max(baseline, residentKiB());
+  }
   std::vector<long> resident, heap;
   for (int i = 0; i < kMeasuredRounds; ++i) {
     round();
