@@ -3,10 +3,11 @@
 // line_scan_projector.h; the batch faces resolve it once per batch and run SoA passes over
 // chunks of points with the same per-point formulas (imageToGroundBatch over the SIMD
 // kernels; groundToImageBatch the table's roots by the table lanes, then one Newton
-// evaluation a pass: the poses, the projection and the detector curve by their lanes, the rest
-// of the step per point). The lanes run the scalar face's own templates (line_table.h,
-// line_projection.h, detector_curve.h, pose_interpolation.h) with no FMA: either way a batch
-// equals the scalar calls bit for bit.
+// evaluation a pass: the poses, the pose table's slopes, the projection, the detector curve
+// and, for remove-closed models, the step by their lanes; the rest per point). The lanes run
+// the scalar face's own formulas (line_table.h, line_projection.h, detector_curve.h,
+// pose_interpolation.h, pose_pieces.h; line_newton.h is newtonStepFrom's arithmetic in its
+// order) with no FMA: either way a batch equals the scalar calls bit for bit.
 #include "line_scan_model_point.h"
 #include "line_scan_projector.h"
 #include "sensors/batch_slices.h"
@@ -15,9 +16,11 @@
 #include <swath/distortion_batch.h>
 #include <swath/error.h>
 #include <swath/focal_plane_batch.h>
+#include <swath/line_newton.h>
 #include <swath/line_projection.h>
 #include <swath/line_table_batch.h>
 #include <swath/pose_batch.h>
+#include <swath/pose_pieces.h>
 #include <swath/ray_intersection_batch.h>
 #include <swath/execution/executor.h>
 #include <swath/sensors/line_scan_model.h>
@@ -175,6 +178,21 @@ inline ImageResult groundToImageAny(const line_scan::LineScanProjector& projecto
   return line_scan::groundToImagePoint<M>(m, params, x, y, z, o);
 }
 
+/// The projector's outcome of a step lane that ended without the scalar step.
+line_scan::LineScanProjector::Outcome outcomeOf(line_scan::LineNewtonOutcome o) {
+  using Outcome = line_scan::LineScanProjector::Outcome;
+  switch (o) {
+    case line_scan::LineNewtonOutcome::running:
+      return Outcome::running;
+    case line_scan::LineNewtonOutcome::converged:
+      return Outcome::converged;
+    case line_scan::LineNewtonOutcome::outside:
+      return Outcome::outside;
+    default:
+      return Outcome::failed;
+  }
+}
+
 /// Writes point i's result into the batch's outputs.
 void store(std::size_t i, const ImageResult& r, LineSampleOut pixels, std::span<double> precision,
            std::span<PointStatus> status, std::span<int> iterations, BatchSummary& summary) {
@@ -189,13 +207,15 @@ void store(std::size_t i, const ImageResult& r, LineSampleOut pixels, std::span<
 /// groundToImageAny of points [first, first + count): the cold search as passes across the
 /// chunk's points, one Newton evaluation a pass for the points still searching (compacted
 /// after each pass): the table's root of every point by the table lanes (tableRootsBatch:
-/// tableRoot's bits; beginExact corrects it as exactSearchStart), then per pass the line times
-/// and the pose table's pieces (their slopes once the poses are in), the model's
-/// poses by the pose lanes (interpolatePosesBatch: poseAt's bits), the projection through
-/// them by the projection lanes (projectAlongLinesBatch: project's bits), the detector curve
-/// at the starting samples by the curve lanes (detectorCurvesBatch: curveAt's bits) and the
-/// rest of newtonStep (newtonStepFrom), each exactly as solveExact runs them for one point; the
-/// points it does not settle go through the secant (groundToImagePoint) as in
+/// tableRoot's bits; beginExact corrects it as exactSearchStart), then per pass the line
+/// times and the pose table's pieces, the model's poses by the pose lanes
+/// (interpolatePosesBatch: poseAt's bits), the pose table's slopes by the slope lanes
+/// (poseSlopesBatch: slopeAtLocated's bits), the projection through them by the projection
+/// lanes (projectAlongLinesBatch: project's bits), the detector curve at the starting samples
+/// by the curve lanes (detectorCurvesBatch: curveAt's bits) and the rest of newtonStep
+/// (newtonStepFrom; for remove-closed models the step lanes, lineNewtonStepsBatch, wherever
+/// the sample settles in one inner step), each exactly as solveExact runs them for one point;
+/// the points it does not settle go through the secant (groundToImagePoint) as in
 /// groundToImageAny. The same operations in the same order: the scalar face's bits.
 template <class M>
 void groundToImageChunk(const line_scan::LineScanProjector& projector, const LineScanModel& m,
@@ -227,6 +247,8 @@ void groundToImageChunk(const line_scan::LineScanProjector& projector, const Lin
                                     Projector::kMaxColdEvaluations});
   const double acceptStep = projector.acceptStepFor(o.tolerancePx);
   const LineScanState& st = m.state();
+  double lineAt[kChunk];
+  std::size_t pieceOf[kChunk];
   double times[kChunk];
   double c[3][kChunk];
   double q[4][kChunk];
@@ -240,6 +262,21 @@ void groundToImageChunk(const line_scan::LineScanProjector& projector, const Lin
   std::uint16_t curveOf[kChunk];
   double curveSample[kChunk];
   double curve[4][kChunk];
+  // The step lanes' SoA: the states and the curves at the starting samples, and what the
+  // step left.
+  double sampleAt[kChunk];
+  double capAt[kChunk];
+  double pieceBegin[kChunk];
+  double pieceEnd[kChunk];
+  double curveAt[4][kChunk];
+  double nextLine[kChunk];
+  double nextSample[kChunk];
+  double stepOf[kChunk];
+  double nextCap[kChunk];
+  line_scan::LineNewtonOutcome stepOutcome[kChunk];
+  const line_scan::LineNewtonLimits limits{projector.poses().firstLine(),
+                                           projector.poses().lastLine(), acceptStep,
+                                           Projector::kAcceptStepPx};
   const PosesOut poses{{c[0], c[1], c[2]},
                        {r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8]},
                        {q[0], q[1], q[2], q[3]}};
@@ -254,51 +291,96 @@ void groundToImageChunk(const line_scan::LineScanProjector& projector, const Lin
     // the model's exact poses; then the pose table's slopes there (exactSlope's halves).
     for (std::size_t a = 0; a < searching; ++a) {
       const std::size_t k = active[a];
-      times[a] = line_scan::lineTime(st, states[k].line);
-      projector.locateExact(states[k]);
-      projector.poses().prefetchSlope(states[k].piece);
+      lineAt[a] = states[k].line;
       x[0][a] = ground.x[first + k];
       x[1][a] = ground.y[first + k];
       x[2][a] = ground.z[first + k];
     }
-    interpolatePosesBatch(m.poseEphemeris(), {times, searching}, poses);
+    // locateExact's pieces by the index's lanes (the same piece whatever the hint).
+    line_scan::locatePiecesBatch(projector.poses().index(), lineAt, pieceOf, searching);
     for (std::size_t a = 0; a < searching; ++a) {
-      line_scan::PoseTable::Pose slopes;
-      projector.slopeAtLocated(states[active[a]], slopes);
-      for (int j = 0; j < 3; ++j) dc[j][a] = slopes.dc[j];
-      for (int j = 0; j < 4; ++j) dq[j][a] = slopes.dq[j];
+      states[active[a]].piece = pieceOf[a];
+      projector.poses().prefetchSlope(pieceOf[a]);
     }
+    line_scan::lineTimes(st, lineAt, times, searching);
+    interpolatePosesBatch(m.poseEphemeris(), {times, searching}, poses);
+    // slopeAtLocated's slopes by the slope lanes: at the table's ends too, where its
+    // firstPose and lastPose are evaluate's at the ends' pieces, whose slopes are these.
+    line_scan::poseSlopesBatch(projector.poses().pieces(), pieceOf, lineAt,
+                               {{dc[0], dc[1], dc[2]}, {dq[0], dq[1], dq[2], dq[3]}},
+                               searching);
     line_scan::projectAlongLinesBatch(moving, x[0], x[1], x[2], m.tables().viewSide,
                                       projector.focalScale(), projections, searching);
+    std::size_t still = 0;
     if constexpr (M::kClosedForm == distortion::ClosedForm::remove) {
       // The detector curve at each seen point's starting sample by the curve lanes, where its
-      // state does not hold it (newtonStepFrom then finds it there).
+      // state does not hold it (newtonStepFrom then finds it there); the states' lines, trust
+      // regions and pieces beside it, for the step lanes.
       std::size_t curves = 0;
       for (std::size_t a = 0; a < searching; ++a) {
         const Projector::NewtonState& s = states[active[a]];
         const double start = projector.sampleStart(s, {{u[0][a], u[1][a]}, {du[0][a], du[1][a]}});
+        sampleAt[a] = start;
+        capAt[a] = s.cap;
+        pieceBegin[a] = projector.poses().pieceBegin(pieceOf[a]);
+        pieceEnd[a] = projector.poses().pieceEnd(pieceOf[a]);
         if (seen[a] && !(s.curve.s == start)) {
           curveOf[curves] = static_cast<std::uint16_t>(a);
           curveSample[curves++] = start;
+        } else {
+          for (int j = 0; j < 2; ++j) {
+            curveAt[j][a] = s.curve.u[j];
+            curveAt[2 + j][a] = s.curve.du[j];
+          }
         }
       }
       line_scan::detectorCurvesBatch(m.distortion(), m.focalPlane(), curveSample, curve[0],
                                      curve[1], curve[2], curve[3], curves);
       for (std::size_t j = 0; j < curves; ++j) {
-        line_scan::projector_detail::DetectorPoint& point = states[active[curveOf[j]]].curve;
+        const std::size_t a = curveOf[j];
+        line_scan::projector_detail::DetectorPoint& point = states[active[a]].curve;
         point.s = curveSample[j];
-        point.u[0] = curve[0][j];
-        point.u[1] = curve[1][j];
-        point.du[0] = curve[2][j];
-        point.du[1] = curve[3][j];
+        point.u[0] = curveAt[0][a] = curve[0][j];
+        point.u[1] = curveAt[1][a] = curve[1][j];
+        point.du[0] = curveAt[2][a] = curve[2][j];
+        point.du[1] = curveAt[3][a] = curve[3][j];
       }
-    }
-    std::size_t still = 0;
-    for (std::size_t a = 0; a < searching; ++a) {
-      const std::size_t k = active[a];
-      const line_scan::projector_detail::Projection pr{{u[0][a], u[1][a]}, {du[0][a], du[1][a]}};
-      outcome[k] = projector.newtonStepFrom<M>(params, seen[a], pr, acceptStep, states[k]);
-      if (outcome[k] == Projector::Outcome::running) active[still++] = static_cast<std::uint16_t>(k);
+      // newtonStepFrom's arithmetic by the step lanes; the rare lanes whose sample needs
+      // more inner steps by newtonStepFrom itself (their states not yet touched).
+      line_scan::lineNewtonStepsBatch(
+          {{u[0], u[1]}, {du[0], du[1]}, {curveAt[0], curveAt[1]}, {curveAt[2], curveAt[3]},
+           sampleAt, lineAt, capAt, pieceBegin, pieceEnd},
+          limits, {nextLine, nextSample, stepOf, nextCap, stepOutcome}, searching);
+      for (std::size_t a = 0; a < searching; ++a) {
+        const std::size_t k = active[a];
+        Projector::NewtonState& s = states[k];
+        const line_scan::LineNewtonOutcome lane = stepOutcome[a];
+        if (seen[a] && lane == line_scan::LineNewtonOutcome::inner) {
+          const line_scan::projector_detail::Projection pr{{u[0][a], u[1][a]},
+                                                           {du[0][a], du[1][a]}};
+          outcome[k] = projector.newtonStepFrom<M>(params, true, pr, acceptStep, s);
+        } else {
+          ++s.evaluations;
+          outcome[k] = seen[a] ? outcomeOf(lane) : Projector::Outcome::failed;
+          s.line = nextLine[a];
+          s.sample = nextSample[a];
+          s.lastStep = stepOf[a];
+          s.cap = nextCap[a];
+        }
+        if (outcome[k] == Projector::Outcome::running) {
+          active[still++] = static_cast<std::uint16_t>(k);
+        }
+      }
+    } else {
+      for (std::size_t a = 0; a < searching; ++a) {
+        const std::size_t k = active[a];
+        const line_scan::projector_detail::Projection pr{{u[0][a], u[1][a]},
+                                                         {du[0][a], du[1][a]}};
+        outcome[k] = projector.newtonStepFrom<M>(params, seen[a], pr, acceptStep, states[k]);
+        if (outcome[k] == Projector::Outcome::running) {
+          active[still++] = static_cast<std::uint16_t>(k);
+        }
+      }
     }
     searching = still;
   }

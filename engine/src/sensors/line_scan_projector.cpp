@@ -143,15 +143,7 @@ std::size_t PoseTable::locate(double line, std::size_t hint) const {
   if (hint < n && !(line < begins_[hint]) && (hint + 1 == n || line < begins_[hint + 1])) {
     return hint;
   }
-  const double at = (line - first_) * bucketsPerLine_;
-  // NaN compares false: bucket 0, as the clamp to the table's first piece.
-  std::size_t i = at > 0.0 ? bucketPiece_[static_cast<std::size_t>(std::min(
-                                 at, static_cast<double>(bucketPiece_.size() - 1)))]
-                           : 0;
-  // The bucket's rounding may put `line` a piece before or after the bucket's.
-  while (i > 0 && line < begins_[i]) --i;
-  while (i + 1 < n && !(line < begins_[i + 1])) ++i;
-  return i;
+  return locatePiece(index(), line);
 }
 
 void PoseTable::evaluate(std::size_t i, double line, Pose& out) const {
@@ -186,18 +178,9 @@ void PoseTable::evaluate(std::size_t i, double line, Pose& out) const {
 }
 
 void PoseTable::evaluateSlope(std::size_t i, double line, Pose& out) const {
-  const Piece& piece = pieces_[i];
-  const double x = (line - piece.centre) * piece.invHalf;
-  const double x2 = x * x;
-  const double x4 = x2 * x2;
-  const auto& d = piece.slope;
-  alignas(16) double slope[kStride];
   // evaluate's slope, term for term (the same bits).
-  for (int c = 0; c < kStride; ++c) {
-    const double slopeLow = (d[0][c] + d[1][c] * x) + x2 * (d[2][c] + d[3][c] * x);
-    const double slopeHigh = (d[4][c] + d[5][c] * x) + x2 * d[6][c];
-    slope[c] = slopeLow + x4 * slopeHigh;
-  }
+  alignas(16) double slope[kStride];
+  poseSlopeOf(pieces_[i], line, slope);
   for (int c = 0; c < 3; ++c) out.dc[c] = slope[c];
   for (int c = 0; c < 4; ++c) out.dq[c] = slope[3 + c];
 }

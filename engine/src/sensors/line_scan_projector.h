@@ -45,6 +45,7 @@
 // Every point is computed from its own guess, whatever thread runs it: a pipeline that keeps
 // its chain of guesses per tile gets the same output for any thread count.
 
+#include <swath/pose_pieces.h>
 #include <swath/sensors/line_scan_model.h>
 
 #include <cstddef>
@@ -57,22 +58,16 @@ namespace swath::line_scan {
 class PoseTable {
  public:
   /// Degree of every piece's polynomial (the model's Lagrange order 8, less one).
-  static constexpr int kDegree = 7;
-  static constexpr int kComponents = 7;  ///< position x, y, z; quaternion x, y, z, w
-  /// Stored per coefficient: the components and a zero, an even count for the vector units.
-  static constexpr int kStride = 8;
+  static constexpr int kDegree = PosePiece::kDegree;
+  /// Position x, y, z; quaternion x, y, z, w.
+  static constexpr int kComponents = PosePiece::kComponents;
+  /// Stored per coefficient: the components and a zero, a row of one cache line.
+  static constexpr int kStride = PosePiece::kStride;
   /// The lines [firstLine, lastLine] cut at every change of the model's stencil.
   PoseTable(const LineScanModel& model, double firstLine, double lastLine);
 
-  struct Piece {
-    double begin = 0.0;    ///< first line
-    double centre = 0.0;   ///< of [begin, next piece's begin]
-    double invHalf = 1.0;  ///< 2 / width
-    /// coefficient[k][c]: of x^k, x = (line - centre) * invHalf, component c.
-    alignas(16) double coefficient[kDegree + 1][kStride];
-    /// The derivative's, per line: (k + 1) coefficient[k + 1][c] invHalf.
-    alignas(16) double slope[kDegree][kStride];
-  };
+  /// A piece's coefficients (kernels' pose_pieces.h, whose lanes evaluate its slopes).
+  using Piece = PosePiece;
 
   /// The pose and its line derivatives at one line.
   struct Pose {
@@ -87,6 +82,8 @@ class PoseTable {
   double lastLine() const { return last_; }
   std::size_t pieceCount() const { return pieces_.size(); }
   const Piece& piece(std::size_t i) const { return pieces_[i]; }
+  /// Every piece, contiguous (poseSlopesBatch's table).
+  const Piece* pieces() const { return pieces_.data(); }
   double pieceBegin(std::size_t i) const { return begins_[i]; }
   /// The first line after piece i (the next piece's begin, or lastLine()).
   double pieceEnd(std::size_t i) const {
@@ -94,8 +91,14 @@ class PoseTable {
   }
 
   /// The piece holding `line` (clamped to the table): `hint` (the previous point's piece)
-  /// if it holds it, else from the bucket index. The same piece whatever the hint.
+  /// if it holds it, else from the bucket index (locatePiece). The same piece whatever the
+  /// hint.
   std::size_t locate(double line, std::size_t hint) const;
+  /// The bucket index (locatePiece's, locatePiecesBatch's).
+  PosePieceIndex index() const {
+    return {begins_.data(), begins_.size(), bucketPiece_.data(), bucketPiece_.size(), first_,
+            bucketsPerLine_};
+  }
 
   /// Evaluates piece `i` at `line` (value, rotation, derivatives).
   void evaluate(std::size_t i, double line, Pose& out) const;

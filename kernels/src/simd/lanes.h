@@ -18,10 +18,12 @@
 #include <swath/frame_projection_batch.h>
 #include <swath/geo_transform.h>
 #include <swath/jitter.h>
+#include <swath/line_newton.h>
 #include <swath/line_projection.h>
 #include <swath/line_table.h>
 #include <swath/point_status.h>
 #include <swath/pose_batch.h>
+#include <swath/pose_pieces.h>
 #include <swath/ray_intersection.h>
 #include <swath/resample.h>
 
@@ -138,6 +140,18 @@ void detectorCurves(const DistortionModel& model, const FocalPlaneAffine& a, con
 void projectAlongLines(const line_scan::LinePosesIn& poses, const double* x, const double* y,
                        const double* z, double viewSide, double focalScale,
                        const line_scan::LineProjectionsOut& out, std::size_t n);
+
+/// line_scan::lineNewtonStepOf per point (line_newton.h).
+void lineNewtonSteps(const line_scan::LineNewtonIn& in, const line_scan::LineNewtonLimits& limits,
+                     const line_scan::LineNewtonOut& out, std::size_t n);
+
+/// line_scan::poseSlopeOf per point (pose_pieces.h).
+void poseSlopes(const line_scan::PosePiece* pieces, const std::size_t* piece, const double* line,
+                const line_scan::PoseSlopesOut& out, std::size_t n);
+
+/// line_scan::locatePiece per line (pose_pieces.h).
+void locatePieces(const line_scan::PosePieceIndex& index, const double* line, std::size_t* piece,
+                  std::size_t n);
 
 /// interpolatePose per time (the quaternions not kept); a lane off the grid's order-8
 /// interior (a lower order, a NaN time) runs the scalar face.

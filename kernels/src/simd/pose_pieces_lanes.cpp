@@ -1,0 +1,131 @@
+// The pose table's pieces (pose_pieces.h) as SIMD lanes. The slopes: each point's piece by
+// its rows, a vector of components at a time (a piece's rows are contiguous, so loads, not
+// gathers), in poseSlopeOf's order of operations, then through memory into the SoA outputs.
+// The pieces' index: a lane a point, its bucket and walk by gathers. No FMA (as every lane
+// file): every target gives the one-point bits and pieces.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "simd/pose_pieces_lanes.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+
+#include <hwy/highway.h>
+
+#include "simd/lanes.h"
+
+#include <swath/pose_pieces.h>
+#include <swath/simd_target.h>
+
+#include <algorithm>
+#include <cstdint>
+
+HWY_BEFORE_NAMESPACE();
+namespace swath::simd::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+HWY_ATTR void PoseSlopes(const line_scan::PosePiece* HWY_RESTRICT pieces,
+                         const std::size_t* HWY_RESTRICT piece, const double* HWY_RESTRICT line,
+                         const line_scan::PoseSlopesOut& out, std::size_t n) {
+  using Piece = line_scan::PosePiece;
+  constexpr std::size_t kStride = Piece::kStride;
+  // At most a row of components a vector (a 512-bit vector holds the whole row).
+  const hn::CappedTag<double, kStride> d;
+  const std::size_t lanes = hn::Lanes(d);
+  constexpr std::size_t kBlock = 16;
+  HWY_ALIGN double slopes[kBlock][kStride];
+  for (std::size_t i = 0; i < n; i += kBlock) {
+    const std::size_t count = std::min(kBlock, n - i);
+    for (std::size_t k = 0; k < count; ++k) {
+      const Piece& p = pieces[piece[i + k]];
+      const double x = (line[i + k] - p.centre) * p.invHalf;
+      const double x2 = x * x;
+      const double x4 = x2 * x2;
+      const auto vx = hn::Set(d, x);
+      const auto vx2 = hn::Set(d, x2);
+      const auto vx4 = hn::Set(d, x4);
+      for (std::size_t c = 0; c < kStride; c += lanes) {
+        const auto row = [&](int j) { return hn::Load(d, p.slope[j] + c); };
+        const auto low = hn::Add(hn::Add(row(0), hn::Mul(row(1), vx)),
+                                 hn::Mul(vx2, hn::Add(row(2), hn::Mul(row(3), vx))));
+        const auto high =
+            hn::Add(hn::Add(row(4), hn::Mul(row(5), vx)), hn::Mul(vx2, row(6)));
+        hn::Store(hn::Add(low, hn::Mul(vx4, high)), d, slopes[k] + c);
+      }
+    }
+    for (int c = 0; c < 3; ++c) {
+      for (std::size_t k = 0; k < count; ++k) out.dc[c][i + k] = slopes[k][c];
+    }
+    for (int c = 0; c < 4; ++c) {
+      for (std::size_t k = 0; k < count; ++k) out.dq[c][i + k] = slopes[k][3 + c];
+    }
+  }
+}
+
+HWY_ATTR void LocatePieces(const line_scan::PosePieceIndex& index,
+                           const double* HWY_RESTRICT line, std::size_t* HWY_RESTRICT piece,
+                           std::size_t n) {
+  const hn::ScalableTag<double> d;
+  const hn::RebindToSigned<decltype(d)> di;
+  using Vi = hn::Vec<decltype(di)>;
+  const std::size_t lanes = hn::Lanes(d);
+  static_assert(sizeof(std::size_t) == sizeof(std::int64_t));
+  const auto* buckets = reinterpret_cast<const std::int64_t*>(index.bucketPiece);
+  const auto first = hn::Set(d, index.firstLine);
+  const auto perLine = hn::Set(d, index.bucketsPerLine);
+  const auto lastBucket = hn::Set(d, static_cast<double>(index.buckets - 1));
+  // Whole numbers below 2^52 to integers by their bits (AVX2 converts no doubles to int64).
+  const auto shift = hn::Set(d, 4503599627370496.0);
+  const Vi shiftBits = hn::BitCast(di, shift);
+  const Vi one = hn::Set(di, 1);
+  const Vi lastPiece = hn::Set(di, static_cast<std::int64_t>(index.pieces) - 1);
+  HWY_ALIGN double lines[HWY_MAX_BYTES / sizeof(double)];
+  HWY_ALIGN std::int64_t found[HWY_MAX_BYTES / sizeof(double)];
+  for (std::size_t i = 0; i < n; i += lanes) {
+    const std::size_t count = std::min(lanes, n - i);
+    // Padding lanes repeat the last point.
+    for (std::size_t k = 0; k < lanes; ++k) lines[k] = line[i + std::min(k, count - 1)];
+    const auto l = hn::Load(d, lines);
+    const auto at = hn::Mul(hn::Sub(l, first), perLine);
+    // locatePiece's min(at, last bucket) where at > 0, else bucket 0 (NaN too).
+    const auto bucket = hn::IfThenElseZero(hn::Gt(at, hn::Zero(d)), hn::Min(at, lastBucket));
+    const Vi b = hn::Sub(hn::BitCast(di, hn::Add(hn::Trunc(bucket), shift)), shiftBits);
+    Vi p = hn::GatherIndex(di, buckets, b);
+    for (;;) {
+      const auto down = hn::And(hn::RebindMask(d, hn::Gt(p, hn::Zero(di))),
+                                hn::Lt(l, hn::GatherIndex(d, index.begins, p)));
+      if (hn::AllFalse(d, down)) break;
+      p = hn::Sub(p, hn::IfThenElseZero(hn::RebindMask(di, down), one));
+    }
+    for (;;) {
+      const Vi next = hn::Min(hn::Add(p, one), lastPiece);
+      const auto up = hn::AndNot(hn::Lt(l, hn::GatherIndex(d, index.begins, next)),
+                                 hn::RebindMask(d, hn::Lt(p, lastPiece)));
+      if (hn::AllFalse(d, up)) break;
+      p = hn::Add(p, hn::IfThenElseZero(hn::RebindMask(di, up), one));
+    }
+    hn::Store(p, di, found);
+    for (std::size_t k = 0; k < count; ++k) piece[i + k] = static_cast<std::size_t>(found[k]);
+  }
+}
+
+}  // namespace swath::simd::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace swath::simd {
+
+HWY_EXPORT(PoseSlopes);
+HWY_EXPORT(LocatePieces);
+
+void locatePieces(const line_scan::PosePieceIndex& index, const double* line, std::size_t* piece,
+                  std::size_t n) {
+  applySimdEnvironment();
+  HWY_DYNAMIC_DISPATCH(LocatePieces)(index, line, piece, n);
+}
+
+void poseSlopes(const line_scan::PosePiece* pieces, const std::size_t* piece, const double* line,
+                const line_scan::PoseSlopesOut& out, std::size_t n) {
+  applySimdEnvironment();
+  HWY_DYNAMIC_DISPATCH(PoseSlopes)(pieces, piece, line, out, n);
+}
+
+}  // namespace swath::simd
+#endif  // HWY_ONCE
