@@ -217,14 +217,16 @@ void store(std::size_t i, const ImageResult& r, LineSampleOut pixels, std::span<
 /// the sample settles in one inner step), each exactly as solveExact runs them for one point;
 /// the points it does not settle go through the secant (groundToImagePoint) as in
 /// groundToImageAny. The same operations in the same order: the scalar face's bits.
+/// `states`: kChunk search states, the caller's.
 template <class M>
 void groundToImageChunk(const line_scan::LineScanProjector& projector, const LineScanModel& m,
                         const typename M::Params& params, XyzIn ground, std::size_t first,
                         std::size_t count, LineSampleOut pixels, std::span<double> precision,
                         std::span<PointStatus> status, std::span<int> iterations,
-                        const GroundToImageOptions& o, BatchSummary& summary) {
+                        const GroundToImageOptions& o,
+                        line_scan::LineScanProjector::NewtonState* states,
+                        BatchSummary& summary) {
   using Projector = line_scan::LineScanProjector;
-  Projector::NewtonState states[kChunk];
   Projector::Outcome outcome[kChunk];
   std::uint16_t active[kChunk];
   const bool cold = std::isnan(o.initialLine);
@@ -408,10 +410,13 @@ template <class M>
                                                   const GroundToImageOptions& o) {
   BatchSummary summary;
   const line_scan::LineScanProjector projector(m);
+  // The chunks' search states, once a batch (beginExact sets each point's before its search):
+  // not initialised again a chunk.
+  line_scan::LineScanProjector::NewtonState states[kChunk];
   const std::size_t n = ground.size();
   for (std::size_t first = 0; first < n; first += kChunk) {
     groundToImageChunk<M>(projector, m, params, ground, first, std::min(kChunk, n - first),
-                          pixels, precision, status, iterations, o, summary);
+                          pixels, precision, status, iterations, o, states, summary);
   }
   return summary;
 }

@@ -1,6 +1,7 @@
 // The pose table's pieces (pose_pieces.h) as SIMD lanes. The slopes: each point's piece by
 // its rows, a vector of components at a time (a piece's rows are contiguous, so loads, not
-// gathers), in poseSlopeOf's order of operations, then through memory into the SoA outputs.
+// gathers), in poseSlopeOf's order of operations, then into the SoA outputs (four points by a
+// transpose in registers on four lanes, AVX2; elsewhere through memory).
 // The pieces' index: a lane a point, its bucket and walk by gathers. No FMA (as every lane
 // file): every target gives the one-point bits and pieces.
 #undef HWY_TARGET_INCLUDE
@@ -21,40 +22,79 @@ HWY_BEFORE_NAMESPACE();
 namespace swath::simd::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
+/// The slopes of one point, components [c, c + Lanes(d)): poseSlopeOf's operations.
+template <class D>
+HWY_INLINE hn::Vec<D> SlopePart(D d, const line_scan::PosePiece& p, double line, std::size_t c) {
+  const double x = (line - p.centre) * p.invHalf;
+  const double x2 = x * x;
+  const double x4 = x2 * x2;
+  const auto vx = hn::Set(d, x);
+  const auto vx2 = hn::Set(d, x2);
+  const auto vx4 = hn::Set(d, x4);
+  const auto row = [&](int j) { return hn::Load(d, p.slope[j] + c); };
+  const auto low = hn::Add(hn::Add(row(0), hn::Mul(row(1), vx)),
+                           hn::Mul(vx2, hn::Add(row(2), hn::Mul(row(3), vx))));
+  const auto high = hn::Add(hn::Add(row(4), hn::Mul(row(5), vx)), hn::Mul(vx2, row(6)));
+  return hn::Add(low, hn::Mul(vx4, high));
+}
+
+#if HWY_TARGET != HWY_SCALAR
+/// a, b, c, e: rows of four; v[u] = (a_u, b_u, c_u, e_u) (as pose_lanes.cpp's).
+template <class D>
+HWY_INLINE void Transpose4(D d, hn::Vec<D> a, hn::Vec<D> b, hn::Vec<D> c, hn::Vec<D> e,
+                           hn::Vec<D> v[4]) {
+  const auto ab0 = hn::InterleaveLower(d, a, b), ab1 = hn::InterleaveUpper(d, a, b);
+  const auto ce0 = hn::InterleaveLower(d, c, e), ce1 = hn::InterleaveUpper(d, c, e);
+  v[0] = hn::ConcatLowerLower(d, ce0, ab0);
+  v[1] = hn::ConcatLowerLower(d, ce1, ab1);
+  v[2] = hn::ConcatUpperUpper(d, ce0, ab0);
+  v[3] = hn::ConcatUpperUpper(d, ce1, ab1);
+}
+#endif
+
 HWY_ATTR void PoseSlopes(const line_scan::PosePiece* HWY_RESTRICT pieces,
                          const std::size_t* HWY_RESTRICT piece, const double* HWY_RESTRICT line,
                          const line_scan::PoseSlopesOut& out, std::size_t n) {
   using Piece = line_scan::PosePiece;
   constexpr std::size_t kStride = Piece::kStride;
-  // At most a row of components a vector (a 512-bit vector holds the whole row).
-  const hn::CappedTag<double, kStride> d;
-  const std::size_t lanes = hn::Lanes(d);
+  double* const column[7] = {out.dc[0], out.dc[1], out.dc[2], out.dq[0],
+                             out.dq[1], out.dq[2], out.dq[3]};
+  std::size_t i = 0;
+#if HWY_TARGET != HWY_SCALAR
+  const hn::ScalableTag<double> d;
+  if constexpr (hn::MaxLanes(d) == 4) {
+    // Four points: their rows of components 0 to 3 and 4 to 7, transposed in registers into
+    // a vector a component.
+    for (; i + 4 <= n; i += 4) {
+      hn::Vec<decltype(d)> part[2][4];
+      for (std::size_t k = 0; k < 4; ++k) {
+        const Piece& p = pieces[piece[i + k]];
+        part[0][k] = SlopePart(d, p, line[i + k], 0);
+        part[1][k] = SlopePart(d, p, line[i + k], 4);
+      }
+      hn::Vec<decltype(d)> v[2][4];
+      Transpose4(d, part[0][0], part[0][1], part[0][2], part[0][3], v[0]);
+      Transpose4(d, part[1][0], part[1][1], part[1][2], part[1][3], v[1]);
+      for (int c = 0; c < 7; ++c) hn::StoreU(v[c / 4][c % 4], d, column[c] + i);
+    }
+  }
+#endif
+  // Elsewhere (and the last points): at most a row of components a vector (a 512-bit one
+  // holds the whole row), through memory.
+  const hn::CappedTag<double, kStride> dr;
+  const std::size_t lanes = hn::Lanes(dr);
   constexpr std::size_t kBlock = 16;
   HWY_ALIGN double slopes[kBlock][kStride];
-  for (std::size_t i = 0; i < n; i += kBlock) {
+  for (; i < n; i += kBlock) {
     const std::size_t count = std::min(kBlock, n - i);
     for (std::size_t k = 0; k < count; ++k) {
       const Piece& p = pieces[piece[i + k]];
-      const double x = (line[i + k] - p.centre) * p.invHalf;
-      const double x2 = x * x;
-      const double x4 = x2 * x2;
-      const auto vx = hn::Set(d, x);
-      const auto vx2 = hn::Set(d, x2);
-      const auto vx4 = hn::Set(d, x4);
       for (std::size_t c = 0; c < kStride; c += lanes) {
-        const auto row = [&](int j) { return hn::Load(d, p.slope[j] + c); };
-        const auto low = hn::Add(hn::Add(row(0), hn::Mul(row(1), vx)),
-                                 hn::Mul(vx2, hn::Add(row(2), hn::Mul(row(3), vx))));
-        const auto high =
-            hn::Add(hn::Add(row(4), hn::Mul(row(5), vx)), hn::Mul(vx2, row(6)));
-        hn::Store(hn::Add(low, hn::Mul(vx4, high)), d, slopes[k] + c);
+        hn::Store(SlopePart(dr, p, line[i + k], c), dr, slopes[k] + c);
       }
     }
-    for (int c = 0; c < 3; ++c) {
-      for (std::size_t k = 0; k < count; ++k) out.dc[c][i + k] = slopes[k][c];
-    }
-    for (int c = 0; c < 4; ++c) {
-      for (std::size_t k = 0; k < count; ++k) out.dq[c][i + k] = slopes[k][3 + c];
+    for (int c = 0; c < 7; ++c) {
+      for (std::size_t k = 0; k < count; ++k) column[c][i + k] = slopes[k][c];
     }
   }
 }
