@@ -71,6 +71,19 @@ struct Cahvor {
             f - twoSlope * sy * sy};
   }
 
+  /// distortLanes' answer where its first step settles every lane (provedFirstStep).
+  template <class T>
+  static bool distortAtStart(const Params& p, const T& ux, const T& uy,
+                             const SolveOptions& options, Solution<T>& out) {
+    const T ex = ux - p.x0;
+    const T ey = uy - p.y0;
+    if (!provedFirstStep(p.inverse, T(ex * ex + ey * ey), options, out)) return false;
+    const T scale = out.x;
+    out.x = ex * scale + p.x0;
+    out.y = ey * scale + p.y0;
+    return true;
+  }
+
   template <class T>
   static Solution<T> distortLanes(const Params& p, const T& ux, const T& uy,
                                   const SolveOptions& options) {

@@ -57,6 +57,17 @@ struct DawnFc {
     return {f + 2.0 * p.k * ux * ux, cross, cross, f + 2.0 * p.k * uy * uy};
   }
 
+  /// undistortLanes' answer where its first step settles every lane (provedFirstStep).
+  template <class T>
+  static bool undistortAtStart(const Params& p, const T& dx, const T& dy,
+                               const SolveOptions& options, Solution<T>& out) {
+    if (!provedFirstStep(p.inverse, T(dx * dx + dy * dy), options, out)) return false;
+    const T scale = out.x;
+    out.x = dx * scale;
+    out.y = dy * scale;
+    return true;
+  }
+
   template <class T>
   static Solution<T> undistortLanes(const Params& p, const T& dx, const T& dy,
                                     const SolveOptions& options) {

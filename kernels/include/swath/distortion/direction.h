@@ -54,6 +54,12 @@ void finish(const MaskOf<T>& invalid, Solution<T>& out) {
 /// Distorted (dx, dy) -> undistorted, on the lanes of T.
 template <class M, class T>
 Solution<T> removeLanes(const typename M::Params& p, T dx, T dy, const SolveOptions& options) {
+  // A model's own shortcut for vectors it settles whole (finite inputs, every lane ok, the
+  // same bits as the steps below): none of the checks.
+  if constexpr (requires(Solution<T>& s) { M::undistortAtStart(p, dx, dy, options, s); }) {
+    Solution<T> out;
+    if (M::undistortAtStart(p, dx, dy, options, out)) return out;
+  }
   const auto invalid = !(detail::finiteLanes(dx) && detail::finiteLanes(dy));
   // Non-finite inputs become 0, a harmless value to compute on, and are remembered.
   if (anyOf(invalid)) {
@@ -77,6 +83,10 @@ Solution<T> removeLanes(const typename M::Params& p, T dx, T dy, const SolveOpti
 /// Undistorted (ux, uy) -> distorted, on the lanes of T.
 template <class M, class T>
 Solution<T> applyLanes(const typename M::Params& p, T ux, T uy, const SolveOptions& options) {
+  if constexpr (requires(Solution<T>& s) { M::distortAtStart(p, ux, uy, options, s); }) {
+    Solution<T> out;
+    if (M::distortAtStart(p, ux, uy, options, out)) return out;
+  }
   const auto invalid = !(detail::finiteLanes(ux) && detail::finiteLanes(uy));
   if (anyOf(invalid)) {
     ux = select(invalid, splat<T>(0.0), ux);

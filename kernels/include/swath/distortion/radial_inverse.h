@@ -153,6 +153,22 @@ struct OddRadialPolynomial {
   double quadraticBound = 0.0;
   double quadraticReach = 0.0;
 
+  /// The proved first step (provedFirstStep): it covers q = t^2 < firstStepEndSquared (0:
+  /// none), on the start polynomial that holds there (I where fitted, else P). Every bound
+  /// below is taken at T = sqrt(firstStepEndSquared) as rounded, which bounds every t of the
+  /// range (a rounded square root is monotone), and shrunk by kFirstStepMargin ulps so that
+  /// a lane test on the ratio proves the millimetre test the loop makes (see the function).
+  static constexpr double kFirstStepMargin = 16.0 * std::numeric_limits<double>::epsilon();
+  double firstStepEndSquared = 0.0;
+  bool firstStepOnInner = false;
+  double firstStepInvEnd = 0.0;  ///< (1 - margin) / T
+  /// The largest ratio whose s = rho t stays within sMax for every t of the range.
+  double firstStepRatioLimit = std::numeric_limits<double>::infinity();
+  /// sqrt(1 / quadraticBound) / T shrunk, where the quadratic reach holds the range's roots
+  /// with room (0: Newton's bound is not used by the first step).
+  double firstStepProofScale = 0.0;
+  double firstStepReachRatio = 0.0;  ///< quadraticReach / T shrunk
+
   /// Whether a Newton step of length `step` (mm of s) to nextS proves the new iterate within
   /// `precision` of the root: both ends, and the root within the step, inside the reach, and
   /// the bound on the error left no larger than the precision.
@@ -453,6 +469,27 @@ inline void fitQuadraticBound(OddRadialPolynomial& g) {
   }
 }
 
+/// The range and bounds of the proved first step (provedFirstStep): the inner polynomial's
+/// range where it was fitted, else the outer one's, kept where t never passes gMax.
+inline void fitFirstStep(OddRadialPolynomial& g) {
+  const bool inner = g.innerEndSquared > 0.0;
+  const double endSquared = inner ? g.innerEndSquared : g.polynomialEndSquared;
+  if (!(endSquared > 0.0)) return;
+  const double end = std::sqrt(endSquared);
+  if (!(end <= g.gMax) || !(end > 0.0)) return;
+  const double shrink = 1.0 - OddRadialPolynomial::kFirstStepMargin;
+  g.firstStepEndSquared = endSquared;
+  g.firstStepOnInner = inner;
+  g.firstStepInvEnd = shrink / end;
+  g.firstStepRatioLimit = g.sMax / end * shrink;  // infinite where g has no branch end
+  // Newton's bound holds for iterates and roots in [0, quadraticReach]: used only where that
+  // reach holds the range's largest root with 1 % to spare (a lane test keeps each within it).
+  if (g.quadraticBound > 0.0 && g.quadraticReach >= 1.01 * invertExactly(g, end)) {
+    g.firstStepProofScale = std::sqrt(1.0 / g.quadraticBound) / end * shrink;
+    g.firstStepReachRatio = g.quadraticReach / end * shrink;
+  }
+}
+
 }  // namespace detail
 
 /// g with its branch end and start table. c0 <= 0 leaves no principal branch at all
@@ -497,7 +534,51 @@ inline OddRadialPolynomial makeOddRadialPolynomial(double c0, double c1, double 
   detail::fitInnerStart(g);
   detail::fitBranchStart(g);
   detail::fitQuadraticBound(g);
+  detail::fitFirstStep(g);
   return g;
+}
+
+/// The first Newton step from the fitted start, for vectors whose every lane it settles:
+/// returns true, with `out` what invertOddRadialRatio gives those lanes bit for bit (rho after
+/// one step, its residual, one iteration, ok), when every lane is inside the range of
+/// fitFirstStep (0 < q < firstStepEndSquared: finite, not at the centre, t <= gMax) and its
+/// step both stops and is accepted; false, with `out` undefined, otherwise (the caller then
+/// runs invertOddRadialRatio). The same start, step and residual, but no square root in the
+/// tests: with t <= T for every t of the range, |delta rho| <= D proves the loop's
+/// t |delta rho| <= precision (D = precision / T, shrunk by a few ulps for the roundings) or
+/// Newton's bound (D = sqrt(precision / quadraticBound) / T, with rho <= the reach / T - 2 D),
+/// |h(rho) - 1| <= tolerance / T its residual test, rho <= sMax / T its branch test. t =
+/// sqrt(q) goes into the residual alone, which a batch drops.
+template <class T>
+bool provedFirstStep(const OddRadialPolynomial& g, const T& q, const SolveOptions& options,
+                     Solution<T>& out) {
+  if (!(g.firstStepEndSquared > 0.0) || options.maxIterations < 1) return false;
+  double stepLimit = options.precision * g.firstStepInvEnd;
+  double ratioLimit = g.firstStepRatioLimit;
+  const double proofLimit = std::sqrt(options.precision) * g.firstStepProofScale;
+  if (proofLimit > stepLimit) {
+    stepLimit = proofLimit;
+    ratioLimit = std::min(ratioLimit, g.firstStepReachRatio - 2.0 * proofLimit);
+  }
+  // Not worth a try where the precision is below the starts' own error.
+  if (!(stepLimit >= 2.0 * OddRadialPolynomial::kPolynomialError * g.firstStepInvEnd)) {
+    return false;
+  }
+  const auto inRange = q > 0.0 && q < g.firstStepEndSquared;
+  if (!allOf(inRange)) return false;
+  const T rho = g.firstStepOnInner ? polynomialAt(g.inner, q) : polynomialAt(g.polynomial, q);
+  const T s2 = q * (rho * rho);
+  const T r = g.ratioResidual(rho, s2);
+  const T slope = g.slope(s2);
+  const T next = rho - r / slope;
+  const T r1 = g.ratioResidual(next, T(q * (next * next)));
+  const auto settled = slope > 0.0 && next >= 0.0 && next <= ratioLimit &&
+                       absOf(T(next - rho)) <= stepLimit &&
+                       absOf(r1) <= options.tolerance * g.firstStepInvEnd;
+  if (!allOf(settled)) return false;
+  out = {next, splat<T>(0.0), T(absOf(r1) * sqrtOf(q)), splat<T>(1.0),
+         statusLane<T>(PointStatus::ok)};
+  return true;
 }
 
 /// rho = s / t, where s >= 0 and g(s) = t = sqrt(q), for q >= 0 finite, on the lanes of T
