@@ -50,6 +50,11 @@ std::vector<SolveOptions> optionSets() {
 
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
+bool settles(const OddRadialPolynomial& g, const SolveOptions& options, double q,
+             Solution<double>& out) {
+  return provedFirstStep(g, firstStepLimits(g, options), q, out);
+}
+
 TEST(RadialFirstStep, WhereItSettlesItGivesTheLoopsBits) {
   for (const RadialG& r : kRadials) {
     const OddRadialPolynomial g = makeOddRadialPolynomial(r.c0, r.c1, r.c2);
@@ -61,7 +66,7 @@ TEST(RadialFirstStep, WhereItSettlesItGivesTheLoopsBits) {
         const double t = 1.2 * end * i / 3000;
         const double q = t * t;
         Solution<double> fast;
-        if (!provedFirstStep(g, q, options, fast)) continue;
+        if (!settles(g, options, q, fast)) continue;
         ++settled;
         const Solution<double> loop = invertOddRadialRatio(g, q, options);
         ASSERT_TRUE(sameBits(fast.x, loop.x)) << r.name << " t " << t;
@@ -86,10 +91,10 @@ TEST(RadialFirstStep, SettlesTheBenchSquares) {
     ASSERT_GT(std::sqrt(g.firstStepEndSquared), r.benchReach) << r.name;
     for (double t = 1e-3; t < r.benchReach; t += 0.0173) {
       Solution<double> s;
-      EXPECT_TRUE(provedFirstStep(g, t * t, SolveOptions{}, s)) << r.name << " t " << t;
+      EXPECT_TRUE(settles(g, SolveOptions{}, t * t, s)) << r.name << " t " << t;
       // DAWNFC's reach holds its range: at a tenth of a nanometre Newton's bound proves it.
       if (r.c2 == 0.0) {
-        EXPECT_TRUE(provedFirstStep(g, t * t, frame, s)) << r.name << " t " << t;
+        EXPECT_TRUE(settles(g, frame, t * t, s)) << r.name << " t " << t;
       }
     }
   }
@@ -99,19 +104,20 @@ TEST(RadialFirstStep, GivesWayOutsideItsRangeAndOnBadInput) {
   const OddRadialPolynomial g = makeOddRadialPolynomial(1.0, 9.2e-6, 0.0);
   Solution<double> s;
   const SolveOptions defaults;
-  EXPECT_FALSE(provedFirstStep(g, 0.0, defaults, s));  // the centre: the loop's 1 / c0
-  EXPECT_FALSE(provedFirstStep(g, g.firstStepEndSquared, defaults, s));
-  EXPECT_FALSE(provedFirstStep(g, std::numeric_limits<double>::quiet_NaN(), defaults, s));
-  EXPECT_FALSE(provedFirstStep(g, std::numeric_limits<double>::infinity(), defaults, s));
+  EXPECT_FALSE(settles(g, defaults, 0.0, s));  // the centre: the loop's 1 / c0
+  EXPECT_FALSE(settles(g, defaults, g.firstStepEndSquared, s));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(settles(g, defaults, nan, s));
+  EXPECT_FALSE(settles(g, defaults, std::numeric_limits<double>::infinity(), s));
   SolveOptions tiny;
   tiny.precision = 1e-30;  // below what the start and one step prove, even by Newton's bound
-  EXPECT_FALSE(provedFirstStep(g, 25.0, tiny, s));
+  EXPECT_FALSE(settles(g, tiny, 25.0, s));
   // CAHVOR's Newton bound does not reach across its range: no proof at 1e-10 mm.
   const OddRadialPolynomial cahvor = makeOddRadialPolynomial(1.0 - 1e-4, 2.5e-4, -3e-7);
   EXPECT_EQ(cahvor.firstStepProofScale, 0.0);
   SolveOptions frame;
   frame.precision = 1e-10;
-  EXPECT_FALSE(provedFirstStep(cahvor, 25.0, frame, s));
+  EXPECT_FALSE(settles(cahvor, frame, 25.0, s));
   // A linear g has no fitted start, so no first step either.
   EXPECT_EQ(makeOddRadialPolynomial(1.0, 0.0, 0.0).firstStepEndSquared, 0.0);
 }

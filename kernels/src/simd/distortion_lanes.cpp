@@ -44,15 +44,24 @@ HWY_FLATTEN void RunModel(const typename M::Params& p, const double* HWY_RESTRIC
   const std::size_t lanes = laneCount<N>();
   constexpr std::size_t kBuffer = N * HWY_MAX_BYTES / sizeof(double);  // N widest vectors
   HWY_ALIGN double codes[kBuffer];
+  // The model's shortcut (direction.h) with its limits found once for the batch: a settled
+  // vector is stored as it is, every lane ok; the others run the full direction.
+  const auto limits = distortion::shortcutLimits<M, kRemove>(p, options);
   for (std::size_t i = 0; i < n; i += lanes) {
     const std::size_t count = std::min(lanes, n - i);
     const LaneVector x = loadLanesCount<N>(inX + i, count);
     const LaneVector y = loadLanesCount<N>(inY + i, count);
     distortion::Solution<LaneVector> s;
+    if (distortion::settledLanes<M, kRemove>(p, limits, x, y, s)) {
+      storeLanesCount(s.x, outX + i, count);
+      storeLanesCount(s.y, outY + i, count);
+      MarkOk(status + i, count, lanes);
+      continue;
+    }
     if constexpr (kRemove) {
-      s = distortion::removeLanes<M>(p, x, y, options);
+      s = distortion::removeInFull<M>(p, x, y, options);
     } else {
-      s = distortion::applyLanes<M>(p, x, y, options);
+      s = distortion::applyInFull<M>(p, x, y, options);
     }
     storeLanesCount(s.x, outX + i, count);
     storeLanesCount(s.y, outY + i, count);

@@ -71,13 +71,18 @@ struct Cahvor {
             f - twoSlope * sy * sy};
   }
 
+  /// The limits of the shortcut below for `options`, found once per batch.
+  static FirstStepLimits shortcutLimits(const Params& p, const SolveOptions& options) {
+    return firstStepLimits(p.inverse, options);
+  }
+
   /// distortLanes' answer where its first step settles every lane (provedFirstStep).
   template <class T>
-  static bool distortAtStart(const Params& p, const T& ux, const T& uy,
-                             const SolveOptions& options, Solution<T>& out) {
+  static bool distortAtStart(const Params& p, const FirstStepLimits& limits, const T& ux,
+                             const T& uy, Solution<T>& out) {
     const T ex = ux - p.x0;
     const T ey = uy - p.y0;
-    if (!provedFirstStep(p.inverse, T(ex * ex + ey * ey), options, out)) return false;
+    if (!provedFirstStep(p.inverse, limits, T(ex * ex + ey * ey), out)) return false;
     const T scale = out.x;
     out.x = ex * scale + p.x0;
     out.y = ey * scale + p.y0;

@@ -57,11 +57,16 @@ struct DawnFc {
     return {f + 2.0 * p.k * ux * ux, cross, cross, f + 2.0 * p.k * uy * uy};
   }
 
+  /// The limits of the shortcut below for `options`, found once per batch.
+  static FirstStepLimits shortcutLimits(const Params& p, const SolveOptions& options) {
+    return firstStepLimits(p.inverse, options);
+  }
+
   /// undistortLanes' answer where its first step settles every lane (provedFirstStep).
   template <class T>
-  static bool undistortAtStart(const Params& p, const T& dx, const T& dy,
-                               const SolveOptions& options, Solution<T>& out) {
-    if (!provedFirstStep(p.inverse, T(dx * dx + dy * dy), options, out)) return false;
+  static bool undistortAtStart(const Params& p, const FirstStepLimits& limits, const T& dx,
+                               const T& dy, Solution<T>& out) {
+    if (!provedFirstStep(p.inverse, limits, T(dx * dx + dy * dy), out)) return false;
     const T scale = out.x;
     out.x = dx * scale;
     out.y = dy * scale;

@@ -3,7 +3,9 @@
 /// compile time, whether a direction is the model's closed form, the model's own inverse, or
 /// the generic Newton solver. The scalar face runs it with T = double, the batch face with a
 /// SIMD vector per instruction set (kernels/src/simd/distortion_lanes.cpp); the per-lane
-/// arithmetic is the same, so their results are identical bit for bit.
+/// arithmetic is the same, so their results are identical bit for bit. A model may add a
+/// shortcut for the vectors whose every lane it settles with the full direction's bits
+/// (settledLanes: DAWNFC remove, CAHVOR apply); both faces take it.
 ///
 /// Every point leaves with a status: `invalidInput` for a NaN or infinite input, `outOfDomain`
 /// where a closed form is not finite or a model's own inverse has no solution, the solver's
@@ -51,15 +53,9 @@ void finish(const MaskOf<T>& invalid, Solution<T>& out) {
 
 }  // namespace detail
 
-/// Distorted (dx, dy) -> undistorted, on the lanes of T.
+/// removeLanes without the shortcut.
 template <class M, class T>
-Solution<T> removeLanes(const typename M::Params& p, T dx, T dy, const SolveOptions& options) {
-  // A model's own shortcut for vectors it settles whole (finite inputs, every lane ok, the
-  // same bits as the steps below): none of the checks.
-  if constexpr (requires(Solution<T>& s) { M::undistortAtStart(p, dx, dy, options, s); }) {
-    Solution<T> out;
-    if (M::undistortAtStart(p, dx, dy, options, out)) return out;
-  }
+Solution<T> removeInFull(const typename M::Params& p, T dx, T dy, const SolveOptions& options) {
   const auto invalid = !(detail::finiteLanes(dx) && detail::finiteLanes(dy));
   // Non-finite inputs become 0, a harmless value to compute on, and are remembered.
   if (anyOf(invalid)) {
@@ -80,13 +76,9 @@ Solution<T> removeLanes(const typename M::Params& p, T dx, T dy, const SolveOpti
   return out;
 }
 
-/// Undistorted (ux, uy) -> distorted, on the lanes of T.
+/// applyLanes without the shortcut.
 template <class M, class T>
-Solution<T> applyLanes(const typename M::Params& p, T ux, T uy, const SolveOptions& options) {
-  if constexpr (requires(Solution<T>& s) { M::distortAtStart(p, ux, uy, options, s); }) {
-    Solution<T> out;
-    if (M::distortAtStart(p, ux, uy, options, out)) return out;
-  }
+Solution<T> applyInFull(const typename M::Params& p, T ux, T uy, const SolveOptions& options) {
   const auto invalid = !(detail::finiteLanes(ux) && detail::finiteLanes(uy));
   if (anyOf(invalid)) {
     ux = select(invalid, splat<T>(0.0), ux);
@@ -110,6 +102,51 @@ Solution<T> applyLanes(const typename M::Params& p, T ux, T uy, const SolveOptio
   }
   detail::finish(invalid, out);
   return out;
+}
+
+/// A model's shortcut one way (kRemove: distorted -> undistorted), for vectors it settles
+/// whole: a model may give `undistortAtStart` / `distortAtStart` with the `shortcutLimits` it
+/// needs, found once per batch; where it returns true, `out` is the direction's full answer
+/// for every lane (finite inputs, every lane ok, the same bits), so that none of the full
+/// direction's checks run. Models without one: no limits, never settled.
+template <class M, bool kRemove>
+auto shortcutLimits(const typename M::Params& p, const SolveOptions& options) {
+  // The shortcut is the iterative direction's: a closed form needs none.
+  constexpr ClosedForm kClosed = kRemove ? ClosedForm::remove : ClosedForm::apply;
+  if constexpr (M::kClosedForm != kClosed && requires { M::shortcutLimits(p, options); }) {
+    return M::shortcutLimits(p, options);
+  } else {
+    return 0;
+  }
+}
+
+template <class M, bool kRemove, class T, class Limits>
+bool settledLanes(const typename M::Params& p, const Limits& limits, const T& x, const T& y,
+                  Solution<T>& out) {
+  if constexpr (kRemove && requires { M::undistortAtStart(p, limits, x, y, out); }) {
+    return M::undistortAtStart(p, limits, x, y, out);
+  } else if constexpr (!kRemove && requires { M::distortAtStart(p, limits, x, y, out); }) {
+    return M::distortAtStart(p, limits, x, y, out);
+  } else {
+    return false;
+  }
+}
+
+/// Distorted (dx, dy) -> undistorted, on the lanes of T: the shortcut where it settles the
+/// vector, else the full direction.
+template <class M, class T>
+Solution<T> removeLanes(const typename M::Params& p, T dx, T dy, const SolveOptions& options) {
+  Solution<T> out;
+  if (settledLanes<M, true>(p, shortcutLimits<M, true>(p, options), dx, dy, out)) return out;
+  return removeInFull<M>(p, dx, dy, options);
+}
+
+/// Undistorted (ux, uy) -> distorted, on the lanes of T.
+template <class M, class T>
+Solution<T> applyLanes(const typename M::Params& p, T ux, T uy, const SolveOptions& options) {
+  Solution<T> out;
+  if (settledLanes<M, false>(p, shortcutLimits<M, false>(p, options), ux, uy, out)) return out;
+  return applyInFull<M>(p, ux, uy, options);
 }
 
 }  // namespace swath::distortion

@@ -43,6 +43,10 @@
 /// on the branch and is short enough to stop (nearly every lane, from the fitted starts)
 /// stops there, exactly as the bracketed first step would; the others run the bracketed loop
 /// from their start, so that every lane takes the same steps as before.
+/// A shortcut (provedFirstStep) takes that first step for a whole vector inside the inner (or
+/// outer) polynomial's range and proves, from bounds found once per batch, that the loop would
+/// stop and accept there: the same bits, statuses and counts, without the loop's square root,
+/// masks and residual bookkeeping (DAWNFC remove, CAHVOR apply).
 
 #include <swath/distortion/lanes.h>
 #include <swath/distortion/newton_solver.h>
@@ -538,6 +542,36 @@ inline OddRadialPolynomial makeOddRadialPolynomial(double c0, double c1, double 
   return g;
 }
 
+/// What provedFirstStep needs of g and the options, found once per batch (firstStepLimits).
+struct FirstStepLimits {
+  double endSquared = 0.0;  ///< the range, q < endSquared (0: no shortcut for these options)
+  bool onInner = false;     ///< the start there: I, else P
+  double step = 0.0;        ///< the largest |delta rho| that settles
+  double ratio = 0.0;       ///< the largest rho after the step
+  double residual = 0.0;    ///< the largest |h(rho) - 1| accepted
+};
+
+/// The limits of provedFirstStep for g and `options` (see there); none where the options
+/// allow no step or the precision is below the starts' own error.
+inline FirstStepLimits firstStepLimits(const OddRadialPolynomial& g, const SolveOptions& options) {
+  FirstStepLimits limits;
+  if (!(g.firstStepEndSquared > 0.0) || options.maxIterations < 1) return limits;
+  limits.step = options.precision * g.firstStepInvEnd;
+  limits.ratio = g.firstStepRatioLimit;
+  const double proof = std::sqrt(options.precision) * g.firstStepProofScale;
+  if (proof > limits.step) {
+    limits.step = proof;
+    limits.ratio = std::min(limits.ratio, g.firstStepReachRatio - 2.0 * proof);
+  }
+  if (!(limits.step >= 2.0 * OddRadialPolynomial::kPolynomialError * g.firstStepInvEnd)) {
+    return limits;
+  }
+  limits.endSquared = g.firstStepEndSquared;
+  limits.onInner = g.firstStepOnInner;
+  limits.residual = options.tolerance * g.firstStepInvEnd;
+  return limits;
+}
+
 /// The first Newton step from the fitted start, for vectors whose every lane it settles:
 /// returns true, with `out` what invertOddRadialRatio gives those lanes bit for bit (rho after
 /// one step, its residual, one iteration, ok), when every lane is inside the range of
@@ -548,33 +582,22 @@ inline OddRadialPolynomial makeOddRadialPolynomial(double c0, double c1, double 
 /// t |delta rho| <= precision (D = precision / T, shrunk by a few ulps for the roundings) or
 /// Newton's bound (D = sqrt(precision / quadraticBound) / T, with rho <= the reach / T - 2 D),
 /// |h(rho) - 1| <= tolerance / T its residual test, rho <= sMax / T its branch test. t =
-/// sqrt(q) goes into the residual alone, which a batch drops.
+/// sqrt(q) goes into the residual alone, which a batch drops. `limits` are
+/// firstStepLimits(g, options) for the options of the loop it stands for.
 template <class T>
-bool provedFirstStep(const OddRadialPolynomial& g, const T& q, const SolveOptions& options,
+bool provedFirstStep(const OddRadialPolynomial& g, const FirstStepLimits& limits, const T& q,
                      Solution<T>& out) {
-  if (!(g.firstStepEndSquared > 0.0) || options.maxIterations < 1) return false;
-  double stepLimit = options.precision * g.firstStepInvEnd;
-  double ratioLimit = g.firstStepRatioLimit;
-  const double proofLimit = std::sqrt(options.precision) * g.firstStepProofScale;
-  if (proofLimit > stepLimit) {
-    stepLimit = proofLimit;
-    ratioLimit = std::min(ratioLimit, g.firstStepReachRatio - 2.0 * proofLimit);
-  }
-  // Not worth a try where the precision is below the starts' own error.
-  if (!(stepLimit >= 2.0 * OddRadialPolynomial::kPolynomialError * g.firstStepInvEnd)) {
-    return false;
-  }
-  const auto inRange = q > 0.0 && q < g.firstStepEndSquared;
+  if (!(limits.endSquared > 0.0)) return false;
+  const auto inRange = q > 0.0 && q < limits.endSquared;
   if (!allOf(inRange)) return false;
-  const T rho = g.firstStepOnInner ? polynomialAt(g.inner, q) : polynomialAt(g.polynomial, q);
+  const T rho = limits.onInner ? polynomialAt(g.inner, q) : polynomialAt(g.polynomial, q);
   const T s2 = q * (rho * rho);
   const T r = g.ratioResidual(rho, s2);
   const T slope = g.slope(s2);
   const T next = rho - r / slope;
   const T r1 = g.ratioResidual(next, T(q * (next * next)));
-  const auto settled = slope > 0.0 && next >= 0.0 && next <= ratioLimit &&
-                       absOf(T(next - rho)) <= stepLimit &&
-                       absOf(r1) <= options.tolerance * g.firstStepInvEnd;
+  const auto settled = slope > 0.0 && next >= 0.0 && next <= limits.ratio &&
+                       absOf(T(next - rho)) <= limits.step && absOf(r1) <= limits.residual;
   if (!allOf(settled)) return false;
   out = {next, splat<T>(0.0), T(absOf(r1) * sqrtOf(q)), splat<T>(1.0),
          statusLane<T>(PointStatus::ok)};
