@@ -549,6 +549,10 @@ struct FirstStepLimits {
   double step = 0.0;        ///< the largest |delta rho| that settles
   double ratio = 0.0;       ///< the largest rho after the step
   double residual = 0.0;    ///< the largest |h(rho) - 1| accepted
+  /// g' >= c0 > 0 wherever s2 >= 0 (c1, c2 >= 0): the step's slope needs no test.
+  bool rising = false;
+  /// No branch end: the ratio needs no test (a NaN ratio fails the step's test).
+  bool unbounded = false;
 };
 
 /// The limits of provedFirstStep for g and `options` (see there); none where the options
@@ -569,6 +573,8 @@ inline FirstStepLimits firstStepLimits(const OddRadialPolynomial& g, const Solve
   limits.endSquared = g.firstStepEndSquared;
   limits.onInner = g.firstStepOnInner;
   limits.residual = options.tolerance * g.firstStepInvEnd;
+  limits.rising = g.c1 >= 0.0 && g.c2 >= 0.0;
+  limits.unbounded = std::isinf(limits.ratio);
   return limits;
 }
 
@@ -588,16 +594,17 @@ template <class T>
 bool provedFirstStep(const OddRadialPolynomial& g, const FirstStepLimits& limits, const T& q,
                      Solution<T>& out) {
   if (!(limits.endSquared > 0.0)) return false;
-  const auto inRange = q > 0.0 && q < limits.endSquared;
-  if (!allOf(inRange)) return false;
   const T rho = limits.onInner ? polynomialAt(g.inner, q) : polynomialAt(g.polynomial, q);
   const T s2 = q * (rho * rho);
   const T r = g.ratioResidual(rho, s2);
   const T slope = g.slope(s2);
   const T next = rho - r / slope;
   const T r1 = g.ratioResidual(next, T(q * (next * next)));
-  const auto settled = slope > 0.0 && next >= 0.0 && next <= limits.ratio &&
-                       absOf(T(next - rho)) <= limits.step && absOf(r1) <= limits.residual;
+  // One mask test for the vector (a lane out of range has computed in vain, harmlessly).
+  auto settled = q > 0.0 && q < limits.endSquared && next >= 0.0 &&
+                 absOf(T(next - rho)) <= limits.step && absOf(r1) <= limits.residual;
+  if (!limits.rising) settled = settled && slope > 0.0;
+  if (!limits.unbounded) settled = settled && next <= limits.ratio;
   if (!allOf(settled)) return false;
   out = {next, splat<T>(0.0), T(absOf(r1) * sqrtOf(q)), splat<T>(1.0),
          statusLane<T>(PointStatus::ok)};
