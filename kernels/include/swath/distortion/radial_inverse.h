@@ -43,6 +43,10 @@
 /// on the branch and is short enough to stop (nearly every lane, from the fitted starts)
 /// stops there, exactly as the bracketed first step would; the others run the bracketed loop
 /// from their start, so that every lane takes the same steps as before.
+/// A shortcut (provedFirstStep) takes that first step for a whole vector inside the inner (or
+/// outer) polynomial's range and proves, from bounds found once per batch, that the loop would
+/// stop and accept there: the same bits, statuses and counts, without the loop's square root,
+/// masks and residual bookkeeping (DAWNFC remove, CAHVOR apply).
 
 #include <swath/distortion/lanes.h>
 #include <swath/distortion/newton_solver.h>
@@ -152,6 +156,22 @@ struct OddRadialPolynomial {
   /// iterate within quadraticBound d^2 of the root (fitQuadraticBound). 0 and 0: none.
   double quadraticBound = 0.0;
   double quadraticReach = 0.0;
+
+  /// The proved first step (provedFirstStep): it covers q = t^2 < firstStepEndSquared (0:
+  /// none), on the start polynomial that holds there (I where fitted, else P). Every bound
+  /// below is taken at T = sqrt(firstStepEndSquared) as rounded, which bounds every t of the
+  /// range (a rounded square root is monotone), and shrunk by kFirstStepMargin ulps so that
+  /// a lane test on the ratio proves the millimetre test the loop makes (see the function).
+  static constexpr double kFirstStepMargin = 16.0 * std::numeric_limits<double>::epsilon();
+  double firstStepEndSquared = 0.0;
+  bool firstStepOnInner = false;
+  double firstStepInvEnd = 0.0;  ///< (1 - margin) / T
+  /// The largest ratio whose s = rho t stays within sMax for every t of the range.
+  double firstStepRatioLimit = std::numeric_limits<double>::infinity();
+  /// sqrt(1 / quadraticBound) / T shrunk, where the quadratic reach holds the range's roots
+  /// with room (0: Newton's bound is not used by the first step).
+  double firstStepProofScale = 0.0;
+  double firstStepReachRatio = 0.0;  ///< quadraticReach / T shrunk
 
   /// Whether a Newton step of length `step` (mm of s) to nextS proves the new iterate within
   /// `precision` of the root: both ends, and the root within the step, inside the reach, and
@@ -453,6 +473,27 @@ inline void fitQuadraticBound(OddRadialPolynomial& g) {
   }
 }
 
+/// The range and bounds of the proved first step (provedFirstStep): the inner polynomial's
+/// range where it was fitted, else the outer one's, kept where t never passes gMax.
+inline void fitFirstStep(OddRadialPolynomial& g) {
+  const bool inner = g.innerEndSquared > 0.0;
+  const double endSquared = inner ? g.innerEndSquared : g.polynomialEndSquared;
+  if (!(endSquared > 0.0)) return;
+  const double end = std::sqrt(endSquared);
+  if (!(end <= g.gMax) || !(end > 0.0)) return;
+  const double shrink = 1.0 - OddRadialPolynomial::kFirstStepMargin;
+  g.firstStepEndSquared = endSquared;
+  g.firstStepOnInner = inner;
+  g.firstStepInvEnd = shrink / end;
+  g.firstStepRatioLimit = g.sMax / end * shrink;  // infinite where g has no branch end
+  // Newton's bound holds for iterates and roots in [0, quadraticReach]: used only where that
+  // reach holds the range's largest root with 1 % to spare (a lane test keeps each within it).
+  if (g.quadraticBound > 0.0 && g.quadraticReach >= 1.01 * invertExactly(g, end)) {
+    g.firstStepProofScale = std::sqrt(1.0 / g.quadraticBound) / end * shrink;
+    g.firstStepReachRatio = g.quadraticReach / end * shrink;
+  }
+}
+
 }  // namespace detail
 
 /// g with its branch end and start table. c0 <= 0 leaves no principal branch at all
@@ -497,7 +538,77 @@ inline OddRadialPolynomial makeOddRadialPolynomial(double c0, double c1, double 
   detail::fitInnerStart(g);
   detail::fitBranchStart(g);
   detail::fitQuadraticBound(g);
+  detail::fitFirstStep(g);
   return g;
+}
+
+/// What provedFirstStep needs of g and the options, found once per batch (firstStepLimits).
+struct FirstStepLimits {
+  double endSquared = 0.0;  ///< the range, q < endSquared (0: no shortcut for these options)
+  bool onInner = false;     ///< the start there: I, else P
+  double step = 0.0;        ///< the largest |delta rho| that settles
+  double ratio = 0.0;       ///< the largest rho after the step
+  double residual = 0.0;    ///< the largest |h(rho) - 1| accepted
+  /// g' >= c0 > 0 wherever s2 >= 0 (c1, c2 >= 0): the step's slope needs no test.
+  bool rising = false;
+  /// No branch end: the ratio needs no test (a NaN ratio fails the step's test).
+  bool unbounded = false;
+};
+
+/// The limits of provedFirstStep for g and `options` (see there); none where the options
+/// allow no step or the precision is below the starts' own error.
+inline FirstStepLimits firstStepLimits(const OddRadialPolynomial& g, const SolveOptions& options) {
+  FirstStepLimits limits;
+  if (!(g.firstStepEndSquared > 0.0) || options.maxIterations < 1) return limits;
+  limits.step = options.precision * g.firstStepInvEnd;
+  limits.ratio = g.firstStepRatioLimit;
+  const double proof = std::sqrt(options.precision) * g.firstStepProofScale;
+  if (proof > limits.step) {
+    limits.step = proof;
+    limits.ratio = std::min(limits.ratio, g.firstStepReachRatio - 2.0 * proof);
+  }
+  if (!(limits.step >= 2.0 * OddRadialPolynomial::kPolynomialError * g.firstStepInvEnd)) {
+    return limits;
+  }
+  limits.endSquared = g.firstStepEndSquared;
+  limits.onInner = g.firstStepOnInner;
+  limits.residual = options.tolerance * g.firstStepInvEnd;
+  limits.rising = g.c1 >= 0.0 && g.c2 >= 0.0;
+  limits.unbounded = std::isinf(limits.ratio);
+  return limits;
+}
+
+/// The first Newton step from the fitted start, for vectors whose every lane it settles:
+/// returns true, with `out` what invertOddRadialRatio gives those lanes bit for bit (rho after
+/// one step, its residual, one iteration, ok), when every lane is inside the range of
+/// fitFirstStep (0 < q < firstStepEndSquared: finite, not at the centre, t <= gMax) and its
+/// step both stops and is accepted; false, with `out` undefined, otherwise (the caller then
+/// runs invertOddRadialRatio). The same start, step and residual, but no square root in the
+/// tests: with t <= T for every t of the range, |delta rho| <= D proves the loop's
+/// t |delta rho| <= precision (D = precision / T, shrunk by a few ulps for the roundings) or
+/// Newton's bound (D = sqrt(precision / quadraticBound) / T, with rho <= the reach / T - 2 D),
+/// |h(rho) - 1| <= tolerance / T its residual test, rho <= sMax / T its branch test. t =
+/// sqrt(q) goes into the residual alone, which a batch drops. `limits` are
+/// firstStepLimits(g, options) for the options of the loop it stands for.
+template <class T>
+bool provedFirstStep(const OddRadialPolynomial& g, const FirstStepLimits& limits, const T& q,
+                     Solution<T>& out) {
+  if (!(limits.endSquared > 0.0)) return false;
+  const T rho = limits.onInner ? polynomialAt(g.inner, q) : polynomialAt(g.polynomial, q);
+  const T s2 = q * (rho * rho);
+  const T r = g.ratioResidual(rho, s2);
+  const T slope = g.slope(s2);
+  const T next = rho - r / slope;
+  const T r1 = g.ratioResidual(next, T(q * (next * next)));
+  // One mask test for the vector (a lane out of range has computed in vain, harmlessly).
+  auto settled = q > 0.0 && q < limits.endSquared && next >= 0.0 &&
+                 absOf(T(next - rho)) <= limits.step && absOf(r1) <= limits.residual;
+  if (!limits.rising) settled = settled && slope > 0.0;
+  if (!limits.unbounded) settled = settled && next <= limits.ratio;
+  if (!allOf(settled)) return false;
+  out = {next, splat<T>(0.0), T(absOf(r1) * sqrtOf(q)), splat<T>(1.0),
+         statusLane<T>(PointStatus::ok)};
+  return true;
 }
 
 /// rho = s / t, where s >= 0 and g(s) = t = sqrt(q), for q >= 0 finite, on the lanes of T
