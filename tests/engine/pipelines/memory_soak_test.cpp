@@ -143,9 +143,12 @@ TEST(MemorySoak, RepeatedPipelineRunsKeepTheResidentSet) {
   // The anonymous resident set also counts what malloc keeps and what is mapped outside it
   // (GDAL's and PROJ's own mappings, thread stacks). It moves in steps of an arena's few MB
   // from round to round (seen in the whole set: 58.8 and 62.9 MB alternating), so the floor of
-  // each window is compared: a leak lifts the floor, an arena kept for a round does not.
-  const auto floorOf = [](const std::vector<long>& window) {
-    return *std::min_element(window.begin(), window.end());
+  // each window is compared: a leak lifts the floor, an arena kept for a round does not. The
+  // floor but one: a single reading can also fall an arena below the working size (seen under
+  // load: 14.7 MB in a window of 17.6 MB readings).
+  const auto floorOf = [](std::vector<long> window) {
+    std::sort(window.begin(), window.end());
+    return window[1];
   };
   const long residentFirst = floorOf({resident.begin(), resident.begin() + kWindow});
   const long residentLast = floorOf({resident.end() - kWindow, resident.end()});
