@@ -14,6 +14,7 @@
 
 #include "simd/lane_loops-inl.h"
 #include "simd/lanes.h"
+#include "simd/transpose-inl.h"
 
 #include <swath/pose_batch.h>
 #include <swath/simd_target.h>
@@ -156,19 +157,6 @@ HWY_INLINE Vd GatherAt(Dd d, const double* values, Vd offset) {
   const auto index = hn::Sub(hn::BitCast(di, hn::Add(offset, shift)), hn::BitCast(di, shift));
   return hn::GatherIndex(d, values, index);
 }
-
-#if HWY_TARGET != HWY_SCALAR
-/// a, b, c, e: rows of four; v[u] = (a_u, b_u, c_u, e_u).
-HWY_INLINE void Transpose4(Dd d, Vd a, Vd b, Vd c, Vd e, Vd v[4]) {
-  const Vd ab0 = hn::InterleaveLower(d, a, b), ab1 = hn::InterleaveUpper(d, a, b);
-  const Vd ce0 = hn::InterleaveLower(d, c, e), ce1 = hn::InterleaveUpper(d, c, e);
-  v[0] = hn::ConcatLowerLower(d, ce0, ab0);
-  v[1] = hn::ConcatLowerLower(d, ce1, ab1);
-  v[2] = hn::ConcatUpperUpper(d, ce0, ab0);
-  v[3] = hn::ConcatUpperUpper(d, ce1, ab1);
-}
-
-#endif
 
 /// The stencil's values from `m` on, across lanes: v[u] holds, lane by lane, the (m + u)-th of
 /// the 8 N values (node (m + u) / N, component (m + u) % N) from each lane's first node, for u

@@ -11,6 +11,7 @@
 #include <hwy/highway.h>
 
 #include "simd/lanes.h"
+#include "simd/transpose-inl.h"
 
 #include <swath/pose_pieces.h>
 #include <swath/simd_target.h>
@@ -37,20 +38,6 @@ HWY_INLINE hn::Vec<D> SlopePart(D d, const line_scan::PosePiece& p, double line,
   const auto high = hn::Add(hn::Add(row(4), hn::Mul(row(5), vx)), hn::Mul(vx2, row(6)));
   return hn::Add(low, hn::Mul(vx4, high));
 }
-
-#if HWY_TARGET != HWY_SCALAR
-/// a, b, c, e: rows of four; v[u] = (a_u, b_u, c_u, e_u) (as pose_lanes.cpp's).
-template <class D>
-HWY_INLINE void Transpose4(D d, hn::Vec<D> a, hn::Vec<D> b, hn::Vec<D> c, hn::Vec<D> e,
-                           hn::Vec<D> v[4]) {
-  const auto ab0 = hn::InterleaveLower(d, a, b), ab1 = hn::InterleaveUpper(d, a, b);
-  const auto ce0 = hn::InterleaveLower(d, c, e), ce1 = hn::InterleaveUpper(d, c, e);
-  v[0] = hn::ConcatLowerLower(d, ce0, ab0);
-  v[1] = hn::ConcatLowerLower(d, ce1, ab1);
-  v[2] = hn::ConcatUpperUpper(d, ce0, ab0);
-  v[3] = hn::ConcatUpperUpper(d, ce1, ab1);
-}
-#endif
 
 HWY_ATTR void PoseSlopes(const line_scan::PosePiece* HWY_RESTRICT pieces,
                          const std::size_t* HWY_RESTRICT piece, const double* HWY_RESTRICT line,
