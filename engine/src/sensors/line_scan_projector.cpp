@@ -153,19 +153,17 @@ void PoseTable::evaluate(std::size_t i, double line, Pose& out) const {
   const double x2 = x * x;
   const double x4 = x2 * x2;
   const auto& a = piece.coefficient;
-  const auto& d = piece.slope;
   alignas(16) double value[kStride], slope[kStride];
   // Estrin's scheme rather than Horner's: the same terms in a tree of depth 4 instead of a
   // chain of 7 (a point's solve is a chain of dependent operations, this its longest link);
-  // the constant term, the large one, added last.
+  // the constant term, the large one, added last. The slopes by poseSlopeOf, the formula
+  // evaluateSlope and the slope lanes share.
   for (int c = 0; c < kStride; ++c) {
     const double low = a[1][c] * x + x2 * (a[2][c] + a[3][c] * x);
     const double high = (a[4][c] + a[5][c] * x) + x2 * (a[6][c] + a[7][c] * x);
     value[c] = a[0][c] + (low + x4 * high);
-    const double slopeLow = (d[0][c] + d[1][c] * x) + x2 * (d[2][c] + d[3][c] * x);
-    const double slopeHigh = (d[4][c] + d[5][c] * x) + x2 * d[6][c];
-    slope[c] = slopeLow + x4 * slopeHigh;
   }
+  poseSlopeOf(piece, line, slope);
   for (int c = 0; c < 3; ++c) {
     out.c[c] = value[c];
     out.dc[c] = slope[c];
