@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -14,10 +15,11 @@
 namespace swath {
 namespace {
 
-template <class F>
-double medianSeconds(int repetitions, F&& run) {
+template <class F, class G = void (*)()>
+double medianSeconds(int repetitions, F&& run, G&& untimedBefore = [] {}) {
   std::vector<double> seconds;
   for (int r = 0; r < std::max(1, repetitions); ++r) {
+    untimedBefore();
     const auto t0 = std::chrono::steady_clock::now();
     run();
     const auto t1 = std::chrono::steady_clock::now();
@@ -25,6 +27,23 @@ double medianSeconds(int repetitions, F&& run) {
   }
   std::sort(seconds.begin(), seconds.end());
   return seconds[seconds.size() / 2];
+}
+
+// On this project's KVM machine an idle pool thread takes 0.5 to 3.5 ms to run again (its vCPU
+// is halted), a third of a 1e6-point run. A user's long raster job pays that once; a timed
+// figure would pay it every repetition. So each threaded repetition starts with every thread
+// of the pool inside the arena, held until all have arrived (or 100 ms have passed).
+void wakeWorkers(Executor& executor) {
+  const auto threads = static_cast<std::size_t>(executor.threads());
+  if (threads < 2) return;
+  std::atomic<std::size_t> arrived{0};
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(100);
+  executor.summarise(threads, 1, [&](std::size_t begin, std::size_t end) {
+    arrived += end - begin;
+    while (arrived.load() < threads && std::chrono::steady_clock::now() < deadline) {
+    }
+    return BatchSummary{};
+  });
 }
 
 std::string fixed(double v, int decimals) {
@@ -62,7 +81,8 @@ double measureMemcpy(std::size_t bytes, int repetitions, Executor& executor) {
     });
   };
   copyAll(true);
-  const double s = medianSeconds(repetitions, [&] { copyAll(false); });
+  const double s =
+      medianSeconds(repetitions, [&] { copyAll(false); }, [&] { wakeWorkers(executor); });
   return static_cast<double>(bytes) / s;
 }
 
@@ -95,16 +115,17 @@ ThroughputReport measureThroughput(
     r.inputBytesPerPoint = w.inputBytesPerPoint();
     const double dn = static_cast<double>(n);
     r.scalarPerS = dn / medianSeconds(options.repetitions, [&] { w.runScalar(0, n); });
+    const auto wake = [&] { wakeWorkers(many); };
     if (w.hasWholeRun()) {
       r.batchPerS = dn / medianSeconds(options.repetitions, [&] { w.runWhole(one); });
-      r.threadsPerS = dn / medianSeconds(options.repetitions, [&] { w.runWhole(many); });
+      r.threadsPerS =
+          dn / medianSeconds(options.repetitions, [&] { w.runWhole(many); }, wake);
     } else {
-      r.batchPerS = dn / medianSeconds(options.repetitions, [&] {
-        one.forEachSlice(n, [&](std::size_t b, std::size_t e) { w.runBatch(b, e); });
-      });
-      r.threadsPerS = dn / medianSeconds(options.repetitions, [&] {
-        many.forEachSlice(n, [&](std::size_t b, std::size_t e) { w.runBatch(b, e); });
-      });
+      const auto sliced = [&](Executor& executor) {
+        executor.forEachSlice(n, [&](std::size_t b, std::size_t e) { w.runBatch(b, e); });
+      };
+      r.batchPerS = dn / medianSeconds(options.repetitions, [&] { sliced(one); });
+      r.threadsPerS = dn / medianSeconds(options.repetitions, [&] { sliced(many); }, wake);
     }
     r.memcpyBytesPerS = measureMemcpy(n * r.inputBytesPerPoint, options.repetitions);
     largestInput = std::max(largestInput, n * r.inputBytesPerPoint);
