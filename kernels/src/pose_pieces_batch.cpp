@@ -4,6 +4,11 @@
 
 namespace swath::line_scan {
 
+void posesBatch(const PosePiece* pieces, const std::size_t* piece, const double* line,
+                const PosesWithSlopesOut& out, std::size_t n) {
+  simd::poses(pieces, piece, line, out, n);
+}
+
 void poseSlopesBatch(const PosePiece* pieces, const std::size_t* piece, const double* line,
                      const PoseSlopesOut& out, std::size_t n) {
   simd::poseSlopes(pieces, piece, line, out, n);

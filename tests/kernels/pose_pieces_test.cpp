@@ -1,8 +1,10 @@
-// The pose table's pieces (pose_pieces.h): the slope is the derivative of a piece's
-// polynomial in the line, and under every SIMD target the one-point function's bits for many
-// points in many pieces; the index finds the piece that holds a line (the last that begins
-// at or before it, the first for lines before the table, the last for NaN), lanes as one point.
+// The pose table's pieces (pose_pieces.h): the value is a piece's polynomial and the slope its
+// derivative in the line, and under every SIMD target the one-point functions' bits (values,
+// slopes, rotations) for many points in many pieces; the index finds the piece that holds a
+// line (the last that begins at or before it, the first for lines before the table, the last
+// for NaN), lanes as one point.
 #include <gtest/gtest.h>
+#include <swath/pose_interpolation.h>
 #include <swath/pose_pieces.h>
 
 #include <cmath>
@@ -67,6 +69,69 @@ TEST(PosePieces, SlopeIsTheLineDerivativeOfThePiecesPolynomial) {
       EXPECT_EQ(slope[PosePiece::kComponents], 0.0);
     }
   }
+}
+
+TEST(PosePieces, ValueIsThePiecesPolynomial) {
+  const std::vector<PosePiece> pieces = randomPieces(20, 5);
+  for (const PosePiece& p : pieces) {
+    for (const double at : {-1.0, -0.3, 0.0, 0.6, 1.0}) {
+      const double line = p.centre + at / p.invHalf;
+      double value[PosePiece::kStride];
+      poseValueOf(p, line, value);
+      const long double x = (static_cast<long double>(line) - p.centre) * p.invHalf;
+      for (int c = 0; c < PosePiece::kComponents; ++c) {
+        long double sum = 0.0L, power = 1.0L;
+        for (int k = 0; k <= PosePiece::kDegree; ++k) {
+          sum += static_cast<long double>(p.coefficient[k][c]) * power;
+          power *= x;
+        }
+        EXPECT_NEAR(static_cast<double>(sum), value[c],
+                    1e-13 * (1.0 + std::abs(static_cast<double>(sum))))
+            << c;
+      }
+    }
+  }
+}
+
+TEST(PosePieces, PosesBatchGivesTheOnePointBitsUnderEveryTarget) {
+  const std::vector<PosePiece> pieces = randomPieces(23, 12);
+  std::mt19937_64 random(4);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const std::size_t n = 203;
+  std::vector<std::size_t> piece(n);
+  std::vector<double> line(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    piece[k] = static_cast<std::size_t>(random() % pieces.size());
+    line[k] = pieces[piece[k]].centre + 1.2 * unit(random) / pieces[piece[k]].invHalf;
+  }
+  test::forEachSimdTarget([&](const std::string&) {
+    for (const std::size_t count : {n, std::size_t{0}, std::size_t{1}, std::size_t{6}}) {
+      const auto columns = [&](int m) {
+        return std::vector<std::vector<double>>(m, std::vector<double>(count, 7.0));
+      };
+      auto c = columns(3), q = columns(4), r = columns(9), dc = columns(3), dq = columns(4);
+      PosesWithSlopesOut out{};
+      for (int j = 0; j < 3; ++j) out.c[j] = c[j].data(), out.dc[j] = dc[j].data();
+      for (int j = 0; j < 4; ++j) out.q[j] = q[j].data(), out.dq[j] = dq[j].data();
+      for (int j = 0; j < 9; ++j) out.r[j] = r[j].data();
+      posesBatch(pieces.data(), piece.data(), line.data(), out, count);
+      for (std::size_t k = 0; k < count; ++k) {
+        double value[PosePiece::kStride], slope[PosePiece::kStride], matrix[9];
+        poseValueOf(pieces[piece[k]], line[k], value);
+        poseSlopeOf(pieces[piece[k]], line[k], slope);
+        matrixFromQuat(value + 3, matrix);
+        for (int j = 0; j < 3; ++j) {
+          ASSERT_TRUE(sameBits(value[j], c[j][k])) << k;
+          ASSERT_TRUE(sameBits(slope[j], dc[j][k])) << k;
+        }
+        for (int j = 0; j < 4; ++j) {
+          ASSERT_TRUE(sameBits(value[3 + j], q[j][k])) << k;
+          ASSERT_TRUE(sameBits(slope[3 + j], dq[j][k])) << k;
+        }
+        for (int j = 0; j < 9; ++j) ASSERT_TRUE(sameBits(matrix[j], r[j][k])) << k << " " << j;
+      }
+    }
+  });
 }
 
 TEST(PosePieces, BatchGivesTheOnePointBitsUnderEveryTarget) {

@@ -147,23 +147,10 @@ std::size_t PoseTable::locate(double line, std::size_t hint) const {
 }
 
 void PoseTable::evaluate(std::size_t i, double line, Pose& out) const {
-  static_assert(kDegree == 7, "evaluate's Estrin scheme is written for degree 7");
-  const Piece& piece = pieces_[i];
-  const double x = (line - piece.centre) * piece.invHalf;
-  const double x2 = x * x;
-  const double x4 = x2 * x2;
-  const auto& a = piece.coefficient;
+  // The formulas posesBatch's lanes share (pose_pieces.h), so that both give the same bits.
   alignas(16) double value[kStride], slope[kStride];
-  // Estrin's scheme rather than Horner's: the same terms in a tree of depth 4 instead of a
-  // chain of 7 (a point's solve is a chain of dependent operations, this its longest link);
-  // the constant term, the large one, added last. The slopes by poseSlopeOf, the formula
-  // evaluateSlope and the slope lanes share.
-  for (int c = 0; c < kStride; ++c) {
-    const double low = a[1][c] * x + x2 * (a[2][c] + a[3][c] * x);
-    const double high = (a[4][c] + a[5][c] * x) + x2 * (a[6][c] + a[7][c] * x);
-    value[c] = a[0][c] + (low + x4 * high);
-  }
-  poseSlopeOf(piece, line, slope);
+  poseValueOf(pieces_[i], line, value);
+  poseSlopeOf(pieces_[i], line, slope);
   for (int c = 0; c < 3; ++c) {
     out.c[c] = value[c];
     out.dc[c] = slope[c];

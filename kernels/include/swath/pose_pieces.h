@@ -25,6 +25,24 @@ struct PosePiece {
   alignas(64) double slope[kDegree][kStride];
 };
 
+/// The values of piece `piece` at `line`, the components c < kStride into value[c]: by
+/// Estrin's scheme, a tree of depth 4 rather than Horner's chain of 7 (a warm point's solve is
+/// a chain of dependent operations, this its longest link), the constant term, the large one,
+/// added last. Every face keeps this order, so that the batch gives the one-point bits.
+inline void poseValueOf(const PosePiece& piece, double line,
+                        double value[PosePiece::kStride]) {
+  static_assert(PosePiece::kDegree == 7, "the Estrin scheme below is written for degree 7");
+  const double x = (line - piece.centre) * piece.invHalf;
+  const double x2 = x * x;
+  const double x4 = x2 * x2;
+  const auto& a = piece.coefficient;
+  for (int c = 0; c < PosePiece::kStride; ++c) {
+    const double low = a[1][c] * x + x2 * (a[2][c] + a[3][c] * x);
+    const double high = (a[4][c] + a[5][c] * x) + x2 * (a[6][c] + a[7][c] * x);
+    value[c] = a[0][c] + (low + x4 * high);
+  }
+}
+
 /// The slopes of piece `piece` at `line`, the components c < kStride into slope[c]: by
 /// Estrin's scheme, the constant term added last (PoseTable::evaluate's order, which every
 /// face keeps, so that the batch gives the one-point bits).
@@ -74,6 +92,21 @@ struct PoseSlopesOut {
   double* dc[3];
   double* dq[4];
 };
+
+/// The poses of many points, SoA: position c, quaternion q (x, y, z, w), the body-from-sensor
+/// matrix r (row-major, matrixFromQuat of q: pose_interpolation.h) and the line derivatives.
+struct PosesWithSlopesOut {
+  double* c[3];
+  double* q[4];
+  double* r[9];
+  double* dc[3];
+  double* dq[4];
+};
+
+/// poseValueOf, poseSlopeOf and matrixFromQuat of pieces[piece[k]] at line[k] for k < n (the
+/// engine's PoseTable::evaluate), by each piece's rows as vectors.
+void posesBatch(const PosePiece* pieces, const std::size_t* piece, const double* line,
+                const PosesWithSlopesOut& out, std::size_t n);
 
 /// poseSlopeOf(pieces[piece[k]], line[k]) for k < n, by each piece's rows as vectors.
 void poseSlopesBatch(const PosePiece* pieces, const std::size_t* piece, const double* line,

@@ -145,6 +145,10 @@ void projectAlongLines(const line_scan::LinePosesIn& poses, const double* x, con
 void lineNewtonSteps(const line_scan::LineNewtonIn& in, const line_scan::LineNewtonLimits& limits,
                      const line_scan::LineNewtonOut& out, std::size_t n);
 
+/// line_scan::poseValueOf, poseSlopeOf and matrixFromQuat per point (pose_pieces.h).
+void poses(const line_scan::PosePiece* pieces, const std::size_t* piece, const double* line,
+           const line_scan::PosesWithSlopesOut& out, std::size_t n);
+
 /// line_scan::poseSlopeOf per point (pose_pieces.h).
 void poseSlopes(const line_scan::PosePiece* pieces, const std::size_t* piece, const double* line,
                 const line_scan::PoseSlopesOut& out, std::size_t n);
