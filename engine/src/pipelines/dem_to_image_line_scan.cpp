@@ -22,6 +22,10 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// Below this many rows a tile's columns are too short for lanes across its rows.
 constexpr int kLeastLaneRows = 8;
+/// The lanes' slots: at most this many points of a column are solved together, so that their
+/// arrays (45 doubles a slot) stay within the L2 cache whatever the tile's height. On 256-row
+/// tiles, 32, 64 and 256 slots ran equally fast (4096^2 scene, one thread).
+constexpr std::size_t kSlots = 64;
 
 /// The last two solutions of a chain.
 struct Chain {
@@ -166,7 +170,7 @@ void rowsByLanes(const line_scan::LineScanProjector& projector, const typename M
   const line_scan::LineNewtonLimits limits{first, last, Projector::kAcceptStepPx,
                                            Projector::kAcceptStepPx};
   const std::size_t height = rows.size();
-  ColumnLanes lanes(height);
+  ColumnLanes lanes(std::min(height, kSlots));
   const auto a = [&](int k) { return lanes.array(k); };
   const line_scan::PosesWithSlopesOut posesOut{
       {a(ColumnLanes::kC0), a(ColumnLanes::kC1), a(ColumnLanes::kC2)},
@@ -230,24 +234,8 @@ void rowsByLanes(const line_scan::LineScanProjector& projector, const typename M
     x[1][n] = io.ground.y[i];
     x[2][n] = io.ground.z[i];
   };
-  for (std::size_t c = 1; c < width; ++c) {
-    std::size_t n = 0;
-    for (std::size_t r = 0; r < height; ++r) {
-      const std::size_t i = r * width + c;
-      if (io.noHeight[i]) {
-        io.status[i] = PointStatus::invalidInput;
-        rows[r].gap();
-        continue;
-      }
-      const line_scan::ProjectorGuess g = rows[r].guess();
-      // beginNewton's clamp; at the table's ends solve() takes the end's own pose.
-      const double start = std::clamp(g.line, first, last);
-      if (!std::isfinite(g.sample) || !(start > first && start < last)) {
-        solveFromChain<M>(projector, params, io, i, rows[r], counters);
-        continue;
-      }
-      place(n++, r, i, start, g.sample, std::numeric_limits<double>::infinity(), g.piece);
-    }
+  // The points in slots [0, n) of column c, to the end of their searches.
+  const auto solveSlots = [&](std::size_t c, std::size_t n) {
     for (int evaluation = 1; n > 0; ++evaluation) {
       line_scan::posesBatch(poses.pieces(), piece, line, posesOut, n);
       line_scan::projectAlongLinesBatch(posesIn, x[0], x[1], x[2], model.tables().viewSide,
@@ -300,6 +288,30 @@ void rowsByLanes(const line_scan::LineScanProjector& projector, const typename M
         place(n++, p.row, p.row * width + c, p.line, p.sample, p.cap, p.piece);
       }
     }
+  };
+  for (std::size_t c = 1; c < width; ++c) {
+    std::size_t n = 0;
+    for (std::size_t r = 0; r < height; ++r) {
+      const std::size_t i = r * width + c;
+      if (io.noHeight[i]) {
+        io.status[i] = PointStatus::invalidInput;
+        rows[r].gap();
+        continue;
+      }
+      const line_scan::ProjectorGuess g = rows[r].guess();
+      // beginNewton's clamp; at the table's ends solve() takes the end's own pose.
+      const double start = std::clamp(g.line, first, last);
+      if (!std::isfinite(g.sample) || !(start > first && start < last)) {
+        solveFromChain<M>(projector, params, io, i, rows[r], counters);
+        continue;
+      }
+      place(n++, r, i, start, g.sample, std::numeric_limits<double>::infinity(), g.piece);
+      if (n == lanes.slots) {
+        solveSlots(c, n);
+        n = 0;
+      }
+    }
+    solveSlots(c, n);
   }
 }
 

@@ -3,11 +3,13 @@
 // pixel. Internal to the engine (dem2image and ortho).
 //
 // Neighbouring DEM pixels are seen by neighbouring image pixels, so each point starts from
-// the line and sample extrapolated from the two previous points of its row (the first point
-// of a row from the first point of the row above) and is solved by the fast projector
-// (line_scan_projector.h): typically one evaluation of its tabulated-pose residual. The
-// tile's rows are run as two halves side by side (two independent chains, whose latencies
-// the processor overlaps); only the first point of each half starts from the model's look-up
+// the line and sample extrapolated from the two points before it in its chain and is solved
+// by the fast projector (line_scan_projector.h): typically one evaluation of its
+// tabulated-pose residual. The first column is one chain, down the tile; every row is then a
+// chain from its first point. Rows do not depend on one another, so a remove-closed
+// distortion's rows run as SIMD lanes (a column at a time: the pose table's poses, the
+// projections, the detector curves and the Newton steps of many rows together), each point
+// still solve()'s bit for bit; only the tile's first point starts from the model's look-up
 // tables. The chains never leave the tile, and tiles are fixed by the output's blocks, so the
 // output is the same bit for bit for any thread count.
 

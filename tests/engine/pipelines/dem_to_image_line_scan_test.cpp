@@ -137,7 +137,7 @@ class LineScanTile : public ::testing::TestWithParam<std::string> {
 TEST_P(LineScanTile, EveryPointIsTheProjectorsSolveFromItsChainsGuess) {
   const LineScanModel m = model();
   const line_scan::LineScanProjector projector(m);
-  for (const auto& [width, height] : {std::pair{37, 29}, {21, 5}, {1, 9}, {9, 1}}) {
+  for (const auto& [width, height] : {std::pair{37, 29}, {21, 5}, {1, 9}, {9, 1}, {6, 150}}) {
     const Tile t = tileOver(m, width, height);
     const std::size_t n = t.x.size();
     std::vector<double> wantLine(n, -1.0), wantSample(n, -1.0);
