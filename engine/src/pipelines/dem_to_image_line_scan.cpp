@@ -22,10 +22,9 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// Below this many rows a tile's columns are too short for lanes across its rows.
 constexpr int kLeastLaneRows = 8;
-/// The lanes' slots: at most this many points of a column are solved together, so that their
-/// arrays (45 doubles a slot) stay within the L2 cache whatever the tile's height. On 256-row
-/// tiles, 32, 64 and 256 slots ran equally fast (4096^2 scene, one thread).
-constexpr std::size_t kSlots = 64;
+/// The lanes' slots: the rows of a band, solved together a column at a time. Their arrays (45
+/// doubles a slot) and the band's lines of the tile's arrays fit the L1 cache.
+constexpr std::size_t kSlots = 32;
 
 /// The last two solutions of a chain.
 struct Chain {
@@ -227,9 +226,18 @@ void rowsByLanes(const line_scan::LineScanProjector& projector, const typename M
     line[n] = at;
     sample[n] = from;
     cap[n] = region;
-    piece[n] = poses.locate(at, hint);
-    pieceBegin[n] = poses.pieceBegin(piece[n]);
-    pieceEnd[n] = poses.pieceEnd(piece[n]);
+    // locate()'s piece: the hint's, the usual case, checked here without the call (`at` is
+    // inside the table, so below the last piece's end too).
+    std::size_t found = hint;
+    double begin = poses.pieceBegin(hint), end = poses.pieceEnd(hint);
+    if (!(at >= begin && at < end)) {
+      found = poses.locate(at, hint);
+      begin = poses.pieceBegin(found);
+      end = poses.pieceEnd(found);
+    }
+    piece[n] = found;
+    pieceBegin[n] = begin;
+    pieceEnd[n] = end;
     x[0][n] = io.ground.x[i];
     x[1][n] = io.ground.y[i];
     x[2][n] = io.ground.z[i];
@@ -289,29 +297,30 @@ void rowsByLanes(const line_scan::LineScanProjector& projector, const typename M
       }
     }
   };
-  for (std::size_t c = 1; c < width; ++c) {
-    std::size_t n = 0;
-    for (std::size_t r = 0; r < height; ++r) {
-      const std::size_t i = r * width + c;
-      if (io.noHeight[i]) {
-        io.status[i] = PointStatus::invalidInput;
-        rows[r].gap();
-        continue;
+  // A band of rows at a time, every column of it: the band's lines of the ground and output
+  // arrays stay in the L1 cache from one column to the next.
+  for (std::size_t band = 0; band < height; band += lanes.slots) {
+    const std::size_t bandEnd = std::min(height, band + lanes.slots);
+    for (std::size_t c = 1; c < width; ++c) {
+      std::size_t n = 0;
+      for (std::size_t r = band; r < bandEnd; ++r) {
+        const std::size_t i = r * width + c;
+        if (io.noHeight[i]) {
+          io.status[i] = PointStatus::invalidInput;
+          rows[r].gap();
+          continue;
+        }
+        const line_scan::ProjectorGuess g = rows[r].guess();
+        // beginNewton's clamp; at the table's ends solve() takes the end's own pose.
+        const double start = std::clamp(g.line, first, last);
+        if (!std::isfinite(g.sample) || !(start > first && start < last)) {
+          solveFromChain<M>(projector, params, io, i, rows[r], counters);
+          continue;
+        }
+        place(n++, r, i, start, g.sample, std::numeric_limits<double>::infinity(), g.piece);
       }
-      const line_scan::ProjectorGuess g = rows[r].guess();
-      // beginNewton's clamp; at the table's ends solve() takes the end's own pose.
-      const double start = std::clamp(g.line, first, last);
-      if (!std::isfinite(g.sample) || !(start > first && start < last)) {
-        solveFromChain<M>(projector, params, io, i, rows[r], counters);
-        continue;
-      }
-      place(n++, r, i, start, g.sample, std::numeric_limits<double>::infinity(), g.piece);
-      if (n == lanes.slots) {
-        solveSlots(c, n);
-        n = 0;
-      }
+      solveSlots(c, n);
     }
-    solveSlots(c, n);
   }
 }
 
