@@ -7,6 +7,7 @@
 #include "pipelines/part_output.h"
 #include "pipelines/tile_writer.h"
 
+#include <swath/dem_heights.h>
 #include <swath/error.h>
 #include <swath/pipelines/output_defaults.h>
 #include <swath/execution/tiling.h>
@@ -200,22 +201,9 @@ DemToImageSummary demToImage(const SensorModel& model, const std::filesystem::pa
     } else {
       s.dem->read(1, window, s.heights);
     }
-    // Pointers in locals and no branch a pixel (a store through unsigned char may alias the
-    // vectors' fields, which the loop would otherwise re-read at every pixel).
-    // The two tests joined by | rather than ||, so that the compiler makes no branch of them.
-    std::size_t noHeight = 0;
-    {
-      double* __restrict const heights = s.heights.data();
-      unsigned char* __restrict const missingHeight = s.noHeight.data();
-      const double nodata = demNodata ? *demNodata : kNaN;  // NaN: no height equals it
-      for (std::size_t i = 0; i < n; ++i) {
-        const double h = heights[i];
-        const bool missing = (h != h) | (h == nodata);
-        missingHeight[i] = missing ? 1 : 0;
-        heights[i] = missing ? kNaN : h;
-        noHeight += missing ? 1 : 0;
-      }
-    }
+    // NaN where the DEM has no height (NaN compares equal to nothing: no nodata value).
+    const std::size_t noHeight = markMissingHeights(s.heights.data(), s.noHeight.data(), n,
+                                                    demNodata ? *demNodata : kNaN);
     const LineSampleOut pixels{s.line, s.sample};
     std::size_t skipped = 0;
     if (options.skipTilesOutsideImage && noHeight < n) {

@@ -32,6 +32,7 @@
 
 #include "dem_to_image_approx.h"
 
+#include <swath/dem_heights.h>
 #include <swath/point_status.h>
 #include <swath/soa_views.h>
 
@@ -117,8 +118,9 @@ BoundaryVerdict blockVerdict(const ToBody& toBody, const dem_to_image::ExactSolv
 
 /// Marks kOutsideImage in `noHeight` (the tile's, row-major; non-zero: no height) for every
 /// pixel with a height in blocks of the tile (x0, y0, width, height) that no image pixel sees;
-/// `heightsM` are the tile's. Blocks are split down to `smallestBlock` pixels (the tile's
-/// size: the tile whole or nothing). Returns the pixels marked.
+/// `heightsM` are the tile's, NaN wherever noHeight is non-zero. Blocks are split down to
+/// `smallestBlock` pixels (the tile's size: the tile whole or nothing). Returns the pixels
+/// marked.
 template <class ToBody>
 std::size_t markPixelsOutsideImage(const ToBody& toBody, const dem_to_image::ExactSolver& solver,
                                    int x0, int y0, int width, int height,
@@ -133,31 +135,11 @@ std::size_t markPixelsOutsideImage(const ToBody& toBody, const dem_to_image::Exa
   const double* const heights = heightsM.data();
   const auto visit = [&](auto& self, int r0, int c0, int rows, int cols) -> void {
     const std::size_t n = static_cast<std::size_t>(cols);
-    // Four columns at a time, each its own running bounds, so that the minsd and maxsd of
-    // one chain do not wait on each other; the heights are finite, the order does not matter.
-    constexpr std::size_t kWays = 4;
-    constexpr double kInf = std::numeric_limits<double>::infinity();
-    double low[kWays] = {kInf, kInf, kInf, kInf}, high[kWays] = {-kInf, -kInf, -kInf, -kInf};
-    const auto take = [&](std::size_t k, unsigned char mark, double h) {
-      const double below = mark ? kInf : h;
-      const double above = mark ? -kInf : h;
-      low[k] = below < low[k] ? below : low[k];
-      high[k] = above > high[k] ? above : high[k];
-    };
+    // The block's height range; its pixels without a height are NaN (the callers' rule).
+    double lowM = std::numeric_limits<double>::infinity(), highM = -lowM;
     for (int r = r0; r < r0 + rows; ++r) {
       const std::size_t first = static_cast<std::size_t>(r) * w + static_cast<std::size_t>(c0);
-      const unsigned char* const m = marks + first;
-      const double* const h = heights + first;
-      std::size_t c = 0;
-      for (; c + kWays <= n; c += kWays) {
-        for (std::size_t k = 0; k < kWays; ++k) take(k, m[c + k], h[c + k]);
-      }
-      for (; c < n; ++c) take(0, m[c], h[c]);
-    }
-    double lowM = kInf, highM = -kInf;
-    for (std::size_t k = 0; k < kWays; ++k) {
-      lowM = std::min(lowM, low[k]);
-      highM = std::max(highM, high[k]);
+      foldHeightRange(heights + first, n, lowM, highM);
     }
     if (!(lowM <= highM)) return;  // nothing to solve in this block anyway
     const BoundaryVerdict v = blockVerdict(toBody, solver, x0 + c0, y0 + r0, cols, rows, lowM,

@@ -31,6 +31,11 @@
 
 namespace swath::simd {
 
+/// markMissingHeights and foldHeightRange (dem_heights.h).
+std::size_t markMissingHeights(double* heights, unsigned char* missing, std::size_t n,
+                               double nodata);
+void foldHeightRange(const double* heights, std::size_t n, double& low, double& high);
+
 void focalFromPixel(const FocalPlaneAffine& a, const double* line, const double* sample,
                     double* x, double* y, PointStatus* status, std::size_t n);
 void pixelFromFocal(const FocalPlaneAffine& a, const double* x, const double* y, double* line,

@@ -9,6 +9,7 @@
 #include <numbers>
 #include <set>
 #include <utility>
+#include <limits>
 #include <vector>
 
 namespace swath::pipelines {
@@ -165,7 +166,8 @@ TEST(MarkPixelsOutsideImage, SplitsOnlyWhereTheFootprintsEdgeCrosses) {
   constexpr int kSize = 256;
   std::vector<double> heights(kSize * kSize, 100.0);  // line = row + 1
   std::vector<unsigned char> noHeight(heights.size(), 0);
-  noHeight[200 * kSize + 7] = 1;  // no height: left as it is
+  noHeight[200 * kSize + 7] = 1;  // no height (NaN, as the callers give it): left as it is
+  heights[200 * kSize + 7] = std::numeric_limits<double>::quiet_NaN();
   OutsideTileScratch scratch;
   // An image of 100 lines and 1000 samples sees rows 0 to 99 of the tile.
   const std::size_t marked =
