@@ -10,10 +10,12 @@ PowerFormTable::PowerFormTable(int numTime, const double* values, int components
                                int orderLimit, int first, int count)
     : first_(first) {
   if (count <= 0) return;
-  // Three doubles of padding: the table starts at the storage's first 32-byte boundary.
-  storage_.assign(static_cast<std::size_t>(count) * kPowerFormDoubles + 3, 0.0);
+  // Seven doubles of padding: the table starts at the storage's first 64-byte boundary, so
+  // that an interval's 256 bytes fill four cache lines (not five) and each of Estrin's pairs
+  // of rows is one line.
+  storage_.assign(static_cast<std::size_t>(count) * kPowerFormDoubles + 7, 0.0);
   const auto address = reinterpret_cast<std::uintptr_t>(storage_.data());
-  offset_ = ((32 - address % 32) % 32) / sizeof(double);
+  offset_ = ((64 - address % 64) % 64) / sizeof(double);
   usable_.resize(static_cast<std::size_t>(count));
   bool allUsable = true;
   for (int k = 0; k < count; ++k) {

@@ -32,7 +32,7 @@ TEST(PowerFormTable, EveryIntervalIsTheSeedsLagrangeValueToRounding) {
         const std::vector<double> values = smoothSamples(nodes, components);
         const PowerFormTable table(nodes, values.data(), components, orderLimit, 0, nodes - 1);
         ASSERT_TRUE(table.wholeAndUsable());
-        ASSERT_EQ(reinterpret_cast<std::uintptr_t>(table.data()) % 32, 0u);
+        ASSERT_EQ(reinterpret_cast<std::uintptr_t>(table.data()) % 64, 0u);  // a cache line
         for (int k = 0; k < nodes - 1; ++k) {
           ASSERT_EQ(table.at(k), table.data() + kPowerFormDoubles * k);
           for (double tau : {0.0, 0.125, 0.5, 0.7, 1.0}) {

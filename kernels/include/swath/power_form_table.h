@@ -3,9 +3,9 @@
 /// equally spaced samples of three or four values, rewritten in powers of tau, laid out for the
 /// SIMD lanes: interval k's coefficient c_m as one row of four doubles (a three-valued sample's
 /// fourth zero) at at(k) + 4 m, m < 8 (zero beyond the interval's order), each interval's rows
-/// 32-byte aligned so that no row's load spans two cache lines. The same polynomial as the
-/// Lagrange form in another basis: its values agree to rounding, a few ulps of the samples'
-/// magnitude, not bit for bit (kernels/src/lagrange_power_form.h gives the bound).
+/// 64-byte aligned so that an interval fills four cache lines and no row spans two. The same
+/// polynomial as the Lagrange form in another basis: its values agree to rounding, a few ulps
+/// of the samples' magnitude, not bit for bit (kernels/src/lagrange_power_form.h gives the bound).
 
 #include <swath/lagrange.h>
 
@@ -46,7 +46,7 @@ class PowerFormTable {
 
  private:
   std::vector<double> storage_;
-  std::size_t offset_ = 0;  // of the first 32-byte boundary in storage_
+  std::size_t offset_ = 0;  // of the first 64-byte boundary in storage_
   std::vector<char> usable_;
   int first_ = 0;
   bool wholeAndUsable_ = false;

@@ -426,17 +426,36 @@ HWY_INLINE void FormsAt(D d, const double* forms, const FormStencil& s, hn::Vec<
   hn::LoadInterleaved4(d, &result[0][0], out[0], out[1], out[2], out[3]);
 }
 
-/// A vector of poses from the grids' power forms; false (nothing computed) unless every lane
-/// lies inside both grids.
-HWY_INLINE bool PoseFromForms(Dd d, const PoseEphemeris& e, Vd time, Vd c[3], Vd q[4]) {
-  FormStencil sp, ownQuatStencil;
-  if (!FormStencilAt(d, e.positionGrid, time, sp)) return false;
-  if (!e.sharedStencil && !FormStencilAt(d, e.quatGrid, time, ownQuatStencil)) return false;
+/// Vectors whose power-form stencils are found in one pass before their forms are evaluated:
+/// each vector's chain (a division, the truncation, tau's powers) is then independent of the
+/// forms' loads and sums, which the out-of-order window could not overlap within one vector.
+constexpr std::size_t kFormBlock = 8;
+
+/// The power-form stencils of a block of vectors: both grids' (the quaternions' only where
+/// they have their own), and whether every lane of a vector lies inside both grids.
+struct FormBlock {
+  FormStencil position[kFormBlock];
+  FormStencil quat[kFormBlock];
+  bool inside[kFormBlock];
+};
+
+/// The stencils of `vectors` (at most kFormBlock) vectors of times from `times`.
+HWY_INLINE void FormBlockAt(Dd d, const PoseEphemeris& e, const double* times,
+                            std::size_t vectors, FormBlock& b) {
+  for (std::size_t v = 0; v < vectors; ++v) {
+    const Vd t = hn::LoadU(d, times + v * hn::Lanes(d));
+    b.inside[v] = FormStencilAt(d, e.positionGrid, t, b.position[v]) &&
+                  (e.sharedStencil || FormStencilAt(d, e.quatGrid, t, b.quat[v]));
+  }
+}
+
+/// A vector of poses from the grids' power forms at vector v of block b (inside both grids).
+HWY_INLINE void PoseFromForms(Dd d, const PoseEphemeris& e, const FormBlock& b, std::size_t v,
+                              Vd c[3], Vd q[4]) {
   Vd c4[4];
-  FormsAt(d, e.positionForms, sp, c4);
+  FormsAt(d, e.positionForms, b.position[v], c4);
   for (int k = 0; k < 3; ++k) c[k] = c4[k];
-  FormsAt(d, e.quatForms, e.sharedStencil ? sp : ownQuatStencil, q);
-  return true;
+  FormsAt(d, e.quatForms, e.sharedStencil ? b.position[v] : b.quat[v], q);
 }
 
 void InterpolatePoses(const PoseEphemeris& e, const double* HWY_RESTRICT times,
@@ -462,8 +481,14 @@ void InterpolatePoses(const PoseEphemeris& e, const double* HWY_RESTRICT times,
   // of a short grid lie near its ends in most vectors: CTX's have 13 nodes); only where the
   // quaternions have their own stencil, which keeps its masks.
   const bool zeroUnused = !e.sharedStencil && FewNonZeroNodes(d, e.positionGrid, e.positions, 3);
+  const bool byForms = e.positionForms != nullptr && e.quatForms != nullptr;
+  FormBlock block;
   std::size_t i = 0;
   for (; i + lanes <= n; i += lanes) {
+    const std::size_t v = (i / lanes) % kFormBlock;
+    if (byForms && v == 0) {
+      FormBlockAt(d, e, times + i, std::min(kFormBlock, (n - i) / lanes), block);
+    }
     const Vd t = hn::LoadU(d, times + i);
     // The pixels of one image line share its time (a row of an ortho grid): a group whose
     // times all have the previous point's bits (not merely its value: -0 and 0) takes that
@@ -478,14 +503,15 @@ void InterpolatePoses(const PoseEphemeris& e, const double* HWY_RESTRICT times,
       }
       continue;
     }
-    if (e.positionForms != nullptr && e.quatForms != nullptr) {
+    if (byForms) {
       // Every lane inside both grids by their forms; a vector with a lane outside either (or
       // a non-finite time), point by point as the scalar face decides.
-      Vd c[3], q[4], r[9];
-      if (!PoseFromForms(d, e, t, c, q)) {
+      if (!block.inside[v]) {
         for (std::size_t k = i; k < i + lanes; ++k) scalarAt(k);
         continue;
       }
+      Vd c[3], q[4], r[9];
+      PoseFromForms(d, e, block, v, c, q);
       MatrixFromQuat(d, q, r);
       for (int k = 0; k < 3; ++k) hn::StoreU(c[k], d, out.c[k] + i);
       for (int j = 0; j < 9; ++j) hn::StoreU(r[j], d, out.r[j] + i);
