@@ -24,4 +24,19 @@ void bodyLooksBatch(double zDirection, double focalLengthMm, std::span<const dou
                   ux.size());
 }
 
+void interpolatePoseLooksBatch(const PoseEphemeris& e, std::span<const double> times,
+                               double zDirection, double focalLengthMm,
+                               std::span<const double> ux, std::span<const double> uy,
+                               PoseLooksOut out) {
+  if (ux.size() != times.size() || uy.size() != times.size()) {
+    throw Error(Error::INVALID_USE,
+                "interpolatePoseLooksBatch: times, ux and uy must have the same length (got " +
+                    std::to_string(times.size()) + ", " + std::to_string(ux.size()) + " and " +
+                    std::to_string(uy.size()) + ")",
+                "interpolatePoseLooksBatch");
+  }
+  simd::interpolatePoseLooks(e, times.data(), zDirection, focalLengthMm, ux.data(), uy.data(),
+                             out, times.size());
+}
+
 }  // namespace swath

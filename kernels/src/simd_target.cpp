@@ -112,9 +112,10 @@ void setSimdTarget(std::string_view name) {
 }
 
 void applySimdEnvironment() {
-  if (const std::string& failure = environmentFailure(); !failure.empty()) {
-    throw Error(Error::INVALID_USE, failure, "SWATH_SIMD");
-  }
+  // Every batch call comes here: after the first, one guard test (std::call_once's path cost
+  // about 45 instructions a call, a point's worth in the line scanner's chunks of 128).
+  static const bool applied = environmentFailure().empty();
+  if (!applied) throw Error(Error::INVALID_USE, environmentFailure(), "SWATH_SIMD");
 }
 
 }  // namespace swath

@@ -1,5 +1,5 @@
 // The pose kernels (pose_batch.h) under every SIMD target: the scalar face's bits
-// (pose_interpolation.h) for times inside the grid, near its ends (lower orders), outside it
+// (pose_interpolation.h, and bodyLook for the poses with their looks) for times inside the grid, near its ends (lower orders), outside it
 // and NaN, with a shared stencil and with separate grids for positions and attitudes, from the
 // Lagrange weights and from the grids' power forms.
 #include <gtest/gtest.h>
@@ -69,6 +69,28 @@ void expectScalarBits(const PoseEphemeris& e, const std::vector<double>& times) 
   for (int j = 0; j < 4; ++j) withQuats.q[j] = q[j].data();
   interpolatePosesBatch(e, times, withQuats);
   expectBits(true);
+  // The poses with the looks through them in one pass: the scalar pose's position and
+  // bodyLook through its matrix (a NaN focal-plane point among them).
+  auto ux = test::uniform(n, -30.0, 30.0, n + 5);
+  const auto uy = test::uniform(n, -0.5, 0.5, n + 6);
+  if (n > 6) ux[6] = kNaN;
+  std::vector<std::vector<double>> dir(3, std::vector<double>(n, 7.0));
+  for (auto& component : c) std::fill(component.begin(), component.end(), 7.0);
+  // Not a constant: g++ folds -ux * -1.0 to ux, which turns a NaN's sign.
+  volatile double zDirection = -1.0;
+  const double zd = zDirection;
+  interpolatePoseLooksBatch(e, times, zd, 352.9, ux, uy,
+                            PoseLooksOut{{c[0].data(), c[1].data(), c[2].data()},
+                                         {dir[0].data(), dir[1].data(), dir[2].data()}});
+  for (std::size_t k = 0; k < n; ++k) {
+    double ec[3], eq[4], er[9], ed[3];
+    interpolatePose(e, times[k], ec, eq, er);
+    bodyLook(zd, 352.9, ux[k], uy[k], er, ed);
+    for (int i = 0; i < 3; ++i) {
+      ASSERT_TRUE(sameBits(ec[i], c[i][k])) << "point " << k;
+      ASSERT_TRUE(sameBits(ed[i], dir[i][k])) << "point " << k;
+    }
+  }
 }
 
 TEST(PoseBatch, InterpolatePosesGivesTheScalarBitsUnderEveryTarget) {

@@ -19,6 +19,7 @@
 #include <swath/line_newton.h>
 #include <swath/line_projection.h>
 #include <swath/line_table_batch.h>
+#include <swath/line_time_batch.h>
 #include <swath/pose_batch.h>
 #include <swath/pose_pieces.h>
 #include <swath/ray_intersection_batch.h>
@@ -66,13 +67,13 @@ bool anyNotOk(const PointStatus* statuses, std::size_t n) {
   return any != 0;
 }
 
-/// Points imageToGroundBatch stages at a time: the chunk's twenty SoA arrays (pose, focal
-/// plane, look) stay in L1, and each kernel still gets whole lane groups.
+/// Points imageToGroundBatch stages at a time: the chunk's SoA arrays (times, focal plane,
+/// positions, looks) stay in L1, and each kernel still gets whole lane groups.
 constexpr std::size_t kChunk = 128;
 
 /// imageToGround of points [first, first + count) as SoA passes over SIMD kernels, each the
-/// scalar face's per-point operations (the same bits): line times, the pose at each time, the
-/// focal plane, the distortion's removal, the look through each pose, the line's crossing.
+/// scalar face's per-point operations (the same bits): line times, the focal plane, the
+/// distortion's removal, the pose at each time with the look through it, the line's crossing.
 void imageToGroundChunk(const LineScanModel& m, const RaySurface& surface, std::size_t first,
                         std::size_t count, LineSampleIn pixels, std::span<const double> heights,
                         XyzOut ground, std::span<double> precision,
@@ -80,12 +81,16 @@ void imageToGroundChunk(const LineScanModel& m, const RaySurface& surface, std::
   static constexpr double kZeros[kChunk] = {};
   const LineScanState& st = m.state();
   double times[kChunk];
-  line_scan::lineTimes(st, pixels.line.data() + first, times, count);
-  double c[3][kChunk];
-  double r[9][kChunk];
-  interpolatePosesBatch(m.poseEphemeris(), {times, count},
-                        PosesOut{{c[0], c[1], c[2]},
-                                 {r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8]}});
+  const double* lines = pixels.line.data() + first;
+  bool linesFinite = false;
+  if (st.lineScanRate.size() == 1) {
+    const LineScanRate& row = st.lineScanRate.front();
+    linesFinite = lineTimesBatch(LineRate{row.startLine, row.startTimeS, row.integrationTimeS},
+                                 {lines, count}, {times, count});
+  } else {
+    line_scan::lineTimes(st, lines, times, count);
+    linesFinite = !anyNonFinite(lines, count);
+  }
   double fx[kChunk];
   double fy[kChunk];
   PointStatus distortionStatus[kChunk];
@@ -97,10 +102,11 @@ void imageToGroundChunk(const LineScanModel& m, const RaySurface& surface, std::
   removeDistortionBatch(m.distortion(), XyIn{{fx, count}, {fy, count}},
                         XyOut{{ux, count}, {uy, count}}, {distortionStatus, count},
                         line_scan::distortionSolveOptions());
+  double c[3][kChunk];
   double dir[3][kChunk];
-  const double* const rows[9] = {r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8]};
-  bodyLooksBatch(st.zDirection, st.interior.focalLengthMm, {ux, count}, {uy, count}, rows,
-                 dir[0], dir[1], dir[2]);
+  interpolatePoseLooksBatch(m.poseEphemeris(), {times, count}, st.zDirection,
+                            st.interior.focalLengthMm, {ux, count}, {uy, count},
+                            PoseLooksOut{{c[0], c[1], c[2]}, {dir[0], dir[1], dir[2]}});
   const bool oneHeight = heights.size() == 1;
   const std::span<double> chunkPrecision =
       precision.empty() ? precision : precision.subspan(first, count);
@@ -109,10 +115,10 @@ void imageToGroundChunk(const LineScanModel& m, const RaySurface& surface, std::
       XyzIn{{dir[0], count}, {dir[1], count}, {dir[2], count}},
       oneHeight ? heights : heights.subspan(first, count), ground.subview(first, count),
       chunkPrecision, status.subspan(first, count));
-  // The scalar face's answers where it stops before the intersection (most chunks have none:
-  // loops that g++ vectorises find out).
-  if (!anyNonFinite(pixels.line.data() + first, count) &&
-      !anyNonFinite(pixels.sample.data() + first, count) &&
+  // The scalar face's answers where it stops before the intersection (most chunks have none).
+  // A sample that is not finite needs no test of its own: its focal-plane point is not finite
+  // either, which the distortion's removal calls invalidInput (direction.h).
+  if (linesFinite &&
       !anyNonFinite(oneHeight ? heights.data() : heights.data() + first, oneHeight ? 1 : count) &&
       !anyNotOk(distortionStatus, count)) {
     return;

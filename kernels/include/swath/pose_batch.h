@@ -31,6 +31,20 @@ void bodyLooksBatch(double zDirection, double focalLengthMm, std::span<const dou
                     std::span<const double> uy, const double* const r[9], double* dirX,
                     double* dirY, double* dirZ);
 
+/// Each pose's position and the look through it, the matrices not kept.
+struct PoseLooksOut {
+  double* c[3];
+  double* dir[3];
+};
+
+/// interpolatePosesBatch and bodyLooksBatch in one pass (the same bits): point k's position
+/// at times[k], and the look of its focal-plane point (ux[k], uy[k]) through its own matrix.
+/// Error (INVALID_USE) unless times, ux and uy have the same length.
+void interpolatePoseLooksBatch(const PoseEphemeris& e, std::span<const double> times,
+                               double zDirection, double focalLengthMm,
+                               std::span<const double> ux, std::span<const double> uy,
+                               PoseLooksOut out);
+
 /// The same for one point (the scalar face of bodyLooksBatch).
 inline void bodyLook(double zDirection, double focalLengthMm, double ux, double uy,
                      const double r[9], double dir[3]) {

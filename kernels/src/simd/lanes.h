@@ -21,6 +21,7 @@
 #include <swath/line_newton.h>
 #include <swath/line_projection.h>
 #include <swath/line_table.h>
+#include <swath/line_time_batch.h>
 #include <swath/point_status.h>
 #include <swath/pose_batch.h>
 #include <swath/pose_pieces.h>
@@ -160,6 +161,13 @@ void interpolatePoses(const PoseEphemeris& e, const double* times, const PosesOu
 /// bodyLook per point, through the matrix r[0..8][k] of point k.
 void bodyLooks(double zDirection, double focalLengthMm, const double* ux, const double* uy,
                const double* const* r, double* dirX, double* dirY, double* dirZ, std::size_t n);
+/// interpolatePoses and bodyLooks in one pass, the matrices not stored.
+void interpolatePoseLooks(const PoseEphemeris& e, const double* times, double zDirection,
+                          double focalLengthMm, const double* ux, const double* uy,
+                          const PoseLooksOut& out, std::size_t n);
+
+/// lineTimeOf per line (line_time_batch.h); whether every line is finite.
+bool lineTimes(const LineRate& rate, const double* lines, double* times, std::size_t n);
 
 /// intersectLineAtHeight per line (origin c_k, direction d_k) at one height whose inflated
 /// ellipsoid is the surface itself (`inflated.exact` and `inflated.valid`), with the

@@ -20,6 +20,7 @@
 #include <swath/simd_target.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -458,19 +459,18 @@ HWY_INLINE void PoseFromForms(Dd d, const PoseEphemeris& e, const FormBlock& b, 
   FormsAt(d, e.quatForms, e.sharedStencil ? b.position[v] : b.quat[v], q);
 }
 
-void InterpolatePoses(const PoseEphemeris& e, const double* HWY_RESTRICT times,
-                      const PosesOut& out, std::size_t n) {
+/// interpolatePose of every time, each pose handed to `sink`: sink.vector(i, c, q, r) for the
+/// lanes' points i, i + 1, ..., sink.point(k, c, q, r) for one point by the scalar face, and
+/// sink.repeat(i) for a vector whose times all have the bits of times[i - 1] (its pose).
+template <class Sink>
+HWY_INLINE void PoseLoop(const PoseEphemeris& e, const double* HWY_RESTRICT times,
+                         std::size_t n, Sink& sink) {
   const Dd d;
   const std::size_t lanes = hn::Lanes(d);
-  const bool keepQuats = out.q[0] != nullptr;
   auto scalarAt = [&](std::size_t k) {
     double c[3], q[4], r[9];
     interpolatePose(e, times[k], c, q, r);
-    for (int i = 0; i < 3; ++i) out.c[i][k] = c[i];
-    for (int j = 0; j < 9; ++j) out.r[j][k] = r[j];
-    if (keepQuats) {
-      for (int j = 0; j < 4; ++j) out.q[j][k] = q[j];
-    }
+    sink.point(k, c, q, r);
   };
   // The positions' last eight nodes and a zero (CombineByLanes).
   HWY_ALIGN double positionTail[8 * 3 + 1] = {};
@@ -496,13 +496,10 @@ void InterpolatePoses(const PoseEphemeris& e, const double* HWY_RESTRICT times,
     const hn::RebindToUnsigned<Dd> du;
     if (i > 0 && hn::AllTrue(du, hn::Eq(hn::BitCast(du, t),
                                         hn::BitCast(du, hn::Set(d, times[i - 1]))))) {
-      for (int k = 0; k < 3; ++k) hn::StoreU(hn::Set(d, out.c[k][i - 1]), d, out.c[k] + i);
-      for (int j = 0; j < 9; ++j) hn::StoreU(hn::Set(d, out.r[j][i - 1]), d, out.r[j] + i);
-      if (keepQuats) {
-        for (int j = 0; j < 4; ++j) hn::StoreU(hn::Set(d, out.q[j][i - 1]), d, out.q[j] + i);
-      }
+      sink.repeat(i);
       continue;
     }
+    Vd c[3], q[4], r[9];
     if (byForms) {
       // Every lane inside both grids by their forms; a vector with a lane outside either (or
       // a non-finite time), point by point as the scalar face decides.
@@ -510,66 +507,165 @@ void InterpolatePoses(const PoseEphemeris& e, const double* HWY_RESTRICT times,
         for (std::size_t k = i; k < i + lanes; ++k) scalarAt(k);
         continue;
       }
-      Vd c[3], q[4], r[9];
       PoseFromForms(d, e, block, v, c, q);
-      MatrixFromQuat(d, q, r);
-      for (int k = 0; k < 3; ++k) hn::StoreU(c[k], d, out.c[k] + i);
-      for (int j = 0; j < 9; ++j) hn::StoreU(r[j], d, out.r[j] + i);
-      if (keepQuats) {
-        for (int j = 0; j < 4; ++j) hn::StoreU(q[j], d, out.q[j] + i);
+    } else {
+      Stencil8 sp, ownQuatStencil;
+      const bool vectorised =
+          hn::AllTrue(d, hn::IsFinite(t)) && Stencil8At(d, e.positionGrid, t, sp, zeroUnused) &&
+          (e.sharedStencil || Stencil8At(d, e.quatGrid, t, ownQuatStencil));
+      const Stencil8& sq = e.sharedStencil ? sp : ownQuatStencil;
+      if (!vectorised) {
+        for (std::size_t k = i; k < i + lanes; ++k) scalarAt(k);
+        continue;
       }
-      continue;
-    }
-    Stencil8 sp, ownQuatStencil;
-    const bool vectorised =
-        hn::AllTrue(d, hn::IsFinite(t)) && Stencil8At(d, e.positionGrid, t, sp, zeroUnused) &&
-        (e.sharedStencil || Stencil8At(d, e.quatGrid, t, ownQuatStencil));
-    const Stencil8& sq = e.sharedStencil ? sp : ownQuatStencil;
-    if (!vectorised) {
-      for (std::size_t k = i; k < i + lanes; ++k) scalarAt(k);
-      continue;
-    }
-    Vd c[3], q[4], r[9];
 #if HWY_TARGET != HWY_SCALAR
-    if constexpr (kSumsByLane) {
-      PoseSumsByLanes(d, sp, sq, e, positionTail, c, q);
-    } else
+      if constexpr (kSumsByLane) {
+        PoseSumsByLanes(d, sp, sq, e, positionTail, c, q);
+      } else
 #endif
-    {
-      Combine8<3>(d, sp, e.positions, c);
-      Combine8<4>(d, sq, e.quats, q);
+      {
+        Combine8<3>(d, sp, e.positions, c);
+        Combine8<4>(d, sq, e.quats, q);
+      }
     }
     MatrixFromQuat(d, q, r);
+    sink.vector(i, c, q, r);
+  }
+  for (; i < n; ++i) scalarAt(i);
+}
+
+/// PoseLoop's sink of InterpolatePoses: the arrays of PosesOut.
+struct PoseArrays {
+  const PosesOut& out;
+  bool keepQuats = out.q[0] != nullptr;
+
+  HWY_INLINE void vector(std::size_t i, const Vd c[3], const Vd q[4], const Vd r[9]) {
+    const Dd d;
     for (int k = 0; k < 3; ++k) hn::StoreU(c[k], d, out.c[k] + i);
     for (int j = 0; j < 9; ++j) hn::StoreU(r[j], d, out.r[j] + i);
     if (keepQuats) {
       for (int j = 0; j < 4; ++j) hn::StoreU(q[j], d, out.q[j] + i);
     }
   }
-  for (; i < n; ++i) scalarAt(i);
+  void point(std::size_t k, const double c[3], const double q[4], const double r[9]) {
+    for (int i = 0; i < 3; ++i) out.c[i][k] = c[i];
+    for (int j = 0; j < 9; ++j) out.r[j][k] = r[j];
+    if (keepQuats) {
+      for (int j = 0; j < 4; ++j) out.q[j][k] = q[j];
+    }
+  }
+  HWY_INLINE void repeat(std::size_t i) {
+    const Dd d;
+    for (int k = 0; k < 3; ++k) hn::StoreU(hn::Set(d, out.c[k][i - 1]), d, out.c[k] + i);
+    for (int j = 0; j < 9; ++j) hn::StoreU(hn::Set(d, out.r[j][i - 1]), d, out.r[j] + i);
+    if (keepQuats) {
+      for (int j = 0; j < 4; ++j) hn::StoreU(hn::Set(d, out.q[j][i - 1]), d, out.q[j] + i);
+    }
+  }
+};
+
+void InterpolatePoses(const PoseEphemeris& e, const double* HWY_RESTRICT times,
+                      const PosesOut& out, std::size_t n) {
+  PoseArrays sink{out};
+  PoseLoop(e, times, n, sink);
+}
+
+/// bodyLook's unit camera look of the focal-plane points (ux, uy): (-ux zd, -uy zd, -f) times
+/// one reciprocal square root.
+struct CameraLook {
+  Vd zd, lz, one;
+  CameraLook(Dd d, double zDirection, double focalLengthMm)
+      : zd(hn::Set(d, zDirection)), lz(hn::Set(d, -focalLengthMm)), one(hn::Set(d, 1.0)) {}
+
+  HWY_INLINE void at(Vd ux, Vd uy, Vd look[3]) const {
+    const Vd lx = hn::Mul(hn::Neg(ux), zd);
+    const Vd ly = hn::Mul(hn::Neg(uy), zd);
+    const Vd inv = hn::Div(
+        one, hn::Sqrt(hn::Add(hn::Add(hn::Mul(lx, lx), hn::Mul(ly, ly)), hn::Mul(lz, lz))));
+    look[0] = hn::Mul(lx, inv);
+    look[1] = hn::Mul(ly, inv);
+    look[2] = hn::Mul(lz, inv);
+  }
+};
+
+/// One row (r0, r1, r2) of a matrix times the look, in bodyLook's order.
+HWY_INLINE Vd RotatedRow(const Vd r0, const Vd r1, const Vd r2, const Vd look[3]) {
+  return hn::Add(hn::Add(hn::Mul(r0, look[0]), hn::Mul(r1, look[1])), hn::Mul(r2, look[2]));
+}
+
+/// PoseLoop's sink of InterpolatePoseLooks: each position, and the look through each matrix
+/// (not stored). A repeated time's matrix is its scalar pose's, kept for the next repeat.
+struct PoseLooks {
+  const PoseEphemeris& e;
+  const double* times;
+  double zDirection, focalLengthMm;
+  const double* ux;
+  const double* uy;
+  const PoseLooksOut& out;
+  CameraLook camera;
+  std::uint64_t keptTimeBits = 0;
+  bool kept = false;
+  double keptR[9] = {};
+
+  HWY_INLINE void look(std::size_t i, const Vd r[9]) {
+    const Dd d;
+    Vd l[3];
+    camera.at(hn::LoadU(d, ux + i), hn::LoadU(d, uy + i), l);
+    for (int row = 0; row < 3; ++row) {
+      hn::StoreU(RotatedRow(r[3 * row], r[3 * row + 1], r[3 * row + 2], l), d, out.dir[row] + i);
+    }
+  }
+  HWY_INLINE void vector(std::size_t i, const Vd c[3], const Vd*, const Vd r[9]) {
+    const Dd d;
+    for (int k = 0; k < 3; ++k) hn::StoreU(c[k], d, out.c[k] + i);
+    look(i, r);
+  }
+  void point(std::size_t k, const double c[3], const double*, const double r[9]) {
+    for (int i = 0; i < 3; ++i) out.c[i][k] = c[i];
+    double dir[3];
+    bodyLook(zDirection, focalLengthMm, ux[k], uy[k], r, dir);
+    for (int i = 0; i < 3; ++i) out.dir[i][k] = dir[i];
+  }
+  HWY_INLINE void repeat(std::size_t i) {
+    const Dd d;
+    for (int k = 0; k < 3; ++k) hn::StoreU(hn::Set(d, out.c[k][i - 1]), d, out.c[k] + i);
+    const auto bits = std::bit_cast<std::uint64_t>(times[i - 1]);
+    if (!kept || bits != keptTimeBits) {
+      double c[3], q[4];
+      interpolatePose(e, times[i - 1], c, q, keptR);
+      keptTimeBits = bits;
+      kept = true;
+    }
+    Vd r[9];
+    for (int j = 0; j < 9; ++j) r[j] = hn::Set(d, keptR[j]);
+    look(i, r);
+  }
+};
+
+void InterpolatePoseLooks(const PoseEphemeris& e, const double* HWY_RESTRICT times,
+                          double zDirection, double focalLengthMm, const double* HWY_RESTRICT ux,
+                          const double* HWY_RESTRICT uy, const PoseLooksOut& out, std::size_t n) {
+  const Dd d;
+  PoseLooks sink{e, times, zDirection, focalLengthMm, ux, uy, out,
+                 CameraLook(d, zDirection, focalLengthMm)};
+  PoseLoop(e, times, n, sink);
 }
 
 void BodyLooks(double zDirection, double focalLengthMm, const double* HWY_RESTRICT ux,
                const double* HWY_RESTRICT uy, const double* const* r, double* HWY_RESTRICT dirX,
                double* HWY_RESTRICT dirY, double* HWY_RESTRICT dirZ, std::size_t n) {
   const Dd d;
-  const Vd zd = hn::Set(d, zDirection);
-  const Vd lz = hn::Set(d, -focalLengthMm);
-  const Vd one = hn::Set(d, 1.0);
+  const CameraLook camera(d, zDirection, focalLengthMm);
   const double* const m[9] = {r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8]};
   double* const dir[3] = {dirX, dirY, dirZ};
   ForEachVector(d, n, [&](std::size_t i, std::size_t count) SWATH_LANE_BODY {
     const auto load = [&](const double* from) { return LoadCount(d, from + i, count); };
-    const Vd lx = hn::Mul(hn::Neg(load(ux)), zd);
-    const Vd ly = hn::Mul(hn::Neg(load(uy)), zd);
-    const Vd inv = hn::Div(
-        one, hn::Sqrt(hn::Add(hn::Add(hn::Mul(lx, lx), hn::Mul(ly, ly)), hn::Mul(lz, lz))));
-    const Vd look[3] = {hn::Mul(lx, inv), hn::Mul(ly, inv), hn::Mul(lz, inv)};
+    Vd look[3];
+    camera.at(load(ux), load(uy), look);
     for (int row = 0; row < 3; ++row) {
-      const Vd v = hn::Add(hn::Add(hn::Mul(load(m[3 * row]), look[0]),
-                                   hn::Mul(load(m[3 * row + 1]), look[1])),
-                           hn::Mul(load(m[3 * row + 2]), look[2]));
-      StoreCount(d, v, dir[row] + i, count);
+      StoreCount(d,
+                 RotatedRow(load(m[3 * row]), load(m[3 * row + 1]), load(m[3 * row + 2]), look),
+                 dir[row] + i, count);
     }
   });
 }
@@ -582,6 +678,7 @@ namespace swath::simd {
 
 HWY_EXPORT(InterpolatePoses);
 HWY_EXPORT(BodyLooks);
+HWY_EXPORT(InterpolatePoseLooks);
 
 void interpolatePoses(const PoseEphemeris& e, const double* times, const PosesOut& out,
                       std::size_t n) {
@@ -594,6 +691,13 @@ void bodyLooks(double zDirection, double focalLengthMm, const double* ux, const 
                std::size_t n) {
   applySimdEnvironment();
   HWY_DYNAMIC_DISPATCH(BodyLooks)(zDirection, focalLengthMm, ux, uy, r, dirX, dirY, dirZ, n);
+}
+
+void interpolatePoseLooks(const PoseEphemeris& e, const double* times, double zDirection,
+                          double focalLengthMm, const double* ux, const double* uy,
+                          const PoseLooksOut& out, std::size_t n) {
+  applySimdEnvironment();
+  HWY_DYNAMIC_DISPATCH(InterpolatePoseLooks)(e, times, zDirection, focalLengthMm, ux, uy, out, n);
 }
 
 }  // namespace swath::simd
