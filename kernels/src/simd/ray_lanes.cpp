@@ -296,7 +296,10 @@ void IntersectLinesExactHeight(const RaySurface& surface, const InflatedSurface&
     };
     const Vd c0 = load(cx), c1 = load(cy), c2 = load(cz);
     const Vd e0 = load(dx), e1 = load(dy), e2 = load(dz);
-    const auto finite = hn::And(hn::And(hn::IsFinite(e0), hn::IsFinite(e1)), hn::IsFinite(e2));
+    // Every direction component finite: v - v is 0 only for a finite v, NaN otherwise, and a
+    // NaN term makes the sum NaN (six operations where IsFinite took four integer ones a value).
+    const auto finite = hn::Eq(
+        hn::Add(hn::Add(hn::Sub(e0, e0), hn::Sub(e1, e1)), hn::Sub(e2, e2)), zero);
     const auto sensorAbove = hn::Gt(
         hn::Add(hn::Add(hn::Mul(c0, c0), hn::Mul(c1, c1)), hn::Mul(hn::Mul(k, c2), c2)), rr);
     const Vd outward =
