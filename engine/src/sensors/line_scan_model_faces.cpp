@@ -152,6 +152,12 @@ BatchSummary imageToGroundChunks(const LineScanModel& m, LineSampleIn pixels,
   surface.maxIterations = o.maxIterations;
   const std::size_t n = status.size();
   for (std::size_t first = 0; first < n; first += kChunk) {
+    // The next chunk's pixels on their way while this one runs (their first touch had cost
+    // the two passes that read them as much as a pass over L1).
+    for (std::size_t k = first + kChunk; k < std::min(first + 2 * kChunk, n); k += 8) {
+      __builtin_prefetch(pixels.line.data() + k);
+      __builtin_prefetch(pixels.sample.data() + k);
+    }
     imageToGroundChunk(m, surface, first, std::min(kChunk, n - first), pixels, heights, ground,
                        precision, status);
   }
