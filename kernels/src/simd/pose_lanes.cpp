@@ -368,9 +368,11 @@ HWY_INLINE hn::Vec<D4> PowerFormPart(const double* rows, hn::Vec<D4> t, hn::Vec<
 }
 
 /// Each lane's interval of grid g and its tau, for times inside the grid (powerFormAt's).
+/// (Sized for this target's vectors: a block of them stays within a few cache lines.)
 struct FormStencil {
-  HWY_ALIGN std::int64_t offset[kMaxLanes];  // doubles from the table's start
-  HWY_ALIGN double tau[3][kMaxLanes];         // tau, tau^2, tau^4
+  static constexpr std::size_t kLanes = hn::MaxLanes(Dd());
+  HWY_ALIGN std::int64_t offset[kLanes];  // doubles from the table's start
+  HWY_ALIGN double tau[3][kLanes];         // tau, tau^2, tau^4
 };
 
 /// powerFormAt's interval and tau on every lane; false unless every lane lies inside g.
