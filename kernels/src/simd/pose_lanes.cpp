@@ -14,6 +14,7 @@
 
 #include "simd/lane_loops-inl.h"
 #include "simd/lanes.h"
+#include "simd/quat_matrix-inl.h"
 #include "simd/transpose-inl.h"
 
 #include <swath/pose_batch.h>
@@ -328,24 +329,6 @@ HWY_INLINE void PoseSumsByLanes(Dd d, const Stencil8& sp, const Stencil8& sq,
 #else
 constexpr bool kSumsByLane = false;
 #endif
-
-/// matrixFromQuat, term for term.
-HWY_INLINE void MatrixFromQuat(Dd d, const Vd q[4], Vd r[9]) {
-  const Vd x = q[0], y = q[1], z = q[2], w = q[3];
-  const Vd xx = hn::Mul(x, x), yy = hn::Mul(y, y), zz = hn::Mul(z, z), ww = hn::Mul(w, w);
-  const Vd inv = hn::Div(hn::Set(d, 1.0), hn::Add(hn::Add(hn::Add(xx, yy), zz), ww));
-  const Vd two = hn::Set(d, 2.0);
-  const auto twice = [&](Vd v) { return hn::Mul(hn::Mul(two, v), inv); };
-  r[0] = hn::Mul(hn::Add(hn::Sub(hn::Sub(xx, yy), zz), ww), inv);
-  r[1] = twice(hn::Sub(hn::Mul(x, y), hn::Mul(z, w)));
-  r[2] = twice(hn::Add(hn::Mul(x, z), hn::Mul(y, w)));
-  r[3] = twice(hn::Add(hn::Mul(x, y), hn::Mul(z, w)));
-  r[4] = hn::Mul(hn::Add(hn::Sub(hn::Add(hn::Neg(xx), yy), zz), ww), inv);
-  r[5] = twice(hn::Sub(hn::Mul(y, z), hn::Mul(x, w)));
-  r[6] = twice(hn::Sub(hn::Mul(x, z), hn::Mul(y, w)));
-  r[7] = twice(hn::Add(hn::Mul(y, z), hn::Mul(x, w)));
-  r[8] = hn::Mul(hn::Add(hn::Add(hn::Sub(hn::Neg(xx), yy), zz), ww), inv);
-}
 
 // A row of a power form (power_form_table.h): one vector of four on AVX2 and wider, two on
 // 128 bits, four on the scalar target.
