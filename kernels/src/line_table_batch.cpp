@@ -12,4 +12,14 @@ void tableRootsBatch(const LineTable& t, XyzIn ground, double stopStep,
                    n);
 }
 
+void exactSearchStartsBatch(const LineTable& t, const double* lines, double* starts,
+                            std::size_t n) {
+  simd::exactSearchStarts(t, lines, starts, n);
+}
+
+void sampleStartsBatch(const LineTable& t, const double* px, const double* py,
+                       const double* samples, double* starts, std::size_t n) {
+  simd::sampleStarts(t, px, py, samples, starts, n);
+}
+
 }  // namespace swath::line_scan

@@ -1,7 +1,10 @@
 // The line-scan table's root as lanes (line_table_batch.h) under every SIMD target: the
 // one-point tableRoot's bits, and NaN where it has no root, on a synthetic push-broom table
 // (a camera moving along y above the plane z = 0, a slowly turning attitude, a bent detector
-// line) for points inside the table, beyond its ends, behind the camera, and non-finite.
+// line) for points inside the table, beyond its ends, behind the camera, and non-finite; the
+// exact search's starts (the root moved by its interval's correction times tau (1 - tau), the
+// cold sample from the detector's table, a finite sample kept): the one-point bits under
+// every target.
 #include <gtest/gtest.h>
 #include <swath/line_table_batch.h>
 
@@ -17,6 +20,7 @@ namespace swath::line_scan {
 namespace {
 
 using test::sameBits;
+using test::sameBitsOrNaN;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -120,6 +124,101 @@ TEST(LineTableBatch, TableRootsGiveTheOnePointBitsUnderEveryTarget) {
     // none.
     EXPECT_GT(inside, found / 2);
     EXPECT_GE(none, 5 * availableSimdTargets().size());
+  }
+}
+
+/// The table with corrections of the exact search's start, and a detector table (a slight
+/// stretch of the undistorted sample).
+LineTable correctedTable() {
+  LineTable t = pushBroomTable();
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (std::size_t j = 0; j + 1 < t.nodes.size(); ++j) {
+    t.rootCorrection.push_back(1e-2 * unit(random));
+  }
+  for (std::size_t k = 0; k < t.bend.size(); ++k) {
+    const double sigma = t.sigma0 + static_cast<double>(k) * t.sampleStep;
+    t.detectorSample.push_back(sigma + 1e-5 * (sigma - 500.0) * (sigma - 500.0));
+  }
+  return t;
+}
+
+TEST(LineTableBatch, ExactSearchStartsGiveTheOnePointBitsUnderEveryTarget) {
+  const LineTable t = correctedTable();
+  // At a node the start is the root; mid-interval it moves by a quarter of the correction;
+  // without corrections it is the root.
+  const double node = t.lambda0 + 3.0 * t.lineStep;
+  EXPECT_EQ(exactSearchStart(t, node), node);
+  const double middle = t.lambda0 + 4.5 * t.lineStep;
+  EXPECT_NEAR(exactSearchStart(t, middle), middle + 0.25 * t.rootCorrection[4], 1e-12);
+  EXPECT_NE(exactSearchStart(t, middle), middle);
+  std::mt19937_64 random(8);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const double last = tableLastLine(t);
+  std::vector<double> lines;
+  for (int k = 0; k < 203; ++k) {
+    lines.push_back(t.lambda0 + (last - t.lambda0) * (0.5 + 0.5 * unit(random)));
+  }
+  lines.insert(lines.begin() + 5, t.lambda0);
+  lines.insert(lines.begin() + 17, last);
+  lines.insert(lines.begin() + 30, kNaN);
+  const std::size_t n = lines.size();
+  for (const bool corrected : {true, false}) {
+    LineTable table = t;
+    if (!corrected) table.rootCorrection.clear();
+    test::forEachSimdTarget([&](const std::string&) {
+      for (const std::size_t count : {n, std::size_t{0}, std::size_t{1}, std::size_t{9}}) {
+        std::vector<double> starts(count, 7.0);
+        exactSearchStartsBatch(table, lines.data(), starts.data(), count);
+        for (std::size_t k = 0; k < count; ++k) {
+          const double one = exactSearchStart(table, lines[k]);
+          ASSERT_TRUE(sameBitsOrNaN(one, starts[k])) << k;
+          if (!corrected) {
+            ASSERT_TRUE(sameBitsOrNaN(lines[k], starts[k])) << k;
+          }
+        }
+      }
+    });
+  }
+}
+
+TEST(LineTableBatch, SampleStartsGiveTheOnePointBitsUnderEveryTarget) {
+  const LineTable t = correctedTable();
+  // On the detector table's node k the cold sample is its value; halfway, the mean.
+  const double px = (t.sampleA - (t.sigma0 + 10.0 * t.sampleStep)) / -t.sampleB;
+  EXPECT_NEAR(coldSampleOf(t, px, 0.0), t.detectorSample[10], 1e-9);
+  const double halfway = px + 0.5 * t.sampleStep / t.sampleB;
+  EXPECT_NEAR(coldSampleOf(t, halfway, 0.0),
+              0.5 * (t.detectorSample[10] + t.detectorSample[11]), 1e-9);
+  std::mt19937_64 random(9);
+  std::uniform_real_distribution<double> focal(-5.0, 5.0), sample(0.0, 1000.0),
+      coin(0.0, 1.0);
+  std::vector<double> x, y, samples;
+  for (int k = 0; k < 301; ++k) {
+    x.push_back(focal(random));
+    y.push_back(focal(random));
+    // Half of them with a sample already (a later pass), half cold (NaN), some infinite.
+    const double c = coin(random);
+    samples.push_back(c < 0.5 ? sample(random)
+                              : (c < 0.95 ? kNaN : std::numeric_limits<double>::infinity()));
+  }
+  x[3] = kNaN;
+  y[4] = std::numeric_limits<double>::infinity();
+  const std::size_t n = x.size();
+  for (const bool tabled : {true, false}) {
+    LineTable table = t;
+    if (!tabled) table.detectorSample.clear();
+    test::forEachSimdTarget([&](const std::string&) {
+      for (const std::size_t count : {n, std::size_t{0}, std::size_t{1}, std::size_t{9}}) {
+        std::vector<double> starts(count, 7.0);
+        sampleStartsBatch(table, x.data(), y.data(), samples.data(), starts.data(), count);
+        for (std::size_t k = 0; k < count; ++k) {
+          const double one =
+              std::isfinite(samples[k]) ? samples[k] : coldSampleOf(table, x[k], y[k]);
+          ASSERT_TRUE(sameBitsOrNaN(one, starts[k])) << k;
+        }
+      }
+    });
   }
 }
 

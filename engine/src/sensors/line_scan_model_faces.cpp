@@ -204,52 +204,88 @@ void store(std::size_t i, const ImageResult& r, LineSampleOut pixels, std::span<
   count(summary, i, r.status);
 }
 
+/// The cold search's states of a chunk's points still searching (LineScanProjector's
+/// NewtonState), SoA at their places among them, compacted after each pass, so that the lanes
+/// read and write them directly. Not kept: the evaluations (every point searching has had the
+/// passes'), the piece (located again each pass) and the last step (taken from the pass).
+struct SearchStates {
+  std::uint16_t point[kChunk];  ///< the chunk's point
+  double x[3][kChunk];          ///< its ground point
+  double line[kChunk];
+  double sample[kChunk];
+  double cap[kChunk];
+  /// Remove-closed models: the detector curve u, du at sample curveS.
+  double curveS[kChunk];
+  double curveU[2][kChunk];
+  double curveDu[2][kChunk];
+};
+
 /// groundToImageAny of points [first, first + count): the cold search as passes across the
-/// chunk's points, one Newton evaluation a pass for the points still searching (compacted
-/// after each pass): the table's root of every point by the table lanes (tableRootsBatch:
-/// tableRoot's bits; beginExact corrects it as exactSearchStart), then per pass the line
-/// times and the pose table's pieces, the model's poses by the pose lanes
+/// chunk's points, one Newton evaluation a pass for the points still searching (their states
+/// SoA, compacted after each pass): the table's root of every point by the table lanes
+/// (tableRootsBatch: tableRoot's bits) and beginExact's start there by the start lanes
+/// (exactSearchStartsBatch: exactSearchStart's), then per pass the pose table's pieces by the
+/// index lanes (locatePiecesBatch), the line times, the model's poses by the pose lanes
 /// (interpolatePosesBatch: poseAt's bits), the pose table's slopes by the slope lanes
 /// (poseSlopesBatch: slopeAtLocated's bits), the projection through them by the projection
-/// lanes (projectAlongLinesBatch: project's bits), the detector curve at the starting samples
-/// by the curve lanes (detectorCurvesBatch: curveAt's bits) and the rest of newtonStep
-/// (newtonStepFrom; for remove-closed models the step lanes, lineNewtonStepsBatch, wherever
-/// the sample settles in one inner step), each exactly as solveExact runs them for one point;
-/// the points it does not settle go through the secant (groundToImagePoint) as in
-/// groundToImageAny. The same operations in the same order: the scalar face's bits.
-/// `states`: kChunk search states, the caller's.
+/// lanes (projectAlongLinesBatch: project's bits) and the rest of newtonStep: for
+/// remove-closed models the sample's starts (sampleStartsBatch: sampleStart's), the detector
+/// curve there by the curve lanes (detectorCurvesBatch: curveAt's bits) and the step by the
+/// step lanes (lineNewtonStepsBatch) wherever the sample settles in one inner step, else
+/// newtonStepFrom itself; each exactly as solveExact runs them for one point. The points it
+/// does not settle go through the secant (groundToImagePoint) as in groundToImageAny. The
+/// same operations in the same order: the scalar face's bits. `s`: the caller's scratch.
 template <class M>
 void groundToImageChunk(const line_scan::LineScanProjector& projector, const LineScanModel& m,
                         const typename M::Params& params, XyzIn ground, std::size_t first,
                         std::size_t count, LineSampleOut pixels, std::span<double> precision,
                         std::span<PointStatus> status, std::span<int> iterations,
-                        const GroundToImageOptions& o,
-                        line_scan::LineScanProjector::NewtonState* states,
+                        const GroundToImageOptions& o, SearchStates& s,
                         BatchSummary& summary) {
   using Projector = line_scan::LineScanProjector;
-  Projector::Outcome outcome[kChunk];
-  std::uint16_t active[kChunk];
-  const bool cold = std::isnan(o.initialLine);
-  // The table's roots (tableRoot with kTableAcceptStep, as startExact) by the table lanes:
-  // NaN where it has none (a non-finite point among them).
-  double tableLine[kChunk];
-  if (cold) {
-    line_scan::tableRootsBatch(m.tables(), ground.subview(first, count),
-                               line_scan::kTableAcceptStep, {tableLine, count});
-  }
+  using Outcome = Projector::Outcome;
+  const line_scan::LineTable& tables = m.tables();
+  const double firstLine = projector.poses().firstLine();
+  const double lastLine = projector.poses().lastLine();
+  // Each converged point's result (exactResult's values), NaN precision elsewhere: a point
+  // whose precision is not within the tolerance goes to the secant.
+  double doneLine[kChunk];
+  double doneSample[kChunk];
+  double donePrecision[kChunk];
+  int doneIterations[kChunk];
+  std::fill_n(donePrecision, count, line_scan::kNaN);
   std::size_t searching = 0;
-  for (std::size_t k = 0; k < count; ++k) {
-    outcome[k] = Projector::Outcome::failed;
-    if (!cold || std::isnan(tableLine[k])) continue;
-    outcome[k] = Projector::Outcome::running;
-    projector.beginExact<M>(params, tableLine[k], states[k]);
-    active[searching++] = static_cast<std::uint16_t>(k);
+  if (std::isnan(o.initialLine)) {
+    // The table's roots (tableRoot with kTableAcceptStep, as startExact), NaN where it has
+    // none (a non-finite point among them); beginExact's states there.
+    double tableLine[kChunk];
+    double startLine[kChunk];
+    line_scan::tableRootsBatch(tables, ground.subview(first, count),
+                               line_scan::kTableAcceptStep, {tableLine, count});
+    line_scan::exactSearchStartsBatch(tables, tableLine, startLine, count);
+    for (std::size_t k = 0; k < count; ++k) {
+      if (std::isnan(tableLine[k])) continue;
+      s.point[searching] = static_cast<std::uint16_t>(k);
+      s.line[searching++] = std::clamp(startLine[k], firstLine, lastLine);
+    }
+    const double* const in[3] = {ground.x.data() + first, ground.y.data() + first,
+                                 ground.z.data() + first};
+    for (int c = 0; c < 3; ++c) {
+      for (std::size_t a = 0; a < searching; ++a) s.x[c][a] = in[c][s.point[a]];
+    }
+    const line_scan::projector_detail::DetectorPoint none;
+    std::fill_n(s.sample, searching, line_scan::kNaN);
+    std::fill_n(s.cap, searching, projector.coldTrustRegion());
+    std::fill_n(s.curveS, searching, none.s);
+    for (int j = 0; j < 2; ++j) {
+      std::fill_n(s.curveU[j], searching, none.u[j]);
+      std::fill_n(s.curveDu[j], searching, none.du[j]);
+    }
   }
   const int evaluations = std::min({o.maxIterations, kMaxFastEvaluations,
                                     Projector::kMaxColdEvaluations});
   const double acceptStep = projector.acceptStepFor(o.tolerancePx);
   const LineScanState& st = m.state();
-  double lineAt[kChunk];
   std::size_t pieceOf[kChunk];
   double times[kChunk];
   double c[3][kChunk];
@@ -257,27 +293,23 @@ void groundToImageChunk(const line_scan::LineScanProjector& projector, const Lin
   double r[9][kChunk];
   double dc[3][kChunk];
   double dq[4][kChunk];
-  double x[3][kChunk];
   double u[2][kChunk];
   double du[2][kChunk];
   bool seen[kChunk];
   std::uint16_t curveOf[kChunk];
   double curveSample[kChunk];
   double curve[4][kChunk];
-  // The step lanes' SoA: the states and the curves at the starting samples, and what the
-  // step left.
+  // The step lanes' SoA beside the states: where the sample search starts, the pieces'
+  // ends, and what the step left.
   double sampleAt[kChunk];
-  double capAt[kChunk];
   double pieceBegin[kChunk];
   double pieceEnd[kChunk];
-  double curveAt[4][kChunk];
   double nextLine[kChunk];
   double nextSample[kChunk];
   double stepOf[kChunk];
   double nextCap[kChunk];
   line_scan::LineNewtonOutcome stepOutcome[kChunk];
-  const line_scan::LineNewtonLimits limits{projector.poses().firstLine(),
-                                           projector.poses().lastLine(), acceptStep,
+  const line_scan::LineNewtonLimits limits{firstLine, lastLine, acceptStep,
                                            Projector::kAcceptStepPx};
   const PosesOut poses{{c[0], c[1], c[2]},
                        {r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8]},
@@ -289,111 +321,151 @@ void groundToImageChunk(const line_scan::LineScanProjector& projector, const Lin
                                       {dq[0], dq[1], dq[2], dq[3]}};
   const line_scan::LineProjectionsOut projections{{u[0], u[1]}, {du[0], du[1]}, seen};
   for (int e = 0; e < evaluations && searching > 0; ++e) {
-    // The lines' pieces of the pose table first, their rows fetched while the pose lanes run
-    // the model's exact poses; then the pose table's slopes there (exactSlope's halves).
-    for (std::size_t a = 0; a < searching; ++a) {
-      const std::size_t k = active[a];
-      lineAt[a] = states[k].line;
-      x[0][a] = ground.x[first + k];
-      x[1][a] = ground.y[first + k];
-      x[2][a] = ground.z[first + k];
-    }
-    // locateExact's pieces by the index's lanes (the same piece whatever the hint).
-    line_scan::locatePiecesBatch(projector.poses().index(), lineAt, pieceOf, searching);
-    for (std::size_t a = 0; a < searching; ++a) {
-      states[active[a]].piece = pieceOf[a];
-      projector.poses().prefetchSlope(pieceOf[a]);
-    }
-    line_scan::lineTimes(st, lineAt, times, searching);
+    // locateExact's pieces by the index's lanes (the same piece whatever the hint), their
+    // rows fetched while the pose lanes run the model's exact poses; then the pose table's
+    // slopes there (exactSlope's halves).
+    line_scan::locatePiecesBatch(projector.poses().index(), s.line, pieceOf, searching);
+    for (std::size_t a = 0; a < searching; ++a) projector.poses().prefetchSlope(pieceOf[a]);
+    line_scan::lineTimes(st, s.line, times, searching);
     interpolatePosesBatch(m.poseEphemeris(), {times, searching}, poses);
     // slopeAtLocated's slopes by the slope lanes: at the table's ends too, where its
     // firstPose and lastPose are evaluate's at the ends' pieces, whose slopes are these.
-    line_scan::poseSlopesBatch(projector.poses().pieces(), pieceOf, lineAt,
+    line_scan::poseSlopesBatch(projector.poses().pieces(), pieceOf, s.line,
                                {{dc[0], dc[1], dc[2]}, {dq[0], dq[1], dq[2], dq[3]}},
                                searching);
-    line_scan::projectAlongLinesBatch(moving, x[0], x[1], x[2], m.tables().viewSide,
+    line_scan::projectAlongLinesBatch(moving, s.x[0], s.x[1], s.x[2], tables.viewSide,
                                       projector.focalScale(), projections, searching);
+    // What point a's evaluation left: its result where it converged, its state at the next
+    // place among those still searching where it goes on (a place at most a: every state
+    // still to be read stays where it is).
     std::size_t still = 0;
+    const auto settle = [&](std::size_t a, Outcome outcome, double line, double sample,
+                            double cap, double lastStep) {
+      const std::size_t k = s.point[a];
+      if (outcome == Outcome::converged) {
+        doneLine[k] = line;
+        doneSample[k] = sample;
+        donePrecision[k] = projector.exactCurvature() * lastStep * lastStep;
+        doneIterations[k] = e + 1;
+      } else if (outcome == Outcome::running) {
+        s.point[still] = s.point[a];
+        for (int j = 0; j < 3; ++j) s.x[j][still] = s.x[j][a];
+        s.line[still] = line;
+        s.sample[still] = sample;
+        s.cap[still] = cap;
+        s.curveS[still] = s.curveS[a];
+        for (int j = 0; j < 2; ++j) {
+          s.curveU[j][still] = s.curveU[j][a];
+          s.curveDu[j][still] = s.curveDu[j][a];
+        }
+        ++still;
+      }
+    };
+    // Point a's NewtonState, for newtonStepFrom itself.
+    const auto stateOf = [&](std::size_t a) {
+      Projector::NewtonState state;
+      state.line = s.line[a];
+      state.sample = s.sample[a];
+      state.piece = pieceOf[a];
+      state.cap = s.cap[a];
+      state.curve.s = s.curveS[a];
+      for (int j = 0; j < 2; ++j) {
+        state.curve.u[j] = s.curveU[j][a];
+        state.curve.du[j] = s.curveDu[j][a];
+      }
+      state.evaluations = static_cast<std::size_t>(e);
+      return state;
+    };
     if constexpr (M::kClosedForm == distortion::ClosedForm::remove) {
       // The detector curve at each seen point's starting sample by the curve lanes, where its
-      // state does not hold it (newtonStepFrom then finds it there); the states' lines, trust
-      // regions and pieces beside it, for the step lanes.
+      // state does not hold it (newtonStepFrom then finds it there): at every point on the
+      // first pass.
+      line_scan::sampleStartsBatch(tables, u[0], u[1], s.sample, sampleAt, searching);
       std::size_t curves = 0;
       for (std::size_t a = 0; a < searching; ++a) {
-        const Projector::NewtonState& s = states[active[a]];
-        const double start = projector.sampleStart(s, {{u[0][a], u[1][a]}, {du[0][a], du[1][a]}});
-        sampleAt[a] = start;
-        capAt[a] = s.cap;
         pieceBegin[a] = projector.poses().pieceBegin(pieceOf[a]);
         pieceEnd[a] = projector.poses().pieceEnd(pieceOf[a]);
-        if (seen[a] && !(s.curve.s == start)) {
-          curveOf[curves] = static_cast<std::uint16_t>(a);
-          curveSample[curves++] = start;
-        } else {
-          for (int j = 0; j < 2; ++j) {
-            curveAt[j][a] = s.curve.u[j];
-            curveAt[2 + j][a] = s.curve.du[j];
-          }
+        if (seen[a] && !(s.curveS[a] == sampleAt[a])) {
+          curveOf[curves++] = static_cast<std::uint16_t>(a);
         }
       }
-      line_scan::detectorCurvesBatch(m.distortion(), m.focalPlane(), curveSample, curve[0],
-                                     curve[1], curve[2], curve[3], curves);
-      for (std::size_t j = 0; j < curves; ++j) {
-        const std::size_t a = curveOf[j];
-        line_scan::projector_detail::DetectorPoint& point = states[active[a]].curve;
-        point.s = curveSample[j];
-        point.u[0] = curveAt[0][a] = curve[0][j];
-        point.u[1] = curveAt[1][a] = curve[1][j];
-        point.du[0] = curveAt[2][a] = curve[2][j];
-        point.du[1] = curveAt[3][a] = curve[3][j];
+      if (curves == searching) {
+        line_scan::detectorCurvesBatch(m.distortion(), m.focalPlane(), sampleAt, s.curveU[0],
+                                       s.curveU[1], s.curveDu[0], s.curveDu[1], curves);
+        std::copy_n(sampleAt, curves, s.curveS);
+      } else {
+        for (std::size_t j = 0; j < curves; ++j) curveSample[j] = sampleAt[curveOf[j]];
+        line_scan::detectorCurvesBatch(m.distortion(), m.focalPlane(), curveSample, curve[0],
+                                       curve[1], curve[2], curve[3], curves);
+        for (std::size_t j = 0; j < curves; ++j) {
+          const std::size_t a = curveOf[j];
+          s.curveS[a] = curveSample[j];
+          s.curveU[0][a] = curve[0][j];
+          s.curveU[1][a] = curve[1][j];
+          s.curveDu[0][a] = curve[2][j];
+          s.curveDu[1][a] = curve[3][j];
+        }
       }
       // newtonStepFrom's arithmetic by the step lanes; the rare lanes whose sample needs
       // more inner steps by newtonStepFrom itself (their states not yet touched).
       line_scan::lineNewtonStepsBatch(
-          {{u[0], u[1]}, {du[0], du[1]}, {curveAt[0], curveAt[1]}, {curveAt[2], curveAt[3]},
-           sampleAt, lineAt, capAt, pieceBegin, pieceEnd},
+          {{u[0], u[1]}, {du[0], du[1]}, {s.curveU[0], s.curveU[1]},
+           {s.curveDu[0], s.curveDu[1]}, sampleAt, s.line, s.cap, pieceBegin, pieceEnd},
           limits, {nextLine, nextSample, stepOf, nextCap, stepOutcome}, searching);
       for (std::size_t a = 0; a < searching; ++a) {
-        const std::size_t k = active[a];
-        Projector::NewtonState& s = states[k];
         const line_scan::LineNewtonOutcome lane = stepOutcome[a];
         if (seen[a] && lane == line_scan::LineNewtonOutcome::inner) {
+          Projector::NewtonState state = stateOf(a);
           const line_scan::projector_detail::Projection pr{{u[0][a], u[1][a]},
                                                            {du[0][a], du[1][a]}};
-          outcome[k] = projector.newtonStepFrom<M>(params, true, pr, acceptStep, s);
+          const Outcome outcome = projector.newtonStepFrom<M>(params, true, pr, acceptStep, state);
+          // Its curve moved with its sample.
+          s.curveS[a] = state.curve.s;
+          for (int j = 0; j < 2; ++j) {
+            s.curveU[j][a] = state.curve.u[j];
+            s.curveDu[j][a] = state.curve.du[j];
+          }
+          settle(a, outcome, state.line, state.sample, state.cap, state.lastStep);
         } else {
-          ++s.evaluations;
-          outcome[k] = seen[a] ? outcomeOf(lane) : Projector::Outcome::failed;
-          s.line = nextLine[a];
-          s.sample = nextSample[a];
-          s.lastStep = stepOf[a];
-          s.cap = nextCap[a];
-        }
-        if (outcome[k] == Projector::Outcome::running) {
-          active[still++] = static_cast<std::uint16_t>(k);
+          settle(a, seen[a] ? outcomeOf(lane) : Outcome::failed, nextLine[a], nextSample[a],
+                 nextCap[a], stepOf[a]);
         }
       }
     } else {
       for (std::size_t a = 0; a < searching; ++a) {
-        const std::size_t k = active[a];
+        Projector::NewtonState state = stateOf(a);
         const line_scan::projector_detail::Projection pr{{u[0][a], u[1][a]},
                                                          {du[0][a], du[1][a]}};
-        outcome[k] = projector.newtonStepFrom<M>(params, seen[a], pr, acceptStep, states[k]);
-        if (outcome[k] == Projector::Outcome::running) {
-          active[still++] = static_cast<std::uint16_t>(k);
-        }
+        const Outcome outcome = projector.newtonStepFrom<M>(params, seen[a], pr, acceptStep,
+                                                            state);
+        settle(a, outcome, state.line, state.sample, state.cap, state.lastStep);
       }
     }
     searching = still;
   }
+  // Most chunks converge whole within the tolerance: their results by loops g++ vectorises.
+  std::size_t accepted = 0;
+  for (std::size_t k = 0; k < count; ++k) accepted += donePrecision[k] <= o.tolerancePx;
+  if (accepted == count) {
+    std::copy_n(doneLine, count, pixels.line.data() + first);
+    std::copy_n(doneSample, count, pixels.sample.data() + first);
+    if (!precision.empty()) std::copy_n(donePrecision, count, precision.data() + first);
+    if (!iterations.empty()) std::copy_n(doneIterations, count, iterations.data() + first);
+    std::fill_n(status.data() + first, count, PointStatus::ok);
+    summary.counts[static_cast<std::size_t>(PointStatus::ok)] += count;
+    return;
+  }
   for (std::size_t k = 0; k < count; ++k) {
     const std::size_t i = first + k;
-    if (outcome[k] == Projector::Outcome::converged) {
-      const ImageResult r = projector.exactResult(states[k]);
-      if (r.achievedPrecisionPx <= o.tolerancePx) {
-        store(i, r, pixels, precision, status, iterations, summary);
-        continue;
-      }
+    if (donePrecision[k] <= o.tolerancePx) {
+      ImageResult r;
+      r.line = doneLine[k];
+      r.sample = doneSample[k];
+      r.achievedPrecisionPx = donePrecision[k];
+      r.iterations = doneIterations[k];
+      r.status = PointStatus::ok;
+      store(i, r, pixels, precision, status, iterations, summary);
+      continue;
     }
     store(i, line_scan::groundToImagePoint<M>(m, params, ground.x[i], ground.y[i], ground.z[i], o),
           pixels, precision, status, iterations, summary);
@@ -410,9 +482,8 @@ template <class M>
                                                   const GroundToImageOptions& o) {
   BatchSummary summary;
   const line_scan::LineScanProjector projector(m);
-  // The chunks' search states, once a batch (beginExact sets each point's before its search):
-  // not initialised again a chunk.
-  line_scan::LineScanProjector::NewtonState states[kChunk];
+  // The chunks' search states, once a batch (each chunk sets those it searches).
+  SearchStates states;
   const std::size_t n = ground.size();
   for (std::size_t first = 0; first < n; first += kChunk) {
     groundToImageChunk<M>(projector, m, params, ground, first, std::min(kChunk, n - first),

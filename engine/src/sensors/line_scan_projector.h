@@ -251,6 +251,9 @@ class LineScanProjector {
   /// found), moved to exactSearchStart.
   template <class M>
   void beginExact(const typename M::Params& params, double tableLine, NewtonState& s) const;
+  /// The cold search's first trust region (NewtonState::cap): it doubles with every step it
+  /// cuts.
+  double coldTrustRegion() const;
   /// The pose table's derivatives at s.line (s.piece located there), for the model's exact
   /// pose, which the caller writes into c, q and r.
   void exactSlope(NewtonState& s, PoseTable::Pose& pose) const;

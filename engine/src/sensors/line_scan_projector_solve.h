@@ -58,14 +58,18 @@ inline double LineScanProjector::sampleStart(const NewtonState& st,
   const LineScanModel::Tables& t = model_.tables();
   return std::isfinite(st.sample)
              ? st.sample
-             : detectorSampleOf(t, t.sampleA + t.sampleB * pr.p[0] + t.sampleC * pr.p[1]);
+             : coldSampleOf(t, pr.p[0], pr.p[1]);
+}
+
+inline double LineScanProjector::coldTrustRegion() const {
+  // As groundToImage's.
+  return 0.05 * model_.state().lines + 16.0;
 }
 
 template <class M>
 void LineScanProjector::beginNewton(const typename M::Params& params, bool cold,
                                     NewtonState& s) const {
-  // The cold search's trust region, as groundToImage's: it doubles with every step.
-  s.cap = cold ? 0.05 * model_.state().lines + 16.0 : std::numeric_limits<double>::infinity();
+  s.cap = cold ? coldTrustRegion() : std::numeric_limits<double>::infinity();
   s.line = std::clamp(s.line, poses_.firstLine(), poses_.lastLine());
   // The detector curve at the current sample: computed before the pose (it does not depend on
   // it, so the processor works on both at once), and after each sample step for the next.

@@ -106,6 +106,19 @@ struct TableReader<double> {
   double at(std::size_t offset) const { return values[offset]; }
 };
 
+/// The `Count` contiguous values values[index + k], k < Count, of each lane (a row of a
+/// table): for one point TableReader's pointer; for SIMD lanes rowsOf<Count>, found by
+/// argument-dependent lookup, which may load each lane's row whole and transpose the rows
+/// instead of gathering each value (line_table_lanes.cpp). Its at(k) is the k-th value.
+template <std::size_t Count, class T>
+auto tableRowOf(const double* values, const T& index) {
+  if constexpr (std::is_same_v<T, double>) {
+    return TableReader<double>(values, index);
+  } else {
+    return rowsOf<Count>(values, index);
+  }
+}
+
 template <class T>
 TableResidualOf<T> tableResidualOf(const LineTable& t, const T x[3], const T& line) {
   const double last = static_cast<double>(t.nodes.size()) - 2.0;
@@ -113,8 +126,8 @@ TableResidualOf<T> tableResidualOf(const LineTable& t, const T x[3], const T& li
   const T j = tableIntervalOf(f, last);
   const T tau = f - j;
   // Node j's twelve values from its first (LineTableNode is contiguous), node j + 1's twelve
-  // after them.
-  const TableReader<T> node{t.nodes.front().c, j * 12.0};
+  // after them: one row of 24.
+  const auto node = tableRowOf<24>(t.nodes.front().c, j * 12.0);
   const auto n0 = [&](int k) { return node.at(static_cast<std::size_t>(k)); };
   const auto n1 = [&](int k) { return node.at(static_cast<std::size_t>(12 + k)); };
   const double invStep = t.invLineStep;
@@ -161,14 +174,24 @@ TableResidualOf<T> tableResidualOf(const LineTable& t, const T x[3], const T& li
 }
 
 /// The detector sample of a point of undistorted sample sigma (LineTable::detectorSample,
-/// linear between its nodes): sigma itself where the table has no bend.
-inline double detectorSampleOf(const LineTable& t, double sigma) {
-  const int nb = static_cast<int>(t.detectorSample.size());
+/// linear between its nodes), on lane type T: sigma itself where the table has no bend.
+template <class T>
+T detectorSampleOf(const LineTable& t, const T& sigma) {
+  const std::size_t nb = t.detectorSample.size();
   if (nb < 2) return sigma;
-  const double fb = (sigma - t.sigma0) * t.invSampleStep;
-  const int b = clampedIndex(fb, nb - 2);
-  const double s0 = t.detectorSample[static_cast<std::size_t>(b)];
-  return s0 + (fb - b) * (t.detectorSample[static_cast<std::size_t>(b) + 1] - s0);
+  const T fb = (sigma - t.sigma0) * t.invSampleStep;
+  const T b = tableIntervalOf(fb, static_cast<double>(nb) - 2.0);
+  const TableReader<T> node{t.detectorSample.data(), b};
+  const T s0 = node.at(0);
+  return s0 + (fb - b) * (node.at(1) - s0);
+}
+
+/// Where the exact search's sample search starts on a cold start (the engine's
+/// LineScanProjector::sampleStart): the detector sample of the undistorted focal-plane point
+/// (px, py) the projection gives, within a few thousandths of a pixel.
+template <class T>
+T coldSampleOf(const LineTable& t, const T& px, const T& py) {
+  return detectorSampleOf(t, t.sampleA + t.sampleB * px + t.sampleC * py);
 }
 
 /// The fitted line of ground point x (LineTable::fitQuadratic): where the table's Newton
@@ -226,13 +249,20 @@ inline bool tableRootStart(const LineTable& t, const double x[3], double& line) 
 /// moved by its interval's LineTable::rootCorrection times tau (1 - tau), tau the line's
 /// fraction of the interval; `line` itself without corrections. On images whose nodes are
 /// several lines apart the exact search's first Newton step is then small enough to be its
-/// last (the acceptance rule of the engine's line_scan_projector.h) far more often.
-inline double exactSearchStart(const LineTable& t, double line) {
+/// last (the acceptance rule of the engine's line_scan_projector.h) far more often. On lane
+/// type T (double for one point, a SIMD vector for many).
+template <class T>
+T exactSearchStartOf(const LineTable& t, const T& line) {
   if (t.rootCorrection.empty()) return line;
-  const double f = (line - t.lambda0) * t.invLineStep;
-  const double j = tableIntervalOf(f, static_cast<double>(t.rootCorrection.size()) - 1.0);
-  const double tau = f - j;
-  return line + tau * (1.0 - tau) * t.rootCorrection[static_cast<std::size_t>(j)];
+  const T f = (line - t.lambda0) * t.invLineStep;
+  const T j = tableIntervalOf(f, static_cast<double>(t.rootCorrection.size()) - 1.0);
+  const T tau = f - j;
+  const TableReader<T> correction{t.rootCorrection.data(), j};
+  return line + tau * (1.0 - tau) * correction.at(0);
+}
+
+inline double exactSearchStart(const LineTable& t, double line) {
+  return exactSearchStartOf<double>(t, line);
 }
 
 /// Steps of the table's Newton before its line is taken as it is.

@@ -131,6 +131,12 @@ void projectFrame(const FrameProjection& p, const double* x, const double* y, co
 void tableRoots(const line_scan::LineTable& t, const double* x, const double* y,
                 const double* z, double stopStep, double* lines, std::size_t n);
 
+/// line_scan::exactSearchStart per line, and the sample search's starts (line_table_batch.h).
+void exactSearchStarts(const line_scan::LineTable& t, const double* lines, double* starts,
+                       std::size_t n);
+void sampleStarts(const line_scan::LineTable& t, const double* px, const double* py,
+                  const double* samples, double* starts, std::size_t n);
+
 /// line_scan::detectorCurveOf per sample (detector_curve.h), for a model whose removal is
 /// closed form (other models: nothing written).
 void detectorCurves(const DistortionModel& model, const FocalPlaneAffine& a, const double* s,

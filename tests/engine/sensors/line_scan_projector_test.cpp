@@ -484,6 +484,19 @@ TEST_P(Projector, BatchGivesTheScalarFacesBitsOnAnyPointsUnderEveryTarget) {
       const BatchSummary summary = m.groundToImageBatch(
           XyzIn{x, y, z}, LineSampleOut{line, sample}, precision, status, iterations, o);
       EXPECT_EQ(summary.total(), n);
+      // The summary counts each status and names the first failure (the chunks that converge
+      // whole count theirs at once).
+      std::size_t firstFailure = BatchSummary::kNoFailure;
+      for (std::size_t i = 0; i < n && firstFailure == BatchSummary::kNoFailure; ++i) {
+        if (status[i] != PointStatus::ok) firstFailure = i;
+      }
+      EXPECT_EQ(summary.firstFailureIndex, firstFailure);
+      for (int c = 0; c < kPointStatusCount; ++c) {
+        EXPECT_EQ(summary.counts[static_cast<std::size_t>(c)],
+                  static_cast<std::size_t>(std::count(status.begin(), status.end(),
+                                                      static_cast<PointStatus>(c))))
+            << c;
+      }
       for (std::size_t i = 0; i < n; ++i) {
         const ImageResult one = m.groundToImage(x[i], y[i], z[i], o);
         ASSERT_EQ(std::memcmp(&one.line, &line[i], sizeof(double)), 0) << i;
