@@ -106,19 +106,6 @@ struct TableReader<double> {
   double at(std::size_t offset) const { return values[offset]; }
 };
 
-/// The `Count` contiguous values values[index + k], k < Count, of each lane (a row of a
-/// table): for one point TableReader's pointer; for SIMD lanes rowsOf<Count>, found by
-/// argument-dependent lookup, which may load each lane's row whole and transpose the rows
-/// instead of gathering each value (line_table_lanes.cpp). Its at(k) is the k-th value.
-template <std::size_t Count, class T>
-auto tableRowOf(const double* values, const T& index) {
-  if constexpr (std::is_same_v<T, double>) {
-    return TableReader<double>(values, index);
-  } else {
-    return rowsOf<Count>(values, index);
-  }
-}
-
 template <class T>
 TableResidualOf<T> tableResidualOf(const LineTable& t, const T x[3], const T& line) {
   const double last = static_cast<double>(t.nodes.size()) - 2.0;
@@ -126,8 +113,8 @@ TableResidualOf<T> tableResidualOf(const LineTable& t, const T x[3], const T& li
   const T j = tableIntervalOf(f, last);
   const T tau = f - j;
   // Node j's twelve values from its first (LineTableNode is contiguous), node j + 1's twelve
-  // after them: one row of 24.
-  const auto node = tableRowOf<24>(t.nodes.front().c, j * 12.0);
+  // after them.
+  const TableReader<T> node{t.nodes.front().c, j * 12.0};
   const auto n0 = [&](int k) { return node.at(static_cast<std::size_t>(k)); };
   const auto n1 = [&](int k) { return node.at(static_cast<std::size_t>(12 + k)); };
   const double invStep = t.invLineStep;

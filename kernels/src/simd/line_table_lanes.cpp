@@ -1,9 +1,7 @@
 // The line-scan table's root (line_table.h) as SIMD lanes across ground points: the very
 // templates the one-point tableRoot runs with T = double (lineFirstGuessOf, clampToTable,
-// tableRootStepOf), instantiated on a Highway vector (lane_vector-inl.h), the bend by
-// gathers, the nodes by rows (rowsOf: on vectors of four doubles each lane's two nodes by
-// whole-vector loads and 4 x 4 transposes, as gathers are slow on AMD's processors; by
-// gathers elsewhere). Each lane steps until tableRoot would stop and keeps its line from then
+// tableRootStepOf), instantiated on a Highway vector (lane_vector-inl.h), the nodes and the
+// bend by gathers. Each lane steps until tableRoot would stop and keeps its line from then
 // on (masks), so every target gives the one-point bits. The exact search's starts
 // (exactSearchStartOf, coldSampleOf) likewise, their tables by gathers. No FMA (as every
 // lane file).
@@ -15,7 +13,6 @@
 
 #include "simd/lane_vector-inl.h"
 #include "simd/lanes.h"
-#include "simd/transpose-inl.h"
 
 #include <swath/line_table.h>
 #include <swath/simd_target.h>
@@ -25,41 +22,6 @@
 
 HWY_BEFORE_NAMESPACE();
 namespace swath::simd::HWY_NAMESPACE {
-
-/// Count table values from each lane's index on, by value (line_table.h's tableRowOf).
-template <std::size_t Count, int N>
-struct LaneRowsOf {
-  LaneVectorOf<N> value[Count];
-  LaneVectorOf<N> at(std::size_t k) const { return value[k]; }
-};
-
-template <std::size_t Count, int N>
-LaneRowsOf<Count, N> rowsOf(const double* values, LaneVectorOf<N> index) {
-  LaneRowsOf<Count, N> rows;
-#if HWY_TARGET != HWY_SCALAR
-  if constexpr (HWY_LANES(double) == 4 && Count % 4 == 0) {
-    const LaneTag d;
-    for (int k = 0; k < N; ++k) {
-      // The lanes' indexes, whole numbers in range, as integers (as gatherOf).
-      HWY_ALIGN double at[4];
-      hn::Store(index.v[k], d, at);
-      const double* const row[4] = {values + static_cast<long>(at[0]),
-                                    values + static_cast<long>(at[1]),
-                                    values + static_cast<long>(at[2]),
-                                    values + static_cast<long>(at[3])};
-      for (std::size_t b = 0; b < Count; b += 4) {
-        Vd v[4];
-        Transpose4(d, hn::LoadU(d, row[0] + b), hn::LoadU(d, row[1] + b),
-                   hn::LoadU(d, row[2] + b), hn::LoadU(d, row[3] + b), v);
-        for (std::size_t u = 0; u < 4; ++u) rows.value[b + u].v[k] = v[u];
-      }
-    }
-    return rows;
-  }
-#endif
-  for (std::size_t k = 0; k < Count; ++k) rows.value[k] = gatherOf(values + k, index);
-  return rows;
-}
 
 /// Vectors per lane value: two, so that one vector's gathers and division overlap the
 /// other's.
