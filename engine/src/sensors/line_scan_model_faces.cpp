@@ -254,6 +254,7 @@ void groundToImageChunk(const line_scan::LineScanProjector& projector, const Lin
   double donePrecision[kChunk];
   int doneIterations[kChunk];
   std::fill_n(donePrecision, count, line_scan::kNaN);
+  std::size_t accepted = 0;  // converged within the tolerance
   std::size_t searching = 0;
   if (std::isnan(o.initialLine)) {
     // The table's roots (tableRoot with kTableAcceptStep, as startExact), NaN where it has
@@ -268,18 +269,26 @@ void groundToImageChunk(const line_scan::LineScanProjector& projector, const Lin
       s.point[searching] = static_cast<std::uint16_t>(k);
       s.line[searching++] = std::clamp(startLine[k], firstLine, lastLine);
     }
+    // Their ground points: most chunks search every point, whose points are then copied whole.
     const double* const in[3] = {ground.x.data() + first, ground.y.data() + first,
                                  ground.z.data() + first};
     for (int c = 0; c < 3; ++c) {
-      for (std::size_t a = 0; a < searching; ++a) s.x[c][a] = in[c][s.point[a]];
+      if (searching == count) {
+        std::copy_n(in[c], count, s.x[c]);
+      } else {
+        for (std::size_t a = 0; a < searching; ++a) s.x[c][a] = in[c][s.point[a]];
+      }
     }
     const line_scan::projector_detail::DetectorPoint none;
-    std::fill_n(s.sample, searching, line_scan::kNaN);
-    std::fill_n(s.cap, searching, projector.coldTrustRegion());
-    std::fill_n(s.curveS, searching, none.s);
-    for (int j = 0; j < 2; ++j) {
-      std::fill_n(s.curveU[j], searching, none.u[j]);
-      std::fill_n(s.curveDu[j], searching, none.du[j]);
+    const double cap = projector.coldTrustRegion();
+    for (std::size_t a = 0; a < searching; ++a) {
+      s.sample[a] = line_scan::kNaN;
+      s.cap[a] = cap;
+      s.curveS[a] = none.s;
+      for (int j = 0; j < 2; ++j) {
+        s.curveU[j][a] = none.u[j];
+        s.curveDu[j][a] = none.du[j];
+      }
     }
   }
   const int evaluations = std::min({o.maxIterations, kMaxFastEvaluations,
@@ -347,6 +356,7 @@ void groundToImageChunk(const line_scan::LineScanProjector& projector, const Lin
         doneSample[k] = sample;
         donePrecision[k] = projector.exactCurvature() * lastStep * lastStep;
         doneIterations[k] = e + 1;
+        accepted += donePrecision[k] <= o.tolerancePx;
       } else if (outcome == Outcome::running) {
         s.point[still] = s.point[a];
         for (int j = 0; j < 3; ++j) s.x[j][still] = s.x[j][a];
@@ -444,8 +454,6 @@ void groundToImageChunk(const line_scan::LineScanProjector& projector, const Lin
     searching = still;
   }
   // Most chunks converge whole within the tolerance: their results by loops g++ vectorises.
-  std::size_t accepted = 0;
-  for (std::size_t k = 0; k < count; ++k) accepted += donePrecision[k] <= o.tolerancePx;
   if (accepted == count) {
     std::copy_n(doneLine, count, pixels.line.data() + first);
     std::copy_n(doneSample, count, pixels.sample.data() + first);
