@@ -2,9 +2,10 @@
 // once per call and run the per-point templates of line_scan_model_point.h and
 // line_scan_projector.h; the batch faces resolve it once per batch and run SoA passes over
 // chunks of points with the same per-point formulas (imageToGroundBatch over the SIMD
-// kernels; groundToImageBatch the table's roots by the table lanes, then one Newton
-// evaluation a pass: the poses, the pose table's slopes, the projection, the detector curve
-// and, for remove-closed models, the step by their lanes; the rest per point). The lanes run
+// kernels; groundToImageBatch the table's roots and the search's starts by the table lanes,
+// then one Newton evaluation a pass over the search states kept as arrays: the poses, the
+// pose table's slopes, the projection, the sample's starts, the detector curve and, for
+// remove-closed models, the step by their lanes; the rest per point). The lanes run
 // the scalar face's own formulas (line_table.h, line_projection.h, detector_curve.h,
 // pose_interpolation.h, pose_pieces.h; line_newton.h is newtonStepFrom's arithmetic in its
 // order) with no FMA: either way a batch equals the scalar calls bit for bit.
