@@ -2,7 +2,9 @@
 // templates the one-point tableRoot runs with T = double (lineFirstGuessOf, clampToTable,
 // tableRootStepOf), instantiated on a Highway vector (lane_vector-inl.h), the nodes and the
 // bend by gathers. Each lane steps until tableRoot would stop and keeps its line from then
-// on (masks), so every target gives the one-point bits. No FMA (as every lane file).
+// on (masks), so every target gives the one-point bits. The exact search's starts
+// (exactSearchStartOf, coldSampleOf) likewise, their tables by gathers. No FMA (as every
+// lane file).
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "simd/line_table_lanes.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
@@ -57,6 +59,34 @@ HWY_FLATTEN void TableRoots(const line_scan::LineTable& t, const double* HWY_RES
   }
 }
 
+HWY_FLATTEN void ExactSearchStarts(const line_scan::LineTable& t,
+                                   const double* HWY_RESTRICT lines,
+                                   double* HWY_RESTRICT starts, std::size_t n) {
+  constexpr int N = 2;
+  const std::size_t lanes = laneCount<N>();
+  for (std::size_t i = 0; i < n; i += lanes) {
+    const std::size_t count = std::min(lanes, n - i);
+    storeLanesCount(line_scan::exactSearchStartOf(t, loadLanesCount<N>(lines + i, count)),
+                    starts + i, count);
+  }
+}
+
+HWY_FLATTEN void SampleStarts(const line_scan::LineTable& t, const double* HWY_RESTRICT px,
+                              const double* HWY_RESTRICT py,
+                              const double* HWY_RESTRICT samples,
+                              double* HWY_RESTRICT starts, std::size_t n) {
+  constexpr int N = 2;
+  const std::size_t lanes = laneCount<N>();
+  for (std::size_t i = 0; i < n; i += lanes) {
+    const std::size_t count = std::min(lanes, n - i);
+    const LaneVectorOf<N> sample = loadLanesCount<N>(samples + i, count);
+    const LaneVectorOf<N> cold = line_scan::coldSampleOf(t, loadLanesCount<N>(px + i, count),
+                                                         loadLanesCount<N>(py + i, count));
+    // Finite: v - v is zero (not NaN) for finite v alone.
+    storeLanesCount(select(sample - sample == 0.0, sample, cold), starts + i, count);
+  }
+}
+
 }  // namespace swath::simd::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
@@ -64,6 +94,20 @@ HWY_AFTER_NAMESPACE();
 namespace swath::simd {
 
 HWY_EXPORT(TableRoots);
+HWY_EXPORT(ExactSearchStarts);
+HWY_EXPORT(SampleStarts);
+
+void exactSearchStarts(const line_scan::LineTable& t, const double* lines, double* starts,
+                       std::size_t n) {
+  applySimdEnvironment();
+  HWY_DYNAMIC_DISPATCH(ExactSearchStarts)(t, lines, starts, n);
+}
+
+void sampleStarts(const line_scan::LineTable& t, const double* px, const double* py,
+                  const double* samples, double* starts, std::size_t n) {
+  applySimdEnvironment();
+  HWY_DYNAMIC_DISPATCH(SampleStarts)(t, px, py, samples, starts, n);
+}
 
 void tableRoots(const line_scan::LineTable& t, const double* x, const double* y,
                 const double* z, double stopStep, double* lines, std::size_t n) {
