@@ -25,36 +25,41 @@ HWY_BEFORE_NAMESPACE();
 namespace swath::simd::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
+/// A point's x = (line - centre) invHalf in its piece, squared and to the fourth, as vectors:
+/// where both parts' Estrin schemes start.
+template <class D>
+struct PowersOf {
+  hn::Vec<D> x, x2, x4;
+};
+
+template <class D>
+HWY_INLINE PowersOf<D> PowersAt(D d, const line_scan::PosePiece& p, double line) {
+  const double x = (line - p.centre) * p.invHalf;
+  const double x2 = x * x;
+  return {hn::Set(d, x), hn::Set(d, x2), hn::Set(d, x2 * x2)};
+}
+
 /// The slopes of one point, components [c, c + Lanes(d)): poseSlopeOf's operations.
 template <class D>
 HWY_INLINE hn::Vec<D> SlopePart(D d, const line_scan::PosePiece& p, double line, std::size_t c) {
-  const double x = (line - p.centre) * p.invHalf;
-  const double x2 = x * x;
-  const double x4 = x2 * x2;
-  const auto vx = hn::Set(d, x);
-  const auto vx2 = hn::Set(d, x2);
-  const auto vx4 = hn::Set(d, x4);
+  const PowersOf<D> t = PowersAt(d, p, line);
   const auto row = [&](int j) { return hn::Load(d, p.slope[j] + c); };
-  const auto low = hn::Add(hn::Add(row(0), hn::Mul(row(1), vx)),
-                           hn::Mul(vx2, hn::Add(row(2), hn::Mul(row(3), vx))));
-  const auto high = hn::Add(hn::Add(row(4), hn::Mul(row(5), vx)), hn::Mul(vx2, row(6)));
-  return hn::Add(low, hn::Mul(vx4, high));
+  const auto low = hn::Add(hn::Add(row(0), hn::Mul(row(1), t.x)),
+                           hn::Mul(t.x2, hn::Add(row(2), hn::Mul(row(3), t.x))));
+  const auto high = hn::Add(hn::Add(row(4), hn::Mul(row(5), t.x)), hn::Mul(t.x2, row(6)));
+  return hn::Add(low, hn::Mul(t.x4, high));
 }
 
 /// The values of one point, components [c, c + Lanes(d)): poseValueOf's operations.
 template <class D>
 HWY_INLINE hn::Vec<D> ValuePart(D d, const line_scan::PosePiece& p, double line, std::size_t c) {
-  const double x = (line - p.centre) * p.invHalf;
-  const double x2 = x * x;
-  const double x4 = x2 * x2;
-  const auto vx = hn::Set(d, x);
-  const auto vx2 = hn::Set(d, x2);
-  const auto vx4 = hn::Set(d, x4);
+  const PowersOf<D> t = PowersAt(d, p, line);
   const auto row = [&](int j) { return hn::Load(d, p.coefficient[j] + c); };
-  const auto low = hn::Add(hn::Mul(row(1), vx), hn::Mul(vx2, hn::Add(row(2), hn::Mul(row(3), vx))));
-  const auto high = hn::Add(hn::Add(row(4), hn::Mul(row(5), vx)),
-                            hn::Mul(vx2, hn::Add(row(6), hn::Mul(row(7), vx))));
-  return hn::Add(row(0), hn::Add(low, hn::Mul(vx4, high)));
+  const auto low =
+      hn::Add(hn::Mul(row(1), t.x), hn::Mul(t.x2, hn::Add(row(2), hn::Mul(row(3), t.x))));
+  const auto high = hn::Add(hn::Add(row(4), hn::Mul(row(5), t.x)),
+                            hn::Mul(t.x2, hn::Add(row(6), hn::Mul(row(7), t.x))));
+  return hn::Add(row(0), hn::Add(low, hn::Mul(t.x4, high)));
 }
 
 /// The components of points [i, i + n) by `part` (ValuePart or SlopePart) into column[c],

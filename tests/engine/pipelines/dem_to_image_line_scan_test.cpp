@@ -7,11 +7,8 @@
 // starts hold the cost near one evaluation a point.
 
 #include "pipelines/dem_to_image_line_scan.h"
-#include "reference.h"
+#include "../sensors/line_scan_test_models.h"
 #include "simd_targets.h"
-
-#include <swath/sensors/line_scan_model.h>
-#include <swath/sensors/sensor_model.h>
 
 #include <gtest/gtest.h>
 
@@ -27,24 +24,6 @@ namespace swath {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-LineScanModel modelOf(const std::string& isd) {
-  const SensorModel m = SensorModel::fromIsdFile(test::sharedDir() / "isds" / isd);
-  return *m.lineScanModel();
-}
-
-/// CTX with a closed-form-apply distortion (TRANSVERSE near the identity): no lanes.
-LineScanModel ctxTransverse() {
-  LineScanState st = modelOf("ctx_isd.json").state();
-  std::vector<double> c(20, 0.0);
-  c[1] = 1.0;
-  c[10 + 2] = 1.0;
-  c[6] = 2.0e-5;
-  c[10 + 3] = 1.0e-4;
-  st.interior.distortion = TRANSVERSE;
-  st.interior.distortionCoefficients = c;
-  return LineScanModel(st);
-}
 
 /// A tile of DEM-like ground points: the ground seen by a slanted grid of pixels, at heights
 /// with relief from pixel to pixel, a few without a height, and a row beyond the image's end.
@@ -130,7 +109,8 @@ void expectedTile(const line_scan::LineScanProjector& p, const Tile& t, std::vec
 class LineScanTile : public ::testing::TestWithParam<std::string> {
  protected:
   LineScanModel model() const {
-    return GetParam() == "ctx_transverse" ? ctxTransverse() : modelOf(GetParam());
+    return GetParam() == "ctx_transverse" ? test::ctxWithTransverse()
+                                          : test::lineScanModelOf(GetParam());
   }
 };
 

@@ -6,6 +6,7 @@
 // +5 km; also for a closed-form-apply distortion (TRANSVERSE) put on the CTX camera.
 
 #include "sensors/line_scan_projector.h"
+#include "line_scan_test_models.h"
 #include "reference.h"
 #include "simd_targets.h"
 
@@ -31,25 +32,10 @@ using line_scan::PoseTable;
 using line_scan::ProjectorCounters;
 using line_scan::ProjectorGuess;
 
-LineScanModel modelOf(const std::string& isd) {
-  const SensorModel m = SensorModel::fromIsdFile(test::sharedDir() / "isds" / isd);
-  return *m.lineScanModel();
-}
+LineScanModel modelOf(const std::string& isd) { return test::lineScanModelOf(isd); }
 
 /// The CTX camera with a TRANSVERSE distortion near the identity (a closed-form apply).
-LineScanModel ctxTransverse() {
-  LineScanState st = modelOf("ctx_isd.json").state();
-  std::vector<double> c(20, 0.0);
-  c[1] = 1.0;        // dx = ux + ...
-  c[10 + 2] = 1.0;   // dy = uy + ...
-  c[6] = 2.0e-5;     // x^3
-  c[8] = 1.0e-5;     // x y^2
-  c[10 + 7] = 3.0e-5;  // x^2 y
-  c[10 + 3] = 1.0e-4;  // x^2 in dy: bends the detector line
-  st.interior.distortion = TRANSVERSE;
-  st.interior.distortionCoefficients = c;
-  return LineScanModel(st);
-}
+LineScanModel ctxTransverse() { return test::ctxWithTransverse(); }
 
 class Projector : public ::testing::TestWithParam<std::string> {
  protected:
