@@ -32,7 +32,8 @@ std::vector<double> heightsWithHoles(std::size_t n, double nodata, std::uint64_t
 TEST(DemHeights, MissingHeightsAreMarkedAndMadeNanTheOthersKept) {
   for (const double nodata : {-32768.0, 0.0, kNaN}) {
     test::forEachSimdTarget([&](const std::string& target) {
-      for (const std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{7}, std::size_t{1000}}) {
+      for (const std::size_t n :
+           {std::size_t{0}, std::size_t{1}, std::size_t{7}, std::size_t{1000}}) {
         const std::vector<double> before = heightsWithHoles(n, nodata, n + 3);
         std::vector<double> h = before;
         std::vector<unsigned char> missing(n, 9);

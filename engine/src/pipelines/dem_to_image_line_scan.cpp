@@ -118,7 +118,9 @@ void rowsByPoint(const line_scan::LineScanProjector& projector, const typename M
     const bool pair = r + 1 < height;
     for (std::size_t c = 1; c < width; ++c) {
       solveFromChain<M>(projector, params, io, r * width + c, rows[r], counters);
-      if (pair) solveFromChain<M>(projector, params, io, (r + 1) * width + c, rows[r + 1], counters);
+      if (pair) {
+        solveFromChain<M>(projector, params, io, (r + 1) * width + c, rows[r + 1], counters);
+      }
     }
   }
 }
