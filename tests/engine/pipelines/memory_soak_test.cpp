@@ -142,19 +142,21 @@ TEST(MemorySoak, RepeatedPipelineRunsKeepTheResidentSet) {
 
   // The anonymous resident set also counts what malloc keeps and what is mapped outside it
   // (GDAL's and PROJ's own mappings, thread stacks). It moves in steps of an arena's few MB
-  // from round to round (seen in the whole set: 58.8 and 62.9 MB alternating), so the floor of
-  // each window is compared: a leak lifts the floor, an arena kept for a round does not. The
-  // floor but one: a single reading can also fall an arena below the working size (seen under
-  // load: 14.7 MB in a window of 17.6 MB readings).
+  // from round to round (seen in the whole set: 58.8 and 62.9 MB alternating; in the anonymous
+  // set 15.8 and 18.9 MB, the low reading once in the last window), so floors are compared: a
+  // leak lifts every reading, the lowest too, while an arena kept for a round does not. The
+  // last window's lowest reading against the first window's floor but one: a single reading
+  // can also fall an arena below the working size (seen under load: 14.7 MB in a window of
+  // 17.6 MB readings), which in the first window would pass for growth later.
   const auto floorOf = [](std::vector<long> window) {
     std::sort(window.begin(), window.end());
     return window[1];
   };
   const long residentFirst = floorOf({resident.begin(), resident.begin() + kWindow});
-  const long residentLast = floorOf({resident.end() - kWindow, resident.end()});
+  const long residentLast = *std::min_element(resident.end() - kWindow, resident.end());
   EXPECT_LE(residentLast - residentFirst, kAllowedGrowthKiB)
-      << "the anonymous resident set's floor rose from " << residentFirst << " kB to " << residentLast
-      << " kB over " << kMeasuredRounds - static_cast<int>(kWindow)
+      << "the anonymous resident set's floor rose from " << residentFirst << " kB to "
+      << residentLast << " kB over " << kMeasuredRounds - static_cast<int>(kWindow)
       << " rounds:" << traceOf(resident);
   EXPECT_LE(residentLast - baseline, 2 * kAllowedGrowthKiB) << traceOf(resident);
 }
