@@ -228,18 +228,9 @@ void rowsByLanes(const line_scan::LineScanProjector& projector, const typename M
     line[n] = at;
     sample[n] = from;
     cap[n] = region;
-    // locate()'s piece: the hint's, the usual case, checked here without the call (`at` is
-    // inside the table, so below the last piece's end too).
-    std::size_t found = hint;
-    double begin = poses.pieceBegin(hint), end = poses.pieceEnd(hint);
-    if (!(at >= begin && at < end)) {
-      found = poses.locate(at, hint);
-      begin = poses.pieceBegin(found);
-      end = poses.pieceEnd(found);
-    }
-    piece[n] = found;
-    pieceBegin[n] = begin;
-    pieceEnd[n] = end;
+    piece[n] = poses.locate(at, hint);
+    pieceBegin[n] = poses.pieceBegin(piece[n]);
+    pieceEnd[n] = poses.pieceEnd(piece[n]);
     x[0][n] = io.ground.x[i];
     x[1][n] = io.ground.y[i];
     x[2][n] = io.ground.z[i];

@@ -138,14 +138,6 @@ PoseTable::PoseTable(const LineScanModel& model, double firstLine, double lastLi
   evaluate(pieces_.size() - 1, lastLine, lastPose_);
 }
 
-std::size_t PoseTable::locate(double line, std::size_t hint) const {
-  const std::size_t n = begins_.size();
-  if (hint < n && !(line < begins_[hint]) && (hint + 1 == n || line < begins_[hint + 1])) {
-    return hint;
-  }
-  return locatePiece(index(), line);
-}
-
 void PoseTable::evaluate(std::size_t i, double line, Pose& out) const {
   // The formulas posesBatch's lanes share (pose_pieces.h), so that both give the same bits.
   alignas(16) double value[kStride], slope[kStride];

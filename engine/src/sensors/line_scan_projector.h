@@ -93,7 +93,14 @@ class PoseTable {
   /// The piece holding `line` (clamped to the table): `hint` (the previous point's piece)
   /// if it holds it, else from the bucket index (locatePiece). The same piece whatever the
   /// hint.
-  std::size_t locate(double line, std::size_t hint) const;
+  std::size_t locate(double line, std::size_t hint) const {
+    // Inline: the hint holds the line for nearly every call of a warm search.
+    const std::size_t n = begins_.size();
+    if (hint < n && !(line < begins_[hint]) && (hint + 1 == n || line < begins_[hint + 1])) {
+      return hint;
+    }
+    return locatePiece(index(), line);
+  }
   /// The bucket index (locatePiece's, locatePiecesBatch's).
   PosePieceIndex index() const {
     return {begins_.data(), begins_.size(), bucketPiece_.data(), bucketPiece_.size(), first_,
